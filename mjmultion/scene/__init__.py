@@ -1,0 +1,1 @@
+"""Procedural apartments: floor plans, furniture placement, MJCF building, navigable grids."""

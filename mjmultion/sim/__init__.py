@@ -1,0 +1,1 @@
+"""Offscreen rendering: GL backend choice and RGB / depth / label frames."""

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Shared set-up for tools/demo.sh and tools/test.sh: a .venv at the repo root with
+# torch 2.13.0 (CPU wheel, installed first so nothing pulls a CUDA build), the
+# package with its dev extra, and the system GL libraries for offscreen rendering.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+GL_PACKAGES="libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri libosmesa6"
+
+have_lib() { ldconfig -p 2>/dev/null | grep -q "$1"; }
+if ! { have_lib 'libEGL.so.1' && have_lib 'libEGL_mesa.so.0'; } && ! have_lib 'libOSMesa.so'; then
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+    echo "setup: installing the GL libraries for offscreen rendering: $GL_PACKAGES"
+    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $GL_PACKAGES >/dev/null
+  else
+    echo "setup: no EGL or OSMesa library found. Install them, e.g.: sudo apt-get install $GL_PACKAGES" >&2
+    exit 1
+  fi
+fi
+
+PYTHON=${PYTHON:-python3}
+if [ ! -x .venv/bin/python ]; then
+  "$PYTHON" -c 'import sys; sys.exit(sys.version_info < (3, 10))' \
+    || { echo "setup: Python >= 3.10 is needed ($PYTHON is $("$PYTHON" --version 2>&1))" >&2; exit 1; }
+  echo "setup: creating .venv"
+  "$PYTHON" -m venv .venv
+fi
+stamp=.venv/.mjmultion-installed
+want="$(sha256sum pyproject.toml | cut -d' ' -f1)"
+if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
+  echo "setup: installing torch 2.13.0 (CPU) and mjmultion[dev] into .venv"
+  .venv/bin/python -m pip install -q --upgrade pip 2>&1 | grep -v '^WARNING: Location' || true
+  .venv/bin/python -m pip install -q torch==2.13.0 2>&1 | grep -v '^WARNING: Location' || true
+  .venv/bin/python -m pip install -q -e ".[dev]" 2>&1 | grep -v '^WARNING: Location' || true
+  .venv/bin/python -c 'import torch, mujoco, dm_control, skfmm, trimesh, cv2' \
+    || { echo "setup: the install did not complete (see pip's messages above)" >&2; exit 1; }
+  echo "$want" > "$stamp"
+fi
+export MUJOCO_GL=${MUJOCO_GL:-egl}
