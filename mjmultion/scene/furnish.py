@@ -238,7 +238,7 @@ def _furnish_room(plan, room, placed, rng, has_kitchen: bool) -> list[str]:
         need(tv, "tv")
         if rng.random() < 0.45:
             f.against_wall(_pick("couch", rng))
-        if rng.random() < 0.6:
+        if rng.random() < 0.7:
             f.against_wall(_pick("chair", rng))
         dining(0.35 if has_kitchen else 0.8)
         maybe_plants(0.55, 0.35)
@@ -263,7 +263,7 @@ def _furnish_room(plan, room, placed, rng, has_kitchen: bool) -> list[str]:
         maybe_plants(0.15, 0.0)
     elif t == "hallway":
         maybe_plants(0.45, 0.15)
-        if rng.random() < 0.2:
+        if rng.random() < 0.3:
             f.against_wall(_pick("chair", rng))
     return missing
 
