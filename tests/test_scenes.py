@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from mjmultion import catalog
+from mjmultion.geometry import footprint_corners
 from mjmultion.scene import navgrid
 from mjmultion.scene.floorplan import DOOR_WIDTH, WALL_HEIGHT
 from mjmultion.scene.generate import SceneGenerationError, generate_scene, write_scene
@@ -67,9 +68,14 @@ def test_scene_is_navigable_from_its_files(name):
     assert any(d["width"] >= DOOR_WIDTH for d in scene.meta["doors"])
     walls = [model.geom(i) for i in range(model.ngeom) if model.geom(i).name.startswith("struct/wall/col")]
     assert walls and all(abs(2 * g.size[2] - WALL_HEIGHT) < 1e-6 for g in walls)
-    # objects never overlap: footprints of floor-standing objects are disjoint
-    feet = [navgrid.footprint_mask(nav.grid, o) for o in scene.objects if o["on"] is None]
-    assert np.max(np.sum(feet, axis=0)) <= 1
+    # objects never overlap: footprints of floor-standing objects (all turned by multiples of 90 deg)
+    # are disjoint rectangles
+    boxes = [(o["body"], footprint_corners(o["position"], o["size"], o["yaw"])) for o in scene.objects
+             if o["on"] is None]
+    for i, (a, pa) in enumerate(boxes):
+        for b, pb in boxes[i + 1:]:
+            lo, hi = np.maximum(pa.min(0), pb.min(0)), np.minimum(pa.max(0), pb.max(0))
+            assert np.any(hi - lo <= 1e-6), (a, b)
 
 
 def test_goal_class_statistics_over_shipped_scenes():

@@ -246,11 +246,15 @@ def _connect(rooms: list[Room], walls: list[WallSegment], rng) -> list[Door] | N
     return doors
 
 
+def draw_room_count(rng: np.random.Generator) -> int:
+    return int(rng.choice([3, 4, 5, 6, 7, 8], p=[0.1, 0.2, 0.25, 0.2, 0.15, 0.1]))
+
+
 def generate_floorplan(rng: np.random.Generator, n_rooms: int | None = None,
                        max_tries: int = 200) -> FloorPlan:
     """A connected floor plan with n_rooms rooms (3..8, drawn when None)."""
     if n_rooms is None:
-        n_rooms = int(rng.choice([3, 4, 5, 6, 7, 8], p=[0.1, 0.2, 0.25, 0.2, 0.15, 0.1]))
+        n_rooms = draw_room_count(rng)
     types = room_types_for(n_rooms, rng)
     for _ in range(max_tries):
         cs = round(float(rng.uniform(1.8, 2.3)), 2)

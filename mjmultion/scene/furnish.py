@@ -24,6 +24,7 @@ WALL_GAP = 0.02  # between a piece's back and its wall
 FREE_WALL_MARGIN = 0.6  # free-standing groups keep this far from walls
 DOOR_DEPTH = 1.0  # keep-out in front of a door, each side
 DOOR_SIDE = 0.15  # keep-out beyond each jamb
+CHAIR_GAP = 0.03  # between a dining chair's front and its table
 SURFACE_CLASSES = ("book", "vase", "cup", "bottle", "clock")
 
 
@@ -184,13 +185,13 @@ class RoomFurnisher:
             hx, hy = table.size[0] / 2, table.size[1] / 2
             # slots in the table frame: (x, y, chair yaw) with the chair facing the table
             slots = [(-1, -0.5), (1, 0.5), (-1, 0.5), (1, -0.5)] if hy > 0.6 else [(-1, 0), (1, 0)]
-            slots = [(sx * (hx + 0.12), f * hy, np.pi if sx > 0 else 0.0) for sx, f in slots]
+            slots = [(sx * hx, f * hy, np.pi if sx > 0 else 0.0) for sx, f in slots]
             if len(slots) < n:
-                slots += [(0.0, -(hy + 0.12), np.pi / 2), (0.0, hy + 0.12, -np.pi / 2)]
+                slots += [(0.0, -hy, np.pi / 2), (0.0, hy, -np.pi / 2)]
             c, s = np.cos(yaw_t), np.sin(yaw_t)
             for chair, (lx, ly, lyaw) in zip(chairs[:n], slots):
-                # push the chair out so that only its front edge tucks under the table
-                push = chair.size[0] / 2 - 0.12
+                # pulled out just clear of the table: footprints never overlap
+                push = chair.size[0] / 2 + CHAIR_GAP
                 if abs(lx) > 0:
                     lx += np.sign(lx) * push
                 else:

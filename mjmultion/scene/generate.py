@@ -22,7 +22,7 @@ from mjmultion import assets as assetlib
 from mjmultion import catalog
 from mjmultion.scene import navgrid
 from mjmultion.scene.build import _pieces, _slab, build_spec, object_records, room_colours
-from mjmultion.scene.floorplan import FloorPlan, FloorPlanError, generate_floorplan
+from mjmultion.scene.floorplan import FloorPlan, FloorPlanError, draw_room_count, generate_floorplan
 from mjmultion.scene.furnish import FurnishError, furnish
 
 GENERATOR_VERSION = 1
@@ -89,6 +89,8 @@ def generate_scene(seed: int, name: str | None = None, n_rooms: int | None = Non
         if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 0:
             raise ValueError(f"extra count for {cls} must be a non-negative integer, not {n!r}")
     rng = np.random.default_rng(int(seed))
+    if n_rooms is None:  # drawn once: redrawing on every retry would favour small apartments
+        n_rooms = draw_room_count(rng)
     reasons = []
     for _ in range(max_tries):
         try:
