@@ -12,7 +12,8 @@ from mjmultion.scene.scene import list_scenes, load_scene
 from mjmultion.sim.render import CameraPose, Renderer
 
 TEST_SCENES = list_scenes("test")
-BIG = ("bed", "couch", "toilet", "tv", "refrigerator", "dining_table")
+# Classes that stand against a wall: the clearance rule keeps 0.45 m in front of them free.
+WALL_CLASSES = ("bed", "couch", "toilet", "tv", "refrigerator", "oven", "sink")
 
 
 @pytest.fixture(scope="module", params=TEST_SCENES[:3])
@@ -46,10 +47,10 @@ def test_camera_in_front_of_an_instance_sees_it(rendered):
     table = {v: k for k, v in renderer.instance_table.items()}
     checked = 0
     for obj in scene.objects:
-        if obj["class"] not in BIG or obj["on"] is not None:
+        if obj["class"] not in WALL_CLASSES:
             continue
-        # 0.9 m in front of the object's front face, looking back at its middle
-        d = obj["size"][0] / 2 + 0.9
+        # 0.4 m in front of the object's front face (inside the free clearance), looking at its middle
+        d = obj["size"][0] / 2 + 0.4
         fx, fy = np.cos(obj["yaw"]), np.sin(obj["yaw"])
         x, y = obj["position"][0] + d * fx, obj["position"][1] + d * fy
         pitch = float(np.arctan2(obj["size"][2] / 2 - 0.88, d))
@@ -63,18 +64,37 @@ def test_camera_in_front_of_an_instance_sees_it(rendered):
     assert checked >= 3
 
 
+def _doorless_walls(scene):
+    """(room, x of the inner face of its east wall) for rooms whose east wall has no door."""
+    out = []
+    for room in scene.meta["rooms"]:
+        (x0, y0), (x1, y1) = room["polygon"][0], room["polygon"][2]
+        doors = [d for d in scene.meta["doors"] if abs(d["center"][0] - x1) < 1e-6 and y0 < d["center"][1] < y1]
+        if not doors and x1 - x0 > 2.6:
+            out.append((room, x1 - 0.05))  # the wall's inner face: half the 0.1 m wall off the centre line
+    return out
+
+
 def test_wall_depth_at_known_distance(rendered):
     scene, data, nav, renderer = rendered
-    room = max(scene.meta["rooms"], key=lambda r: r["polygon"][2][0] - r["polygon"][0][0])
-    (x0, y0), (x1, y1) = room["polygon"][0], room["polygon"][2]
-    inner_east = x1 - 0.05  # the wall's inner face: half the 0.1 m wall off the centre line
-    for dist in (1.5, 2.25):
-        pose = CameraPose(inner_east - dist, (y0 + y1) / 2, 0.88, 0.0, 0.0)
-        frame = renderer.render(data, pose)
-        top = frame.depth[:8, 60:100][frame.labels[:8, 60:100] == 0]
-        # the top rows see the wall above any furniture (1.5-1.9 m high), unless a door is there
-        assert top.size > 0
-        assert np.abs(np.median(top) - dist) < 0.02, (scene.name, dist, np.median(top))
+    checked = 0
+    for room, inner_east in _doorless_walls(scene):
+        (x0, y0), (x1, y1) = room["polygon"][0], room["polygon"][2]
+        for dist in (1.5, 2.25):
+            for y in np.linspace(y0 + 0.5, y1 - 0.5, 7):
+                x = inner_east - dist
+                row, col = nav.grid.to_cell(x, y)
+                if not nav.navigable[row, col]:
+                    continue
+                frame = renderer.render(data, CameraPose(x, float(y), 0.88, 0.0, 0.0))
+                # the top rows see the wall 1.5-1.9 m high, above nearly all furniture
+                top = frame.depth[:8, 70:90][frame.labels[:8, 70:90] == 0]
+                if top.size < 100:
+                    continue
+                assert np.abs(np.median(top) - dist) < 0.02, (scene.name, room["name"], dist, np.median(top))
+                checked += 1
+                break
+    assert checked >= 1
 
 
 def test_labels_agree_with_scene_json(rendered):

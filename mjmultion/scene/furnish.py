@@ -58,6 +58,13 @@ def _inside(r, box, tol: float = 1e-6) -> bool:
     return r[0] >= box[0] - tol and r[1] >= box[1] - tol and r[2] <= box[2] + tol and r[3] <= box[3] + tol
 
 
+def _front(p: Placement, depth: float = CLEARANCE) -> tuple[float, float, float, float]:
+    """The strip in front of a piece (its +x side turned by yaw) that must stay inside the room."""
+    x0, y0, x1, y1 = p.rect()
+    fx, fy = round(np.cos(p.yaw)), round(np.sin(p.yaw))
+    return (x0 + min(fx, 0) * depth, y0 + min(fy, 0) * depth, x1 + max(fx, 0) * depth, y1 + max(fy, 0) * depth)
+
+
 # The yaw that turns an asset's front (+x) into the room, for each wall side.
 WALL_YAW = {"west": 0.0, "east": np.pi, "south": np.pi / 2, "north": -np.pi / 2}
 
@@ -117,7 +124,7 @@ class RoomFurnisher:
             x, y = (off, t) if s in ("west", "east") else (t, off)
             group = self.new_group()
             p = self._make(asset, x, y, yaw, group)
-            if self._fits([p.rect()], group):
+            if self._fits([p.rect()], group) and _inside(_front(p), self.box):
                 return self._commit([p])[0]
             centered = False  # a centred spot that failed: try random ones
         return None
@@ -208,6 +215,17 @@ def _pick(cls: str, rng) -> assetlib.Asset:
     return options[int(rng.integers(len(options)))]
 
 
+def _must(place, cls: str, rng, **kwargs) -> Placement | None:
+    """Place a must-have: a drawn style first, then the other styles (a single bed fits where a double does not)."""
+    options = assetlib.assets_for_class(cls)
+    first = int(rng.integers(len(options)))
+    for asset in options[first:] + options[:first]:
+        p = place(asset, **kwargs)
+        if p is not None:
+            return p
+    return None
+
+
 def _furnish_room(plan, room, placed, rng, has_kitchen: bool) -> list[str]:
     """Place one room's furniture; returns the must-have classes that did not fit."""
     f = RoomFurnisher(plan, room, placed, rng)
@@ -230,12 +248,12 @@ def _furnish_room(plan, room, placed, rng, has_kitchen: bool) -> list[str]:
 
     t = room.type
     if t == "living_room":
-        couch = f.against_wall(_pick("couch", rng))
+        couch = _must(f.against_wall, "couch", rng)
         need(couch, "couch")
         opposite = None
         if couch is not None:
             opposite = {0.0: "east", np.pi: "west", np.pi / 2: "north", -np.pi / 2: "south"}[couch.yaw]
-        tv = f.against_wall(_pick("tv", rng), side=opposite, centered=True) or f.against_wall(_pick("tv", rng))
+        tv = f.against_wall(_pick("tv", rng), side=opposite, centered=True) or _must(f.against_wall, "tv", rng)
         need(tv, "tv")
         if rng.random() < 0.45:
             f.against_wall(_pick("couch", rng))
@@ -252,15 +270,15 @@ def _furnish_room(plan, room, placed, rng, has_kitchen: bool) -> list[str]:
         dining(0.75)
         maybe_plants(0.3, 0.0)
     elif t == "bedroom":
-        need(f.against_wall(_pick("bed", rng), centered=True), "bed")
+        need(_must(f.against_wall, "bed", rng, centered=True), "bed")
         if rng.random() < 0.35:
             f.against_wall(_pick("tv", rng))
         if rng.random() < 0.6:
             f.against_wall(_pick("chair", rng))
         maybe_plants(0.35, 0.05)
     elif t == "bathroom":
-        need(f.against_wall(_pick("toilet", rng)), "toilet")
-        need(f.against_wall(_pick("sink", rng)), "sink")
+        need(_must(f.against_wall, "toilet", rng), "toilet")
+        need(_must(f.against_wall, "sink", rng), "sink")
         maybe_plants(0.15, 0.0)
     elif t == "hallway":
         maybe_plants(0.45, 0.15)

@@ -11,91 +11,92 @@
   <default>
     <default class="obj/bed/0/main"/>
     <default class="obj/tv/0/main"/>
+    <default class="obj/potted_plant/0/main"/>
     <default class="obj/refrigerator/0/main"/>
     <default class="obj/counter/0/main"/>
-    <default class="obj/potted_plant/0/main"/>
     <default class="obj/couch/0/main"/>
     <default class="obj/tv/1/main"/>
-    <default class="obj/potted_plant/1/main"/>
+    <default class="obj/dining_table/0/main"/>
+    <default class="obj/chair/0/main"/>
     <default class="obj/toilet/0/main"/>
     <default class="obj/sink/0/main"/>
-    <default class="obj/potted_plant/2/main"/>
     <default class="obj/cup/0/main"/>
-    <default class="obj/book/0/main"/>
+    <default class="obj/vase/0/main"/>
+    <default class="obj/cup/1/main"/>
   </default>
 
   <asset>
-    <mesh name="struct/room0/walls" vertex="-0.05 0 0 -0.05 0 2.5 -0.05 0.05 0 -0.05 0.05 2.5 4.57 0 0 4.57 0 2.5 4.57 0.05 0 4.57 0.05 2.5 -0.05 2.21 0 -0.05 2.21 2.5 -0.05 2.26 0 -0.05 2.26 2.5 0.478 2.21 0 0.478 2.21 2.5 0.478 2.26 0 0.478 2.26 2.5 1.378 2.21 0 1.378 2.21 2.5 1.378 2.26 0 1.378 2.26 2.5 4.57 2.21 0 4.57 2.21 2.5 4.57 2.26 0 4.57 2.26 2.5 0.428 2.21 2.1 0.428 2.21 2.5 0.428 2.26 2.1 0.428 2.26 2.5 1.428 2.21 2.1 1.428 2.21 2.5 1.428 2.26 2.1 1.428 2.26 2.5 0 -0.05 0 0 -0.05 2.5 0 2.31 0 0 2.31 2.5 0.05 -0.05 0 0.05 -0.05 2.5 0.05 2.31 0 0.05 2.31 2.5 4.47 -0.05 0 4.47 -0.05 2.5 4.47 2.31 0 4.47 2.31 2.5 4.52 -0.05 0 4.52 -0.05 2.5 4.52 2.31 0 4.52 2.31 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46"/>
-    <mesh name="struct/room1/walls" vertex="-0.05 2.26 0 -0.05 2.26 2.5 -0.05 2.31 0 -0.05 2.31 2.5 0.478 2.26 0 0.478 2.26 2.5 0.478 2.31 0 0.478 2.31 2.5 1.378 2.26 0 1.378 2.26 2.5 1.378 2.31 0 1.378 2.31 2.5 4.57 2.26 0 4.57 2.26 2.5 4.57 2.31 0 4.57 2.31 2.5 0.428 2.26 2.1 0.428 2.26 2.5 0.428 2.31 2.1 0.428 2.31 2.5 1.428 2.26 2.1 1.428 2.26 2.5 1.428 2.31 2.1 1.428 2.31 2.5 -0.05 4.47 0 -0.05 4.47 2.5 -0.05 4.52 0 -0.05 4.52 2.5 2.936 4.47 0 2.936 4.47 2.5 2.936 4.52 0 2.936 4.52 2.5 3.836 4.47 0 3.836 4.47 2.5 3.836 4.52 0 3.836 4.52 2.5 4.57 4.47 0 4.57 4.47 2.5 4.57 4.52 0 4.57 4.52 2.5 2.886 4.47 2.1 2.886 4.47 2.5 2.886 4.52 2.1 2.886 4.52 2.5 3.886 4.47 2.1 3.886 4.47 2.5 3.886 4.52 2.1 3.886 4.52 2.5 0 2.21 0 0 2.21 2.5 0 4.57 0 0 4.57 2.5 0.05 2.21 0 0.05 2.21 2.5 0.05 4.57 0 0.05 4.57 2.5 4.47 2.21 0 4.47 2.21 2.5 4.47 4.57 0 4.47 4.57 2.5 4.52 2.21 0 4.52 2.21 2.5 4.52 4.57 0 4.52 4.57 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54 57 59 56 60 57 56 56 59 58 58 60 56 57 63 59 61 57 60 61 63 57 59 63 58 62 60 58 58 63 62 62 61 60 63 61 62"/>
-    <mesh name="struct/room2/walls" vertex="-0.05 4.52 0 -0.05 4.52 2.5 -0.05 4.57 0 -0.05 4.57 2.5 2.936 4.52 0 2.936 4.52 2.5 2.936 4.57 0 2.936 4.57 2.5 3.836 4.52 0 3.836 4.52 2.5 3.836 4.57 0 3.836 4.57 2.5 4.57 4.52 0 4.57 4.52 2.5 4.57 4.57 0 4.57 4.57 2.5 2.886 4.52 2.1 2.886 4.52 2.5 2.886 4.57 2.1 2.886 4.57 2.5 3.886 4.52 2.1 3.886 4.52 2.5 3.886 4.57 2.1 3.886 4.57 2.5 -0.05 8.99 0 -0.05 8.99 2.5 -0.05 9.04 0 -0.05 9.04 2.5 0.603 8.99 0 0.603 8.99 2.5 0.603 9.04 0 0.603 9.04 2.5 1.503 8.99 0 1.503 8.99 2.5 1.503 9.04 0 1.503 9.04 2.5 4.57 8.99 0 4.57 8.99 2.5 4.57 9.04 0 4.57 9.04 2.5 0.553 8.99 2.1 0.553 8.99 2.5 0.553 9.04 2.1 0.553 9.04 2.5 1.553 8.99 2.1 1.553 8.99 2.5 1.553 9.04 2.1 1.553 9.04 2.5 0 4.47 0 0 4.47 2.5 0 9.09 0 0 9.09 2.5 0.05 4.47 0 0.05 4.47 2.5 0.05 9.09 0 0.05 9.09 2.5 4.47 4.47 0 4.47 4.47 2.5 4.47 9.09 0 4.47 9.09 2.5 4.52 4.47 0 4.52 4.47 2.5 4.52 9.09 0 4.52 9.09 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54 57 59 56 60 57 56 56 59 58 58 60 56 57 63 59 61 57 60 61 63 57 59 63 58 62 60 58 58 63 62 62 61 60 63 61 62"/>
-    <mesh name="struct/room3/walls" vertex="-0.05 9.04 0 -0.05 9.04 2.5 -0.05 9.09 0 -0.05 9.09 2.5 0.603 9.04 0 0.603 9.04 2.5 0.603 9.09 0 0.603 9.09 2.5 1.503 9.04 0 1.503 9.04 2.5 1.503 9.09 0 1.503 9.09 2.5 4.57 9.04 0 4.57 9.04 2.5 4.57 9.09 0 4.57 9.09 2.5 0.553 9.04 2.1 0.553 9.04 2.5 0.553 9.09 2.1 0.553 9.09 2.5 1.553 9.04 2.1 1.553 9.04 2.5 1.553 9.09 2.1 1.553 9.09 2.5 -0.05 11.25 0 -0.05 11.25 2.5 -0.05 11.3 0 -0.05 11.3 2.5 4.57 11.25 0 4.57 11.25 2.5 4.57 11.3 0 4.57 11.3 2.5 0 8.99 0 0 8.99 2.5 0 11.35 0 0 11.35 2.5 0.05 8.99 0 0.05 8.99 2.5 0.05 11.35 0 0.05 11.35 2.5 4.47 8.99 0 4.47 8.99 2.5 4.47 11.35 0 4.47 11.35 2.5 4.52 8.99 0 4.52 8.99 2.5 4.52 11.35 0 4.52 11.35 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46"/>
-    <mesh name="struct/exterior/walls" vertex="-0.05 -0.05 0 -0.05 -0.05 2.5 -0.05 0 0 -0.05 0 2.5 4.57 -0.05 0 4.57 -0.05 2.5 4.57 0 0 4.57 0 2.5 -0.05 11.3 0 -0.05 11.3 2.5 -0.05 11.35 0 -0.05 11.35 2.5 4.57 11.3 0 4.57 11.3 2.5 4.57 11.35 0 4.57 11.35 2.5 -0.05 -0.05 0 -0.05 -0.05 2.5 -0.05 2.31 0 -0.05 2.31 2.5 0 -0.05 0 0 -0.05 2.5 0 2.31 0 0 2.31 2.5 -0.05 2.21 0 -0.05 2.21 2.5 -0.05 4.57 0 -0.05 4.57 2.5 0 2.21 0 0 2.21 2.5 0 4.57 0 0 4.57 2.5 -0.05 4.47 0 -0.05 4.47 2.5 -0.05 9.09 0 -0.05 9.09 2.5 0 4.47 0 0 4.47 2.5 0 9.09 0 0 9.09 2.5 -0.05 8.99 0 -0.05 8.99 2.5 -0.05 11.35 0 -0.05 11.35 2.5 0 8.99 0 0 8.99 2.5 0 11.35 0 0 11.35 2.5 4.52 -0.05 0 4.52 -0.05 2.5 4.52 2.31 0 4.52 2.31 2.5 4.57 -0.05 0 4.57 -0.05 2.5 4.57 2.31 0 4.57 2.31 2.5 4.52 2.21 0 4.52 2.21 2.5 4.52 4.57 0 4.52 4.57 2.5 4.57 2.21 0 4.57 2.21 2.5 4.57 4.57 0 4.57 4.57 2.5 4.52 4.47 0 4.52 4.47 2.5 4.52 9.09 0 4.52 9.09 2.5 4.57 4.47 0 4.57 4.47 2.5 4.57 9.09 0 4.57 9.09 2.5 4.52 8.99 0 4.52 8.99 2.5 4.52 11.35 0 4.52 11.35 2.5 4.57 8.99 0 4.57 8.99 2.5 4.57 11.35 0 4.57 11.35 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54 57 59 56 60 57 56 56 59 58 58 60 56 57 63 59 61 57 60 61 63 57 59 63 58 62 60 58 58 63 62 62 61 60 63 61 62 65 67 64 68 65 64 64 67 66 66 68 64 65 71 67 69 65 68 69 71 65 67 71 66 70 68 66 66 71 70 70 69 68 71 69 70 73 75 72 76 73 72 72 75 74 74 76 72 73 79 75 77 73 76 77 79 73 75 79 74 78 76 74 74 79 78 78 77 76 79 77 78"/>
+    <mesh name="struct/room0/walls" vertex="-0.05 0 0 -0.05 0 2.5 -0.05 0.05 0 -0.05 0.05 2.5 2.3 0 0 2.3 0 2.5 2.3 0.05 0 2.3 0.05 2.5 -0.05 6.7 0 -0.05 6.7 2.5 -0.05 6.75 0 -0.05 6.75 2.5 2.3 6.7 0 2.3 6.7 2.5 2.3 6.75 0 2.3 6.75 2.5 0 -0.05 0 0 -0.05 2.5 0 6.8 0 0 6.8 2.5 0.05 -0.05 0 0.05 -0.05 2.5 0.05 6.8 0 0.05 6.8 2.5 2.2 -0.05 0 2.2 -0.05 2.5 2.2 4.101 0 2.2 4.101 2.5 2.25 -0.05 0 2.25 -0.05 2.5 2.25 4.101 0 2.25 4.101 2.5 2.2 5.001 0 2.2 5.001 2.5 2.2 6.8 0 2.2 6.8 2.5 2.25 5.001 0 2.25 5.001 2.5 2.25 6.8 0 2.25 6.8 2.5 2.2 4.051 2.1 2.2 4.051 2.5 2.2 5.051 2.1 2.2 5.051 2.5 2.25 4.051 2.1 2.25 4.051 2.5 2.25 5.051 2.1 2.25 5.051 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46"/>
+    <mesh name="struct/room1/walls" vertex="2.2 0 0 2.2 0 2.5 2.2 0.05 0 2.2 0.05 2.5 4.55 0 0 4.55 0 2.5 4.55 0.05 0 4.55 0.05 2.5 2.2 6.7 0 2.2 6.7 2.5 2.2 6.75 0 2.2 6.75 2.5 4.55 6.7 0 4.55 6.7 2.5 4.55 6.75 0 4.55 6.75 2.5 2.25 -0.05 0 2.25 -0.05 2.5 2.25 4.101 0 2.25 4.101 2.5 2.3 -0.05 0 2.3 -0.05 2.5 2.3 4.101 0 2.3 4.101 2.5 2.25 5.001 0 2.25 5.001 2.5 2.25 6.8 0 2.25 6.8 2.5 2.3 5.001 0 2.3 5.001 2.5 2.3 6.8 0 2.3 6.8 2.5 2.25 4.051 2.1 2.25 4.051 2.5 2.25 5.051 2.1 2.25 5.051 2.5 2.3 4.051 2.1 2.3 4.051 2.5 2.3 5.051 2.1 2.3 5.051 2.5 4.45 -0.05 0 4.45 -0.05 2.5 4.45 0.3 0 4.45 0.3 2.5 4.5 -0.05 0 4.5 -0.05 2.5 4.5 0.3 0 4.5 0.3 2.5 4.45 4.2 0 4.45 4.2 2.5 4.45 4.55 0 4.45 4.55 2.5 4.5 4.2 0 4.5 4.2 2.5 4.5 4.55 0 4.5 4.55 2.5 4.45 4.45 0 4.45 4.45 2.5 4.45 6.8 0 4.45 6.8 2.5 4.5 4.45 0 4.5 4.45 2.5 4.5 6.8 0 4.5 6.8 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54 57 59 56 60 57 56 56 59 58 58 60 56 57 63 59 61 57 60 61 63 57 59 63 58 62 60 58 58 63 62 62 61 60 63 61 62"/>
+    <mesh name="struct/room2/walls" vertex="4.45 0 0 4.45 0 2.5 4.45 0.05 0 4.45 0.05 2.5 9.05 0 0 9.05 0 2.5 9.05 0.05 0 9.05 0.05 2.5 4.45 4.45 0 4.45 4.45 2.5 4.45 4.5 0 4.45 4.5 2.5 5.54 4.45 0 5.54 4.45 2.5 5.54 4.5 0 5.54 4.5 2.5 6.44 4.45 0 6.44 4.45 2.5 6.44 4.5 0 6.44 4.5 2.5 9.05 4.45 0 9.05 4.45 2.5 9.05 4.5 0 9.05 4.5 2.5 5.49 4.45 2.1 5.49 4.45 2.5 5.49 4.5 2.1 5.49 4.5 2.5 6.49 4.45 2.1 6.49 4.45 2.5 6.49 4.5 2.1 6.49 4.5 2.5 4.5 -0.05 0 4.5 -0.05 2.5 4.5 0.3 0 4.5 0.3 2.5 4.55 -0.05 0 4.55 -0.05 2.5 4.55 0.3 0 4.55 0.3 2.5 4.5 4.2 0 4.5 4.2 2.5 4.5 4.55 0 4.5 4.55 2.5 4.55 4.2 0 4.55 4.2 2.5 4.55 4.55 0 4.55 4.55 2.5 8.95 -0.05 0 8.95 -0.05 2.5 8.95 4.55 0 8.95 4.55 2.5 9 -0.05 0 9 -0.05 2.5 9 4.55 0 9 4.55 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54"/>
+    <mesh name="struct/room3/walls" vertex="4.45 4.5 0 4.45 4.5 2.5 4.45 4.55 0 4.45 4.55 2.5 5.54 4.5 0 5.54 4.5 2.5 5.54 4.55 0 5.54 4.55 2.5 6.44 4.5 0 6.44 4.5 2.5 6.44 4.55 0 6.44 4.55 2.5 9.05 4.5 0 9.05 4.5 2.5 9.05 4.55 0 9.05 4.55 2.5 5.49 4.5 2.1 5.49 4.5 2.5 5.49 4.55 2.1 5.49 4.55 2.5 6.49 4.5 2.1 6.49 4.5 2.5 6.49 4.55 2.1 6.49 4.55 2.5 4.45 6.7 0 4.45 6.7 2.5 4.45 6.75 0 4.45 6.75 2.5 9.05 6.7 0 9.05 6.7 2.5 9.05 6.75 0 9.05 6.75 2.5 4.5 4.45 0 4.5 4.45 2.5 4.5 6.8 0 4.5 6.8 2.5 4.55 4.45 0 4.55 4.45 2.5 4.55 6.8 0 4.55 6.8 2.5 8.95 4.45 0 8.95 4.45 2.5 8.95 6.8 0 8.95 6.8 2.5 9 4.45 0 9 4.45 2.5 9 6.8 0 9 6.8 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46"/>
+    <mesh name="struct/exterior/walls" vertex="-0.05 -0.05 0 -0.05 -0.05 2.5 -0.05 0 0 -0.05 0 2.5 2.3 -0.05 0 2.3 -0.05 2.5 2.3 0 0 2.3 0 2.5 2.2 -0.05 0 2.2 -0.05 2.5 2.2 0 0 2.2 0 2.5 4.55 -0.05 0 4.55 -0.05 2.5 4.55 0 0 4.55 0 2.5 4.45 -0.05 0 4.45 -0.05 2.5 4.45 0 0 4.45 0 2.5 9.05 -0.05 0 9.05 -0.05 2.5 9.05 0 0 9.05 0 2.5 -0.05 6.75 0 -0.05 6.75 2.5 -0.05 6.8 0 -0.05 6.8 2.5 2.3 6.75 0 2.3 6.75 2.5 2.3 6.8 0 2.3 6.8 2.5 2.2 6.75 0 2.2 6.75 2.5 2.2 6.8 0 2.2 6.8 2.5 4.55 6.75 0 4.55 6.75 2.5 4.55 6.8 0 4.55 6.8 2.5 4.45 6.75 0 4.45 6.75 2.5 4.45 6.8 0 4.45 6.8 2.5 9.05 6.75 0 9.05 6.75 2.5 9.05 6.8 0 9.05 6.8 2.5 -0.05 -0.05 0 -0.05 -0.05 2.5 -0.05 6.8 0 -0.05 6.8 2.5 0 -0.05 0 0 -0.05 2.5 0 6.8 0 0 6.8 2.5 9 -0.05 0 9 -0.05 2.5 9 4.55 0 9 4.55 2.5 9.05 -0.05 0 9.05 -0.05 2.5 9.05 4.55 0 9.05 4.55 2.5 9 4.45 0 9 4.45 2.5 9 6.8 0 9 6.8 2.5 9.05 4.45 0 9.05 4.45 2.5 9.05 6.8 0 9.05 6.8 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54 57 59 56 60 57 56 56 59 58 58 60 56 57 63 59 61 57 60 61 63 57 59 63 58 62 60 58 58 63 62 62 61 60 63 61 62 65 67 64 68 65 64 64 67 66 66 68 64 65 71 67 69 65 68 69 71 65 67 71 66 70 68 66 66 71 70 70 69 68 71 69 70"/>
     <mesh name="obj/bed/0/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
     <mesh name="obj/bed/0/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
     <mesh name="obj/bed/0/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
-    <mesh name="obj/tv/0/visual0" content_type="model/obj" file="meshes/tv_1_visual0.obj"/>
-    <mesh name="obj/tv/0/visual1" content_type="model/obj" file="meshes/tv_1_visual1.obj"/>
-    <mesh name="obj/tv/0/visual2" content_type="model/obj" file="meshes/tv_1_visual2.obj"/>
+    <mesh name="obj/tv/0/visual0" content_type="model/obj" file="meshes/tv_0_visual0.obj"/>
+    <mesh name="obj/tv/0/visual1" content_type="model/obj" file="meshes/tv_0_visual1.obj"/>
+    <mesh name="obj/tv/0/visual2" content_type="model/obj" file="meshes/tv_0_visual2.obj"/>
+    <mesh name="obj/potted_plant/0/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
+    <mesh name="obj/potted_plant/0/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
     <mesh name="obj/refrigerator/0/visual0" content_type="model/obj" file="meshes/refrigerator_0_visual0.obj"/>
     <mesh name="obj/refrigerator/0/visual1" content_type="model/obj" file="meshes/refrigerator_0_visual1.obj"/>
     <mesh name="obj/counter/0/visual0" content_type="model/obj" file="meshes/counter_0_visual0.obj"/>
     <mesh name="obj/counter/0/visual1" content_type="model/obj" file="meshes/counter_0_visual1.obj"/>
     <mesh name="obj/counter/0/visual2" content_type="model/obj" file="meshes/counter_0_visual2.obj"/>
-    <mesh name="obj/potted_plant/0/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
-    <mesh name="obj/potted_plant/0/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
-    <mesh name="obj/couch/0/visual0" content_type="model/obj" file="meshes/couch_1_visual0.obj"/>
-    <mesh name="obj/couch/0/visual1" content_type="model/obj" file="meshes/couch_1_visual1.obj"/>
-    <mesh name="obj/couch/0/visual2" content_type="model/obj" file="meshes/couch_1_visual2.obj"/>
+    <mesh name="obj/couch/0/visual0" content_type="model/obj" file="meshes/couch_0_visual0.obj"/>
+    <mesh name="obj/couch/0/visual1" content_type="model/obj" file="meshes/couch_0_visual1.obj"/>
+    <mesh name="obj/couch/0/visual2" content_type="model/obj" file="meshes/couch_0_visual2.obj"/>
     <mesh name="obj/tv/1/visual0" content_type="model/obj" file="meshes/tv_0_visual0.obj"/>
     <mesh name="obj/tv/1/visual1" content_type="model/obj" file="meshes/tv_0_visual1.obj"/>
     <mesh name="obj/tv/1/visual2" content_type="model/obj" file="meshes/tv_0_visual2.obj"/>
-    <mesh name="obj/potted_plant/1/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
-    <mesh name="obj/potted_plant/1/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
-    <mesh name="obj/toilet/0/visual0" content_type="model/obj" file="meshes/toilet_1_visual0.obj"/>
-    <mesh name="obj/toilet/0/visual1" content_type="model/obj" file="meshes/toilet_1_visual1.obj"/>
-    <mesh name="obj/toilet/0/visual2" content_type="model/obj" file="meshes/toilet_1_visual2.obj"/>
+    <mesh name="obj/dining_table/0/visual0" content_type="model/obj" file="meshes/dining_table_0_visual0.obj"/>
+    <mesh name="obj/chair/0/visual0" content_type="model/obj" file="meshes/chair_1_visual0.obj"/>
+    <mesh name="obj/chair/0/visual1" content_type="model/obj" file="meshes/chair_1_visual1.obj"/>
+    <mesh name="obj/chair/0/visual2" content_type="model/obj" file="meshes/chair_1_visual2.obj"/>
+    <mesh name="obj/toilet/0/visual0" content_type="model/obj" file="meshes/toilet_0_visual0.obj"/>
+    <mesh name="obj/toilet/0/visual1" content_type="model/obj" file="meshes/toilet_0_visual1.obj"/>
     <mesh name="obj/sink/0/visual0" content_type="model/obj" file="meshes/sink_0_visual0.obj"/>
     <mesh name="obj/sink/0/visual1" content_type="model/obj" file="meshes/sink_0_visual1.obj"/>
     <mesh name="obj/sink/0/visual2" content_type="model/obj" file="meshes/sink_0_visual2.obj"/>
-    <mesh name="obj/potted_plant/2/visual0" content_type="model/obj" file="meshes/potted_plant_0_visual0.obj"/>
-    <mesh name="obj/potted_plant/2/visual1" content_type="model/obj" file="meshes/potted_plant_0_visual1.obj"/>
     <mesh name="obj/cup/0/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
     <mesh name="obj/cup/0/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
-    <mesh name="obj/book/0/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
-    <mesh name="obj/book/0/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
+    <mesh name="obj/vase/0/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
+    <mesh name="obj/cup/1/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
+    <mesh name="obj/cup/1/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
   </asset>
 
   <worldbody>
-    <geom name="struct/floor/col" size="3.26 6.65 0.1" pos="2.26 5.65 0" type="plane" group="3"/>
-    <geom name="struct/ceiling" size="2.31 5.7 0.025" pos="2.26 5.65 2.525" type="box" contype="0" conaffinity="0" group="1" rgba="0.96 0.96 0.95 1"/>
-    <geom name="struct/wall/col0" size="2.31 0.05 1.25" pos="2.26 0 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col1" size="0.264 0.05 1.25" pos="0.214 2.26 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col2" size="1.596 0.05 1.25" pos="2.974 2.26 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col3" size="1.493 0.05 1.25" pos="1.443 4.52 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col4" size="0.367 0.05 1.25" pos="4.203 4.52 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col5" size="0.3265 0.05 1.25" pos="0.2765 9.04 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col6" size="1.5335 0.05 1.25" pos="3.0365 9.04 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col7" size="2.31 0.05 1.25" pos="2.26 11.3 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col8" size="0.05 1.18 1.25" pos="0 1.13 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col9" size="0.05 1.18 1.25" pos="0 3.39 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col10" size="0.05 2.31 1.25" pos="0 6.78 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col11" size="0.05 1.18 1.25" pos="0 10.17 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col12" size="0.05 1.18 1.25" pos="4.52 1.13 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col13" size="0.05 1.18 1.25" pos="4.52 3.39 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col14" size="0.05 2.31 1.25" pos="4.52 6.78 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col15" size="0.05 1.18 1.25" pos="4.52 10.17 1.25" type="box" group="3"/>
-    <geom name="struct/room0/floor" size="2.26 1.13 0.005" pos="2.26 1.13 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.734 0.622 0.378 1"/>
-    <geom name="struct/room0/walls" pos="-1.82077e-14 -8.88178e-15 -9.99201e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.85 0.91 0.84 1" mesh="struct/room0/walls"/>
-    <geom name="struct/room1/floor" size="2.26 1.13 0.005" pos="2.26 3.39 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.707 0.736 0.743 1"/>
-    <geom name="struct/room1/walls" pos="-1.68754e-14 -2.57572e-14 -9.54792e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.88 0.85 0.93 1" mesh="struct/room1/walls"/>
-    <geom name="struct/room2/floor" size="2.26 2.26 0.005" pos="2.26 6.78 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.639 0.501 0.343 1"/>
-    <geom name="struct/room2/walls" pos="-1.9984e-14 -6.03961e-14 -1.13243e-14" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.82 0.88 0.92 1" mesh="struct/room2/walls"/>
-    <geom name="struct/room3/floor" size="2.26 1.13 0.005" pos="2.26 10.17 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.797 0.85 0.899 1"/>
-    <geom name="struct/room3/walls" pos="-2.22045e-14 -9.9476e-14 -1.24345e-14" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.8 0.84 0.86 1" mesh="struct/room3/walls"/>
-    <geom name="struct/exterior/walls" pos="-1.19904e-14 -3.01981e-14 -6.66134e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.6 0.6 0.62 1" mesh="struct/exterior/walls"/>
-    <light name="struct/light0" castshadow="false" pos="2.26 5.65 4.5" dir="0.282216 0.188144 -0.940721" diffuse="0.45 0.45 0.45" specular="0.05 0.05 0.05" type="directional"/>
-    <light name="struct/light1" castshadow="false" pos="2.26 5.65 4.5" dir="-0.357771 -0.268328 -0.894427" diffuse="0.45 0.45 0.45" specular="0.05 0.05 0.05" type="directional"/>
-    <frame pos="3.4697 1.13 0" quat="0 0 0 1">
+    <geom name="struct/floor/col" size="5.5 4.375 0.1" pos="4.5 3.375 0" type="plane" group="3"/>
+    <geom name="struct/ceiling" size="4.55 3.425 0.025" pos="4.5 3.375 2.525" type="box" contype="0" conaffinity="0" group="1" rgba="0.96 0.96 0.95 1"/>
+    <geom name="struct/wall/col0" size="1.175 0.05 1.25" pos="1.125 0 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col1" size="1.175 0.05 1.25" pos="3.375 0 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col2" size="2.3 0.05 1.25" pos="6.75 0 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col3" size="0.545 0.05 1.25" pos="4.995 4.5 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col4" size="1.305 0.05 1.25" pos="7.745 4.5 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col5" size="1.175 0.05 1.25" pos="1.125 6.75 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col6" size="1.175 0.05 1.25" pos="3.375 6.75 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col7" size="2.3 0.05 1.25" pos="6.75 6.75 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col8" size="0.05 3.425 1.25" pos="0 3.375 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col9" size="0.05 2.0755 1.25" pos="2.25 2.0255 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col10" size="0.05 0.8995 1.25" pos="2.25 5.9005 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col11" size="0.05 0.175 1.25" pos="4.5 0.125 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col12" size="0.05 0.175 1.25" pos="4.5 4.375 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col13" size="0.05 1.175 1.25" pos="4.5 5.625 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col14" size="0.05 2.3 1.25" pos="9 2.25 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col15" size="0.05 1.175 1.25" pos="9 5.625 1.25" type="box" group="3"/>
+    <geom name="struct/room0/floor" size="1.125 3.375 0.005" pos="1.125 3.375 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.698 0.554 0.431 1"/>
+    <geom name="struct/room0/walls" pos="-6.43929e-15 -1.95399e-14 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.85 0.91 0.84 1" mesh="struct/room0/walls"/>
+    <geom name="struct/room1/floor" size="1.125 3.375 0.005" pos="3.375 3.375 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.694 0.784 0.686 1"/>
+    <geom name="struct/room1/walls" pos="-1.90958e-14 -1.9984e-14 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.93 0.88 0.78 1" mesh="struct/room1/walls"/>
+    <geom name="struct/room2/floor" size="2.25 2.25 0.005" pos="6.75 2.25 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.648 0.427 0.313 1"/>
+    <geom name="struct/room2/walls" pos="-3.81917e-14 -1.15463e-14 -6.66134e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.95 0.93 0.88 1" mesh="struct/room2/walls"/>
+    <geom name="struct/room3/floor" size="2.25 1.125 0.005" pos="6.75 5.625 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.791 0.817 0.883 1"/>
+    <geom name="struct/room3/walls" pos="-6.30607e-14 -5.24025e-14 -1.17684e-14" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.93 0.9 0.82 1" mesh="struct/room3/walls"/>
+    <geom name="struct/exterior/walls" pos="-3.81917e-14 -2.84217e-14 -1.04361e-14" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.6 0.6 0.62 1" mesh="struct/exterior/walls"/>
+    <light name="struct/light0" castshadow="false" pos="4.5 3.375 4.5" dir="0.282216 0.188144 -0.940721" diffuse="0.45 0.45 0.45" specular="0.05 0.05 0.05" type="directional"/>
+    <light name="struct/light1" castshadow="false" pos="4.5 3.375 4.5" dir="-0.357771 -0.268328 -0.894427" diffuse="0.45 0.45 0.45" specular="0.05 0.05 0.05" type="directional"/>
+    <frame pos="1.125 1.0503 0" quat="0.707107 0 0 0.707107">
       <body name="obj/bed/0/root">
         <geom name="obj/bed/0/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.061 0.061 0.072 1" mesh="obj/bed/0/visual0"/>
         <geom name="obj/bed/0/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.903 0.876 0.854 1" mesh="obj/bed/0/visual1"/>
@@ -104,32 +105,16 @@
         <geom name="obj/bed/0/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="0.91 0.27 0" quat="0.707107 0 0 0.707107">
+    <frame pos="1.5454 6.4637 0" quat="0.707107 0 0 -0.707107">
       <body name="obj/tv/0/root">
-        <geom name="obj/tv/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.224 0.225 0.243 1" mesh="obj/tv/0/visual0"/>
-        <geom name="obj/tv/0/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.061 0.061 0.072 1" mesh="obj/tv/0/visual1"/>
-        <geom name="obj/tv/0/visual2" pos="4.85723e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.101 0.111 0.151 1" mesh="obj/tv/0/visual2"/>
-        <geom name="obj/tv/0/col0" size="0.2 0.3 0.015" pos="0 0 0.015" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/tv/0/col1" size="0.03 0.05 0.26" pos="-0.09 0 0.29" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/tv/0/col2" size="0.0515 0.5846 0.3332" pos="-0.0685 0 0.8832" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/tv/0/visual0" pos="-1.14492e-16 0 -1.38778e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.328 0.223 0.143 1" mesh="obj/tv/0/visual0"/>
+        <geom name="obj/tv/0/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.06 0.06 0.071 1" mesh="obj/tv/0/visual1"/>
+        <geom name="obj/tv/0/visual2" pos="6.59195e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.099 0.109 0.15 1" mesh="obj/tv/0/visual2"/>
+        <geom name="obj/tv/0/col0" size="0.2103 0.651 0.2341" pos="-0.006 0 0.2341" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/tv/0/col1" size="0.0465 0.5762 0.3642" pos="-0.0695 0 0.8324" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.1726 2.6615 0" quat="0.707107 0 0 0.707107">
-      <body name="obj/refrigerator/0/root">
-        <geom name="obj/refrigerator/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.881 0.897 0.879 1" mesh="obj/refrigerator/0/visual0"/>
-        <geom name="obj/refrigerator/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.213 0.214 0.234 1" mesh="obj/refrigerator/0/visual1"/>
-        <geom name="obj/refrigerator/0/col0" size="0.3155 0.3729 0.897" pos="-0.016 0 0.897" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="3.1441 2.64 0" quat="0.707107 0 0 0.707107">
-      <body name="obj/counter/0/root">
-        <geom name="obj/counter/0/visual0" pos="-3.46945e-17 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.794 0.624 0.433 1" mesh="obj/counter/0/visual0"/>
-        <geom name="obj/counter/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.813 0.803 0.764 1" mesh="obj/counter/0/visual1"/>
-        <geom name="obj/counter/0/visual2" pos="-7.77156e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.821 0.834 0.861 1" mesh="obj/counter/0/visual2"/>
-        <geom name="obj/counter/0/col0" size="0.31 0.5886 0.4439" pos="0 0 0.4439" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="4.2662 4.2662 0">
+    <frame pos="0.2538 6.4962 0">
       <body name="obj/potted_plant/0/root">
         <geom name="obj/potted_plant/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.908 0.906 0.889 1" mesh="obj/potted_plant/0/visual0"/>
         <geom name="obj/potted_plant/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.172 0.366 0.162 1" mesh="obj/potted_plant/0/visual1"/>
@@ -137,18 +122,33 @@
         <geom name="obj/potted_plant/0/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="0.9931 5.0175 0" quat="0.707107 0 0 0.707107">
-      <body name="obj/couch/0/root">
-        <geom name="obj/couch/0/visual0" pos="3.05311e-16 0 -2.16493e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.301 0.425 0.32 1" mesh="obj/couch/0/visual0"/>
-        <geom name="obj/couch/0/visual1" pos="-1.94289e-16 0 -3.21965e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.468 0.486 0.524 1" mesh="obj/couch/0/visual1"/>
-        <geom name="obj/couch/0/visual2" pos="4.26205e-18 0 -4.02456e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.062 0.063 0.073 1" mesh="obj/couch/0/visual2"/>
-        <geom name="obj/couch/0/col0" size="0.4275 0.7364 0.265" pos="0 0 0.265" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/couch/0/col1" size="0.09 0.5764 0.1447" pos="-0.3375 0 0.6747" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/couch/0/col2" size="0.4275 0.08 0.055" pos="0 -0.6564 0.585" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/couch/0/col3" size="0.4275 0.08 0.055" pos="0 0.6564 0.585" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="4.0985 5.1163 0" quat="0 0 0 1">
+      <body name="obj/refrigerator/0/root">
+        <geom name="obj/refrigerator/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.881 0.897 0.879 1" mesh="obj/refrigerator/0/visual0"/>
+        <geom name="obj/refrigerator/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.213 0.214 0.234 1" mesh="obj/refrigerator/0/visual1"/>
+        <geom name="obj/refrigerator/0/col0" size="0.3155 0.3729 0.897" pos="-0.016 0 0.897" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="3.4895 8.7537 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="4.12 6.0878 0" quat="0 0 0 1">
+      <body name="obj/counter/0/root">
+        <geom name="obj/counter/0/visual0" pos="-3.46945e-17 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.794 0.624 0.433 1" mesh="obj/counter/0/visual0"/>
+        <geom name="obj/counter/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.813 0.803 0.764 1" mesh="obj/counter/0/visual1"/>
+        <geom name="obj/counter/0/visual2" pos="-7.77156e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.821 0.834 0.861 1" mesh="obj/counter/0/visual2"/>
+        <geom name="obj/counter/0/col0" size="0.31 0.5886 0.4439" pos="0 0 0.4439" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="8.473 2.2753 0" quat="0 0 0 1">
+      <body name="obj/couch/0/root">
+        <geom name="obj/couch/0/visual0" pos="4.02456e-16 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.29 0.405 0.305 1" mesh="obj/couch/0/visual0"/>
+        <geom name="obj/couch/0/visual1" pos="1.51788e-17 0 -2.88658e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.339 0.478 0.362 1" mesh="obj/couch/0/visual1"/>
+        <geom name="obj/couch/0/visual2" pos="0 0 -2.63678e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.331 0.217 0.138 1" mesh="obj/couch/0/visual2"/>
+        <geom name="obj/couch/0/col0" size="0.457 1.0234 0.26" pos="0 0 0.26" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/couch/0/col1" size="0.175 0.8434 0.158" pos="-0.282 0 0.678" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/couch/0/col2" size="0.457 0.09 0.055" pos="0 -0.9334 0.575" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/couch/0/col3" size="0.457 0.09 0.055" pos="0 0.9334 0.575" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="7.3941 0.2863 0" quat="0.707107 0 0 0.707107">
       <body name="obj/tv/1/root">
         <geom name="obj/tv/1/visual0" pos="-1.14492e-16 0 -1.38778e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.328 0.223 0.143 1" mesh="obj/tv/1/visual0"/>
         <geom name="obj/tv/1/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.06 0.06 0.071 1" mesh="obj/tv/1/visual1"/>
@@ -157,24 +157,36 @@
         <geom name="obj/tv/1/col1" size="0.0465 0.5762 0.3642" pos="-0.0695 0 0.8324" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="4.2962 5.4936 0" quat="0 0 0 1">
-      <body name="obj/potted_plant/1/root">
-        <geom name="obj/potted_plant/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.908 0.906 0.889 1" mesh="obj/potted_plant/1/visual0"/>
-        <geom name="obj/potted_plant/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.172 0.366 0.162 1" mesh="obj/potted_plant/1/visual1"/>
-        <geom name="obj/potted_plant/1/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/1/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="6.9645 2.3043 0">
+      <body name="obj/dining_table/0/root">
+        <geom name="obj/dining_table/0/visual0" pos="0 0 -3.10862e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.557 0.372 0.224 1" mesh="obj/dining_table/0/visual0"/>
+        <geom name="obj/dining_table/0/col0" size="0.4399 0.6821 0.0575" pos="0 0 0.6732" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/dining_table/0/col1" size="0.03 0.03 0.3078" pos="-0.3699 -0.6121 0.3078" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/dining_table/0/col2" size="0.03 0.03 0.3078" pos="-0.3699 0.6121 0.3078" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/dining_table/0/col3" size="0.03 0.03 0.3078" pos="0.3699 -0.6121 0.3078" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/dining_table/0/col4" size="0.03 0.03 0.3078" pos="0.3699 0.6121 0.3078" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="4.1462 9.9767 0" quat="0 0 0 1">
+    <frame pos="6.1155 1.9632 0">
+      <body name="obj/chair/0/root">
+        <geom name="obj/chair/0/visual0" pos="4.02456e-16 0 -3.16414e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.45 0.471 0.496 1" mesh="obj/chair/0/visual0"/>
+        <geom name="obj/chair/0/visual1" pos="2.01228e-16 0 -4.44089e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.487 0.508 0.541 1" mesh="obj/chair/0/visual1"/>
+        <geom name="obj/chair/0/visual2" pos="7.11874e-18 0 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.33 0.22 0.139 1" mesh="obj/chair/0/visual2"/>
+        <geom name="obj/chair/0/col0" size="0.3791 0.3852 0.225" pos="0 0 0.225" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/0/col1" size="0.08 0.3852 0.1966" pos="-0.2991 0 0.6466" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/0/col2" size="0.2991 0.07 0.085" pos="0.08 -0.3152 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/0/col3" size="0.2991 0.07 0.085" pos="0.08 0.3152 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="7.0399 6.3368 0" quat="0.707107 0 0 -0.707107">
       <body name="obj/toilet/0/root">
-        <geom name="obj/toilet/0/visual0" pos="-5.06539e-16 1.11072e-26 -3.10862e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.963 0.949 0.937 1" mesh="obj/toilet/0/visual0"/>
-        <geom name="obj/toilet/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.818 0.807 0.791 1" mesh="obj/toilet/0/visual1"/>
-        <geom name="obj/toilet/0/visual2" pos="3.88578e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.855 0.866 0.879 1" mesh="obj/toilet/0/visual2"/>
-        <geom name="obj/toilet/0/col0" size="0.075 0.2 0.4213" pos="-0.2288 0 0.4213" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/toilet/0/col1" size="0.2288 0.17 0.095" pos="0.075 0 0.335" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/toilet/0/visual0" pos="2.77556e-16 1.13659e-17 -1.16573e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.947 0.961 0.936 1" mesh="obj/toilet/0/visual0"/>
+        <geom name="obj/toilet/0/visual1" pos="-4.23273e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.973 0.971 0.958 1" mesh="obj/toilet/0/visual1"/>
+        <geom name="obj/toilet/0/col0" size="0.2483 0.1839 0.22" pos="0.09 0 0.22" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/toilet/0/col1" size="0.0975 0.205 0.2041" pos="-0.2458 0 0.5841" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="1.985 10.92 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="8.62 5.4875 0" quat="0 0 0 1">
       <body name="obj/sink/0/root">
         <geom name="obj/sink/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.803 0.629 0.44 1" mesh="obj/sink/0/visual0"/>
         <geom name="obj/sink/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.596 0.594 0.575 1" mesh="obj/sink/0/visual1"/>
@@ -183,26 +195,24 @@
         <geom name="obj/sink/0/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="4.1812 10.9723 0" quat="0.707107 0 0 0.707107">
-      <body name="obj/potted_plant/2/root">
-        <geom name="obj/potted_plant/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.726 0.402 0.253 1" mesh="obj/potted_plant/2/visual0"/>
-        <geom name="obj/potted_plant/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.227 0.462 0.187 1" mesh="obj/potted_plant/2/visual1"/>
-        <geom name="obj/potted_plant/2/col0" size="0.1862 0.1853" pos="0.0118 0.0032 0.1853" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/2/col1" size="0.1942 0.2975" pos="0.0118 0.0032 0.6681" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="2.7212 2.4968 0.8879" quat="0.798709 0 0 0.601718">
+    <frame pos="6.6932 1.7994 0.7307" quat="0.988027 0 0 0.154281">
       <body name="obj/cup/0/root">
         <geom name="obj/cup/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.916 0.925 0.908 1" mesh="obj/cup/0/visual0"/>
         <geom name="obj/cup/0/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.25 0.142 0.07 1" mesh="obj/cup/0/visual1"/>
         <geom name="obj/cup/0/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="3.5277 2.7145 0.8879" quat="0.386281 0 0 -0.922381">
-      <body name="obj/book/0/root">
-        <geom name="obj/book/0/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.628 0.105 0.106 1" mesh="obj/book/0/visual0"/>
-        <geom name="obj/book/0/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.946 0.912 0.814 1" mesh="obj/book/0/visual1"/>
-        <geom name="obj/book/0/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="6.9712 2.4104 0.7307" quat="0.717075 0 0 0.696996">
+      <body name="obj/vase/0/root">
+        <geom name="obj/vase/0/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.869 0.844 0.766 1" mesh="obj/vase/0/visual0"/>
+        <geom name="obj/vase/0/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="4.1937 5.8802 0.8879" quat="0.979152 0 0 0.203127">
+      <body name="obj/cup/1/root">
+        <geom name="obj/cup/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.916 0.925 0.908 1" mesh="obj/cup/1/visual0"/>
+        <geom name="obj/cup/1/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.25 0.142 0.07 1" mesh="obj/cup/1/visual1"/>
+        <geom name="obj/cup/1/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
   </worldbody>

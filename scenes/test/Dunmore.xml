@@ -9,107 +9,160 @@
   </visual>
 
   <default>
-    <default class="obj/couch/0/main"/>
+    <default class="obj/bed/0/main"/>
     <default class="obj/tv/0/main"/>
-    <default class="obj/couch/1/main"/>
     <default class="obj/chair/0/main"/>
     <default class="obj/potted_plant/0/main"/>
-    <default class="obj/toilet/0/main"/>
-    <default class="obj/sink/0/main"/>
     <default class="obj/refrigerator/0/main"/>
     <default class="obj/counter/0/main"/>
-    <default class="obj/bed/0/main"/>
+    <default class="obj/couch/0/main"/>
     <default class="obj/tv/1/main"/>
-    <default class="obj/bottle/0/main"/>
+    <default class="obj/chair/1/main"/>
+    <default class="obj/toilet/0/main"/>
+    <default class="obj/sink/0/main"/>
+    <default class="obj/vase/0/main"/>
+    <default class="obj/vase/1/main"/>
     <default class="obj/book/0/main"/>
     <default class="obj/book/1/main"/>
-    <default class="obj/vase/0/main"/>
   </default>
 
   <asset>
-    <mesh name="struct/room0/walls" vertex="-0.05 0 0 -0.05 0 2.5 -0.05 0.05 0 -0.05 0.05 2.5 4.13 0 0 4.13 0 2.5 4.13 0.05 0 4.13 0.05 2.5 -0.05 4.03 0 -0.05 4.03 2.5 -0.05 4.08 0 -0.05 4.08 2.5 2.119 4.03 0 2.119 4.03 2.5 2.119 4.08 0 2.119 4.08 2.5 3.019 4.03 0 3.019 4.03 2.5 3.019 4.08 0 3.019 4.08 2.5 4.13 4.03 0 4.13 4.03 2.5 4.13 4.08 0 4.13 4.08 2.5 2.069 4.03 2.1 2.069 4.03 2.5 2.069 4.08 2.1 2.069 4.08 2.5 3.069 4.03 2.1 3.069 4.03 2.5 3.069 4.08 2.1 3.069 4.08 2.5 0 -0.05 0 0 -0.05 2.5 0 4.13 0 0 4.13 2.5 0.05 -0.05 0 0.05 -0.05 2.5 0.05 4.13 0 0.05 4.13 2.5 4.03 -0.05 0 4.03 -0.05 2.5 4.03 1.194 0 4.03 1.194 2.5 4.08 -0.05 0 4.08 -0.05 2.5 4.08 1.194 0 4.08 1.194 2.5 4.03 2.094 0 4.03 2.094 2.5 4.03 4.13 0 4.03 4.13 2.5 4.08 2.094 0 4.08 2.094 2.5 4.08 4.13 0 4.08 4.13 2.5 4.03 1.144 2.1 4.03 1.144 2.5 4.03 2.144 2.1 4.03 2.144 2.5 4.08 1.144 2.1 4.08 1.144 2.5 4.08 2.144 2.1 4.08 2.144 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54 57 59 56 60 57 56 56 59 58 58 60 56 57 63 59 61 57 60 61 63 57 59 63 58 62 60 58 58 63 62 62 61 60 63 61 62"/>
-    <mesh name="struct/room1/walls" vertex="-0.05 4.08 0 -0.05 4.08 2.5 -0.05 4.13 0 -0.05 4.13 2.5 2.119 4.08 0 2.119 4.08 2.5 2.119 4.13 0 2.119 4.13 2.5 3.019 4.08 0 3.019 4.08 2.5 3.019 4.13 0 3.019 4.13 2.5 4.13 4.08 0 4.13 4.08 2.5 4.13 4.13 0 4.13 4.13 2.5 2.069 4.08 2.1 2.069 4.08 2.5 2.069 4.13 2.1 2.069 4.13 2.5 3.069 4.08 2.1 3.069 4.08 2.5 3.069 4.13 2.1 3.069 4.13 2.5 -0.05 6.07 0 -0.05 6.07 2.5 -0.05 6.12 0 -0.05 6.12 2.5 4.13 6.07 0 4.13 6.07 2.5 4.13 6.12 0 4.13 6.12 2.5 0 4.03 0 0 4.03 2.5 0 6.17 0 0 6.17 2.5 0.05 4.03 0 0.05 4.03 2.5 0.05 6.17 0 0.05 6.17 2.5 4.03 4.03 0 4.03 4.03 2.5 4.03 6.17 0 4.03 6.17 2.5 4.08 4.03 0 4.08 4.03 2.5 4.08 6.17 0 4.08 6.17 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46"/>
-    <mesh name="struct/room2/walls" vertex="4.03 0 0 4.03 0 2.5 4.03 0.05 0 4.03 0.05 2.5 6.17 0 0 6.17 0 2.5 6.17 0.05 0 6.17 0.05 2.5 4.03 6.07 0 4.03 6.07 2.5 4.03 6.12 0 4.03 6.12 2.5 4.846 6.07 0 4.846 6.07 2.5 4.846 6.12 0 4.846 6.12 2.5 5.746 6.07 0 5.746 6.07 2.5 5.746 6.12 0 5.746 6.12 2.5 6.17 6.07 0 6.17 6.07 2.5 6.17 6.12 0 6.17 6.12 2.5 4.796 6.07 2.1 4.796 6.07 2.5 4.796 6.12 2.1 4.796 6.12 2.5 5.796 6.07 2.1 5.796 6.07 2.5 5.796 6.12 2.1 5.796 6.12 2.5 4.08 -0.05 0 4.08 -0.05 2.5 4.08 1.194 0 4.08 1.194 2.5 4.13 -0.05 0 4.13 -0.05 2.5 4.13 1.194 0 4.13 1.194 2.5 4.08 2.094 0 4.08 2.094 2.5 4.08 4.13 0 4.08 4.13 2.5 4.13 2.094 0 4.13 2.094 2.5 4.13 4.13 0 4.13 4.13 2.5 4.08 1.144 2.1 4.08 1.144 2.5 4.08 2.144 2.1 4.08 2.144 2.5 4.13 1.144 2.1 4.13 1.144 2.5 4.13 2.144 2.1 4.13 2.144 2.5 4.08 4.03 0 4.08 4.03 2.5 4.08 6.17 0 4.08 6.17 2.5 4.13 4.03 0 4.13 4.03 2.5 4.13 6.17 0 4.13 6.17 2.5 6.07 -0.05 0 6.07 -0.05 2.5 6.07 0.547 0 6.07 0.547 2.5 6.12 -0.05 0 6.12 -0.05 2.5 6.12 0.547 0 6.12 0.547 2.5 6.07 1.447 0 6.07 1.447 2.5 6.07 6.17 0 6.07 6.17 2.5 6.12 1.447 0 6.12 1.447 2.5 6.12 6.17 0 6.12 6.17 2.5 6.07 0.497 2.1 6.07 0.497 2.5 6.07 1.497 2.1 6.07 1.497 2.5 6.12 0.497 2.1 6.12 0.497 2.5 6.12 1.497 2.1 6.12 1.497 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54 57 59 56 60 57 56 56 59 58 58 60 56 57 63 59 61 57 60 61 63 57 59 63 58 62 60 58 58 63 62 62 61 60 63 61 62 65 67 64 68 65 64 64 67 66 66 68 64 65 71 67 69 65 68 69 71 65 67 71 66 70 68 66 66 71 70 70 69 68 71 69 70 73 75 72 76 73 72 72 75 74 74 76 72 73 79 75 77 73 76 77 79 73 75 79 74 78 76 74 74 79 78 78 77 76 79 77 78 81 83 80 84 81 80 80 83 82 82 84 80 81 87 83 85 81 84 85 87 81 83 87 82 86 84 82 82 87 86 86 85 84 87 85 86"/>
-    <mesh name="struct/room3/walls" vertex="6.07 0 0 6.07 0 2.5 6.07 0.05 0 6.07 0.05 2.5 8.21 0 0 8.21 0 2.5 8.21 0.05 0 8.21 0.05 2.5 6.07 6.07 0 6.07 6.07 2.5 6.07 6.12 0 6.07 6.12 2.5 8.21 6.07 0 8.21 6.07 2.5 8.21 6.12 0 8.21 6.12 2.5 6.12 -0.05 0 6.12 -0.05 2.5 6.12 0.547 0 6.12 0.547 2.5 6.17 -0.05 0 6.17 -0.05 2.5 6.17 0.547 0 6.17 0.547 2.5 6.12 1.447 0 6.12 1.447 2.5 6.12 6.17 0 6.12 6.17 2.5 6.17 1.447 0 6.17 1.447 2.5 6.17 6.17 0 6.17 6.17 2.5 6.12 0.497 2.1 6.12 0.497 2.5 6.12 1.497 2.1 6.12 1.497 2.5 6.17 0.497 2.1 6.17 0.497 2.5 6.17 1.497 2.1 6.17 1.497 2.5 8.11 -0.05 0 8.11 -0.05 2.5 8.11 6.17 0 8.11 6.17 2.5 8.16 -0.05 0 8.16 -0.05 2.5 8.16 6.17 0 8.16 6.17 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46"/>
-    <mesh name="struct/room4/walls" vertex="-0.05 6.12 0 -0.05 6.12 2.5 -0.05 6.17 0 -0.05 6.17 2.5 4.13 6.12 0 4.13 6.12 2.5 4.13 6.17 0 4.13 6.17 2.5 4.03 6.12 0 4.03 6.12 2.5 4.03 6.17 0 4.03 6.17 2.5 4.846 6.12 0 4.846 6.12 2.5 4.846 6.17 0 4.846 6.17 2.5 5.746 6.12 0 5.746 6.12 2.5 5.746 6.17 0 5.746 6.17 2.5 6.17 6.12 0 6.17 6.12 2.5 6.17 6.17 0 6.17 6.17 2.5 4.796 6.12 2.1 4.796 6.12 2.5 4.796 6.17 2.1 4.796 6.17 2.5 5.796 6.12 2.1 5.796 6.12 2.5 5.796 6.17 2.1 5.796 6.17 2.5 6.07 6.12 0 6.07 6.12 2.5 6.07 6.17 0 6.07 6.17 2.5 8.21 6.12 0 8.21 6.12 2.5 8.21 6.17 0 8.21 6.17 2.5 -0.05 8.11 0 -0.05 8.11 2.5 -0.05 8.16 0 -0.05 8.16 2.5 8.21 8.11 0 8.21 8.11 2.5 8.21 8.16 0 8.21 8.16 2.5 0 6.07 0 0 6.07 2.5 0 8.21 0 0 8.21 2.5 0.05 6.07 0 0.05 6.07 2.5 0.05 8.21 0 0.05 8.21 2.5 8.11 6.07 0 8.11 6.07 2.5 8.11 8.21 0 8.11 8.21 2.5 8.16 6.07 0 8.16 6.07 2.5 8.16 8.21 0 8.16 8.21 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54 57 59 56 60 57 56 56 59 58 58 60 56 57 63 59 61 57 60 61 63 57 59 63 58 62 60 58 58 63 62 62 61 60 63 61 62"/>
-    <mesh name="struct/exterior/walls" vertex="-0.05 -0.05 0 -0.05 -0.05 2.5 -0.05 0 0 -0.05 0 2.5 4.13 -0.05 0 4.13 -0.05 2.5 4.13 0 0 4.13 0 2.5 4.03 -0.05 0 4.03 -0.05 2.5 4.03 0 0 4.03 0 2.5 6.17 -0.05 0 6.17 -0.05 2.5 6.17 0 0 6.17 0 2.5 6.07 -0.05 0 6.07 -0.05 2.5 6.07 0 0 6.07 0 2.5 8.21 -0.05 0 8.21 -0.05 2.5 8.21 0 0 8.21 0 2.5 -0.05 8.16 0 -0.05 8.16 2.5 -0.05 8.21 0 -0.05 8.21 2.5 8.21 8.16 0 8.21 8.16 2.5 8.21 8.21 0 8.21 8.21 2.5 -0.05 -0.05 0 -0.05 -0.05 2.5 -0.05 4.13 0 -0.05 4.13 2.5 0 -0.05 0 0 -0.05 2.5 0 4.13 0 0 4.13 2.5 -0.05 4.03 0 -0.05 4.03 2.5 -0.05 6.17 0 -0.05 6.17 2.5 0 4.03 0 0 4.03 2.5 0 6.17 0 0 6.17 2.5 -0.05 6.07 0 -0.05 6.07 2.5 -0.05 8.21 0 -0.05 8.21 2.5 0 6.07 0 0 6.07 2.5 0 8.21 0 0 8.21 2.5 8.16 -0.05 0 8.16 -0.05 2.5 8.16 6.17 0 8.16 6.17 2.5 8.21 -0.05 0 8.21 -0.05 2.5 8.21 6.17 0 8.21 6.17 2.5 8.16 6.07 0 8.16 6.07 2.5 8.16 8.21 0 8.16 8.21 2.5 8.21 6.07 0 8.21 6.07 2.5 8.21 8.21 0 8.21 8.21 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54 57 59 56 60 57 56 56 59 58 58 60 56 57 63 59 61 57 60 61 63 57 59 63 58 62 60 58 58 63 62 62 61 60 63 61 62 65 67 64 68 65 64 64 67 66 66 68 64 65 71 67 69 65 68 69 71 65 67 71 66 70 68 66 66 71 70 70 69 68 71 69 70"/>
-    <mesh name="obj/couch/0/visual0" content_type="model/obj" file="meshes/couch_1_visual0.obj"/>
-    <mesh name="obj/couch/0/visual1" content_type="model/obj" file="meshes/couch_1_visual1.obj"/>
-    <mesh name="obj/couch/0/visual2" content_type="model/obj" file="meshes/couch_1_visual2.obj"/>
+    <mesh name="struct/room0/walls" vertex="-0.05 0 0 -0.05 0 2.5 -0.05 0.05 0 -0.05 0.05 2.5 6.41 0 0 6.41 0 2.5 6.41 0.05 0 6.41 0.05 2.5 -0.05 2.07 0 -0.05 2.07 2.5 -0.05 2.12 0 -0.05 2.12 2.5 2.17 2.07 0 2.17 2.07 2.5 2.17 2.12 0 2.17 2.12 2.5 2.07 2.07 0 2.07 2.07 2.5 2.07 2.12 0 2.07 2.12 2.5 4.998 2.07 0 4.998 2.07 2.5 4.998 2.12 0 4.998 2.12 2.5 5.898 2.07 0 5.898 2.07 2.5 5.898 2.12 0 5.898 2.12 2.5 6.41 2.07 0 6.41 2.07 2.5 6.41 2.12 0 6.41 2.12 2.5 4.948 2.07 2.1 4.948 2.07 2.5 4.948 2.12 2.1 4.948 2.12 2.5 5.948 2.07 2.1 5.948 2.07 2.5 5.948 2.12 2.1 5.948 2.12 2.5 0 -0.05 0 0 -0.05 2.5 0 2.17 0 0 2.17 2.5 0.05 -0.05 0 0.05 -0.05 2.5 0.05 2.17 0 0.05 2.17 2.5 6.31 -0.05 0 6.31 -0.05 2.5 6.31 2.17 0 6.31 2.17 2.5 6.36 -0.05 0 6.36 -0.05 2.5 6.36 2.17 0 6.36 2.17 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54"/>
+    <mesh name="struct/room1/walls" vertex="-0.05 2.12 0 -0.05 2.12 2.5 -0.05 2.17 0 -0.05 2.17 2.5 2.17 2.12 0 2.17 2.12 2.5 2.17 2.17 0 2.17 2.17 2.5 -0.05 8.43 0 -0.05 8.43 2.5 -0.05 8.48 0 -0.05 8.48 2.5 2.17 8.43 0 2.17 8.43 2.5 2.17 8.48 0 2.17 8.48 2.5 0 2.07 0 0 2.07 2.5 0 8.53 0 0 8.53 2.5 0.05 2.07 0 0.05 2.07 2.5 0.05 8.53 0 0.05 8.53 2.5 2.07 2.07 0 2.07 2.07 2.5 2.07 2.42 0 2.07 2.42 2.5 2.12 2.07 0 2.12 2.07 2.5 2.12 2.42 0 2.12 2.42 2.5 2.07 6.06 0 2.07 6.06 2.5 2.07 6.41 0 2.07 6.41 2.5 2.12 6.06 0 2.12 6.06 2.5 2.12 6.41 0 2.12 6.41 2.5 2.07 6.31 0 2.07 6.31 2.5 2.07 8.53 0 2.07 8.53 2.5 2.12 6.31 0 2.12 6.31 2.5 2.12 8.53 0 2.12 8.53 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46"/>
+    <mesh name="struct/room2/walls" vertex="2.07 2.12 0 2.07 2.12 2.5 2.07 2.17 0 2.07 2.17 2.5 4.998 2.12 0 4.998 2.12 2.5 4.998 2.17 0 4.998 2.17 2.5 5.898 2.12 0 5.898 2.12 2.5 5.898 2.17 0 5.898 2.17 2.5 6.41 2.12 0 6.41 2.12 2.5 6.41 2.17 0 6.41 2.17 2.5 4.948 2.12 2.1 4.948 2.12 2.5 4.948 2.17 2.1 4.948 2.17 2.5 5.948 2.12 2.1 5.948 2.12 2.5 5.948 2.17 2.1 5.948 2.17 2.5 2.07 6.31 0 2.07 6.31 2.5 2.07 6.36 0 2.07 6.36 2.5 6.41 6.31 0 6.41 6.31 2.5 6.41 6.36 0 6.41 6.36 2.5 2.12 2.07 0 2.12 2.07 2.5 2.12 2.42 0 2.12 2.42 2.5 2.17 2.07 0 2.17 2.07 2.5 2.17 2.42 0 2.17 2.42 2.5 2.12 6.06 0 2.12 6.06 2.5 2.12 6.41 0 2.12 6.41 2.5 2.17 6.06 0 2.17 6.06 2.5 2.17 6.41 0 2.17 6.41 2.5 6.31 2.07 0 6.31 2.07 2.5 6.31 5.079 0 6.31 5.079 2.5 6.36 2.07 0 6.36 2.07 2.5 6.36 5.079 0 6.36 5.079 2.5 6.31 5.979 0 6.31 5.979 2.5 6.31 6.41 0 6.31 6.41 2.5 6.36 5.979 0 6.36 5.979 2.5 6.36 6.41 0 6.36 6.41 2.5 6.31 5.029 2.1 6.31 5.029 2.5 6.31 6.029 2.1 6.31 6.029 2.5 6.36 5.029 2.1 6.36 5.029 2.5 6.36 6.029 2.1 6.36 6.029 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54 57 59 56 60 57 56 56 59 58 58 60 56 57 63 59 61 57 60 61 63 57 59 63 58 62 60 58 58 63 62 62 61 60 63 61 62 65 67 64 68 65 64 64 67 66 66 68 64 65 71 67 69 65 68 69 71 65 67 71 66 70 68 66 66 71 70 70 69 68 71 69 70"/>
+    <mesh name="struct/room3/walls" vertex="2.07 6.36 0 2.07 6.36 2.5 2.07 6.41 0 2.07 6.41 2.5 6.41 6.36 0 6.41 6.36 2.5 6.41 6.41 0 6.41 6.41 2.5 2.07 8.43 0 2.07 8.43 2.5 2.07 8.48 0 2.07 8.48 2.5 6.41 8.43 0 6.41 8.43 2.5 6.41 8.48 0 6.41 8.48 2.5 2.12 6.31 0 2.12 6.31 2.5 2.12 8.53 0 2.12 8.53 2.5 2.17 6.31 0 2.17 6.31 2.5 2.17 8.53 0 2.17 8.53 2.5 6.31 6.31 0 6.31 6.31 2.5 6.31 6.969 0 6.31 6.969 2.5 6.36 6.31 0 6.36 6.31 2.5 6.36 6.969 0 6.36 6.969 2.5 6.31 7.869 0 6.31 7.869 2.5 6.31 8.53 0 6.31 8.53 2.5 6.36 7.869 0 6.36 7.869 2.5 6.36 8.53 0 6.36 8.53 2.5 6.31 6.919 2.1 6.31 6.919 2.5 6.31 7.919 2.1 6.31 7.919 2.5 6.36 6.919 2.1 6.36 6.919 2.5 6.36 7.919 2.1 6.36 7.919 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46"/>
+    <mesh name="struct/room4/walls" vertex="6.31 0 0 6.31 0 2.5 6.31 0.05 0 6.31 0.05 2.5 8.53 0 0 8.53 0 2.5 8.53 0.05 0 8.53 0.05 2.5 6.31 8.43 0 6.31 8.43 2.5 6.31 8.48 0 6.31 8.48 2.5 8.53 8.43 0 8.53 8.43 2.5 8.53 8.48 0 8.53 8.48 2.5 6.36 -0.05 0 6.36 -0.05 2.5 6.36 2.17 0 6.36 2.17 2.5 6.41 -0.05 0 6.41 -0.05 2.5 6.41 2.17 0 6.41 2.17 2.5 6.36 2.07 0 6.36 2.07 2.5 6.36 5.079 0 6.36 5.079 2.5 6.41 2.07 0 6.41 2.07 2.5 6.41 5.079 0 6.41 5.079 2.5 6.36 5.979 0 6.36 5.979 2.5 6.36 6.41 0 6.36 6.41 2.5 6.41 5.979 0 6.41 5.979 2.5 6.41 6.41 0 6.41 6.41 2.5 6.36 5.029 2.1 6.36 5.029 2.5 6.36 6.029 2.1 6.36 6.029 2.5 6.41 5.029 2.1 6.41 5.029 2.5 6.41 6.029 2.1 6.41 6.029 2.5 6.36 6.31 0 6.36 6.31 2.5 6.36 6.969 0 6.36 6.969 2.5 6.41 6.31 0 6.41 6.31 2.5 6.41 6.969 0 6.41 6.969 2.5 6.36 7.869 0 6.36 7.869 2.5 6.36 8.53 0 6.36 8.53 2.5 6.41 7.869 0 6.41 7.869 2.5 6.41 8.53 0 6.41 8.53 2.5 6.36 6.919 2.1 6.36 6.919 2.5 6.36 7.919 2.1 6.36 7.919 2.5 6.41 6.919 2.1 6.41 6.919 2.5 6.41 7.919 2.1 6.41 7.919 2.5 8.43 -0.05 0 8.43 -0.05 2.5 8.43 8.53 0 8.43 8.53 2.5 8.48 -0.05 0 8.48 -0.05 2.5 8.48 8.53 0 8.48 8.53 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54 57 59 56 60 57 56 56 59 58 58 60 56 57 63 59 61 57 60 61 63 57 59 63 58 62 60 58 58 63 62 62 61 60 63 61 62 65 67 64 68 65 64 64 67 66 66 68 64 65 71 67 69 65 68 69 71 65 67 71 66 70 68 66 66 71 70 70 69 68 71 69 70 73 75 72 76 73 72 72 75 74 74 76 72 73 79 75 77 73 76 77 79 73 75 79 74 78 76 74 74 79 78 78 77 76 79 77 78"/>
+    <mesh name="struct/exterior/walls" vertex="-0.05 -0.05 0 -0.05 -0.05 2.5 -0.05 0 0 -0.05 0 2.5 6.41 -0.05 0 6.41 -0.05 2.5 6.41 0 0 6.41 0 2.5 6.31 -0.05 0 6.31 -0.05 2.5 6.31 0 0 6.31 0 2.5 8.53 -0.05 0 8.53 -0.05 2.5 8.53 0 0 8.53 0 2.5 -0.05 8.48 0 -0.05 8.48 2.5 -0.05 8.53 0 -0.05 8.53 2.5 2.17 8.48 0 2.17 8.48 2.5 2.17 8.53 0 2.17 8.53 2.5 2.07 8.48 0 2.07 8.48 2.5 2.07 8.53 0 2.07 8.53 2.5 6.41 8.48 0 6.41 8.48 2.5 6.41 8.53 0 6.41 8.53 2.5 6.31 8.48 0 6.31 8.48 2.5 6.31 8.53 0 6.31 8.53 2.5 8.53 8.48 0 8.53 8.48 2.5 8.53 8.53 0 8.53 8.53 2.5 -0.05 -0.05 0 -0.05 -0.05 2.5 -0.05 2.17 0 -0.05 2.17 2.5 0 -0.05 0 0 -0.05 2.5 0 2.17 0 0 2.17 2.5 -0.05 2.07 0 -0.05 2.07 2.5 -0.05 8.53 0 -0.05 8.53 2.5 0 2.07 0 0 2.07 2.5 0 8.53 0 0 8.53 2.5 8.48 -0.05 0 8.48 -0.05 2.5 8.48 8.53 0 8.48 8.53 2.5 8.53 -0.05 0 8.53 -0.05 2.5 8.53 8.53 0 8.53 8.53 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54 57 59 56 60 57 56 56 59 58 58 60 56 57 63 59 61 57 60 61 63 57 59 63 58 62 60 58 58 63 62 62 61 60 63 61 62"/>
+    <mesh name="obj/bed/0/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
+    <mesh name="obj/bed/0/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
+    <mesh name="obj/bed/0/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
     <mesh name="obj/tv/0/visual0" content_type="model/obj" file="meshes/tv_1_visual0.obj"/>
     <mesh name="obj/tv/0/visual1" content_type="model/obj" file="meshes/tv_1_visual1.obj"/>
     <mesh name="obj/tv/0/visual2" content_type="model/obj" file="meshes/tv_1_visual2.obj"/>
-    <mesh name="obj/couch/1/visual0" content_type="model/obj" file="meshes/couch_0_visual0.obj"/>
-    <mesh name="obj/couch/1/visual1" content_type="model/obj" file="meshes/couch_0_visual1.obj"/>
-    <mesh name="obj/couch/1/visual2" content_type="model/obj" file="meshes/couch_0_visual2.obj"/>
-    <mesh name="obj/chair/0/visual0" content_type="model/obj" file="meshes/chair_1_visual0.obj"/>
-    <mesh name="obj/chair/0/visual1" content_type="model/obj" file="meshes/chair_1_visual1.obj"/>
-    <mesh name="obj/chair/0/visual2" content_type="model/obj" file="meshes/chair_1_visual2.obj"/>
+    <mesh name="obj/chair/0/visual0" content_type="model/obj" file="meshes/chair_2_visual0.obj"/>
+    <mesh name="obj/chair/0/visual1" content_type="model/obj" file="meshes/chair_2_visual1.obj"/>
+    <mesh name="obj/chair/0/visual2" content_type="model/obj" file="meshes/chair_2_visual2.obj"/>
     <mesh name="obj/potted_plant/0/visual0" content_type="model/obj" file="meshes/potted_plant_0_visual0.obj"/>
     <mesh name="obj/potted_plant/0/visual1" content_type="model/obj" file="meshes/potted_plant_0_visual1.obj"/>
-    <mesh name="obj/toilet/0/visual0" content_type="model/obj" file="meshes/toilet_0_visual0.obj"/>
-    <mesh name="obj/toilet/0/visual1" content_type="model/obj" file="meshes/toilet_0_visual1.obj"/>
-    <mesh name="obj/sink/0/visual0" content_type="model/obj" file="meshes/sink_0_visual0.obj"/>
-    <mesh name="obj/sink/0/visual1" content_type="model/obj" file="meshes/sink_0_visual1.obj"/>
-    <mesh name="obj/sink/0/visual2" content_type="model/obj" file="meshes/sink_0_visual2.obj"/>
     <mesh name="obj/refrigerator/0/visual0" content_type="model/obj" file="meshes/refrigerator_0_visual0.obj"/>
     <mesh name="obj/refrigerator/0/visual1" content_type="model/obj" file="meshes/refrigerator_0_visual1.obj"/>
     <mesh name="obj/counter/0/visual0" content_type="model/obj" file="meshes/counter_0_visual0.obj"/>
     <mesh name="obj/counter/0/visual1" content_type="model/obj" file="meshes/counter_0_visual1.obj"/>
     <mesh name="obj/counter/0/visual2" content_type="model/obj" file="meshes/counter_0_visual2.obj"/>
-    <mesh name="obj/bed/0/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
-    <mesh name="obj/bed/0/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
-    <mesh name="obj/bed/0/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
-    <mesh name="obj/tv/1/visual0" content_type="model/obj" file="meshes/tv_0_visual0.obj"/>
-    <mesh name="obj/tv/1/visual1" content_type="model/obj" file="meshes/tv_0_visual1.obj"/>
-    <mesh name="obj/tv/1/visual2" content_type="model/obj" file="meshes/tv_0_visual2.obj"/>
-    <mesh name="obj/bottle/0/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/0/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/0/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
+    <mesh name="obj/couch/0/visual0" content_type="model/obj" file="meshes/couch_1_visual0.obj"/>
+    <mesh name="obj/couch/0/visual1" content_type="model/obj" file="meshes/couch_1_visual1.obj"/>
+    <mesh name="obj/couch/0/visual2" content_type="model/obj" file="meshes/couch_1_visual2.obj"/>
+    <mesh name="obj/tv/1/visual0" content_type="model/obj" file="meshes/tv_1_visual0.obj"/>
+    <mesh name="obj/tv/1/visual1" content_type="model/obj" file="meshes/tv_1_visual1.obj"/>
+    <mesh name="obj/tv/1/visual2" content_type="model/obj" file="meshes/tv_1_visual2.obj"/>
+    <mesh name="obj/chair/1/visual0" content_type="model/obj" file="meshes/chair_2_visual0.obj"/>
+    <mesh name="obj/chair/1/visual1" content_type="model/obj" file="meshes/chair_2_visual1.obj"/>
+    <mesh name="obj/chair/1/visual2" content_type="model/obj" file="meshes/chair_2_visual2.obj"/>
+    <mesh name="obj/toilet/0/visual0" content_type="model/obj" file="meshes/toilet_0_visual0.obj"/>
+    <mesh name="obj/toilet/0/visual1" content_type="model/obj" file="meshes/toilet_0_visual1.obj"/>
+    <mesh name="obj/sink/0/visual0" content_type="model/obj" file="meshes/sink_0_visual0.obj"/>
+    <mesh name="obj/sink/0/visual1" content_type="model/obj" file="meshes/sink_0_visual1.obj"/>
+    <mesh name="obj/sink/0/visual2" content_type="model/obj" file="meshes/sink_0_visual2.obj"/>
+    <mesh name="obj/vase/0/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
+    <mesh name="obj/vase/1/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
     <mesh name="obj/book/0/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
     <mesh name="obj/book/0/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
     <mesh name="obj/book/1/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
     <mesh name="obj/book/1/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
-    <mesh name="obj/vase/0/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
   </asset>
 
   <worldbody>
-    <geom name="struct/floor/col" size="5.08 5.08 0.1" pos="4.08 4.08 0" type="plane" group="3"/>
-    <geom name="struct/ceiling" size="4.13 4.13 0.025" pos="4.08 4.08 2.525" type="box" contype="0" conaffinity="0" group="1" rgba="0.96 0.96 0.95 1"/>
-    <geom name="struct/wall/col0" size="2.09 0.05 1.25" pos="2.04 0 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col1" size="1.07 0.05 1.25" pos="5.1 0 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col2" size="1.07 0.05 1.25" pos="7.14 0 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col3" size="1.0845 0.05 1.25" pos="1.0345 4.08 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col4" size="0.5555 0.05 1.25" pos="3.5745 4.08 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col5" size="2.09 0.05 1.25" pos="2.04 6.12 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col6" size="0.408 0.05 1.25" pos="4.438 6.12 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col7" size="0.212 0.05 1.25" pos="5.958 6.12 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col8" size="1.07 0.05 1.25" pos="7.14 6.12 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col9" size="4.13 0.05 1.25" pos="4.08 8.16 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col10" size="0.05 2.09 1.25" pos="0 2.04 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col11" size="0.05 1.07 1.25" pos="0 5.1 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col12" size="0.05 1.07 1.25" pos="0 7.14 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col13" size="0.05 0.622 1.25" pos="4.08 0.572 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col14" size="0.05 1.018 1.25" pos="4.08 3.112 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col15" size="0.05 1.07 1.25" pos="4.08 5.1 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col16" size="0.05 0.2985 1.25" pos="6.12 0.2485 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col17" size="0.05 2.3615 1.25" pos="6.12 3.8085 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col18" size="0.05 3.11 1.25" pos="8.16 3.06 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col19" size="0.05 1.07 1.25" pos="8.16 7.14 1.25" type="box" group="3"/>
-    <geom name="struct/room0/floor" size="2.04 2.04 0.005" pos="2.04 2.04 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.62 0.464 0.318 1"/>
-    <geom name="struct/room0/walls" pos="-1.31006e-14 -1.33227e-14 -8.43769e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.82 0.88 0.92 1" mesh="struct/room0/walls"/>
-    <geom name="struct/room1/floor" size="2.04 1.02 0.005" pos="2.04 5.1 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.775 0.887 0.911 1"/>
-    <geom name="struct/room1/walls" pos="-2.08722e-14 -5.24025e-14 -1.26565e-14" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.9 0.84 0.84 1" mesh="struct/room1/walls"/>
-    <geom name="struct/room2/floor" size="1.02 3.06 0.005" pos="5.1 3.06 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.717 0.718 0.692 1"/>
-    <geom name="struct/room2/walls" pos="-3.19744e-14 -1.82077e-14 -7.99361e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.95 0.93 0.88 1" mesh="struct/room2/walls"/>
-    <geom name="struct/room3/floor" size="1.02 3.06 0.005" pos="7.14 3.06 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.733 0.554 0.39 1"/>
-    <geom name="struct/room3/walls" pos="-4.79616e-14 -2.04281e-14 -8.43769e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.93 0.88 0.78 1" mesh="struct/room3/walls"/>
-    <geom name="struct/room4/floor" size="4.08 1.02 0.005" pos="4.08 7.14 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.565 0.493 0.413 1"/>
-    <geom name="struct/room4/walls" pos="-3.28626e-14 -5.68434e-14 -9.99201e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.93 0.9 0.82 1" mesh="struct/room4/walls"/>
-    <geom name="struct/exterior/walls" pos="-3.10862e-14 -3.10862e-14 -9.54792e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.6 0.6 0.62 1" mesh="struct/exterior/walls"/>
-    <light name="struct/light0" castshadow="false" pos="4.08 4.08 4.5" dir="0.282216 0.188144 -0.940721" diffuse="0.45 0.45 0.45" specular="0.05 0.05 0.05" type="directional"/>
-    <light name="struct/light1" castshadow="false" pos="4.08 4.08 4.5" dir="-0.357771 -0.268328 -0.894427" diffuse="0.45 0.45 0.45" specular="0.05 0.05 0.05" type="directional"/>
-    <frame pos="0.4975 1.9171 0">
+    <geom name="struct/floor/col" size="5.24 5.24 0.1" pos="4.24 4.24 0" type="plane" group="3"/>
+    <geom name="struct/ceiling" size="4.29 4.29 0.025" pos="4.24 4.24 2.525" type="box" contype="0" conaffinity="0" group="1" rgba="0.96 0.96 0.95 1"/>
+    <geom name="struct/wall/col0" size="3.23 0.05 1.25" pos="3.18 0 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col1" size="1.11 0.05 1.25" pos="7.42 0 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col2" size="1.11 0.05 1.25" pos="1.06 2.12 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col3" size="1.464 0.05 1.25" pos="3.534 2.12 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col4" size="0.256 0.05 1.25" pos="6.154 2.12 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col5" size="2.17 0.05 1.25" pos="4.24 6.36 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col6" size="1.11 0.05 1.25" pos="1.06 8.48 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col7" size="2.17 0.05 1.25" pos="4.24 8.48 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col8" size="1.11 0.05 1.25" pos="7.42 8.48 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col9" size="0.05 1.11 1.25" pos="0 1.06 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col10" size="0.05 3.23 1.25" pos="0 5.3 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col11" size="0.05 0.175 1.25" pos="2.12 2.245 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col12" size="0.05 0.175 1.25" pos="2.12 6.235 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col13" size="0.05 1.11 1.25" pos="2.12 7.42 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col14" size="0.05 1.11 1.25" pos="6.36 1.06 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col15" size="0.05 1.5045 1.25" pos="6.36 3.5745 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col16" size="0.05 0.2155 1.25" pos="6.36 6.1945 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col17" size="0.05 0.3295 1.25" pos="6.36 6.6395 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col18" size="0.05 0.3305 1.25" pos="6.36 8.1995 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col19" size="0.05 4.29 1.25" pos="8.48 4.24 1.25" type="box" group="3"/>
+    <geom name="struct/room0/floor" size="3.18 1.06 0.005" pos="3.18 1.06 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.756 0.557 0.457 1"/>
+    <geom name="struct/room0/walls" pos="-2.79776e-14 -9.32587e-15 -1.11022e-14" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.9 0.84 0.84 1" mesh="struct/room0/walls"/>
+    <geom name="struct/room1/floor" size="1.06 3.18 0.005" pos="1.06 5.3 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.694 0.705 0.74 1"/>
+    <geom name="struct/room1/walls" pos="-4.55191e-15 -2.66454e-14 -6.21725e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.8 0.84 0.86 1" mesh="struct/room1/walls"/>
+    <geom name="struct/room2/floor" size="2.12 2.12 0.005" pos="4.24 4.24 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.631 0.504 0.338 1"/>
+    <geom name="struct/room2/walls" pos="-2.84217e-14 -2.66454e-14 -7.77156e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.85 0.91 0.84 1" mesh="struct/room2/walls"/>
+    <geom name="struct/room3/floor" size="2.12 1.06 0.005" pos="4.24 7.42 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.783 0.82 0.866 1"/>
+    <geom name="struct/room3/walls" pos="-3.4639e-14 -6.21725e-14 -1.06581e-14" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.88 0.85 0.93 1" mesh="struct/room3/walls"/>
+    <geom name="struct/room4/floor" size="1.06 4.24 0.005" pos="7.42 4.24 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.58 0.483 0.416 1"/>
+    <geom name="struct/room4/walls" pos="-4.61853e-14 -2.57572e-14 -7.77156e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.95 0.93 0.88 1" mesh="struct/room4/walls"/>
+    <geom name="struct/exterior/walls" pos="-2.22045e-14 -2.22045e-14 -6.66134e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.6 0.6 0.62 1" mesh="struct/exterior/walls"/>
+    <light name="struct/light0" castshadow="false" pos="4.24 4.24 4.5" dir="0.282216 0.188144 -0.940721" diffuse="0.45 0.45 0.45" specular="0.05 0.05 0.05" type="directional"/>
+    <light name="struct/light1" castshadow="false" pos="4.24 4.24 4.5" dir="-0.357771 -0.268328 -0.894427" diffuse="0.45 0.45 0.45" specular="0.05 0.05 0.05" type="directional"/>
+    <frame pos="1.0503 0.6227 0">
+      <body name="obj/bed/0/root">
+        <geom name="obj/bed/0/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.061 0.061 0.072 1" mesh="obj/bed/0/visual0"/>
+        <geom name="obj/bed/0/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.903 0.876 0.854 1" mesh="obj/bed/0/visual1"/>
+        <geom name="obj/bed/0/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.707 0.644 0.547 1" mesh="obj/bed/0/visual2"/>
+        <geom name="obj/bed/0/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/0/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="3.5633 0.27 0" quat="0.707107 0 0 0.707107">
+      <body name="obj/tv/0/root">
+        <geom name="obj/tv/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.224 0.225 0.243 1" mesh="obj/tv/0/visual0"/>
+        <geom name="obj/tv/0/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.061 0.061 0.072 1" mesh="obj/tv/0/visual1"/>
+        <geom name="obj/tv/0/visual2" pos="4.85723e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.101 0.111 0.151 1" mesh="obj/tv/0/visual2"/>
+        <geom name="obj/tv/0/col0" size="0.2 0.3 0.015" pos="0 0 0.015" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/tv/0/col1" size="0.03 0.05 0.26" pos="-0.09 0 0.29" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/tv/0/col2" size="0.0515 0.5846 0.3332" pos="-0.0685 0 0.8832" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="2.9452 1.7678 0" quat="0.707107 0 0 -0.707107">
+      <body name="obj/chair/0/root">
+        <geom name="obj/chair/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.436 0.453 0.479 1" mesh="obj/chair/0/visual0"/>
+        <geom name="obj/chair/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.222 0.222 0.239 1" mesh="obj/chair/0/visual1"/>
+        <geom name="obj/chair/0/visual2" pos="-1.38778e-16 0 -6.66134e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.822 0.838 0.853 1" mesh="obj/chair/0/visual2"/>
+        <geom name="obj/chair/0/col0" size="0.2449 0.055" pos="0.0243 0 0.055" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/0/col1" size="0.03 0.1477" pos="0.0243 0 0.2577" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/0/col2" size="0.23 0.24 0.04" pos="0.0243 0 0.4454" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/0/col3" size="0.03 0.22 0.2639" pos="-0.1957 0 0.7493" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/0/col4" size="0.125 0.03 0.115" pos="-0.0007 -0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/0/col5" size="0.125 0.03 0.115" pos="-0.0007 0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="6.0324 0.3388 0">
+      <body name="obj/potted_plant/0/root">
+        <geom name="obj/potted_plant/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.726 0.402 0.253 1" mesh="obj/potted_plant/0/visual0"/>
+        <geom name="obj/potted_plant/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.227 0.462 0.187 1" mesh="obj/potted_plant/0/visual1"/>
+        <geom name="obj/potted_plant/0/col0" size="0.1862 0.1853" pos="0.0118 0.0032 0.1853" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/0/col1" size="0.1942 0.2975" pos="0.0118 0.0032 0.6681" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.4015 6.415 0">
+      <body name="obj/refrigerator/0/root">
+        <geom name="obj/refrigerator/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.881 0.897 0.879 1" mesh="obj/refrigerator/0/visual0"/>
+        <geom name="obj/refrigerator/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.213 0.214 0.234 1" mesh="obj/refrigerator/0/visual1"/>
+        <geom name="obj/refrigerator/0/col0" size="0.3155 0.3729 0.897" pos="-0.016 0 0.897" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.38 7.3865 0">
+      <body name="obj/counter/0/root">
+        <geom name="obj/counter/0/visual0" pos="-3.46945e-17 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.794 0.624 0.433 1" mesh="obj/counter/0/visual0"/>
+        <geom name="obj/counter/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.813 0.803 0.764 1" mesh="obj/counter/0/visual1"/>
+        <geom name="obj/counter/0/visual2" pos="-7.77156e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.821 0.834 0.861 1" mesh="obj/counter/0/visual2"/>
+        <geom name="obj/counter/0/col0" size="0.31 0.5886 0.4439" pos="0 0 0.4439" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="4.2056 5.8625 0" quat="0.707107 0 0 -0.707107">
       <body name="obj/couch/0/root">
         <geom name="obj/couch/0/visual0" pos="3.05311e-16 0 -2.16493e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.301 0.425 0.32 1" mesh="obj/couch/0/visual0"/>
         <geom name="obj/couch/0/visual1" pos="-1.94289e-16 0 -3.21965e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.468 0.486 0.524 1" mesh="obj/couch/0/visual1"/>
@@ -120,47 +173,30 @@
         <geom name="obj/couch/0/col3" size="0.4275 0.08 0.055" pos="0 0.6564 0.585" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="3.81 3.1567 0" quat="0 0 0 1">
-      <body name="obj/tv/0/root">
-        <geom name="obj/tv/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.224 0.225 0.243 1" mesh="obj/tv/0/visual0"/>
-        <geom name="obj/tv/0/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.061 0.061 0.072 1" mesh="obj/tv/0/visual1"/>
-        <geom name="obj/tv/0/visual2" pos="4.85723e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.101 0.111 0.151 1" mesh="obj/tv/0/visual2"/>
-        <geom name="obj/tv/0/col0" size="0.2 0.3 0.015" pos="0 0 0.015" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/tv/0/col1" size="0.03 0.05 0.26" pos="-0.09 0 0.29" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/tv/0/col2" size="0.0515 0.5846 0.3332" pos="-0.0685 0 0.8832" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="6.09 3.7132 0" quat="0 0 0 1">
+      <body name="obj/tv/1/root">
+        <geom name="obj/tv/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.224 0.225 0.243 1" mesh="obj/tv/1/visual0"/>
+        <geom name="obj/tv/1/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.061 0.061 0.072 1" mesh="obj/tv/1/visual1"/>
+        <geom name="obj/tv/1/visual2" pos="4.85723e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.101 0.111 0.151 1" mesh="obj/tv/1/visual2"/>
+        <geom name="obj/tv/1/col0" size="0.2 0.3 0.015" pos="0 0 0.015" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/tv/1/col1" size="0.03 0.05 0.26" pos="-0.09 0 0.29" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/tv/1/col2" size="0.0515 0.5846 0.3332" pos="-0.0685 0 0.8832" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.9926 0.527 0" quat="0.707107 0 0 0.707107">
-      <body name="obj/couch/1/root">
-        <geom name="obj/couch/1/visual0" pos="4.02456e-16 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.29 0.405 0.305 1" mesh="obj/couch/1/visual0"/>
-        <geom name="obj/couch/1/visual1" pos="1.51788e-17 0 -2.88658e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.339 0.478 0.362 1" mesh="obj/couch/1/visual1"/>
-        <geom name="obj/couch/1/visual2" pos="0 0 -2.63678e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.331 0.217 0.138 1" mesh="obj/couch/1/visual2"/>
-        <geom name="obj/couch/1/col0" size="0.457 1.0234 0.26" pos="0 0 0.26" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/couch/1/col1" size="0.175 0.8434 0.158" pos="-0.282 0 0.678" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/couch/1/col2" size="0.457 0.09 0.055" pos="0 -0.9334 0.575" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/couch/1/col3" size="0.457 0.09 0.055" pos="0 0.9334 0.575" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="4.2824 2.4722 0" quat="0.707107 0 0 0.707107">
+      <body name="obj/chair/1/root">
+        <geom name="obj/chair/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.436 0.453 0.479 1" mesh="obj/chair/1/visual0"/>
+        <geom name="obj/chair/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.222 0.222 0.239 1" mesh="obj/chair/1/visual1"/>
+        <geom name="obj/chair/1/visual2" pos="-1.38778e-16 0 -6.66134e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.822 0.838 0.853 1" mesh="obj/chair/1/visual2"/>
+        <geom name="obj/chair/1/col0" size="0.2449 0.055" pos="0.0243 0 0.055" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/1/col1" size="0.03 0.1477" pos="0.0243 0 0.2577" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/1/col2" size="0.23 0.24 0.04" pos="0.0243 0 0.4454" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/1/col3" size="0.03 0.22 0.2639" pos="-0.1957 0 0.7493" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/1/col4" size="0.125 0.03 0.115" pos="-0.0007 -0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/1/col5" size="0.125 0.03 0.115" pos="-0.0007 0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="0.5933 3.6309 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/chair/0/root">
-        <geom name="obj/chair/0/visual0" pos="4.02456e-16 0 -3.16414e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.45 0.471 0.496 1" mesh="obj/chair/0/visual0"/>
-        <geom name="obj/chair/0/visual1" pos="2.01228e-16 0 -4.44089e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.487 0.508 0.541 1" mesh="obj/chair/0/visual1"/>
-        <geom name="obj/chair/0/visual2" pos="7.11874e-18 0 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.33 0.22 0.139 1" mesh="obj/chair/0/visual2"/>
-        <geom name="obj/chair/0/col0" size="0.3791 0.3852 0.225" pos="0 0 0.225" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/0/col1" size="0.08 0.3852 0.1966" pos="-0.2991 0 0.6466" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/0/col2" size="0.2991 0.07 0.085" pos="0.08 -0.3152 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/0/col3" size="0.2991 0.07 0.085" pos="0.08 0.3152 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="0.3389 0.3276 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/potted_plant/0/root">
-        <geom name="obj/potted_plant/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.726 0.402 0.253 1" mesh="obj/potted_plant/0/visual0"/>
-        <geom name="obj/potted_plant/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.227 0.462 0.187 1" mesh="obj/potted_plant/0/visual1"/>
-        <geom name="obj/potted_plant/0/col0" size="0.1862 0.1853" pos="0.0118 0.0032 0.1853" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/0/col1" size="0.1942 0.2975" pos="0.0118 0.0032 0.6681" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="0.4756 5.7068 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="3.9578 8.0668 0" quat="0.707107 0 0 -0.707107">
       <body name="obj/toilet/0/root">
         <geom name="obj/toilet/0/visual0" pos="2.77556e-16 1.13659e-17 -1.16573e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.947 0.961 0.936 1" mesh="obj/toilet/0/visual0"/>
         <geom name="obj/toilet/0/visual1" pos="-4.23273e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.973 0.971 0.958 1" mesh="obj/toilet/0/visual1"/>
@@ -168,7 +204,7 @@
         <geom name="obj/toilet/0/col1" size="0.0975 0.205 0.2041" pos="-0.2458 0 0.5841" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="3.7 4.6801 0" quat="0 0 0 1">
+    <frame pos="2.5 8.0181 0">
       <body name="obj/sink/0/root">
         <geom name="obj/sink/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.803 0.629 0.44 1" mesh="obj/sink/0/visual0"/>
         <geom name="obj/sink/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.596 0.594 0.575 1" mesh="obj/sink/0/visual1"/>
@@ -177,65 +213,30 @@
         <geom name="obj/sink/0/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="5.7185 2.1558 0" quat="0 0 0 1">
-      <body name="obj/refrigerator/0/root">
-        <geom name="obj/refrigerator/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.881 0.897 0.879 1" mesh="obj/refrigerator/0/visual0"/>
-        <geom name="obj/refrigerator/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.213 0.214 0.234 1" mesh="obj/refrigerator/0/visual1"/>
-        <geom name="obj/refrigerator/0/col0" size="0.3155 0.3729 0.897" pos="-0.016 0 0.897" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="0.2337 7.4831 0.8879" quat="0.748002 0 0 -0.663697">
+      <body name="obj/vase/0/root">
+        <geom name="obj/vase/0/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.869 0.844 0.766 1" mesh="obj/vase/0/visual0"/>
+        <geom name="obj/vase/0/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="5.74 3.1273 0" quat="0 0 0 1">
-      <body name="obj/counter/0/root">
-        <geom name="obj/counter/0/visual0" pos="-3.46945e-17 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.794 0.624 0.433 1" mesh="obj/counter/0/visual0"/>
-        <geom name="obj/counter/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.813 0.803 0.764 1" mesh="obj/counter/0/visual1"/>
-        <geom name="obj/counter/0/visual2" pos="-7.77156e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.821 0.834 0.861 1" mesh="obj/counter/0/visual2"/>
-        <geom name="obj/counter/0/col0" size="0.31 0.5886 0.4439" pos="0 0 0.4439" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="0.479 7.3182 0.8879" quat="0.93432 0 0 0.356435">
+      <body name="obj/vase/1/root">
+        <geom name="obj/vase/1/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.869 0.844 0.766 1" mesh="obj/vase/1/visual0"/>
+        <geom name="obj/vase/1/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7.4189 5.0697 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/bed/0/root">
-        <geom name="obj/bed/0/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.061 0.061 0.072 1" mesh="obj/bed/0/visual0"/>
-        <geom name="obj/bed/0/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.903 0.876 0.854 1" mesh="obj/bed/0/visual1"/>
-        <geom name="obj/bed/0/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.707 0.644 0.547 1" mesh="obj/bed/0/visual2"/>
-        <geom name="obj/bed/0/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/bed/0/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="7.8737 1.7656 0" quat="0 0 0 1">
-      <body name="obj/tv/1/root">
-        <geom name="obj/tv/1/visual0" pos="-1.14492e-16 0 -1.38778e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.328 0.223 0.143 1" mesh="obj/tv/1/visual0"/>
-        <geom name="obj/tv/1/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.06 0.06 0.071 1" mesh="obj/tv/1/visual1"/>
-        <geom name="obj/tv/1/visual2" pos="6.59195e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.099 0.109 0.15 1" mesh="obj/tv/1/visual2"/>
-        <geom name="obj/tv/1/col0" size="0.2103 0.651 0.2341" pos="-0.006 0 0.2341" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/tv/1/col1" size="0.0465 0.5762 0.3642" pos="-0.0695 0 0.8324" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="5.9107 2.7902 0.8879" quat="0.146022 0 0 -0.989281">
-      <body name="obj/bottle/0/root">
-        <geom name="obj/bottle/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.151 0.406 0.199 1" mesh="obj/bottle/0/visual0"/>
-        <geom name="obj/bottle/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.955 0.921 0.84 1" mesh="obj/bottle/0/visual1"/>
-        <geom name="obj/bottle/0/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.815 0.81 0.836 1" mesh="obj/bottle/0/visual2"/>
-        <geom name="obj/bottle/0/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="5.8332 3.0654 0.8879" quat="0.990888 0 0 -0.134689">
+    <frame pos="0.4959 7.7316 0.8879" quat="0.477271 0 0 -0.878756">
       <body name="obj/book/0/root">
         <geom name="obj/book/0/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.628 0.105 0.106 1" mesh="obj/book/0/visual0"/>
         <geom name="obj/book/0/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.946 0.912 0.814 1" mesh="obj/book/0/visual1"/>
         <geom name="obj/book/0/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="5.6785 3.4098 0.8879" quat="0.455867 0 0 -0.890048">
+    <frame pos="0.3664 7.0359 0.8879" quat="0.141767 0 0 0.9899">
       <body name="obj/book/1/root">
         <geom name="obj/book/1/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.628 0.105 0.106 1" mesh="obj/book/1/visual0"/>
         <geom name="obj/book/1/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.946 0.912 0.814 1" mesh="obj/book/1/visual1"/>
         <geom name="obj/book/1/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="5.6596 2.8038 0.8879" quat="0.986088 0 0 -0.166225">
-      <body name="obj/vase/0/root">
-        <geom name="obj/vase/0/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.869 0.844 0.766 1" mesh="obj/vase/0/visual0"/>
-        <geom name="obj/vase/0/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
   </worldbody>

@@ -9,87 +9,113 @@
   </visual>
 
   <default>
+    <default class="obj/bed/0/main"/>
+    <default class="obj/toilet/0/main"/>
+    <default class="obj/sink/0/main"/>
     <default class="obj/couch/0/main"/>
     <default class="obj/tv/0/main"/>
+    <default class="obj/couch/1/main"/>
     <default class="obj/chair/0/main"/>
     <default class="obj/dining_table/0/main"/>
     <default class="obj/chair/1/main"/>
     <default class="obj/potted_plant/0/main"/>
-    <default class="obj/bed/0/main"/>
-    <default class="obj/tv/1/main"/>
-    <default class="obj/toilet/0/main"/>
-    <default class="obj/sink/0/main"/>
     <default class="obj/clock/0/main"/>
     <default class="obj/cup/0/main"/>
-    <default class="obj/clock/1/main"/>
+    <default class="obj/vase/0/main"/>
   </default>
 
   <asset>
-    <mesh name="struct/room0/walls" vertex="-0.05 0 0 -0.05 0 2.5 -0.05 0.05 0 -0.05 0.05 2.5 4.09 0 0 4.09 0 2.5 4.09 0.05 0 4.09 0.05 2.5 -0.05 3.99 0 -0.05 3.99 2.5 -0.05 4.04 0 -0.05 4.04 2.5 4.09 3.99 0 4.09 3.99 2.5 4.09 4.04 0 4.09 4.04 2.5 0 -0.05 0 0 -0.05 2.5 0 4.09 0 0 4.09 2.5 0.05 -0.05 0 0.05 -0.05 2.5 0.05 4.09 0 0.05 4.09 2.5 3.99 -0.05 0 3.99 -0.05 2.5 3.99 0.573 0 3.99 0.573 2.5 4.04 -0.05 0 4.04 -0.05 2.5 4.04 0.573 0 4.04 0.573 2.5 3.99 1.473 0 3.99 1.473 2.5 3.99 2.07 0 3.99 2.07 2.5 4.04 1.473 0 4.04 1.473 2.5 4.04 2.07 0 4.04 2.07 2.5 3.99 0.523 2.1 3.99 0.523 2.5 3.99 1.523 2.1 3.99 1.523 2.5 4.04 0.523 2.1 4.04 0.523 2.5 4.04 1.523 2.1 4.04 1.523 2.5 3.99 1.97 0 3.99 1.97 2.5 3.99 2.484 0 3.99 2.484 2.5 4.04 1.97 0 4.04 1.97 2.5 4.04 2.484 0 4.04 2.484 2.5 3.99 3.384 0 3.99 3.384 2.5 3.99 4.09 0 3.99 4.09 2.5 4.04 3.384 0 4.04 3.384 2.5 4.04 4.09 0 4.04 4.09 2.5 3.99 2.434 2.1 3.99 2.434 2.5 3.99 3.434 2.1 3.99 3.434 2.5 4.04 2.434 2.1 4.04 2.434 2.5 4.04 3.434 2.1 4.04 3.434 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54 57 59 56 60 57 56 56 59 58 58 60 56 57 63 59 61 57 60 61 63 57 59 63 58 62 60 58 58 63 62 62 61 60 63 61 62 65 67 64 68 65 64 64 67 66 66 68 64 65 71 67 69 65 68 69 71 65 67 71 66 70 68 66 66 71 70 70 69 68 71 69 70"/>
-    <mesh name="struct/room1/walls" vertex="3.99 0 0 3.99 0 2.5 3.99 0.05 0 3.99 0.05 2.5 10.15 0 0 10.15 0 2.5 10.15 0.05 0 10.15 0.05 2.5 3.99 1.97 0 3.99 1.97 2.5 3.99 2.02 0 3.99 2.02 2.5 10.15 1.97 0 10.15 1.97 2.5 10.15 2.02 0 10.15 2.02 2.5 4.04 -0.05 0 4.04 -0.05 2.5 4.04 0.573 0 4.04 0.573 2.5 4.09 -0.05 0 4.09 -0.05 2.5 4.09 0.573 0 4.09 0.573 2.5 4.04 1.473 0 4.04 1.473 2.5 4.04 2.07 0 4.04 2.07 2.5 4.09 1.473 0 4.09 1.473 2.5 4.09 2.07 0 4.09 2.07 2.5 4.04 0.523 2.1 4.04 0.523 2.5 4.04 1.523 2.1 4.04 1.523 2.5 4.09 0.523 2.1 4.09 0.523 2.5 4.09 1.523 2.1 4.09 1.523 2.5 10.05 -0.05 0 10.05 -0.05 2.5 10.05 2.07 0 10.05 2.07 2.5 10.1 -0.05 0 10.1 -0.05 2.5 10.1 2.07 0 10.1 2.07 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46"/>
-    <mesh name="struct/room2/walls" vertex="3.99 2.02 0 3.99 2.02 2.5 3.99 2.07 0 3.99 2.07 2.5 10.15 2.02 0 10.15 2.02 2.5 10.15 2.07 0 10.15 2.07 2.5 3.99 3.99 0 3.99 3.99 2.5 3.99 4.04 0 3.99 4.04 2.5 10.15 3.99 0 10.15 3.99 2.5 10.15 4.04 0 10.15 4.04 2.5 4.04 1.97 0 4.04 1.97 2.5 4.04 2.484 0 4.04 2.484 2.5 4.09 1.97 0 4.09 1.97 2.5 4.09 2.484 0 4.09 2.484 2.5 4.04 3.384 0 4.04 3.384 2.5 4.04 4.09 0 4.04 4.09 2.5 4.09 3.384 0 4.09 3.384 2.5 4.09 4.09 0 4.09 4.09 2.5 4.04 2.434 2.1 4.04 2.434 2.5 4.04 3.434 2.1 4.04 3.434 2.5 4.09 2.434 2.1 4.09 2.434 2.5 4.09 3.434 2.1 4.09 3.434 2.5 10.05 1.97 0 10.05 1.97 2.5 10.05 4.09 0 10.05 4.09 2.5 10.1 1.97 0 10.1 1.97 2.5 10.1 4.09 0 10.1 4.09 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46"/>
-    <mesh name="struct/exterior/walls" vertex="-0.05 -0.05 0 -0.05 -0.05 2.5 -0.05 0 0 -0.05 0 2.5 4.09 -0.05 0 4.09 -0.05 2.5 4.09 0 0 4.09 0 2.5 3.99 -0.05 0 3.99 -0.05 2.5 3.99 0 0 3.99 0 2.5 10.15 -0.05 0 10.15 -0.05 2.5 10.15 0 0 10.15 0 2.5 -0.05 4.04 0 -0.05 4.04 2.5 -0.05 4.09 0 -0.05 4.09 2.5 4.09 4.04 0 4.09 4.04 2.5 4.09 4.09 0 4.09 4.09 2.5 3.99 4.04 0 3.99 4.04 2.5 3.99 4.09 0 3.99 4.09 2.5 10.15 4.04 0 10.15 4.04 2.5 10.15 4.09 0 10.15 4.09 2.5 -0.05 -0.05 0 -0.05 -0.05 2.5 -0.05 4.09 0 -0.05 4.09 2.5 0 -0.05 0 0 -0.05 2.5 0 4.09 0 0 4.09 2.5 10.1 -0.05 0 10.1 -0.05 2.5 10.1 2.07 0 10.1 2.07 2.5 10.15 -0.05 0 10.15 -0.05 2.5 10.15 2.07 0 10.15 2.07 2.5 10.1 1.97 0 10.1 1.97 2.5 10.1 4.09 0 10.1 4.09 2.5 10.15 1.97 0 10.15 1.97 2.5 10.15 4.09 0 10.15 4.09 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54"/>
+    <mesh name="struct/room0/walls" vertex="-0.05 0 0 -0.05 0 2.5 -0.05 0.05 0 -0.05 0.05 2.5 6.77 0 0 6.77 0 2.5 6.77 0.05 0 6.77 0.05 2.5 -0.05 2.19 0 -0.05 2.19 2.5 -0.05 2.24 0 -0.05 2.24 2.5 2.29 2.19 0 2.29 2.19 2.5 2.29 2.24 0 2.29 2.24 2.5 2.19 2.19 0 2.19 2.19 2.5 2.19 2.24 0 2.19 2.24 2.5 5.453 2.19 0 5.453 2.19 2.5 5.453 2.24 0 5.453 2.24 2.5 6.353 2.19 0 6.353 2.19 2.5 6.353 2.24 0 6.353 2.24 2.5 6.77 2.19 0 6.77 2.19 2.5 6.77 2.24 0 6.77 2.24 2.5 5.403 2.19 2.1 5.403 2.19 2.5 5.403 2.24 2.1 5.403 2.24 2.5 6.403 2.19 2.1 6.403 2.19 2.5 6.403 2.24 2.1 6.403 2.24 2.5 0 -0.05 0 0 -0.05 2.5 0 2.29 0 0 2.29 2.5 0.05 -0.05 0 0.05 -0.05 2.5 0.05 2.29 0 0.05 2.29 2.5 6.67 -0.05 0 6.67 -0.05 2.5 6.67 2.29 0 6.67 2.29 2.5 6.72 -0.05 0 6.72 -0.05 2.5 6.72 2.29 0 6.72 2.29 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54"/>
+    <mesh name="struct/room1/walls" vertex="-0.05 2.24 0 -0.05 2.24 2.5 -0.05 2.29 0 -0.05 2.29 2.5 2.29 2.24 0 2.29 2.24 2.5 2.29 2.29 0 2.29 2.29 2.5 -0.05 6.67 0 -0.05 6.67 2.5 -0.05 6.72 0 -0.05 6.72 2.5 2.29 6.67 0 2.29 6.67 2.5 2.29 6.72 0 2.29 6.72 2.5 0 2.19 0 0 2.19 2.5 0 6.77 0 0 6.77 2.5 0.05 2.19 0 0.05 2.19 2.5 0.05 6.77 0 0.05 6.77 2.5 2.19 2.19 0 2.19 2.19 2.5 2.19 3.882 0 2.19 3.882 2.5 2.24 2.19 0 2.24 2.19 2.5 2.24 3.882 0 2.24 3.882 2.5 2.19 4.782 0 2.19 4.782 2.5 2.19 6.77 0 2.19 6.77 2.5 2.24 4.782 0 2.24 4.782 2.5 2.24 6.77 0 2.24 6.77 2.5 2.19 3.832 2.1 2.19 3.832 2.5 2.19 4.832 2.1 2.19 4.832 2.5 2.24 3.832 2.1 2.24 3.832 2.5 2.24 4.832 2.1 2.24 4.832 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46"/>
+    <mesh name="struct/room2/walls" vertex="2.19 2.24 0 2.19 2.24 2.5 2.19 2.29 0 2.19 2.29 2.5 5.453 2.24 0 5.453 2.24 2.5 5.453 2.29 0 5.453 2.29 2.5 6.353 2.24 0 6.353 2.24 2.5 6.353 2.29 0 6.353 2.29 2.5 6.77 2.24 0 6.77 2.24 2.5 6.77 2.29 0 6.77 2.29 2.5 5.403 2.24 2.1 5.403 2.24 2.5 5.403 2.29 2.1 5.403 2.29 2.5 6.403 2.24 2.1 6.403 2.24 2.5 6.403 2.29 2.1 6.403 2.29 2.5 2.19 6.67 0 2.19 6.67 2.5 2.19 6.72 0 2.19 6.72 2.5 6.77 6.67 0 6.77 6.67 2.5 6.77 6.72 0 6.77 6.72 2.5 2.24 2.19 0 2.24 2.19 2.5 2.24 3.882 0 2.24 3.882 2.5 2.29 2.19 0 2.29 2.19 2.5 2.29 3.882 0 2.29 3.882 2.5 2.24 4.782 0 2.24 4.782 2.5 2.24 6.77 0 2.24 6.77 2.5 2.29 4.782 0 2.29 4.782 2.5 2.29 6.77 0 2.29 6.77 2.5 2.24 3.832 2.1 2.24 3.832 2.5 2.24 4.832 2.1 2.24 4.832 2.5 2.29 3.832 2.1 2.29 3.832 2.5 2.29 4.832 2.1 2.29 4.832 2.5 6.67 2.19 0 6.67 2.19 2.5 6.67 6.77 0 6.67 6.77 2.5 6.72 2.19 0 6.72 2.19 2.5 6.72 6.77 0 6.72 6.77 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54 57 59 56 60 57 56 56 59 58 58 60 56 57 63 59 61 57 60 61 63 57 59 63 58 62 60 58 58 63 62 62 61 60 63 61 62"/>
+    <mesh name="struct/exterior/walls" vertex="-0.05 -0.05 0 -0.05 -0.05 2.5 -0.05 0 0 -0.05 0 2.5 6.77 -0.05 0 6.77 -0.05 2.5 6.77 0 0 6.77 0 2.5 -0.05 6.72 0 -0.05 6.72 2.5 -0.05 6.77 0 -0.05 6.77 2.5 2.29 6.72 0 2.29 6.72 2.5 2.29 6.77 0 2.29 6.77 2.5 2.19 6.72 0 2.19 6.72 2.5 2.19 6.77 0 2.19 6.77 2.5 6.77 6.72 0 6.77 6.72 2.5 6.77 6.77 0 6.77 6.77 2.5 -0.05 -0.05 0 -0.05 -0.05 2.5 -0.05 2.29 0 -0.05 2.29 2.5 0 -0.05 0 0 -0.05 2.5 0 2.29 0 0 2.29 2.5 -0.05 2.19 0 -0.05 2.19 2.5 -0.05 6.77 0 -0.05 6.77 2.5 0 2.19 0 0 2.19 2.5 0 6.77 0 0 6.77 2.5 6.72 -0.05 0 6.72 -0.05 2.5 6.72 2.29 0 6.72 2.29 2.5 6.77 -0.05 0 6.77 -0.05 2.5 6.77 2.29 0 6.77 2.29 2.5 6.72 2.19 0 6.72 2.19 2.5 6.72 6.77 0 6.72 6.77 2.5 6.77 2.19 0 6.77 2.19 2.5 6.77 6.77 0 6.77 6.77 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54"/>
+    <mesh name="obj/bed/0/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
+    <mesh name="obj/bed/0/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
+    <mesh name="obj/bed/0/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
+    <mesh name="obj/toilet/0/visual0" content_type="model/obj" file="meshes/toilet_1_visual0.obj"/>
+    <mesh name="obj/toilet/0/visual1" content_type="model/obj" file="meshes/toilet_1_visual1.obj"/>
+    <mesh name="obj/toilet/0/visual2" content_type="model/obj" file="meshes/toilet_1_visual2.obj"/>
+    <mesh name="obj/sink/0/visual0" content_type="model/obj" file="meshes/sink_0_visual0.obj"/>
+    <mesh name="obj/sink/0/visual1" content_type="model/obj" file="meshes/sink_0_visual1.obj"/>
+    <mesh name="obj/sink/0/visual2" content_type="model/obj" file="meshes/sink_0_visual2.obj"/>
     <mesh name="obj/couch/0/visual0" content_type="model/obj" file="meshes/couch_0_visual0.obj"/>
     <mesh name="obj/couch/0/visual1" content_type="model/obj" file="meshes/couch_0_visual1.obj"/>
     <mesh name="obj/couch/0/visual2" content_type="model/obj" file="meshes/couch_0_visual2.obj"/>
     <mesh name="obj/tv/0/visual0" content_type="model/obj" file="meshes/tv_1_visual0.obj"/>
     <mesh name="obj/tv/0/visual1" content_type="model/obj" file="meshes/tv_1_visual1.obj"/>
     <mesh name="obj/tv/0/visual2" content_type="model/obj" file="meshes/tv_1_visual2.obj"/>
-    <mesh name="obj/chair/0/visual0" content_type="model/obj" file="meshes/chair_2_visual0.obj"/>
-    <mesh name="obj/chair/0/visual1" content_type="model/obj" file="meshes/chair_2_visual1.obj"/>
-    <mesh name="obj/chair/0/visual2" content_type="model/obj" file="meshes/chair_2_visual2.obj"/>
+    <mesh name="obj/couch/1/visual0" content_type="model/obj" file="meshes/couch_0_visual0.obj"/>
+    <mesh name="obj/couch/1/visual1" content_type="model/obj" file="meshes/couch_0_visual1.obj"/>
+    <mesh name="obj/couch/1/visual2" content_type="model/obj" file="meshes/couch_0_visual2.obj"/>
+    <mesh name="obj/chair/0/visual0" content_type="model/obj" file="meshes/chair_0_visual0.obj"/>
+    <mesh name="obj/chair/0/visual1" content_type="model/obj" file="meshes/chair_0_visual1.obj"/>
     <mesh name="obj/dining_table/0/visual0" content_type="model/obj" file="meshes/dining_table_1_visual0.obj"/>
     <mesh name="obj/dining_table/0/visual1" content_type="model/obj" file="meshes/dining_table_1_visual1.obj"/>
-    <mesh name="obj/chair/1/visual0" content_type="model/obj" file="meshes/chair_0_visual0.obj"/>
-    <mesh name="obj/chair/1/visual1" content_type="model/obj" file="meshes/chair_0_visual1.obj"/>
+    <mesh name="obj/chair/1/visual0" content_type="model/obj" file="meshes/chair_2_visual0.obj"/>
+    <mesh name="obj/chair/1/visual1" content_type="model/obj" file="meshes/chair_2_visual1.obj"/>
+    <mesh name="obj/chair/1/visual2" content_type="model/obj" file="meshes/chair_2_visual2.obj"/>
     <mesh name="obj/potted_plant/0/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
     <mesh name="obj/potted_plant/0/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
-    <mesh name="obj/bed/0/visual0" content_type="model/obj" file="meshes/bed_0_visual0.obj"/>
-    <mesh name="obj/bed/0/visual1" content_type="model/obj" file="meshes/bed_0_visual1.obj"/>
-    <mesh name="obj/bed/0/visual2" content_type="model/obj" file="meshes/bed_0_visual2.obj"/>
-    <mesh name="obj/tv/1/visual0" content_type="model/obj" file="meshes/tv_1_visual0.obj"/>
-    <mesh name="obj/tv/1/visual1" content_type="model/obj" file="meshes/tv_1_visual1.obj"/>
-    <mesh name="obj/tv/1/visual2" content_type="model/obj" file="meshes/tv_1_visual2.obj"/>
-    <mesh name="obj/toilet/0/visual0" content_type="model/obj" file="meshes/toilet_0_visual0.obj"/>
-    <mesh name="obj/toilet/0/visual1" content_type="model/obj" file="meshes/toilet_0_visual1.obj"/>
-    <mesh name="obj/sink/0/visual0" content_type="model/obj" file="meshes/sink_0_visual0.obj"/>
-    <mesh name="obj/sink/0/visual1" content_type="model/obj" file="meshes/sink_0_visual1.obj"/>
-    <mesh name="obj/sink/0/visual2" content_type="model/obj" file="meshes/sink_0_visual2.obj"/>
     <mesh name="obj/clock/0/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
     <mesh name="obj/clock/0/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
     <mesh name="obj/clock/0/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
     <mesh name="obj/cup/0/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
     <mesh name="obj/cup/0/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
-    <mesh name="obj/clock/1/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
-    <mesh name="obj/clock/1/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
-    <mesh name="obj/clock/1/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
+    <mesh name="obj/vase/0/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
   </asset>
 
   <worldbody>
-    <geom name="struct/floor/col" size="6.05 3.02 0.1" pos="5.05 2.02 0" type="plane" group="3"/>
-    <geom name="struct/ceiling" size="5.1 2.07 0.025" pos="5.05 2.02 2.525" type="box" contype="0" conaffinity="0" group="1" rgba="0.96 0.96 0.95 1"/>
-    <geom name="struct/wall/col0" size="2.07 0.05 1.25" pos="2.02 0 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col1" size="3.08 0.05 1.25" pos="7.07 0 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col2" size="3.08 0.05 1.25" pos="7.07 2.02 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col3" size="2.07 0.05 1.25" pos="2.02 4.04 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col4" size="3.08 0.05 1.25" pos="7.07 4.04 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col5" size="0.05 2.07 1.25" pos="0 2.02 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col6" size="0.05 0.3115 1.25" pos="4.04 0.2615 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col7" size="0.05 0.2985 1.25" pos="4.04 1.7715 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col8" size="0.05 0.257 1.25" pos="4.04 2.227 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col9" size="0.05 0.353 1.25" pos="4.04 3.737 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col10" size="0.05 1.06 1.25" pos="10.1 1.01 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col11" size="0.05 1.06 1.25" pos="10.1 3.03 1.25" type="box" group="3"/>
-    <geom name="struct/room0/floor" size="2.02 2.02 0.005" pos="2.02 2.02 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.65 0.464 0.348 1"/>
-    <geom name="struct/room0/walls" pos="-1.26565e-14 -1.33227e-14 -8.43769e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.93 0.88 0.78 1" mesh="struct/room0/walls"/>
-    <geom name="struct/room1/floor" size="3.03 1.01 0.005" pos="7.07 1.01 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.756 0.557 0.435 1"/>
-    <geom name="struct/room1/walls" pos="-5.77316e-14 -7.99361e-15 -1.02141e-14" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.95 0.93 0.88 1" mesh="struct/room1/walls"/>
-    <geom name="struct/room2/floor" size="3.03 1.01 0.005" pos="7.07 3.03 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.755 0.86 0.889 1"/>
-    <geom name="struct/room2/walls" pos="-6.4837e-14 -2.70894e-14 -1.13243e-14" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.85 0.91 0.84 1" mesh="struct/room2/walls"/>
-    <geom name="struct/exterior/walls" pos="-4.08562e-14 -1.59872e-14 -9.99201e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.6 0.6 0.62 1" mesh="struct/exterior/walls"/>
-    <light name="struct/light0" castshadow="false" pos="5.05 2.02 4.5" dir="0.282216 0.188144 -0.940721" diffuse="0.45 0.45 0.45" specular="0.05 0.05 0.05" type="directional"/>
-    <light name="struct/light1" castshadow="false" pos="5.05 2.02 4.5" dir="-0.357771 -0.268328 -0.894427" diffuse="0.45 0.45 0.45" specular="0.05 0.05 0.05" type="directional"/>
-    <frame pos="1.7678 0.527 0" quat="0.707107 0 0 0.707107">
+    <geom name="struct/floor/col" size="4.36 4.36 0.1" pos="3.36 3.36 0" type="plane" group="3"/>
+    <geom name="struct/ceiling" size="3.41 3.41 0.025" pos="3.36 3.36 2.525" type="box" contype="0" conaffinity="0" group="1" rgba="0.96 0.96 0.95 1"/>
+    <geom name="struct/wall/col0" size="3.41 0.05 1.25" pos="3.36 0 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col1" size="1.17 0.05 1.25" pos="1.12 2.24 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col2" size="1.6315 0.05 1.25" pos="3.8215 2.24 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col3" size="0.2085 0.05 1.25" pos="6.5615 2.24 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col4" size="1.17 0.05 1.25" pos="1.12 6.72 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col5" size="2.29 0.05 1.25" pos="4.48 6.72 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col6" size="0.05 1.17 1.25" pos="0 1.12 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col7" size="0.05 2.29 1.25" pos="0 4.48 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col8" size="0.05 0.846 1.25" pos="2.24 3.036 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col9" size="0.05 0.994 1.25" pos="2.24 5.776 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col10" size="0.05 1.17 1.25" pos="6.72 1.12 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col11" size="0.05 2.29 1.25" pos="6.72 4.48 1.25" type="box" group="3"/>
+    <geom name="struct/room0/floor" size="3.36 1.12 0.005" pos="3.36 1.12 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.706 0.565 0.414 1"/>
+    <geom name="struct/room0/walls" pos="-3.10862e-14 -1.04361e-14 -1.17684e-14" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.8 0.84 0.86 1" mesh="struct/room0/walls"/>
+    <geom name="struct/room1/floor" size="1.12 2.24 0.005" pos="1.12 4.48 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.755 0.882 0.846 1"/>
+    <geom name="struct/room1/walls" pos="-5.32907e-15 -2.22045e-14 -6.21725e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.88 0.85 0.93 1" mesh="struct/room1/walls"/>
+    <geom name="struct/room2/floor" size="2.24 2.24 0.005" pos="4.48 4.48 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.59 0.464 0.348 1"/>
+    <geom name="struct/room2/walls" pos="-2.57572e-14 -2.66454e-14 -7.10543e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.95 0.93 0.88 1" mesh="struct/room2/walls"/>
+    <geom name="struct/exterior/walls" pos="-2.66454e-14 -2.70894e-14 -9.99201e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.6 0.6 0.62 1" mesh="struct/exterior/walls"/>
+    <light name="struct/light0" castshadow="false" pos="3.36 3.36 4.5" dir="0.282216 0.188144 -0.940721" diffuse="0.45 0.45 0.45" specular="0.05 0.05 0.05" type="directional"/>
+    <light name="struct/light1" castshadow="false" pos="3.36 3.36 4.5" dir="-0.357771 -0.268328 -0.894427" diffuse="0.45 0.45 0.45" specular="0.05 0.05 0.05" type="directional"/>
+    <frame pos="1.0503 1.2233 0">
+      <body name="obj/bed/0/root">
+        <geom name="obj/bed/0/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.061 0.061 0.072 1" mesh="obj/bed/0/visual0"/>
+        <geom name="obj/bed/0/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.903 0.876 0.854 1" mesh="obj/bed/0/visual1"/>
+        <geom name="obj/bed/0/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.707 0.644 0.547 1" mesh="obj/bed/0/visual2"/>
+        <geom name="obj/bed/0/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/0/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.6301 6.3462 0" quat="0.707107 0 0 -0.707107">
+      <body name="obj/toilet/0/root">
+        <geom name="obj/toilet/0/visual0" pos="-5.06539e-16 1.11072e-26 -3.10862e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.963 0.949 0.937 1" mesh="obj/toilet/0/visual0"/>
+        <geom name="obj/toilet/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.818 0.807 0.791 1" mesh="obj/toilet/0/visual1"/>
+        <geom name="obj/toilet/0/visual2" pos="3.88578e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.855 0.866 0.879 1" mesh="obj/toilet/0/visual2"/>
+        <geom name="obj/toilet/0/col0" size="0.075 0.2 0.4213" pos="-0.2288 0 0.4213" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/toilet/0/col1" size="0.2288 0.17 0.095" pos="0.075 0 0.335" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.38 4.6318 0">
+      <body name="obj/sink/0/root">
+        <geom name="obj/sink/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.803 0.629 0.44 1" mesh="obj/sink/0/visual0"/>
+        <geom name="obj/sink/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.596 0.594 0.575 1" mesh="obj/sink/0/visual1"/>
+        <geom name="obj/sink/0/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.841 0.861 0.87 1" mesh="obj/sink/0/visual2"/>
+        <geom name="obj/sink/0/col0" size="0.31 0.3981 0.4569" pos="0 0 0.4569" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/sink/0/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="3.9476 2.767 0" quat="0.707107 0 0 0.707107">
       <body name="obj/couch/0/root">
         <geom name="obj/couch/0/visual0" pos="4.02456e-16 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.29 0.405 0.305 1" mesh="obj/couch/0/visual0"/>
         <geom name="obj/couch/0/visual1" pos="1.51788e-17 0 -2.88658e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.339 0.478 0.362 1" mesh="obj/couch/0/visual1"/>
@@ -100,7 +126,7 @@
         <geom name="obj/couch/0/col3" size="0.457 0.09 0.055" pos="0 0.9334 0.575" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.02 3.77 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="4.48 6.45 0" quat="0.707107 0 0 -0.707107">
       <body name="obj/tv/0/root">
         <geom name="obj/tv/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.224 0.225 0.243 1" mesh="obj/tv/0/visual0"/>
         <geom name="obj/tv/0/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.061 0.061 0.072 1" mesh="obj/tv/0/visual1"/>
@@ -110,20 +136,30 @@
         <geom name="obj/tv/0/col2" size="0.0515 0.5846 0.3332" pos="-0.0685 0 0.8832" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="0.3522 2.4306 0">
-      <body name="obj/chair/0/root">
-        <geom name="obj/chair/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.436 0.453 0.479 1" mesh="obj/chair/0/visual0"/>
-        <geom name="obj/chair/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.222 0.222 0.239 1" mesh="obj/chair/0/visual1"/>
-        <geom name="obj/chair/0/visual2" pos="-1.38778e-16 0 -6.66134e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.822 0.838 0.853 1" mesh="obj/chair/0/visual2"/>
-        <geom name="obj/chair/0/col0" size="0.2449 0.055" pos="0.0243 0 0.055" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/0/col1" size="0.03 0.1477" pos="0.0243 0 0.2577" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/0/col2" size="0.23 0.24 0.04" pos="0.0243 0 0.4454" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/0/col3" size="0.03 0.22 0.2639" pos="-0.1957 0 0.7493" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/0/col4" size="0.125 0.03 0.115" pos="-0.0007 -0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/0/col5" size="0.125 0.03 0.115" pos="-0.0007 0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="6.193 5.3251 0" quat="0 0 0 1">
+      <body name="obj/couch/1/root">
+        <geom name="obj/couch/1/visual0" pos="4.02456e-16 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.29 0.405 0.305 1" mesh="obj/couch/1/visual0"/>
+        <geom name="obj/couch/1/visual1" pos="1.51788e-17 0 -2.88658e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.339 0.478 0.362 1" mesh="obj/couch/1/visual1"/>
+        <geom name="obj/couch/1/visual2" pos="0 0 -2.63678e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.331 0.217 0.138 1" mesh="obj/couch/1/visual2"/>
+        <geom name="obj/couch/1/col0" size="0.457 1.0234 0.26" pos="0 0 0.26" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/couch/1/col1" size="0.175 0.8434 0.158" pos="-0.282 0 0.678" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/couch/1/col2" size="0.457 0.09 0.055" pos="0 -0.9334 0.575" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/couch/1/col3" size="0.457 0.09 0.055" pos="0 0.9334 0.575" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.2024 2.0366 0">
+    <frame pos="2.5318 5.2891 0">
+      <body name="obj/chair/0/root">
+        <geom name="obj/chair/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.574 0.387 0.229 1" mesh="obj/chair/0/visual0"/>
+        <geom name="obj/chair/0/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.578 0.248 0.21 1" mesh="obj/chair/0/visual1"/>
+        <geom name="obj/chair/0/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/0/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/0/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/0/col3" size="0.02 0.02 0.1913" pos="-0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/0/col4" size="0.2218 0.2268 0.0275" pos="0 0 0.4101" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/0/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="4.3663 4.7169 0">
       <body name="obj/dining_table/0/root">
         <geom name="obj/dining_table/0/visual0" pos="0 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.757 0.602 0.414 1" mesh="obj/dining_table/0/visual0"/>
         <geom name="obj/dining_table/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.059 0.058 0.069 1" mesh="obj/dining_table/0/visual1"/>
@@ -132,19 +168,20 @@
         <geom name="obj/dining_table/0/col2" size="0.28 0.075" pos="0 0 0.075" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="1.4561 2.0366 0">
+    <frame pos="3.5596 4.7169 0">
       <body name="obj/chair/1/root">
-        <geom name="obj/chair/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.574 0.387 0.229 1" mesh="obj/chair/1/visual0"/>
-        <geom name="obj/chair/1/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.578 0.248 0.21 1" mesh="obj/chair/1/visual1"/>
-        <geom name="obj/chair/1/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/1/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/1/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/1/col3" size="0.02 0.02 0.1913" pos="-0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/1/col4" size="0.2218 0.2268 0.0275" pos="0 0 0.4101" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/1/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.436 0.453 0.479 1" mesh="obj/chair/1/visual0"/>
+        <geom name="obj/chair/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.222 0.222 0.239 1" mesh="obj/chair/1/visual1"/>
+        <geom name="obj/chair/1/visual2" pos="-1.38778e-16 0 -6.66134e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.822 0.838 0.853 1" mesh="obj/chair/1/visual2"/>
+        <geom name="obj/chair/1/col0" size="0.2449 0.055" pos="0.0243 0 0.055" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/1/col1" size="0.03 0.1477" pos="0.0243 0 0.2577" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/1/col2" size="0.23 0.24 0.04" pos="0.0243 0 0.4454" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/1/col3" size="0.03 0.22 0.2639" pos="-0.1957 0 0.7493" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/1/col4" size="0.125 0.03 0.115" pos="-0.0007 -0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/1/col5" size="0.125 0.03 0.115" pos="-0.0007 0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="3.7862 3.7862 0" quat="0 0 0 1">
+    <frame pos="2.4638 6.5029 0">
       <body name="obj/potted_plant/0/root">
         <geom name="obj/potted_plant/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.908 0.906 0.889 1" mesh="obj/potted_plant/0/visual0"/>
         <geom name="obj/potted_plant/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.172 0.366 0.162 1" mesh="obj/potted_plant/0/visual1"/>
@@ -152,43 +189,7 @@
         <geom name="obj/potted_plant/0/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="9.018 0.9552 0" quat="0 0 0 1">
-      <body name="obj/bed/0/root">
-        <geom name="obj/bed/0/visual0" pos="2.83107e-15 0 -2.44249e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.563 0.374 0.223 1" mesh="obj/bed/0/visual0"/>
-        <geom name="obj/bed/0/visual1" pos="2.70617e-16 0 -3.44169e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.947 0.921 0.896 1" mesh="obj/bed/0/visual1"/>
-        <geom name="obj/bed/0/visual2" pos="-1.05471e-15 0 -3.9968e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.433 0.448 0.481 1" mesh="obj/bed/0/visual2"/>
-        <geom name="obj/bed/0/col0" size="0.982 0.8058 0.305" pos="0.03 0 0.305" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/bed/0/col1" size="0.03 0.8058 0.535" pos="-0.982 0 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="6.2059 0.27 0" quat="0.707107 0 0 0.707107">
-      <body name="obj/tv/1/root">
-        <geom name="obj/tv/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.224 0.225 0.243 1" mesh="obj/tv/1/visual0"/>
-        <geom name="obj/tv/1/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.061 0.061 0.072 1" mesh="obj/tv/1/visual1"/>
-        <geom name="obj/tv/1/visual2" pos="4.85723e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.101 0.111 0.151 1" mesh="obj/tv/1/visual2"/>
-        <geom name="obj/tv/1/col0" size="0.2 0.3 0.015" pos="0 0 0.015" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/tv/1/col1" size="0.03 0.05 0.26" pos="-0.09 0 0.29" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/tv/1/col2" size="0.0515 0.5846 0.3332" pos="-0.0685 0 0.8832" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="6.7518 2.4332 0" quat="0.707107 0 0 0.707107">
-      <body name="obj/toilet/0/root">
-        <geom name="obj/toilet/0/visual0" pos="2.77556e-16 1.13659e-17 -1.16573e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.947 0.961 0.936 1" mesh="obj/toilet/0/visual0"/>
-        <geom name="obj/toilet/0/visual1" pos="-4.23273e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.973 0.971 0.958 1" mesh="obj/toilet/0/visual1"/>
-        <geom name="obj/toilet/0/col0" size="0.2483 0.1839 0.22" pos="0.09 0 0.22" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/toilet/0/col1" size="0.0975 0.205 0.2041" pos="-0.2458 0 0.5841" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="7.3557 3.66 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/sink/0/root">
-        <geom name="obj/sink/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.803 0.629 0.44 1" mesh="obj/sink/0/visual0"/>
-        <geom name="obj/sink/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.596 0.594 0.575 1" mesh="obj/sink/0/visual1"/>
-        <geom name="obj/sink/0/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.841 0.861 0.87 1" mesh="obj/sink/0/visual2"/>
-        <geom name="obj/sink/0/col0" size="0.31 0.3981 0.4569" pos="0 0 0.4569" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/sink/0/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="2.3311 1.7729 0.7595" quat="0.733697 0 0 0.679477">
+    <frame pos="4.3316 5.0028 0.7595" quat="0.144835 0 0 -0.989456">
       <body name="obj/clock/0/root">
         <geom name="obj/clock/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.67 0.142 0.115 1" mesh="obj/clock/0/visual0"/>
         <geom name="obj/clock/0/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.951 0.945 0.905 1" mesh="obj/clock/0/visual1"/>
@@ -196,19 +197,17 @@
         <geom name="obj/clock/0/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="1.9385 2.1913 0.7595" quat="0.320584 0 0 0.94722">
+    <frame pos="4.6137 4.8678 0.7595" quat="0.200821 0 0 -0.979628">
       <body name="obj/cup/0/root">
         <geom name="obj/cup/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.916 0.925 0.908 1" mesh="obj/cup/0/visual0"/>
         <geom name="obj/cup/0/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.25 0.142 0.07 1" mesh="obj/cup/0/visual1"/>
         <geom name="obj/cup/0/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.2889 2.0621 0.7595" quat="0.460401 0 0 -0.887711">
-      <body name="obj/clock/1/root">
-        <geom name="obj/clock/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.67 0.142 0.115 1" mesh="obj/clock/1/visual0"/>
-        <geom name="obj/clock/1/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.951 0.945 0.905 1" mesh="obj/clock/1/visual1"/>
-        <geom name="obj/clock/1/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.063 0.063 0.074 1" mesh="obj/clock/1/visual2"/>
-        <geom name="obj/clock/1/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="4.529 4.6584 0.7595" quat="0.170805 0 0 -0.985305">
+      <body name="obj/vase/0/root">
+        <geom name="obj/vase/0/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.869 0.844 0.766 1" mesh="obj/vase/0/visual0"/>
+        <geom name="obj/vase/0/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
   </worldbody>
