@@ -132,5 +132,5 @@ def parse_object_name(name: str) -> tuple[int, int] | None:
         return None
     try:
         return class_id(parts[1]), int(parts[2])
-    except (UnknownClassError, ValueError):
-        raise ValueError(f"malformed object name {name!r}: expected 'obj/<class>/<instance>/<part>'")
+    except (UnknownClassError, ValueError) as err:
+        raise ValueError(f"malformed object name {name!r}: expected 'obj/<class>/<instance>/<part>'") from err

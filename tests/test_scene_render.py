@@ -79,7 +79,7 @@ def test_wall_depth_at_known_distance(rendered):
     scene, data, nav, renderer = rendered
     checked = 0
     for room, inner_east in _doorless_walls(scene):
-        (x0, y0), (x1, y1) = room["polygon"][0], room["polygon"][2]
+        y0, y1 = room["polygon"][0][1], room["polygon"][2][1]
         for dist in (1.5, 2.25):
             for y in np.linspace(y0 + 0.5, y1 - 0.5, 7):
                 x = inner_east - dist
@@ -127,7 +127,8 @@ def test_labels_agree_with_scene_json(rendered):
                 local = np.stack([c * rel[:, 0] + s * rel[:, 1], -s * rel[:, 0] + c * rel[:, 1]], axis=1)
                 half = np.array(obj["size"][:2]) / 2 + 0.05
                 inside = (np.abs(local) <= half).all(axis=1)
-                inside &= (p[:, 2] >= obj["position"][2] - 0.05) & (p[:, 2] <= obj["position"][2] + obj["size"][2] + 0.05)
+                z0 = obj["position"][2]
+                inside &= (p[:, 2] >= z0 - 0.05) & (p[:, 2] <= z0 + obj["size"][2] + 0.05)
                 assert inside.mean() > 0.97, (obj["body"], inside.mean())
                 seen.add((cls, inst))
     assert len(seen) >= 5

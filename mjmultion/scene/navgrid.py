@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import cv2
 import mujoco
 import numpy as np
+import skfmm
 
 from mjmultion import catalog
 from mjmultion.geometry import CELL, GridSpec, footprint_corners
@@ -103,11 +104,42 @@ def footprint_mask(grid: GridSpec, obj: dict) -> np.ndarray:
     return mask.astype(bool)
 
 
-def success_region(nav: NavGrid, obj: dict, distance: float = SUCCESS_DISTANCE) -> np.ndarray:
-    """Navigable cells within `distance` (Euclidean) of an object's footprint."""
+def geodesic(source: np.ndarray, domain: np.ndarray, res: float = CELL) -> np.ndarray:
+    """Geodesic distance (m, fast marching) within `domain` from the edge of `source`.
+
+    0 on the source cells, inf outside the domain and where the domain does not connect.
+    """
+    if not source.any():
+        return np.full(source.shape, np.inf, dtype=np.float32)
+    phi = np.ma.MaskedArray(np.where(source, -1.0, 1.0), mask=~(domain | source))
+    try:
+        dist = np.ma.filled(skfmm.distance(phi, dx=res), np.inf)
+    except ValueError:  # no free cell touches the source: nothing is reachable
+        dist = np.where(source, 0.0, np.inf)
+    return np.maximum(dist, 0.0).astype(np.float32)
+
+
+def success_region(nav: NavGrid, obj: dict, objects: list[dict] | None = None,
+                   distance: float = SUCCESS_DISTANCE) -> np.ndarray:
+    """Navigable cells within `distance` geodesic of an object's footprint (the paper's d_s rule).
+
+    The distance runs through free space (not shrunk by the robot's radius) from the footprint's edge,
+    and across the top of the table or counter an object stands on (`objects[obj["on"]]`); it is
+    computed on a crop around the object: nothing farther than `distance` can count.
+    """
     foot = footprint_mask(nav.grid, obj)
-    dist = cv2.distanceTransform((~foot).astype(np.uint8), cv2.DIST_L2, cv2.DIST_MASK_PRECISE) * nav.grid.res
-    return nav.navigable & (dist <= distance)
+    free = ~nav.obstacles & nav.inside
+    if obj.get("on") is not None:
+        free = free | footprint_mask(nav.grid, objects[obj["on"]])
+    rows, cols = np.nonzero(foot)
+    pad = int(np.ceil(distance / nav.grid.res)) + 2
+    r0, r1 = max(rows.min() - pad, 0), min(rows.max() + pad + 1, nav.grid.rows)
+    c0, c1 = max(cols.min() - pad, 0), min(cols.max() + pad + 1, nav.grid.cols)
+    crop = (slice(r0, r1), slice(c0, c1))
+    geo = geodesic(foot[crop], free[crop], nav.grid.res)
+    region = np.zeros_like(nav.navigable)
+    region[crop] = nav.navigable[crop] & (geo <= distance)
+    return region
 
 
 def validate(nav: NavGrid, rooms: list[dict], objects: list[dict]) -> list[str]:
@@ -118,7 +150,7 @@ def validate(nav: NavGrid, rooms: list[dict], objects: list[dict]) -> list[str]:
         if cells < MIN_ROOM_CELLS:
             problems.append(f"{room['name']} ({room['type']}) is not reachable")
     for obj in objects:
-        if not success_region(nav, obj).any():
+        if not success_region(nav, obj, objects).any():
             problems.append(f"{obj['body']} has no reachable cell within {SUCCESS_DISTANCE} m")
     return problems
 

@@ -9,6 +9,7 @@ MuJoCo's Python renderer and dm_control read ``MUJOCO_GL`` (and PyOpenGL reads
 from __future__ import annotations
 
 import ctypes.util
+import functools
 import os
 
 # Debian/Ubuntu package names that provide each backend's libraries.
@@ -18,10 +19,20 @@ SYSTEM_PACKAGES = {
 }
 
 
+# The shared library each backend needs (as ctypes.util.find_library names it).
+LIBRARIES = {"egl": "EGL", "osmesa": "OSMesa"}
+# PYOPENGL_PLATFORM when the chosen backend's library is missing: `import mujoco` imports its
+# renderer's backend module, which would then die inside PyOpenGL with an AttributeError; with a
+# platform that is not the backend's, that module raises ImportError, which mujoco tolerates, so
+# mujoco imports and `create_context` reports the missing packages.
+UNAVAILABLE_PLATFORM = "unavailable"
+
+
 class GLBackendError(RuntimeError):
     """No working offscreen OpenGL backend."""
 
 
+@functools.lru_cache(maxsize=None)
 def _has_library(name: str) -> bool:
     return ctypes.util.find_library(name) is not None
 
@@ -30,7 +41,7 @@ def configure() -> str:
     """Pick the GL backend for this process and its children; returns its name.
 
     EGL is used when ``libEGL`` is present, OSMesa when only ``libOSMesa`` is.
-    When neither is found the choice stays ``egl`` and `check_context` raises a
+    When neither is found the choice stays ``egl`` and `create_context` raises a
     clear error the first time a renderer is created.
     """
     backend = os.environ.get("MUJOCO_GL", "").strip().lower()
@@ -39,8 +50,9 @@ def configure() -> str:
         if not _has_library("EGL") and _has_library("OSMesa"):
             backend = "osmesa"
         os.environ["MUJOCO_GL"] = backend
-    if backend in ("egl", "osmesa"):
-        os.environ.setdefault("PYOPENGL_PLATFORM", backend)
+    if backend in LIBRARIES:
+        usable = _has_library(LIBRARIES[backend])
+        os.environ.setdefault("PYOPENGL_PLATFORM", backend if usable else UNAVAILABLE_PLATFORM)
     return backend
 
 
@@ -52,6 +64,12 @@ def backend() -> str:
 def create_context(width: int, height: int):
     """Create and make current an offscreen GL context, or raise GLBackendError."""
     name = backend()
+    other = "osmesa" if name == "egl" else "egl"
+    if name in LIBRARIES and not _has_library(LIBRARIES[name]):
+        raise GLBackendError(
+            f"MUJOCO_GL={name} needs lib{LIBRARIES[name]}, which is not installed. Install the system "
+            f"packages {SYSTEM_PACKAGES[name]} (apt-get install ...), or try MUJOCO_GL={other} "
+            f"(packages: {SYSTEM_PACKAGES[other]}).")
     try:
         if name == "osmesa":
             from mujoco.osmesa import GLContext
@@ -62,11 +80,16 @@ def create_context(width: int, height: int):
         context = GLContext(width, height)
         context.make_current()
     except Exception as err:  # noqa: BLE001 - every backend failure means the same to a user
-        packages = SYSTEM_PACKAGES.get(name, "the GL libraries for MUJOCO_GL=" + name)
-        other = "osmesa" if name == "egl" else "egl"
-        raise GLBackendError(
-            f"could not create an offscreen OpenGL context with MUJOCO_GL={name}: {err}. "
-            f"Install the system packages {packages} (apt-get install ...), "
-            f"or try MUJOCO_GL={other} (packages: {SYSTEM_PACKAGES[other]})."
-        ) from err
+        raise backend_error(err) from err
     return context
+
+
+def backend_error(err: BaseException) -> GLBackendError:
+    """The GLBackendError for a failure to set up GL with the current backend (context or MjrContext)."""
+    name = backend()
+    other = "osmesa" if name == "egl" else "egl"
+    packages = SYSTEM_PACKAGES.get(name, "the GL libraries for MUJOCO_GL=" + name)
+    return GLBackendError(
+        f"could not create an offscreen OpenGL context with MUJOCO_GL={name}: {err}. "
+        f"Install the system packages {packages} (apt-get install ...), "
+        f"or try MUJOCO_GL={other} (packages: {SYSTEM_PACKAGES[other]}).")
