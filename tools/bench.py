@@ -339,12 +339,6 @@ def bench_scenes(scene: str | None, quick: bool = False) -> dict:
     """Generating one apartment (median over seeds, files not written) and compiling a shipped one."""
     from mjmultion.scene.generate import generate_scene
 
-    seeds = range(9000, 9003 if quick else 9010)
-    gen = []
-    for seed in seeds:
-        t = time.perf_counter()
-        generate_scene(seed)
-        gen.append(time.perf_counter() - t)
     path = resolve_scene(scene)
     comp = []
     for _ in range(3 if quick else 10):
@@ -354,8 +348,15 @@ def bench_scenes(scene: str | None, quick: bool = False) -> dict:
         else:
             mujoco.MjModel.from_xml_path(path)
         comp.append(time.perf_counter() - t)
+    seeds = range(9000, 9003 if quick else 9010)
+    gen = []
+    for seed in seeds:
+        t = time.perf_counter()
+        generate_scene(seed)
+        gen.append(time.perf_counter() - t)
+    # the first compile in a process reads the mesh files; MuJoCo caches them for later ones
     return {"scene_gen_s": round(statistics.median(gen), 4), "scene_gen_max_s": round(max(gen), 4),
-            "compile_s": round(statistics.median(comp), 4)}
+            "compile_s": round(statistics.median(comp), 4), "compile_first_s": round(comp[0], 4)}
 
 
 # Each group: f(scene: str | None, quick: bool) -> flat dict.

@@ -28,12 +28,14 @@ fi
 stamp=.venv/.mjmultion-installed
 want="$(sha256sum pyproject.toml | cut -d' ' -f1)"
 if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
-  echo "setup: installing torch 2.13.0 (CPU) and mjmultion[dev] into .venv"
-  .venv/bin/python -m pip install -q --upgrade pip 2>&1 | grep -v '^WARNING: Location' || true
-  .venv/bin/python -m pip install -q torch==2.13.0 2>&1 | grep -v '^WARNING: Location' || true
-  .venv/bin/python -m pip install -q -e ".[dev]" 2>&1 | grep -v '^WARNING: Location' || true
+  echo "setup: installing torch 2.13.0 (CPU) and mjmultion[dev] into .venv (log: .venv/pip.log)"
+  {
+    .venv/bin/python -m pip install --upgrade pip &&
+    .venv/bin/python -m pip install torch==2.13.0 &&
+    .venv/bin/python -m pip install -e ".[dev]"
+  } > .venv/pip.log 2>&1 || { tail -n 30 .venv/pip.log >&2; echo "setup: pip failed (see .venv/pip.log)" >&2; exit 1; }
   .venv/bin/python -c 'import torch, mujoco, dm_control, skfmm, trimesh, cv2' \
-    || { echo "setup: the install did not complete (see pip's messages above)" >&2; exit 1; }
+    || { echo "setup: the install did not complete (see .venv/pip.log)" >&2; exit 1; }
   echo "$want" > "$stamp"
 fi
 export MUJOCO_GL=${MUJOCO_GL:-egl}
