@@ -1,0 +1,1 @@
+"""The MultiON task: episodes, environment, rewards, metrics."""

@@ -1,0 +1,167 @@
+"""Episode datasets: start pose, k target classes and the exact shortest length g.
+
+Rules (the paper's section IV and Habitat's episode rules, shared/reference/anchors.md):
+the start is a navigable cell of a random room with a random heading; the k targets
+are distinct goal classes present in the scene; at the start none is found and every
+dtg is finite and at least MIN_START_DTG; most episodes whose nearest target is close
+and in line of sight are rejected, as Habitat rejects easy episodes. g is the exact
+shortest path that comes within d_s of one instance of every target class
+(`shortest.shortest_visit_all`).
+
+Files: ``scenes/episodes/{split}_{k}on.json.gz``, one JSON document
+``{"version", "split", "k", "episodes": [...]}``.
+"""
+
+from __future__ import annotations
+
+import gzip
+import json
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+
+from mjmultion import catalog
+from mjmultion.scene import navgrid
+from mjmultion.scene.scene import SCENES_DIR, Scene
+from mjmultion.task.geodesics import Geodesics
+from mjmultion.task.shortest import GridGraph, shortest_visit_all
+
+EPISODES_DIR = SCENES_DIR / "episodes"
+FORMAT_VERSION = 1
+MIN_START_DTG = 1.5  # metres: no target may be (almost) found at the start
+EASY_DTG = 3.0  # a nearest target closer than this and in line of sight is "easy"
+EASY_KEEP = 0.1  # the fraction of easy episodes kept
+MAX_STEPS = {2: 600, 3: 1000, 4: 800}  # the paper's step limits (section IV; 800 for 4-ON)
+
+
+class EpisodeError(ValueError):
+    """A missing or corrupt episode file, or an impossible episode request."""
+
+
+@dataclass(frozen=True)
+class Episode:
+    scene: str
+    episode_id: int
+    k: int
+    start: tuple[float, float, float]  # x, y, yaw
+    targets: tuple[str, ...]  # in drawn order (the default sequence for PSM)
+    seed: int
+    g: float
+    g_order: tuple[str, ...]
+
+    def to_json(self) -> dict:
+        d = asdict(self)
+        d["start"], d["targets"], d["g_order"] = list(self.start), list(self.targets), list(self.g_order)
+        return d
+
+    @classmethod
+    def from_json(cls, d: dict) -> Episode:
+        return cls(str(d["scene"]), int(d["episode_id"]), int(d["k"]), tuple(float(v) for v in d["start"]),
+                   tuple(d["targets"]), int(d["seed"]), float(d["g"]), tuple(d["g_order"]))
+
+
+def present_goal_classes(geo: Geodesics) -> list[str]:
+    """Goal classes with at least one instance whose success region is non-empty, catalogue order."""
+    have = set(geo.classes())
+    return [c for c in catalog.GOAL_CLASSES if c in have and geo.class_region(c).any()]
+
+
+def _line_of_sight(geo: Geodesics, a, b, ignore: np.ndarray) -> bool:
+    """No obstacle cell (other than `ignore`'s) on the straight segment between two world points."""
+    n = int(np.hypot(b[0] - a[0], b[1] - a[1]) / (geo.grid.res / 2)) + 2
+    xs, ys = np.linspace(a[0], b[0], n), np.linspace(a[1], b[1], n)
+    rows, cols = geo.grid.to_cell(xs, ys)
+    ok = geo.grid.contains(rows, cols)
+    rows, cols = rows[ok], cols[ok]
+    return not (geo.obstacles[rows, cols] & ~ignore[rows, cols]).any()
+
+
+def generate_scene_episodes(scene: Scene, geo: Geodesics, k: int, n: int, rng: np.random.Generator,
+                            first_id: int = 0) -> list[Episode]:
+    present = present_goal_classes(geo)
+    if not 1 <= k <= len(catalog.GOAL_CLASSES):
+        raise EpisodeError(f"k must be between 1 and {len(catalog.GOAL_CLASSES)}, not {k}")
+    if k > len(present):
+        raise EpisodeError(f"scene {scene.name} holds {len(present)} goal classes ({', '.join(present)}); "
+                           f"a {k}-ON episode needs {k}")
+    graph = GridGraph(geo.navigable, geo.grid.res)
+    rooms = [np.argwhere(navgrid.rooms_mask(geo.grid, [r]) & geo.navigable) for r in scene.meta["rooms"]]
+    rooms = [cells for cells in rooms if len(cells)]
+    regions = {c: geo.class_region(c) for c in present}
+    fields = {c: geo.class_field(c) for c in present}
+    episodes: list[Episode] = []
+    tries = 0
+    while len(episodes) < n:
+        tries += 1
+        if tries > 200 * n:
+            raise EpisodeError(f"scene {scene.name}: only {len(episodes)} of {n} {k}-ON episodes after {tries} draws")
+        cells = rooms[int(rng.integers(len(rooms)))]
+        row, col = (int(v) for v in cells[int(rng.integers(len(cells)))])
+        yaw = float(rng.uniform(-np.pi, np.pi))
+        targets = tuple(str(c) for c in rng.choice(present, size=k, replace=False))
+        seed = int(rng.integers(2**31 - 1))
+        dtg = np.array([fields[c][row, col] for c in targets])
+        if not np.all(np.isfinite(dtg)) or dtg.min() < MIN_START_DTG:
+            continue
+        x, y = (float(v) for v in geo.grid.to_world(row, col))
+        nearest = targets[int(np.argmin(dtg))]
+        if dtg.min() < EASY_DTG:
+            objs = [o for o in scene.objects if o["class"] == nearest]
+            visible = False
+            for o in objs:
+                foot = navgrid.footprint_mask(geo.grid, o)
+                if o.get("on") is not None:
+                    foot |= navgrid.footprint_mask(geo.grid, scene.objects[o["on"]])
+                visible |= _line_of_sight(geo, (x, y), o["position"], foot)
+            if visible and rng.random() >= EASY_KEEP:
+                continue
+        g, order = shortest_visit_all(graph, (row, col), {c: regions[c] for c in targets})
+        if not np.isfinite(g):
+            continue
+        episodes.append(Episode(scene.name, first_id + len(episodes), k, (round(x, 4), round(y, 4), round(yaw, 4)),
+                                targets, seed, round(float(g), 4), tuple(order)))
+    return episodes
+
+
+def episodes_path(split: str, k: int, root: Path | None = None) -> Path:
+    return (root or EPISODES_DIR) / f"{split}_{k}on.json.gz"
+
+
+def save_episodes(path: Path, split: str, k: int, episodes: list[Episode]) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    doc = {"version": FORMAT_VERSION, "split": split, "k": k, "episodes": [e.to_json() for e in episodes]}
+    # mtime=0: the same episodes give byte-identical files
+    with open(path, "wb") as f, gzip.GzipFile(fileobj=f, mode="wb", mtime=0, filename="") as z:
+        z.write((json.dumps(doc, indent=0) + "\n").encode())
+
+
+def load_episodes(path: Path) -> list[Episode]:
+    path = Path(path)
+    if not path.is_file():
+        raise EpisodeError(f"episode file {path} does not exist (make it with tools/generate_episodes.py)")
+    try:
+        with gzip.open(path, "rt") as f:
+            doc = json.load(f)
+        if doc.get("version") != FORMAT_VERSION:
+            raise EpisodeError(f"episode file {path} has format version {doc.get('version')!r}, "
+                               f"expected {FORMAT_VERSION}")
+        return [Episode.from_json(e) for e in doc["episodes"]]
+    except EpisodeError:
+        raise
+    except (OSError, EOFError, json.JSONDecodeError, UnicodeDecodeError, KeyError, TypeError, ValueError,
+            AttributeError) as err:
+        raise EpisodeError(f"episode file {path} is corrupt: {err}") from err
+
+
+def split_episodes(split: str, k: int, scenes: list[str] | None = None, root: Path | None = None) -> list[Episode]:
+    """The episodes of a split for k, optionally only those of some scenes (in file order)."""
+    episodes = load_episodes(episodes_path(split, k, root))
+    if scenes is None:
+        return episodes
+    known = sorted({e.scene for e in episodes})
+    unknown = [s for s in scenes if s not in known]
+    if unknown:
+        raise EpisodeError(f"no {k}-ON {split} episodes for scene(s) {', '.join(unknown)}; "
+                           f"scenes with episodes: {', '.join(known)}")
+    return [e for e in episodes if e.scene in scenes]
