@@ -359,8 +359,64 @@ def bench_scenes(scene: str | None, quick: bool = False) -> dict:
             "compile_s": round(statistics.median(comp), 4), "compile_first_s": round(comp[0], 4)}
 
 
+def _plain_three_passes(renderer: mujoco.Renderer, data: mujoco.MjData, camera: str) -> None:
+    renderer.update_scene(data, camera)
+    renderer.render()
+    renderer.enable_depth_rendering()
+    renderer.render()
+    renderer.disable_depth_rendering()
+    renderer.enable_segmentation_rendering()
+    renderer.render()
+    renderer.disable_segmentation_rendering()
+
+
+def bench_env(scene: str | None, quick: bool = False) -> dict:
+    """One environment step (action in physics + RGB, depth, labels at 160x120) and one reset."""
+    path = resolve_scene(scene)
+    if path is None:
+        return {}
+    name = Path(path).stem
+    env = mjmultion.load(name, k=2, seed=0, max_steps=10_000)
+    resets = []
+    for _ in range(3 if quick else 10):
+        t = time.perf_counter()
+        env.reset()
+        resets.append(time.perf_counter() - t)
+    rng = np.random.default_rng(0)
+    steps, n = [], 60 if quick else 300
+    for _ in range(n):
+        action = int(rng.choice([1, 1, 1, 2, 3]))
+        t = time.perf_counter()
+        env.step(action)
+        steps.append(time.perf_counter() - t)
+    # the floor: a plain mujoco.Renderer, same model and robot camera, three passes, nothing else
+    model, data = env.physics.model.ptr, env.physics.data.ptr
+    floor = []
+    with mujoco.Renderer(model, 120, 160) as plain:
+        for _ in range(n // 3):
+            t = time.perf_counter()
+            _plain_three_passes(plain, data, "robot/camera")
+            floor.append(time.perf_counter() - t)
+    env.close()
+    step_ms, floor_ms = _median_ms(steps), _median_ms(floor)
+    return {"env_step_ms": step_ms, "env_steps_per_s": round(1e3 / step_ms, 1), "env_floor_ms_160": floor_ms,
+            "env_overhead_ratio": round(step_ms / floor_ms, 3), "reset_s": round(statistics.median(resets), 4),
+            "reset_first_s": round(resets[0], 4)}
+
+
+def bench_robot(scene: str | None, quick: bool = False) -> dict:
+    """Physics alone: one forward and one turn action of the robot in the apartment."""
+    from mjmultion.robot.bench import bench_actions
+
+    path = resolve_scene(scene)
+    if path is None:
+        return {}
+    start = mjmultion.load(Path(path).stem, k=2, episode=0).task._fixed.start
+    return {f"robot_{k}": v for k, v in bench_actions(path, start=start, repeats=5 if quick else 20).items()}
+
+
 # Each group: f(scene: str | None, quick: bool) -> flat dict.
-GROUPS = (bench_scenes, bench_render)
+GROUPS = (bench_scenes, bench_render, bench_robot, bench_env)
 
 
 def main(argv: list[str] | None = None) -> dict:

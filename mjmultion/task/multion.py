@@ -1,0 +1,289 @@
+"""The MultiON task as a dm_control environment (paper, sections III-A, III-C and IV).
+
+`load(scene, k, split, episode, seed, **options)` returns a `dm_env.Environment`
+(dm_control's `control.Environment`) in the style of `suite.load`. The scene is
+compiled with the robot once; each reset places the robot at an episode's start.
+One step is one discrete action (0 stop, 1 move_forward, 2 turn_left,
+3 turn_right), executed in physics by `robot.DiffDriveBase` inside `before_step`
+(so the environment's own physics sub-steps are 0).
+
+Observations: ``rgb`` (H, W, 3) uint8, ``depth`` (H, W) float32 metres (0 = no
+reading), ``labels`` (H, W) uint8 class ids, ``pose`` float32 [x, y, yaw] (ground
+truth or wheel odometry), ``targets`` / ``found`` float32 multi-hot over the 16
+classes (targets not yet found / found), ``step`` int32, and ``displacement``
+float32 [dx, dy, dyaw]: what the last action achieved in the world frame (SemExp's
+collision check uses it).
+
+Found rule ("auto", the paper's): a class is found as soon as the robot stands
+within d_s = 1.0 m geodesic of one of its instances, checked at the start and
+after every action; stop ends the episode. "stop" (MultiON's): a class counts
+only when stop is called within d_s of it, and a stop that finds nothing ends the
+episode. With ``reward="psm"`` the episode is pre-sequenced: only the current
+class of the sequence (default: the episode's target order) can be found.
+A found step is the number of actions taken when the class was found (0 = at the start).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from dm_control import mujoco as dm_mujoco
+from dm_control.rl import control
+from dm_control.suite import base
+from dm_env import specs
+
+from mjmultion import catalog
+from mjmultion.robot.base import CAMERA_NAME, DiffDriveBase, check_action
+from mjmultion.robot.model import load_scene_with_robot
+from mjmultion.scene.scene import SPLITS, Scene, load_scene
+from mjmultion.sim.render import Renderer
+from mjmultion.task import rewards
+from mjmultion.task.episodes import MAX_STEPS, Episode, EpisodeError, present_goal_classes, split_episodes
+from mjmultion.task.geodesics import Geodesics, scene_geodesics
+
+REWARDS = ("sam", "msemexp", "psm")
+FOUND_MODES = ("auto", "stop")
+POSE_SOURCES = ("gt", "odometry")
+
+
+@dataclass(frozen=True)
+class TaskOptions:
+    width: int = 160
+    height: int = 120
+    pose_source: str = "gt"
+    max_steps: int | None = None  # None: the paper's limit for k (600 / 1000 / 800)
+    reward: str = "sam"
+    found_mode: str = "auto"
+    sequence: tuple[str, ...] | None = None  # PSM's order; None: the episode's target order
+
+    def validate(self) -> None:
+        for name, value, allowed in (("pose_source", self.pose_source, POSE_SOURCES),
+                                     ("reward", self.reward, REWARDS), ("found_mode", self.found_mode, FOUND_MODES)):
+            if value not in allowed:
+                raise ValueError(f"unknown {name} {value!r}; choose one of {', '.join(allowed)}")
+        for name in ("width", "height"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 1:
+                raise ValueError(f"{name} must be a positive integer, not {v!r}")
+        if self.max_steps is not None and (isinstance(self.max_steps, bool) or
+                                           not isinstance(self.max_steps, (int, np.integer)) or self.max_steps < 1):
+            raise ValueError(f"max_steps must be a positive integer, not {self.max_steps!r}")
+
+
+@dataclass
+class EpisodeState:
+    episode: Episode
+    sequence: tuple[str, ...]
+    remaining: list[str]
+    found_steps: dict[str, int] = field(default_factory=dict)
+    step: int = 0
+    path_length: float = 0.0
+    collisions: int = 0
+    dtg: dict[str, float] = field(default_factory=dict)
+    reward: float = 0.0
+    stopped: bool = False
+    failed_stop: bool = False
+    displacement: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+
+class MultiONTask(base.Task):
+    """Find one instance of each of k target classes, in any order."""
+
+    def __init__(self, scene: Scene, geo: Geodesics, k: int, episodes: list[Episode], options: TaskOptions,
+                 rng: np.random.Generator, fixed: Episode | None = None):
+        super().__init__(random=None)
+        self.scene, self.geo, self.k, self.options = scene, geo, k, options
+        self._episodes, self._fixed, self._rng = episodes, fixed, rng
+        self.max_steps = options.max_steps or MAX_STEPS.get(k, 1000)
+        self._base: DiffDriveBase | None = None
+        self._renderer: Renderer | None = None
+        self.state: EpisodeState | None = None
+
+    # ---- episode life cycle ------------------------------------------------------------
+    def seed(self, seed: int | None) -> None:
+        self._rng = np.random.default_rng(seed)
+
+    def _setup(self, physics) -> None:
+        if self._base is None:
+            self._base = DiffDriveBase(physics.model.ptr, physics.data.ptr)
+            self._renderer = Renderer(physics.model.ptr, self.options.width, self.options.height)
+
+    def initialize_episode(self, physics) -> None:
+        self._setup(physics)
+        ep = self._fixed or self._episodes[int(self._rng.integers(len(self._episodes)))]
+        sequence = tuple(self.options.sequence or ep.targets)
+        if sorted(sequence) != sorted(ep.targets):
+            raise ValueError(f"sequence {sequence} is not an order of the episode's targets {ep.targets}")
+        self.state = EpisodeState(ep, sequence, list(sequence))
+        self._base.place(*ep.start)
+        self._update_found(stop=False)
+        self.state.dtg = self._dtg(self.state.remaining)
+
+    def _dtg(self, classes) -> dict[str, float]:
+        x, y, _ = self._base.pose()
+        return {c: self.geo.dtg(c, x, y) for c in classes}
+
+    def _candidates(self) -> list[str]:
+        s = self.state
+        return s.remaining[:1] if self.options.reward == "psm" else list(s.remaining)
+
+    def _update_found(self, stop: bool) -> list[str]:
+        """Mark the classes found now (auto mode: any time; stop mode: only on stop)."""
+        s = self.state
+        if self.options.found_mode == "stop" and not stop:
+            return []
+        x, y, _ = self._base.pose()
+        new = [c for c in self._candidates() if self.geo.within_reach(c, x, y)]
+        for c in new:
+            s.found_steps[c] = s.step
+            s.remaining.remove(c)
+        return new
+
+    def before_step(self, action, physics) -> None:
+        if isinstance(action, np.ndarray) and action.shape == () and np.issubdtype(action.dtype, np.integer):
+            action = action.item()  # dm_env agents often hand over 0-d arrays
+        a = check_action(action)
+        s = self.state
+        before = list(s.remaining)
+        result = self._base.execute(a)
+        s.step += 1
+        s.displacement = tuple(float(v) for v in result.displacement)
+        s.path_length += float(np.hypot(result.displacement[0], result.displacement[1]))
+        s.collisions += result.status == "blocked"
+        stop = int(a) == 0
+        new = self._update_found(stop=stop)
+        if stop:
+            s.stopped = self.options.found_mode == "auto" or not new
+            s.failed_stop = self.options.found_mode == "stop" and not new
+        now = self._dtg(before)
+        prev = np.array([s.dtg[c] for c in before])
+        cur = np.array([now[c] for c in before])
+        if not before:
+            s.reward = 0.0
+        elif self.options.reward == "sam":
+            s.reward = rewards.sam_reward(prev, cur, np.array([c in new for c in before]))
+        elif self.options.reward == "msemexp":
+            s.reward = rewards.msemexp_reward(prev, cur)
+        else:
+            s.reward = rewards.psm_reward(prev[0], cur[0], before[0] in new, r_subgoal=rewards.R_SUBGOAL,
+                                          alpha=rewards.ALPHA_PROCESS, cnr=rewards.CNR)
+        s.dtg = {c: now[c] for c in s.remaining}
+
+    def get_reward(self, physics) -> float:
+        return float(self.state.reward)
+
+    def get_termination(self, physics):
+        s = self.state
+        if not s.remaining or s.stopped:
+            return 0.0
+        if s.step >= self.max_steps:
+            return 1.0  # truncated by the step limit
+        return None
+
+    # ---- observations -------------------------------------------------------------------
+    def action_spec(self, physics):
+        return specs.DiscreteArray(4, dtype=np.int64, name="action")
+
+    def observation_spec(self, physics):
+        h, w = self.options.height, self.options.width
+        return {
+            "rgb": specs.Array((h, w, 3), np.uint8, name="rgb"),
+            "depth": specs.Array((h, w), np.float32, name="depth"),
+            "labels": specs.Array((h, w), np.uint8, name="labels"),
+            "pose": specs.Array((3,), np.float32, name="pose"),
+            "targets": specs.Array((catalog.NUM_CLASSES,), np.float32, name="targets"),
+            "found": specs.Array((catalog.NUM_CLASSES,), np.float32, name="found"),
+            "step": specs.Array((), np.int32, name="step"),
+            "displacement": specs.Array((3,), np.float32, name="displacement"),
+        }
+
+    def get_observation(self, physics) -> dict:
+        s = self.state
+        frame = self._renderer.render(physics.data.ptr, CAMERA_NAME, passes=("rgb", "depth", "labels"))
+        pose = self._base.odometry() if self.options.pose_source == "odometry" else self._base.pose()
+        return {
+            "rgb": frame.rgb, "depth": frame.depth, "labels": frame.labels,
+            "pose": np.asarray(pose, dtype=np.float32),
+            "targets": catalog.multi_hot(s.remaining),
+            "found": catalog.multi_hot(list(s.found_steps)),
+            "step": np.asarray(s.step, dtype=np.int32),
+            "displacement": np.asarray(s.displacement, dtype=np.float32),
+        }
+
+    # ---- bookkeeping for metrics -------------------------------------------------------------
+    def episode_stats(self) -> dict:
+        s = self.state
+        order = sorted(s.found_steps, key=lambda c: (s.found_steps[c], s.sequence.index(c)))
+        return {"scene": self.scene.name, "episode_id": s.episode.episode_id, "k": self.k,
+                "targets": list(s.episode.targets), "sequence": list(s.sequence),
+                "found_steps": dict(s.found_steps), "found_order": order, "success": not s.remaining,
+                "timesteps": s.step, "path_length": s.path_length, "g": s.episode.g,
+                "collisions": s.collisions, "stopped": s.stopped, "pose": self._base.pose().tolist()}
+
+    def close(self) -> None:
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+
+
+class MultiONEnvironment(control.Environment):
+    """control.Environment with the task's bookkeeping and a seedable episode draw."""
+
+    @property
+    def multion(self) -> MultiONTask:
+        return self.task
+
+    def episode_stats(self) -> dict:
+        return self.task.episode_stats()
+
+    def close(self) -> None:
+        self.task.close()
+        super().close()
+
+
+def load(scene: str, k: int = 2, split: str = "test", episode: int | Episode | None = None,
+         seed: int | None = None, **options) -> MultiONEnvironment:
+    """A MultiON environment for one scene (suite.load style).
+
+    episode: None draws an episode of the scene at every reset (from `seed`); an int picks
+    the scene's i-th k-ON episode of the split; an `Episode` runs that episode.
+    options: see `TaskOptions` (width, height, pose_source, max_steps, reward, found_mode, sequence).
+    """
+    if split not in SPLITS:
+        raise ValueError(f"unknown split {split!r}; splits are {', '.join(SPLITS)}")
+    if isinstance(k, bool) or not isinstance(k, (int, np.integer)) or k < 1:
+        raise ValueError(f"k must be a positive integer, not {k!r}")
+    unknown = sorted(set(options) - set(TaskOptions.__dataclass_fields__))
+    if unknown:
+        raise TypeError(f"unknown option(s) {', '.join(unknown)}; options are "
+                        f"{', '.join(TaskOptions.__dataclass_fields__)}")
+    if options.get("sequence") is not None:
+        options["sequence"] = tuple(catalog.class_by_name(c).name for c in options["sequence"])
+    opts = TaskOptions(**options)
+    opts.validate()
+    sc = load_scene(scene, split)
+    geo = scene_geodesics(sc)
+    present = present_goal_classes(geo)
+    if k > len(present):
+        raise ValueError(f"k={k} but scene {sc.name} holds only {len(present)} goal classes: {', '.join(present)}")
+    fixed = episode if isinstance(episode, Episode) else None
+    episodes: list[Episode] = []
+    if fixed is None:
+        episodes = split_episodes(split, k, [sc.name])
+        if episode is not None:
+            if isinstance(episode, bool) or not isinstance(episode, (int, np.integer)):
+                raise ValueError(f"episode must be an index, an Episode or None, not {episode!r}")
+            if not 0 <= episode < len(episodes):
+                raise EpisodeError(f"scene {sc.name} has {len(episodes)} {k}-ON {split} episodes; "
+                                   f"episode {episode} does not exist")
+            fixed = episodes[int(episode)]
+    elif fixed.k != k or fixed.scene != sc.name:
+        raise ValueError(f"episode is a {fixed.k}-ON episode of {fixed.scene}, not a {k}-ON episode of {sc.name}")
+    for c in fixed.targets if fixed else ():
+        catalog.class_by_name(c)
+        if c not in present:
+            raise ValueError(f"target {c!r} has no instance in scene {sc.name}")
+    physics = dm_mujoco.Physics.from_model(dm_mujoco.wrapper.MjModel(load_scene_with_robot(sc.xml_path)))
+    task = MultiONTask(sc, geo, k, episodes, opts, np.random.default_rng(seed), fixed)
+    return MultiONEnvironment(physics, task, n_sub_steps=0, legacy_step=False)
