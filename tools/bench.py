@@ -415,8 +415,15 @@ def bench_robot(scene: str | None, quick: bool = False) -> dict:
     return {f"robot_{k}": v for k, v in bench_actions(path, start=start, repeats=5 if quick else 20).items()}
 
 
+def bench_mapping(scene: str | None, quick: bool = False) -> dict:
+    """One 160x120 frame into the 480x480 semantic map (real frames of a shipped apartment)."""
+    from mjmultion.mapping.bench import bench_mapper
+
+    return bench_mapper(quick)
+
+
 # Each group: f(scene: str | None, quick: bool) -> flat dict.
-GROUPS = (bench_scenes, bench_render, bench_robot, bench_env)
+GROUPS = (bench_scenes, bench_render, bench_robot, bench_env, bench_mapping)
 
 
 def main(argv: list[str] | None = None) -> dict:
