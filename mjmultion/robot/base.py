@@ -291,7 +291,7 @@ class DiffDriveBase:
             if not (zmin >= CHASSIS_TOP - 1e-6 and zmin < BODY_TOP):
                 continue
             upright = abs(rot[2, 2]) > 1 - 1e-6
-            if upright and m.geom_type[gid] in (gt.mjGEOM_CYLINDER, gt.mjGEOM_CAPSULE, gt.mjGEOM_SPHERE):
+            if upright and int(m.geom_type[gid]) in (gt.mjGEOM_CYLINDER, gt.mjGEOM_CAPSULE, gt.mjGEOM_SPHERE):
                 c = d.geom_xpos[gid]  # a disk
                 out.append((c[0], c[1], 1.0, 0.0, 0.0, 0.0, m.geom_size[gid, 0]))
             elif upright:  # an oriented rectangle

@@ -50,7 +50,7 @@ def obstacle_mask(model: mujoco.MjModel, data: mujoco.MjData, grid: GridSpec,
     for i in range(model.ngeom):
         if model.geom_contype[i] == 0 and model.geom_conaffinity[i] == 0:
             continue
-        gtype, size = model.geom_type[i], model.geom_size[i]
+        gtype, size = int(model.geom_type[i]), model.geom_size[i]  # int: numpy ints are never "in" enum tuples
         pos, rot = data.geom_xpos[i], data.geom_xmat[i].reshape(3, 3)
         if gtype == mujoco.mjtGeom.mjGEOM_BOX:
             half = np.abs(rot) @ size

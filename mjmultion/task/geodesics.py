@@ -23,7 +23,7 @@ from mjmultion.geometry import GridSpec
 from mjmultion.scene import navgrid
 from mjmultion.scene.scene import Scene
 
-CACHE_VERSION = 1
+CACHE_VERSION = 2  # 2: round collision geoms count as obstacles
 DEFAULT_CACHE = Path(__file__).resolve().parents[2] / ".cache"
 
 
