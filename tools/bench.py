@@ -422,8 +422,40 @@ def bench_mapping(scene: str | None, quick: bool = False) -> dict:
     return bench_mapper(quick)
 
 
+def bench_planning(scene: str | None, quick: bool = False) -> dict:
+    """One FMM local-policy step on a 480x480 map (median over episodes driven in the environment)."""
+    from mjmultion.planning.bench import bench_planner
+
+    return bench_planner(quick)
+
+
+def bench_agent(scene: str | None, quick: bool = False) -> dict:
+    """One step of the modular navigator (environment + mapper + planner) in one process."""
+    from mjmultion.agents import make_agent
+    from mjmultion.evaluation.runner import episode_info
+
+    path = resolve_scene(scene)
+    if path is None:
+        return {}
+    times, steps = [], 0
+    for episode in range(1 if quick else 3):
+        env = mjmultion.load(Path(path).stem, k=3, episode=episode, max_steps=150 if quick else 400)
+        agent = make_agent("frontier", seed=episode)
+        ts = env.reset()
+        agent.reset(episode_info(env), ts)
+        while not ts.last():
+            t = time.perf_counter()
+            ts = env.step(agent.act(ts))
+            times.append(time.perf_counter() - t)
+        steps += env.episode_stats()["timesteps"]
+        env.close()
+    ms = _median_ms(times)
+    return {"agent_step_ms": ms, "agent_steps_per_s": round(1e3 / ms, 1), "agent_step_mean_ms": round(
+        1e3 * statistics.fmean(times), 3), "agent_steps_timed": steps}
+
+
 # Each group: f(scene: str | None, quick: bool) -> flat dict.
-GROUPS = (bench_scenes, bench_render, bench_robot, bench_env, bench_mapping)
+GROUPS = (bench_scenes, bench_render, bench_robot, bench_env, bench_mapping, bench_planning, bench_agent)
 
 
 def main(argv: list[str] | None = None) -> dict:

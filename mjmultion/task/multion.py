@@ -25,6 +25,7 @@ A found step is the number of actions taken when the class was found (0 = at the
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -103,6 +104,18 @@ class MultiONTask(base.Task):
     # ---- episode life cycle ------------------------------------------------------------
     def seed(self, seed: int | None) -> None:
         self._rng = np.random.default_rng(seed)
+
+    def set_episode(self, episode: Episode | None, sequence=None) -> None:
+        """Run this episode (None: draw again) with this PSM sequence from the next reset on.
+
+        Lets one compiled environment serve many episodes of its scene (the evaluation tool does).
+        """
+        if episode is not None and (episode.scene != self.scene.name or episode.k != self.k):
+            raise ValueError(f"episode is a {episode.k}-ON episode of {episode.scene}, "
+                             f"not a {self.k}-ON episode of {self.scene.name}")
+        seq = tuple(catalog.class_by_name(c).name for c in sequence) if sequence else None
+        self._fixed = episode
+        self.options = dataclasses.replace(self.options, sequence=seq)
 
     def _setup(self, physics) -> None:
         if self._base is None:

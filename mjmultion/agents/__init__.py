@@ -1,0 +1,41 @@
+"""Agents: the modular navigator (map + long-term-goal source + FMM local policy) and baselines.
+
+`make_agent(name, seed)` builds one by name; `AGENTS` lists the names. `env_options(name)`
+says how the environment must be loaded for that agent (PSM runs pre-sequenced episodes).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from mjmultion.agents.baselines import FrontierSource, OracleSource, RandomAgent
+from mjmultion.agents.modular import ModularNavigator
+from mjmultion.planning import PlannerConfig
+
+AGENTS = ("random", "frontier", "oracle")
+
+
+def env_options(name: str) -> dict:
+    """Options for `mjmultion.load` that an agent needs (e.g. PSM's pre-sequenced reward)."""
+    _check(name)
+    return {"reward": "psm"} if name == "psm" else {}
+
+
+def _check(name: str) -> None:
+    if name not in AGENTS:
+        raise ValueError(f"unknown agent {name!r}; agents are {', '.join(AGENTS)}")
+
+
+def make_agent(name: str, seed: int | None = 0, **kwargs):
+    """An agent by name, with its own np.random.Generator made from `seed`."""
+    _check(name)
+    rng = np.random.default_rng(seed)
+    if name == "random":
+        return RandomAgent(rng)
+    if name == "frontier":
+        return ModularNavigator(FrontierSource(rng), **kwargs)
+    if name == "oracle":
+        # its goals are the success regions themselves: no SemExp dilation, drive in until found
+        kwargs.setdefault("planner_config", PlannerConfig(goal_dilation=0, stop_cells=0))
+        return ModularNavigator(OracleSource(), confirm=False, **kwargs)
+    raise AssertionError(name)  # pragma: no cover - every name in AGENTS is built above

@@ -1,0 +1,136 @@
+"""Non-learned agents and goal sources: random (the paper's baseline), frontier, oracle."""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+from mjmultion.agents.base import EpisodeInfo, GoalRequest
+from mjmultion.geometry import GridSpec
+from mjmultion.scene.scene import load_scene
+from mjmultion.task.geodesics import Geodesics, scene_geodesics
+from mjmultion.task.shortest import GridGraph
+
+
+class RandomAgent:
+    """The paper's Random baseline: a uniformly random action every step, no map.
+
+    It draws among move_forward, turn_left and turn_right: with the paper's found rule a
+    stop ends the episode at once, which would leave the baseline nothing to measure.
+    """
+
+    name = "random"
+
+    def __init__(self, rng: np.random.Generator):
+        self._rng = rng
+
+    def reset(self, info: EpisodeInfo, timestep) -> None:
+        pass
+
+    def act(self, timestep) -> int:
+        return int(self._rng.integers(1, 4))
+
+
+def _disk(radius: int) -> np.ndarray:
+    return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * radius + 1, 2 * radius + 1))
+
+
+class FrontierSource:
+    """Classical nearest-frontier exploration (Yamauchi 1997): the goal is the nearest frontier.
+
+    A frontier cell is explored, free (away from mapped obstacles) and next to unexplored space;
+    frontiers closer than MIN_DISTANCE are skipped so that the robot keeps moving.
+    """
+
+    name = "frontier"
+    MIN_CELLS = 4  # a frontier blob smaller than this is noise
+    MIN_DISTANCE = 1.0  # m
+
+    def __init__(self, rng: np.random.Generator):
+        self._rng = rng
+
+    def reset(self, info: EpisodeInfo) -> None:
+        pass
+
+    def choose(self, request: GoalRequest) -> np.ndarray:
+        m = request.semantic_map
+        explored, obstacles = m.explored(), m.obstacles()
+        free = explored & ~cv2.dilate(obstacles.astype(np.uint8), _disk(2)).astype(bool)
+        unknown = cv2.dilate((~explored).astype(np.uint8), _disk(1)).astype(bool)
+        frontier = free & unknown
+        row, col = (int(v) for v in m.grid.to_cell(request.pose[0], request.pose[1]))
+        n, comp, stats, _ = cv2.connectedComponentsWithStats(frontier.astype(np.uint8), connectivity=8)
+        best = None
+        for k in range(1, n):
+            if stats[k, cv2.CC_STAT_AREA] < self.MIN_CELLS:
+                continue
+            cells = np.argwhere(comp == k)
+            d = float(np.sqrt(((cells - (row, col)) ** 2).sum(axis=1)).min()) * m.grid.res
+            if d >= self.MIN_DISTANCE and (best is None or d < best[0]):
+                best = (d, k)
+        if best is not None:
+            return comp == best[1]
+        # nothing left to explore (or all too close): a random explored free cell far away
+        cells = np.argwhere(free) if free.any() else np.argwhere(np.ones_like(free))
+        far = cells[((cells - (row, col)) ** 2).sum(axis=1) * m.grid.res ** 2 >= self.MIN_DISTANCE ** 2]
+        pick = far if len(far) else cells
+        goal = np.zeros_like(free)
+        goal[tuple(pick[int(self._rng.integers(len(pick)))])] = True
+        return goal
+
+
+class GroundTruth:
+    """Ground truth of the scene resampled onto the navigator's map grid (for the oracle)."""
+
+    def __init__(self, geo: Geodesics, grid: GridSpec):
+        rows, cols = np.meshgrid(np.arange(grid.rows), np.arange(grid.cols), indexing="ij")
+        x, y = grid.to_world(rows, cols)
+        r, c = geo.grid.to_cell(x, y)
+        self.valid = geo.grid.contains(r, c)
+        self._r, self._c = np.clip(r, 0, geo.grid.rows - 1), np.clip(c, 0, geo.grid.cols - 1)
+
+    def on_map(self, mask: np.ndarray) -> np.ndarray:
+        return mask[self._r, self._c] & self.valid
+
+
+class OracleSource:
+    """An upper bound: the ground-truth map and the optimal chain of g.
+
+    It follows the episode's optimal class order (`Episode.g_order`) and, at each stage, heads
+    for the cell of the current class's success region that minimises the distance from the
+    robot plus the exact cost-to-go through the remaining classes (backward fields of the same
+    multi-source Dijkstra that computes g). It checks the whole chain (geodesics, episodes,
+    planner, controller): its G-SPL should come out close to 1 minus what the local policy and
+    the discrete actions lose.
+    """
+
+    name = "oracle"
+    GOAL_RADIUS = 2  # cells around the chosen cell (the map grid and the scene grid need not align)
+
+    def reset(self, info: EpisodeInfo) -> None:
+        self.info = info
+        self.geo = scene_geodesics(load_scene(info.scene))
+        self.graph = GridGraph(self.geo.navigable, self.geo.grid.res)
+        self.order = [c for c in (info.g_order or info.targets)]
+        regions = [self.geo.class_region(c) for c in self.order]
+        # cost_to_go[j](x): shortest length from x through the classes after j, in order
+        cost = [None] * len(self.order)
+        cost[-1] = np.zeros(self.geo.grid.shape)
+        for j in range(len(self.order) - 2, -1, -1):
+            cost[j] = self.graph.distance_field(regions[j + 1], initial=cost[j + 1])
+        self.regions, self.cost_to_go, self.truth = regions, cost, None
+
+    def choose(self, request: GoalRequest) -> np.ndarray:
+        grid = request.semantic_map.grid
+        if self.truth is None:
+            self.truth = GroundTruth(self.geo, grid)
+        j = next(i for i, c in enumerate(self.order) if c in request.remaining)
+        here = self.graph.distance_field(self.geo.cell(request.pose[0], request.pose[1]))
+        total = np.where(self.regions[j], here + self.cost_to_go[j], np.inf)
+        row, col = np.unravel_index(int(np.argmin(total)), total.shape)
+        goal = np.zeros(self.geo.grid.shape, dtype=np.uint8)
+        cv2.circle(goal, (int(col), int(row)), self.GOAL_RADIUS, 1, -1)
+        return self.truth.on_map(goal.astype(bool) & self.regions[j])
+
+    def obstacles(self) -> np.ndarray:
+        return self.truth.on_map(self.geo.obstacles)

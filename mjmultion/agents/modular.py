@@ -1,0 +1,119 @@
+"""The modular navigator: semantic map + long-term-goal source + FMM local policy (the paper's Fig. 2).
+
+Every step the frame goes into the map. Every LTG_INTERVAL (25) steps the goal source
+picks a long-term goal; as soon as an instance of a remaining target class is on the
+map, the navigator heads to the nearest such instance instead (the paper's "confirm"
+behaviour; for a pre-sequenced PSM episode only the current class of the sequence
+counts). A confirm goal that was reached without the class being found (a mislabelled
+or unreachable blob) is suppressed for the rest of the episode. The local policy turns
+the goal into an action.
+"""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+from mjmultion import catalog
+from mjmultion.agents.base import LTG_INTERVAL, EpisodeInfo, GoalRequest, GoalSource
+from mjmultion.mapping import MapConfig, SemanticMap
+from mjmultion.planning import FMMPlanner, PlannerConfig
+
+SUPPRESS_RADIUS = 10  # cells grown around a confirm goal that turned out wrong
+
+
+def remaining_classes(timestep, info: EpisodeInfo) -> list[str]:
+    """Targets not yet found, from the `targets` observation; for PSM only the current class."""
+    left = [catalog.class_name(i + 1) for i in np.flatnonzero(timestep.observation["targets"] > 0.5)]
+    if info.sequence:
+        current = [c for c in info.sequence if c in left]
+        return current[:1]
+    return [c for c in info.targets if c in left]
+
+
+class ModularNavigator:
+    def __init__(self, source: GoalSource, name: str | None = None, map_config: MapConfig | None = None,
+                 planner_config: PlannerConfig | None = None, ltg_interval: int = LTG_INTERVAL,
+                 confirm: bool = True):
+        self.source, self.name = source, name or source.name
+        self.semantic_map = SemanticMap(map_config or MapConfig())
+        self.planner = FMMPlanner(planner_config or PlannerConfig())
+        self.ltg_interval, self.confirm = ltg_interval, confirm
+        self.goal_mask: np.ndarray | None = None  # the current goal on the map (for pictures)
+        self.goal_kind = ""
+
+    # ---- episode ----------------------------------------------------------------------------
+    def reset(self, info: EpisodeInfo, timestep) -> None:
+        obs = timestep.observation
+        self.info = info
+        self.semantic_map.reset(obs["pose"])
+        self.planner.reset(self.semantic_map.grid)
+        self.source.reset(info)
+        self._suppressed = np.zeros(self.semantic_map.grid.shape, dtype=bool)
+        self.goal_mask, self.goal_kind, self._goal_step, self._confirm_class = None, "", 0, None
+        self._step, self._reward, self._last_action = 0, 0.0, None
+        self.semantic_map.update(obs["rgb"], obs["depth"], obs["labels"], obs["pose"])
+        self._first = True  # act() is first called on the reset timestep, already mapped
+
+    def _request(self, timestep, remaining, done: bool = False) -> GoalRequest:
+        found = tuple(catalog.class_name(i + 1) for i in np.flatnonzero(timestep.observation["found"] > 0.5))
+        req = GoalRequest(self.semantic_map, np.asarray(timestep.observation["pose"], dtype=np.float64),
+                          tuple(remaining), found, self._step, self._reward, done)
+        self._reward = 0.0
+        return req
+
+    def _confirm_goal(self, remaining, pose) -> tuple[np.ndarray, str] | None:
+        """The mapped instance (connected blob) of a remaining class nearest to the robot."""
+        best = None
+        row, col = (int(v) for v in self.semantic_map.grid.to_cell(pose[0], pose[1]))
+        for cls in remaining:
+            mask = self.semantic_map.category(catalog.class_id(cls)) & ~self._suppressed
+            if not mask.any():
+                continue
+            n, comp = cv2.connectedComponents(mask.astype(np.uint8), connectivity=8)
+            cells = np.argwhere(comp > 0)
+            d = (cells[:, 0] - row) ** 2 + (cells[:, 1] - col) ** 2
+            k = int(np.argmin(d))
+            if best is None or d[k] < best[0]:
+                best = (d[k], comp == comp[tuple(cells[k])], cls)
+        return None if best is None else (best[1], best[2])
+
+    def act(self, timestep) -> int:
+        obs = timestep.observation
+        pose = obs["pose"]
+        if self._first:
+            self._first = False
+        else:
+            self._reward += float(timestep.reward or 0.0)
+            self.semantic_map.update(obs["rgb"], obs["depth"], obs["labels"], pose)
+        remaining = remaining_classes(timestep, self.info)
+        if self.goal_kind == "confirm" and self._confirm_class not in remaining:
+            self.goal_mask, self.goal_kind = None, ""  # that class was found
+        confirm = self._confirm_goal(remaining, pose) if self.confirm else None
+        if confirm is not None:
+            self.goal_mask, self._confirm_class = confirm
+            self.goal_kind = "confirm"
+        elif self.goal_kind != "ltg" or self._step - self._goal_step >= self.ltg_interval:
+            self.goal_mask = self.source.choose(self._request(timestep, remaining))
+            self.goal_kind, self._goal_step = "ltg", self._step
+        stop = self.info.found_mode == "stop" and self.goal_kind == "confirm"
+        known = getattr(self.source, "obstacles", None)  # a source with its own (ground-truth) map
+        result = self.planner.act(known() if known else self.semantic_map.obstacles(), pose, self.goal_mask,
+                                  explored=None if known else self.semantic_map.explored(),
+                                  last_action=self._last_action, last_displacement=obs["displacement"],
+                                  stop_at_goal=stop)
+        if result.reached and not stop:
+            if self.goal_kind == "confirm":  # reached it and the class is still not found: not it
+                grown = cv2.dilate(self.goal_mask.astype(np.uint8), np.ones((2 * SUPPRESS_RADIUS + 1,) * 2, np.uint8))
+                self._suppressed |= grown.astype(bool)
+            self.goal_kind = ""  # a new goal next step
+        self._last_action = result.action
+        self._step += 1
+        return int(result.action)
+
+    def finish(self, timestep) -> None:
+        """Hand the goal source the reward of the last stretch (learners store it)."""
+        self._reward += float(timestep.reward or 0.0)
+        finish = getattr(self.source, "finish", None)
+        if finish is not None:
+            finish(self._request(timestep, remaining_classes(timestep, self.info), done=True))

@@ -1,0 +1,1 @@
+"""Evaluation: running agents over episodes, metrics tables, rollouts with videos and plots."""

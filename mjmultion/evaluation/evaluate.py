@@ -1,0 +1,591 @@
+"""Evaluate agents over a split's episodes, resumably, in parallel, deterministically.
+
+`evaluate(out, agents, ks, ...)` runs every (agent, k, scene, episode) that ``out/episodes.csv``
+does not hold yet and appends each finished episode at once (flush + fsync), so an interrupted
+evaluation loses nothing and a rerun with the same directory only runs what is missing. Then it
+writes ``summary.json`` and ``tables.md`` (`mjmultion.evaluation.tables`) from the whole CSV.
+
+- ``config.json`` holds the settings that define the evaluation (format version, split, seed,
+  max_steps, frame size); a directory holding a different evaluation is refused
+  (`EvaluationError`); adding agents, k values, scenes or episodes to it is fine.
+- A crash inside an episode is recorded in that episode's row (``error``: the exception's one-line
+  summary; it scores as a failure) and the evaluation goes on.
+- ``workers > 1`` runs that many "spawn" worker processes; each builds its own environments (and
+  GL contexts) and agents, one environment per (scene, k, agent options), reused across episodes.
+  The parent writes the CSV as results arrive.
+- Each episode's agent seed is `episode_seed(seed, agent, k, scene, episode)`, so results do not
+  depend on the number of workers or the order of work.
+- ``pair=(A, B)`` (the paper's Table I): B runs pre-sequenced (``reward="psm"``) with the order in
+  which A found the classes in the same episode, the classes A did not find appended in the
+  episode's target order; its rows are named ``B@A``.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import hashlib
+import json
+import multiprocessing
+import os
+import sys
+import time
+from collections import OrderedDict
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass
+from pathlib import Path
+
+from mjmultion import catalog
+from mjmultion.scene.scene import SPLITS, SceneError, list_scenes, load_scene
+from mjmultion.task.episodes import Episode, EpisodeError, present_goal_classes, split_episodes
+from mjmultion.task.metrics import EpisodeResult
+
+FORMAT_VERSION = 1
+CSV_NAME, CONFIG_NAME, SUMMARY_NAME, TABLES_NAME = "episodes.csv", "config.json", "summary.json", "tables.md"
+COLUMNS = ("agent", "k", "scene", "episode", "episode_id", "agent_seed", "success", "found", "sub_success",
+           "timesteps", "path_length", "g", "g_spl", "spl", "found_order", "found_steps", "sequence", "targets",
+           "d_ordered", "error", "extra")
+KEY_COLUMNS = ("agent", "k", "scene", "episode")
+PAIR_SEP = "@"
+MAX_CACHED_ENVS = 6  # per process; each holds a compiled scene and a GL context
+
+
+class EvaluationError(ValueError):
+    """Bad evaluation input (agents, scenes, k, pair) or an output directory of another evaluation."""
+
+
+USER_ERRORS = (EvaluationError, SceneError, EpisodeError, catalog.UnknownClassError)
+
+
+# ---- settings, seeds, agents ----------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Settings:
+    """What defines an evaluation (stored in config.json; a directory holds one evaluation)."""
+
+    split: str = "test"
+    seed: int = 0
+    max_steps: int | None = None  # None: the paper's limits (600 / 1000 / 800 for k = 2 / 3 / 4)
+    width: int = 160
+    height: int = 120
+
+    def to_config(self) -> dict:
+        return {"format_version": FORMAT_VERSION, **dataclasses.asdict(self)}
+
+    def env_kwargs(self) -> dict:
+        kw = {"width": self.width, "height": self.height}
+        if self.max_steps is not None:
+            kw["max_steps"] = self.max_steps
+        return kw
+
+
+def episode_seed(seed: int, agent: str, k: int, scene: str, episode: int) -> int:
+    """The agent seed of one episode: a stable hash of (seed, agent, k, scene, episode)."""
+    key = f"{int(seed)}|{agent}|{int(k)}|{scene}|{int(episode)}".encode()
+    return int.from_bytes(hashlib.sha256(key).digest()[:4], "little") & 0x7FFFFFFF
+
+
+def pair_name(a: str, b: str) -> str:
+    return f"{b}{PAIR_SEP}{a}"
+
+
+def known_agents(factories: Mapping | None = None) -> tuple[str, ...]:
+    from mjmultion.agents import AGENTS
+
+    return tuple(AGENTS) + tuple(n for n in (factories or {}) if n not in AGENTS)
+
+
+def agent_env_options(name: str, factories: Mapping | None = None) -> dict:
+    """The environment options an agent needs (`agents.env_options`, or a factory's ``env_options``)."""
+    if factories and name in factories:
+        return dict(getattr(factories[name], "env_options", {}) or {})
+    from mjmultion.agents import env_options
+
+    return dict(env_options(name))
+
+
+def build_agent(name: str, seed: int, factories: Mapping | None = None):
+    """An agent by name: a test/extension factory ``factories[name](seed)`` or `agents.make_agent`."""
+    if factories and name in factories:
+        return factories[name](seed)
+    from mjmultion.agents import make_agent
+
+    return make_agent(name, seed)
+
+
+def check_agents(names: Iterable[str], factories: Mapping | None = None) -> list[str]:
+    known = known_agents(factories)
+    names = list(names)
+    if not names:
+        raise EvaluationError("no agents given")
+    bad = [n for n in names if n not in known]
+    if bad:
+        raise EvaluationError(f"unknown agent(s) {', '.join(map(repr, bad))}; agents are {', '.join(known)}")
+    return names
+
+
+def parse_pair(text: str | Sequence | None, factories: Mapping | None = None) -> tuple[str, str] | None:
+    """'A:B' -> (A, B): B is run pre-sequenced by the order A found the classes in."""
+    if text is None:
+        return None
+    if isinstance(text, str):
+        parts = text.split(":")
+        if len(parts) != 2 or not all(p.strip() for p in parts):
+            raise EvaluationError(f"invalid pair {text!r}: give it as A:B (e.g. frontier:random), "
+                                  "B is run pre-sequenced by the order A found the classes in")
+        parts = [p.strip() for p in parts]
+    else:
+        parts = list(text)
+        if len(parts) != 2:
+            raise EvaluationError(f"invalid pair {text!r}: need two agent names")
+    check_agents(parts, factories)
+    return parts[0], parts[1]
+
+
+def check_request(split: str, ks: Iterable[int], scenes: Sequence[str] | None) -> tuple[list[int], list[str]]:
+    """Validate the split, the k values and the scenes; returns (ks, scenes)."""
+    if split not in SPLITS:
+        raise EvaluationError(f"unknown split {split!r}; splits are {', '.join(SPLITS)}")
+    available = list_scenes(split)
+    scenes = list(scenes) if scenes else available
+    bad = [s for s in scenes if s not in available]
+    if bad:
+        raise EvaluationError(f"scene(s) {', '.join(bad)} not in the {split} split; its scenes are "
+                              f"{', '.join(available)}")
+    ks = list(ks)
+    if not ks:
+        raise EvaluationError("no k given")
+    from mjmultion.task.geodesics import scene_geodesics
+
+    for k in ks:
+        if isinstance(k, bool) or not isinstance(k, int) or k < 1:
+            raise EvaluationError(f"k must be a positive integer, not {k!r}")
+        for s in scenes:
+            present = present_goal_classes(scene_geodesics(load_scene(s, split)))
+            if k > len(present):
+                raise EvaluationError(f"k={k} but scene {s} holds only {len(present)} goal classes "
+                                      f"({', '.join(present)})")
+            split_episodes(split, k, [s])  # raises EpisodeError when there are none
+    return ks, scenes
+
+
+# ---- rows ------------------------------------------------------------------------------------------------
+def _num(x) -> str:
+    return "" if x is None else repr(float(x))
+
+
+def result_row(result: EpisodeResult, agent: str, episode: int, agent_seed: int) -> dict:
+    """One CSV row (all strings) of an episode result; dict / list fields JSON-encoded."""
+    return {
+        "agent": agent, "k": str(result.k), "scene": result.scene, "episode": str(int(episode)),
+        "episode_id": str(result.episode_id), "agent_seed": str(int(agent_seed)),
+        "success": str(int(bool(result.success))),
+        "found": str(sum(1 for s in result.found_steps.values() if s is not None)),
+        "sub_success": _num(result.sub_success), "timesteps": str(int(result.timesteps)),
+        "path_length": _num(result.path_length), "g": _num(result.g), "g_spl": _num(result.g_spl),
+        "spl": _num(result.spl), "found_order": json.dumps(list(result.found_order)),
+        "found_steps": json.dumps(result.found_steps), "sequence": "" if result.sequence is None else
+        json.dumps(list(result.sequence)), "targets": json.dumps(list(result.targets)),
+        "d_ordered": _num(result.d_ordered), "error": result.error, "extra": json.dumps(result.extra, sort_keys=True),
+    }
+
+
+def row_result(row: Mapping) -> EpisodeResult:
+    """The EpisodeResult of a CSV row (agent = the row's agent name, e.g. 'random@frontier')."""
+
+    def num(key):
+        return None if row[key] == "" else float(row[key])
+
+    return EpisodeResult(
+        agent=row["agent"], k=int(row["k"]), scene=row["scene"], episode_id=row["episode_id"],
+        targets=tuple(json.loads(row["targets"])), found_steps=json.loads(row["found_steps"]),
+        timesteps=int(row["timesteps"]), path_length=num("path_length"), g=num("g"),
+        success=row["success"] == "1", sub_success=num("sub_success"), g_spl=num("g_spl"), spl=num("spl"),
+        found_order=tuple(json.loads(row["found_order"])),
+        sequence=tuple(json.loads(row["sequence"])) if row["sequence"] else None, d_ordered=num("d_ordered"),
+        error=row["error"], extra=json.loads(row["extra"]) if row["extra"] else {})
+
+
+def row_key(row: Mapping) -> tuple:
+    return row["agent"], int(row["k"]), row["scene"], int(row["episode"])
+
+
+def pair_sequence(a_row: Mapping) -> tuple[str, ...]:
+    """The order A found the classes in, then the classes A did not find in the episode's target order."""
+    order = list(json.loads(a_row["found_order"]))
+    return tuple(order + [c for c in json.loads(a_row["targets"]) if c not in order])
+
+
+# ---- the output directory ---------------------------------------------------------------------------------
+class ResultStore:
+    """``episodes.csv`` + ``config.json`` of one evaluation; rows appended durably, one at a time."""
+
+    def __init__(self, out: Path, settings: Settings):
+        self.out, self.settings = Path(out), settings
+        self.csv_path, self.config_path = self.out / CSV_NAME, self.out / CONFIG_NAME
+        self.rows: list[dict] = []
+        self.index: dict = {}
+        self._file = None
+        self._check()
+
+    def _check(self) -> None:
+        if self.out.exists() and not self.out.is_dir():
+            raise EvaluationError(f"output {self.out} exists and is not a directory")
+        want = self.settings.to_config()
+        if self.config_path.exists():
+            try:
+                have = json.loads(self.config_path.read_text())
+            except (OSError, json.JSONDecodeError, UnicodeDecodeError) as err:
+                raise EvaluationError(f"{self.config_path} is unreadable ({err}); "
+                                      "use another output directory") from err
+            if not isinstance(have, dict):
+                raise EvaluationError(f"{self.config_path} is not an evaluation config; use another output directory")
+            diff = [f"{k}: {have.get(k)!r} there, {v!r} here" for k, v in want.items() if have.get(k) != v]
+            if diff:
+                raise EvaluationError(f"{self.out} holds a different evaluation ({'; '.join(diff)}); "
+                                      "use another output directory (or the same settings)")
+        elif self.csv_path.exists() and self.csv_path.stat().st_size > 0:
+            raise EvaluationError(f"{self.csv_path} exists but {self.config_path} does not: it is not this "
+                                  "evaluation's; use another output directory")
+        if self.csv_path.exists():
+            self.rows = self._read()
+            self.index = {row_key(r): r for r in self.rows}
+
+    def _read(self) -> list[dict]:
+        raw = self.csv_path.read_bytes()
+        if raw and not raw.endswith(b"\n"):  # an interrupted write: drop the partial last line
+            raw = raw[:raw.rfind(b"\n") + 1]
+            with open(self.csv_path, "r+b") as f:
+                f.truncate(len(raw))
+        text = raw.decode("utf-8", errors="replace")
+        if not text.strip():
+            return []
+        reader = csv.DictReader(text.splitlines())
+        if tuple(reader.fieldnames or ()) != COLUMNS:
+            raise EvaluationError(f"{self.csv_path} has columns {reader.fieldnames}, not this tool's "
+                                  f"({', '.join(COLUMNS)}); use another output directory")
+        rows, seen = [], set()
+        for row in reader:
+            if None in row or any(v is None for v in row.values()):
+                continue  # a damaged line: its episode is simply run again
+            try:
+                key = row_key(row)
+            except (ValueError, KeyError):
+                continue
+            if key not in seen:
+                seen.add(key)
+                rows.append(dict(row))
+        return rows
+
+    def open(self) -> None:
+        self.out.mkdir(parents=True, exist_ok=True)
+        config = self.settings.to_config()
+        if self.config_path.exists():
+            config = {**json.loads(self.config_path.read_text()), **config}
+        tmp = self.config_path.with_suffix(".json.tmp")
+        tmp.write_text(json.dumps(config, indent=2) + "\n")
+        os.replace(tmp, self.config_path)
+        new = not self.csv_path.exists() or self.csv_path.stat().st_size == 0
+        self._file = open(self.csv_path, "a", newline="", encoding="utf-8")
+        self._writer = csv.DictWriter(self._file, fieldnames=COLUMNS, lineterminator="\n")
+        if new:
+            self._writer.writeheader()
+            self._sync()
+
+    def _sync(self) -> None:
+        self._file.flush()
+        os.fsync(self._file.fileno())
+
+    def keys(self) -> set:
+        return set(self.index)
+
+    def get(self, key) -> dict | None:
+        return self.index.get(key)
+
+    def append(self, row: dict) -> None:
+        self._writer.writerow(row)
+        self._sync()
+        self.rows.append(dict(row))
+        self.index[row_key(row)] = self.rows[-1]
+
+    def close(self) -> None:
+        if self._file is not None:
+            self._file.close()
+            self._file = None
+
+
+def read_rows(out: Path) -> list[dict]:
+    """The rows of an evaluation directory's CSV (as strings)."""
+    path = Path(out) / CSV_NAME
+    with open(path, newline="", encoding="utf-8") as f:
+        return [dict(r) for r in csv.DictReader(f)]
+
+
+# ---- jobs and the worker side -------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Job:
+    agent: str  # the row's agent name ('B@A' for paired runs)
+    base: str  # the agent built (B for 'B@A')
+    k: int
+    scene: str
+    episode: int  # index among the scene's k-ON episodes of the split
+    sequence: tuple[str, ...] | None = None  # pre-sequenced order (paired runs)
+
+    @property
+    def key(self) -> tuple:
+        return self.agent, self.k, self.scene, self.episode
+
+
+def one_line(err: BaseException) -> str:
+    lines = str(err).strip().splitlines()
+    return f"{type(err).__name__}: {lines[0] if lines else ''}".rstrip(": ")
+
+
+class Worker:
+    """Runs jobs: one environment per (scene, k, agent options), reused across episodes."""
+
+    def __init__(self, settings: Settings, factories: Mapping | None = None):
+        self.settings, self.factories = settings, dict(factories or {})
+        self.envs: OrderedDict = OrderedDict()
+        self.episodes: dict = {}
+
+    def _episodes(self, scene: str, k: int) -> list[Episode]:
+        key = (scene, k)
+        if key not in self.episodes:
+            self.episodes[key] = split_episodes(self.settings.split, k, [scene])
+        return self.episodes[key]
+
+    def _env(self, scene: str, k: int, options: dict):
+        import mjmultion
+
+        options = {key: v for key, v in options.items() if key != "sequence"}
+        key = (scene, k, tuple(sorted(options.items())))
+        if key in self.envs:
+            self.envs.move_to_end(key)
+            return key, self.envs[key]
+        env = mjmultion.load(scene, k=k, split=self.settings.split, episode=None, seed=self.settings.seed,
+                             **self.settings.env_kwargs(), **options)
+        self.envs[key] = env
+        while len(self.envs) > MAX_CACHED_ENVS:
+            _, old = self.envs.popitem(last=False)
+            old.close()
+        return key, env
+
+    def _drop(self, key) -> None:
+        env = self.envs.pop(key, None)
+        if env is not None:
+            try:
+                env.close()
+            except Exception:  # noqa: BLE001 - a broken environment is discarded either way
+                pass
+
+    def run(self, job: Job) -> dict:
+        from mjmultion.evaluation.runner import run_episode
+
+        seed = episode_seed(self.settings.seed, job.agent, job.k, job.scene, job.episode)
+        ep = self._episodes(job.scene, job.k)[job.episode]
+        options = agent_env_options(job.base, self.factories)
+        if job.sequence is not None:
+            options["reward"] = "psm"
+        env_key, env = None, None
+        try:
+            env_key, env = self._env(job.scene, job.k, options)
+            env.task.set_episode(ep, job.sequence)
+            agent = build_agent(job.base, seed, self.factories)
+            result, _ = run_episode(env, agent)
+            result.agent = job.agent
+        except Exception as err:  # noqa: BLE001 - recorded in the episode's row, the evaluation goes on
+            result = self._failure(job, ep, env, one_line(err))
+            if env_key is not None:
+                self._drop(env_key)  # the next episode gets a fresh environment, as it would elsewhere
+        return result_row(result, job.agent, job.episode, seed)
+
+    @staticmethod
+    def _failure(job: Job, ep: Episode, env, error: str) -> EpisodeResult:
+        state = getattr(getattr(env, "task", None), "state", None)
+        found, steps, length = {}, 0, 0.0
+        if state is not None and state.episode == ep:
+            found, steps, length = dict(state.found_steps), state.step, state.path_length
+        return EpisodeResult.make(job.agent, job.k, job.scene, ep.episode_id, ep.targets, found, steps, length,
+                                  ep.g, sequence=job.sequence, error=error or "error")
+
+    def close(self) -> None:
+        for key in list(self.envs):
+            self._drop(key)
+
+
+_WORKER: Worker | None = None
+
+
+def _init_worker(settings: Settings, factories: Mapping | None) -> None:
+    global _WORKER
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+    _WORKER = Worker(settings, factories)
+
+
+def _run_in_worker(job: Job) -> dict:
+    return _WORKER.run(job)
+
+
+# ---- the evaluation ---------------------------------------------------------------------------------
+def plan_jobs(agents: Sequence[str], ks: Sequence[int], scenes: Sequence[str], split: str,
+              episodes_per_scene: int | None) -> list[Job]:
+    jobs = []
+    for k in ks:
+        for scene in scenes:
+            n = len(split_episodes(split, k, [scene]))
+            n = n if episodes_per_scene is None else min(n, episodes_per_scene)
+            for agent in agents:
+                jobs.extend(Job(agent, agent, k, scene, i) for i in range(n))
+    return jobs
+
+
+def evaluate(out: Path | str, agents: Sequence[str] = (), ks: Sequence[int] = (2,), split: str = "test",
+             scenes: Sequence[str] | None = None, episodes_per_scene: int | None = None, workers: int = 1,
+             seed: int = 0, pair: str | Sequence[str] | None = None, max_steps: int | None = None,
+             size: tuple[int, int] = (160, 120), agent_factories: Mapping[str, Callable] | None = None,
+             progress: bool = True, write_tables: bool = True) -> dict:
+    """Run what ``out`` lacks, then write summary.json and tables.md; returns the summary.
+
+    agent_factories: extra agents by name, ``factory(seed) -> agent`` (tests, extensions); with
+    workers > 1 they must be picklable (module-level callables).
+    """
+    from mjmultion.evaluation import tables
+
+    factories = dict(agent_factories or {})
+    pair = parse_pair(pair, factories)
+    agents = list(dict.fromkeys(agents))
+    if pair and pair[0] not in agents:
+        agents.append(pair[0])  # A's runs give B its sequences
+    check_agents(agents, factories)
+    if any(PAIR_SEP in a for a in agents):
+        raise EvaluationError(f"agent names may not contain {PAIR_SEP!r}")
+    if episodes_per_scene is not None and (isinstance(episodes_per_scene, bool) or episodes_per_scene < 1):
+        raise EvaluationError(f"episodes per scene must be >= 1, not {episodes_per_scene!r}")
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise EvaluationError(f"workers must be a positive integer, not {workers!r}")
+    if max_steps is not None and (isinstance(max_steps, bool) or not isinstance(max_steps, int) or max_steps < 1):
+        raise EvaluationError(f"max_steps must be a positive integer, not {max_steps!r}")
+    width, height = size
+    if width < 1 or height < 1:
+        raise EvaluationError(f"frame size must be positive, not {width}x{height}")
+    ks, scenes = check_request(split, ks, scenes)
+    settings = Settings(split=split, seed=int(seed), max_steps=max_steps, width=int(width), height=int(height))
+    store = ResultStore(Path(out), settings)
+
+    jobs = plan_jobs(agents, ks, scenes, split, episodes_per_scene)
+    pairs = []  # (A's key, B@A's job without its sequence)
+    if pair:
+        a, b = pair
+        pairs = [(j.key, Job(pair_name(a, b), b, j.k, j.scene, j.episode)) for j in jobs if j.agent == a]
+    done = store.keys()
+    todo = [j for j in jobs if j.key not in done]
+    pending = [(ak, pj) for ak, pj in pairs if pj.key not in done]
+
+    store.open()
+    bar = _progress(len(todo) + len(pending), progress)
+    t0 = time.perf_counter()
+    ran = 0
+
+    def ready_pairs() -> list[Job]:
+        nonlocal pending
+        out_jobs, rest = [], []
+        for ak, pj in pending:
+            a_row = store.get(ak)
+            if a_row is None:
+                rest.append((ak, pj))
+            else:
+                out_jobs.append(dataclasses.replace(pj, sequence=pair_sequence(a_row)))
+        pending = rest
+        return out_jobs
+
+    def record(row: dict) -> None:
+        nonlocal ran
+        store.append(row)
+        ran += 1
+        bar.update(1)
+        bar.set_postfix_str(f"{row['agent']} k={row['k']} {row['scene']}#{row['episode']} "
+                            f"{'ok' if row['success'] == '1' else ('ERR' if row['error'] else 'fail')}")
+
+    try:
+        queue = list(todo) + ready_pairs()
+        if workers == 1:
+            worker = Worker(settings, factories)
+            try:
+                while queue:
+                    record(worker.run(queue.pop(0)))
+                    if not queue:
+                        queue = ready_pairs()
+            finally:
+                worker.close()
+        else:
+            ctx = multiprocessing.get_context("spawn")
+            pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_init_worker,
+                                       initargs=(settings, factories))
+            try:
+                futures: set = set()
+                while queue or futures:
+                    while queue and len(futures) < 2 * workers:  # a short queue: Ctrl-C stops soon
+                        futures.add(pool.submit(_run_in_worker, queue.pop(0)))
+                    finished, futures = wait(futures, return_when=FIRST_COMPLETED)
+                    for f in finished:
+                        try:
+                            row = f.result()
+                        except BrokenProcessPool as err:
+                            raise RuntimeError(f"a worker process died ({err}); the episodes finished so far "
+                                               f"are in {store.csv_path}: rerun the same command to resume") from err
+                        record(row)
+                    queue += ready_pairs()
+            finally:
+                pool.shutdown(wait=True, cancel_futures=True)
+    finally:
+        bar.close()
+        store.close()
+    elapsed = time.perf_counter() - t0
+    if ran:
+        print(f"ran {ran} episode(s) in {elapsed:.1f} s ({elapsed / ran:.2f} s each, {workers} worker(s))",
+              file=sys.stderr)
+    results = [row_result(r) for r in store.rows]
+    summary = tables.summary(results)
+    _write_json(Path(out) / SUMMARY_NAME, summary)
+    if write_tables:
+        run_limits = {k: settings.max_steps or _paper_limit(k) for k in sorted({r.k for r in results})}
+        (Path(out) / TABLES_NAME).write_text(tables.tables_markdown(results, run_limits, settings.to_config()))
+    return summary
+
+
+def _paper_limit(k: int) -> int:
+    from mjmultion.task.episodes import MAX_STEPS
+
+    return MAX_STEPS.get(k, 1000)
+
+
+def _write_json(path: Path, doc) -> None:
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text(json.dumps(doc, indent=2, allow_nan=False, default=_json_default) + "\n")
+    os.replace(tmp, path)
+
+
+def _json_default(x):
+    raise TypeError(f"not JSON serialisable: {x!r}")
+
+
+class _NoBar:
+    def update(self, n=1):
+        pass
+
+    def set_postfix_str(self, s):
+        pass
+
+    def close(self):
+        pass
+
+
+def _progress(total: int, enabled: bool):
+    if not enabled:
+        return _NoBar()
+    from tqdm import tqdm
+
+    return tqdm(total=total, unit="ep", desc="evaluate", dynamic_ncols=True, file=sys.stderr)
+

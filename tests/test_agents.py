@@ -1,0 +1,107 @@
+"""The modular navigator and the non-learned agents, on real episodes of a test apartment."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import mjmultion
+from mjmultion import catalog
+from mjmultion.agents import AGENTS, make_agent
+from mjmultion.agents.base import LTG_INTERVAL
+from mjmultion.agents.baselines import FrontierSource
+from mjmultion.agents.modular import ModularNavigator
+from mjmultion.evaluation.runner import run_episode
+
+SCENE = "Birchwood"
+
+
+class RecordingSource(FrontierSource):
+    """A frontier source that records every request, as a learner would see them."""
+
+    name = "recording"
+
+    def __init__(self):
+        super().__init__(np.random.default_rng(0))
+        self.requests, self.finished = [], []
+
+    def reset(self, info):
+        self.requests.clear()
+
+    def choose(self, request):
+        self.requests.append((request.step, request.reward_since_last, request.remaining))
+        return super().choose(request)
+
+    def finish(self, request):
+        self.finished.append(request)
+
+
+def test_unknown_agent_is_refused():
+    with pytest.raises(ValueError, match="unknown agent 'sam2'.*random"):
+        make_agent("sam2")
+    assert {"random", "frontier", "oracle"} <= set(AGENTS)
+
+
+def test_random_agent_is_seeded_and_never_stops():
+    a, b = make_agent("random", seed=5), make_agent("random", seed=5)
+    seq_a = [a.act(None) for _ in range(200)]
+    assert seq_a == [b.act(None) for _ in range(200)]
+    assert set(seq_a) == {1, 2, 3}
+
+
+def test_oracle_succeeds_with_a_high_g_spl():
+    results = []
+    for episode in range(3):
+        env = mjmultion.load(SCENE, k=2, episode=episode)
+        result, traj = run_episode(env, make_agent("oracle"))
+        results.append(result)
+        assert [c for _, c, _ in traj.found] == list(result.found_order)
+    assert all(r.success for r in results)
+    assert np.mean([r.g_spl for r in results]) > 0.75
+
+
+def test_frontier_agent_explores_and_finds():
+    env = mjmultion.load(SCENE, k=2, episode=1)
+    result, _ = run_episode(env, make_agent("frontier", seed=1))
+    assert result.success and result.timesteps < 200
+
+
+def test_goal_source_is_asked_every_25_steps_with_the_reward_since_its_last_goal():
+    env = mjmultion.load(SCENE, k=3, episode=4, max_steps=120)
+    source = RecordingSource()
+    agent = ModularNavigator(source, confirm=False)
+    rewards = []
+    ts = env.reset()
+    from mjmultion.evaluation.runner import episode_info
+
+    agent.reset(episode_info(env), ts)
+    while not ts.last():
+        ts = env.step(agent.act(ts))
+        rewards.append(ts.reward)
+    agent.finish(ts)
+    steps = [s for s, _, _ in source.requests]
+    assert steps[0] == 0 and all(b - a <= LTG_INTERVAL for a, b in zip(steps, steps[1:]))
+    assert any(b - a == LTG_INTERVAL for a, b in zip(steps, steps[1:]))
+    # the rewards handed over add up to the environment's rewards, none lost, none twice
+    handed = sum(r for _, r, _ in source.requests) + source.finished[0].reward_since_last
+    assert handed == pytest.approx(sum(rewards))
+    assert source.finished[0].done
+
+
+def test_confirm_heads_for_a_mapped_target_instance():
+    env = mjmultion.load(SCENE, k=2, episode=1)
+    agent = make_agent("frontier")
+    ts = env.reset()
+    from mjmultion.evaluation.runner import episode_info
+
+    agent.reset(episode_info(env), ts)
+    for _ in range(80):
+        if ts.last():
+            break
+        ts = env.step(agent.act(ts))
+        if agent.goal_kind == "confirm":
+            cls = agent._confirm_class
+            mapped = agent.semantic_map.category(catalog.class_id(cls))
+            assert agent.goal_mask.any() and (agent.goal_mask <= mapped).all()
+            return
+    pytest.fail("no target instance was ever mapped and confirmed")

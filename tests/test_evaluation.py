@@ -1,0 +1,334 @@
+"""Rollouts (video, trajectory figure, metrics) and the resumable, parallel evaluation tool."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+from mjmultion import catalog
+from mjmultion.evaluation import plots
+from mjmultion.evaluation.evaluate import (
+    COLUMNS,
+    EvaluationError,
+    episode_seed,
+    evaluate,
+    pair_sequence,
+    parse_pair,
+    read_rows,
+)
+from mjmultion.evaluation.rollout import VideoWriter, rollout
+from mjmultion.geometry import GridSpec
+from mjmultion.scene.scene import load_scene
+from mjmultion.task.geodesics import scene_geodesics
+
+REPO = Path(__file__).resolve().parents[1]
+STEPS = 25
+SCENES = ["Alderbrook", "Cedarvale"]
+
+
+# ---- test agents ---------------------------------------------------------------------------------
+class GreedyAgent:
+    """Walks down the ground-truth geodesic field of the nearest remaining target (finds things fast)."""
+
+    name = "greedy"
+
+    def __init__(self, seed=0):
+        pass
+
+    def reset(self, info, timestep):
+        self.geo = scene_geodesics(load_scene(info.scene, "test"))
+        self.fields = {c: self.geo.class_field(c) for c in info.targets}
+
+    def act(self, timestep):
+        obs = timestep.observation
+        x, y, yaw = (float(v) for v in obs["pose"])
+        remaining = [c.name for c in catalog.CLASSES if obs["targets"][c.id - 1] > 0]
+        field = np.minimum.reduce([self.fields[c] for c in remaining])
+        grid, best, heading = self.geo.grid, np.inf, 0.0
+        for a in np.linspace(-math.pi, math.pi, 24, endpoint=False):
+            r, c = grid.to_cell(x + 0.3 * math.cos(a), y + 0.3 * math.sin(a))
+            if grid.contains(r, c) and field[r, c] < best:
+                best, heading = field[r, c], a
+        d = math.atan2(math.sin(heading - yaw), math.cos(heading - yaw))
+        return 1 if abs(d) < math.radians(20) else (2 if d > 0 else 3)
+
+
+def greedy_factory(seed):
+    return GreedyAgent(seed)
+
+
+class BoomAgent:
+    """Raises on its third action."""
+
+    name = "boom"
+
+    def reset(self, info, timestep):
+        self.n = 0
+
+    def act(self, timestep):
+        self.n += 1
+        if self.n == 3:
+            raise RuntimeError("boom on step 3\nsecond line")
+        return 2
+
+
+def boom_factory(seed):
+    return BoomAgent()
+
+
+class Counter:
+    """A 'random' that counts how many episodes were built (in-process runs only)."""
+
+    def __init__(self):
+        self.n = 0
+
+    def __call__(self, seed):
+        from mjmultion.agents import make_agent
+
+        self.n += 1
+        return make_agent("random", seed)
+
+
+def _rowset(rows):
+    return {tuple(r[c] for c in COLUMNS) for r in rows}
+
+
+# ---- rollout ------------------------------------------------------------------------------------
+def test_rollout_random_writes_video_figure_metrics(tmp_path):
+    out = tmp_path / "ro"
+    rep = rollout("random", "Alderbrook", 2, episode=1, seed=3, out=out, max_steps=20)
+    assert rep["result"].timesteps == 20 and rep["frames"] == 21
+    cap = cv2.VideoCapture(str(out / "rollout.mp4"))
+    n, shape = 0, None
+    while True:
+        ok, frame = cap.read()
+        if not ok:
+            break
+        n, shape = n + 1, frame.shape
+    cap.release()
+    assert n == 21
+    assert (shape[1], shape[0]) == rep["frame_size"]
+    fig = cv2.imread(str(out / "trajectory.png"))
+    assert fig is not None and fig.shape[1] >= 900
+    doc = json.loads((out / "metrics.json").read_text())
+    assert doc["result"]["timesteps"] == 20 and doc["result"]["agent"] == "random"
+    assert len(doc["trajectory"]["poses"]) == 21 and len(doc["trajectory"]["actions"]) == 20
+    assert doc["args"]["episode"] == 1 and doc["agent_seed"] == episode_seed(3, "random", 2, "Alderbrook", 1)
+
+
+def test_rollout_marks_finds_in_order(tmp_path):
+    rep = rollout("greedy", "Cedarvale", 2, episode=0, out=tmp_path, video=False, max_steps=40,
+                  agent_factories={"greedy": greedy_factory})
+    r = rep["result"]
+    assert r.success and r.found_order == ("tv", "couch") and r.targets == ("couch", "tv")
+    doc = json.loads((tmp_path / "metrics.json").read_text())
+    assert [f["class"] for f in doc["trajectory"]["found"]] == ["tv", "couch"]
+    assert not (tmp_path / "rollout.mp4").exists() and (tmp_path / "trajectory.png").is_file()
+
+
+def test_video_writer_failure_is_clear(tmp_path):
+    bad = tmp_path / "no" / "such" / "dir" / "v.mp4"
+    with pytest.raises(RuntimeError, match="cannot open video writer.*v.mp4.*mp4v"):
+        VideoWriter(bad, (64, 48))
+    with pytest.raises(RuntimeError, match="ZZZZ"):
+        VideoWriter(tmp_path / "v.mp4", (64, 48), codec="ZZZZ")
+
+
+class _FakeMap:
+    def __init__(self):
+        self.grid = GridSpec(0.0, 0.0, 80, 80, 0.05)
+        self.map = np.zeros((20, 80, 80), dtype=np.float32)
+        self.map[1, 20:60, 20:60] = 1  # explored
+        self.map[0, 20:60, 20] = 1  # a wall
+        self.map[4, 40:44, 40:44] = 1  # a chair
+        self.map[3, 30, 30:40] = 1  # past locations
+
+
+class _MapAgent:
+    def __init__(self):
+        self.semantic_map = _FakeMap()
+        self.goal_mask = np.zeros((80, 80), dtype=bool)
+        self.goal_mask[50:53, 50:53] = True
+
+
+def test_frame_with_semantic_map():
+    scene = load_scene("Alderbrook", "test")
+    comp = plots.FrameComposer(scene, 80, 60, 600, ("chair", "bed"))
+    obs = {"rgb": np.zeros((60, 80, 3), np.uint8), "depth": np.full((60, 80), 2.0, np.float32),
+           "labels": np.zeros((60, 80), np.uint8)}
+    poses = [[1.5, 1.5, 0.0], [1.75, 1.5, 0.3]]
+    frame = comp.frame(obs, _MapAgent(), poses, [1], [])
+    assert (frame.shape[1], frame.shape[0]) == comp.frame_size
+    panel = frame[:comp.ph, 3 * comp.pw:]
+    assert (panel == plots.GOAL_COLOR).all(axis=2).any()  # the goal in red
+    assert (panel == catalog.class_by_name("chair").color).all(axis=2).any()
+    assert (panel == plots.OBSTACLE_COLOR).all(axis=2).any()
+    frame = comp.frame(obs, object(), poses, [1], [])  # no map: the ground-truth picture
+    assert (frame.shape[1], frame.shape[0]) == comp.frame_size
+
+
+# ---- evaluate -----------------------------------------------------------------------------------
+BASE = dict(ks=[2, 3], scenes=SCENES, episodes_per_scene=2, max_steps=STEPS, pair="random:random",
+            progress=False)
+
+
+@pytest.fixture(scope="module")
+def base_eval(tmp_path_factory):
+    out = tmp_path_factory.mktemp("eval")
+    summary = evaluate(out, ["random"], **BASE)
+    return out, summary
+
+
+def test_rows_summary_tables(base_eval):
+    out, summary = base_eval
+    rows = read_rows(out)
+    assert len(rows) == 2 * 2 * 2 * 2  # (random, random@random) x k x scenes x episodes
+    with open(out / "episodes.csv", newline="") as f:
+        assert tuple(next(csv.reader(f))) == COLUMNS
+    assert {r["agent"] for r in rows} == {"random", "random@random"}
+    assert all(int(r["timesteps"]) <= STEPS for r in rows)
+    doc = json.loads((out / "summary.json").read_text())
+    assert doc == summary and set(doc) == {"random", "random@random"}
+    for by_k in doc.values():
+        assert set(by_k) == {"2", "3"}
+        for s in by_k.values():
+            assert {"success", "sub_success", "timesteps", "path_length", "g_spl", "spl", "episodes"} <= set(s)
+            assert s["episodes"] == 4
+    config = json.loads((out / "config.json").read_text())
+    assert config["max_steps"] == STEPS and config["split"] == "test" and config["format_version"] == 1
+    md = (out / "tables.md").read_text()
+    for title in ("Table II", "Table III", "Table IV", "Table I", "paper, Gibson"):
+        assert title in md
+
+
+def test_pair_rows_follow_a_found_order(tmp_path):
+    out = tmp_path / "pair"
+    evaluate(out, [], ks=[2], scenes=["Cedarvale"], episodes_per_scene=2, max_steps=STEPS, pair="greedy:random",
+             agent_factories={"greedy": greedy_factory}, progress=False)
+    rows = {(r["agent"], r["episode"]): r for r in read_rows(out)}
+    assert len(rows) == 4
+    a0, b0 = rows[("greedy", "0")], rows[("random@greedy", "0")]
+    assert json.loads(a0["found_order"]) == ["tv", "couch"]
+    assert json.loads(b0["sequence"]) == ["tv", "couch"]  # A's order, not the episode's (couch, tv)
+    for ep in ("0", "1"):
+        a, b = rows[("greedy", ep)], rows[("random@greedy", ep)]
+        assert tuple(json.loads(b["sequence"])) == pair_sequence(a)
+        assert json.loads(b["sequence"])[:len(json.loads(a["found_order"]))] == json.loads(a["found_order"])
+    assert "greedy vs random@greedy" in (out / "tables.md").read_text()
+
+
+def test_rerun_runs_nothing_and_resume_reruns_only_missing(base_eval, tmp_path):
+    src, summary = base_eval
+    out = tmp_path / "copy"
+    out.mkdir()
+    for name in ("episodes.csv", "config.json"):
+        (out / name).write_bytes((src / name).read_bytes())
+    before = (out / "episodes.csv").read_bytes()
+    counter = Counter()
+    again = evaluate(out, ["random"], agent_factories={"random": counter}, **BASE)
+    assert counter.n == 0 and again == summary and (out / "episodes.csv").read_bytes() == before
+    # interruption: the last row is lost (and a half-written line left behind)
+    lines = before.decode().splitlines(keepends=True)
+    (out / "episodes.csv").write_text("".join(lines[:-1]) + lines[-1][:17])
+    again = evaluate(out, ["random"], agent_factories={"random": counter}, **BASE)
+    assert counter.n == 1 and again == summary
+    assert _rowset(read_rows(out)) == _rowset(read_rows(src))
+
+
+def test_different_evaluation_is_refused(base_eval, tmp_path):
+    out, _ = base_eval
+    with pytest.raises(EvaluationError, match="different evaluation.*seed"):
+        evaluate(out, ["random"], **{**BASE, "pair": None}, seed=1)
+    with pytest.raises(EvaluationError, match="max_steps"):
+        evaluate(out, ["random"], **{**BASE, "pair": None, "max_steps": STEPS + 1})
+    foreign = tmp_path / "foreign"
+    foreign.mkdir()
+    (foreign / "config.json").write_text((out / "config.json").read_text())
+    (foreign / "episodes.csv").write_text("name,score\nx,1\n")
+    with pytest.raises(EvaluationError, match="columns"):
+        evaluate(foreign, ["random"], **{**BASE, "pair": None})
+    orphan = tmp_path / "orphan"
+    orphan.mkdir()
+    (orphan / "episodes.csv").write_text((out / "episodes.csv").read_text())
+    with pytest.raises(EvaluationError, match="config.json"):
+        evaluate(orphan, ["random"], **{**BASE, "pair": None})
+
+
+def test_crashing_episode_is_recorded(tmp_path):
+    out = tmp_path / "boom"
+    summary = evaluate(out, ["boom", "random"], ks=[2], scenes=["Alderbrook"], episodes_per_scene=2,
+                       max_steps=STEPS, agent_factories={"boom": boom_factory}, progress=False)
+    rows = read_rows(out)
+    assert len(rows) == 4
+    boom = [r for r in rows if r["agent"] == "boom"]
+    assert all(r["error"] == "RuntimeError: boom on step 3" and r["success"] == "0" for r in boom)
+    assert all(r["timesteps"] == "2" for r in boom)  # two actions went through
+    assert all(r["error"] == "" and r["timesteps"] == str(STEPS) for r in rows if r["agent"] == "random")
+    assert summary["boom"]["2"]["errors"] == 2 and summary["boom"]["2"]["success"] == 0.0
+
+
+def test_workers_do_not_change_results(base_eval, tmp_path):
+    src, summary = base_eval
+    out = tmp_path / "w2"
+    again = evaluate(out, ["random"], workers=2, **BASE)
+    assert _rowset(read_rows(out)) == _rowset(read_rows(src))
+    assert again == summary
+
+
+def test_pair_parsing():
+    assert parse_pair("frontier:random") == ("frontier", "random")
+    for bad in ("random", "random:", ":random", "a:b:c", "random:nope"):
+        with pytest.raises(EvaluationError):
+            parse_pair(bad)
+
+
+# ---- the command lines ------------------------------------------------------------------------------
+def _cli(tool, *args):
+    return subprocess.run([sys.executable, str(REPO / "tools" / tool), *args], capture_output=True, text=True,
+                          timeout=120, cwd=REPO)
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--agents", "nope"], "unknown agent"),
+    (["--agents", "random", "--scenes", "Ashford"], "not in the test split"),
+    (["--agents", "random", "--scenes", "Elmstead", "--k", "6"], "holds only 5 goal classes"),
+    (["--pair", "random"], "invalid pair"),
+])
+def test_evaluate_cli_bad_input(tmp_path, args, message):
+    p = _cli("evaluate.py", *args, "--out", str(tmp_path / "o"))
+    assert p.returncode == 2, p.stderr
+    assert message in p.stderr and "Traceback" not in p.stderr
+
+
+def test_evaluate_cli_refuses_other_evaluation(base_eval):
+    out, _ = base_eval
+    p = _cli("evaluate.py", "--agents", "random", "--k", "2", "--out", str(out), "--seed", "9")
+    assert p.returncode == 2 and "different evaluation" in p.stderr and "Traceback" not in p.stderr
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--agent", "nope", "--scene", "Alderbrook", "--k", "2"], "unknown agent"),
+    (["--agent", "random", "--scene", "Ashford", "--k", "2"], "not in the test split"),
+    (["--agent", "random", "--scene", "Elmstead", "--k", "6"], "holds only 5 goal classes"),
+    (["--agent", "random", "--scene", "Alderbrook", "--k", "2", "--episode", "999"], "episode 999 does not exist"),
+])
+def test_rollout_cli_bad_input(tmp_path, args, message):
+    p = _cli("rollout.py", *args, "--out", str(tmp_path / "o"))
+    assert p.returncode == 2, p.stderr
+    assert message in p.stderr and "Traceback" not in p.stderr
+
+
+def test_rollout_cli_writes_files(tmp_path):
+    p = _cli("rollout.py", "--agent", "random", "--scene", "Alderbrook", "--k", "2", "--max-steps", "5",
+             "--size", "80x60", "--out", str(tmp_path))
+    assert p.returncode == 0, p.stderr
+    for name in ("rollout.mp4", "trajectory.png", "metrics.json"):
+        assert name in p.stdout and (tmp_path / name).is_file()

@@ -1,0 +1,77 @@
+"""Evaluate agents over a split's episodes; write episodes.csv, summary.json and tables.md.
+
+    python tools/evaluate.py --agents random,frontier --k 2,3 --split test --out out/eval
+        [--scenes Alderbrook,...] [--episodes-per-scene N] [--workers W] [--seed S]
+        [--pair A:B] [--max-steps N] [--size 160x120]
+
+Each finished episode is appended to OUT/episodes.csv at once; a rerun with the same OUT only
+runs the episodes it lacks (so an interrupted evaluation loses nothing). --pair A:B also runs B
+pre-sequenced by the order A found the classes in (rows named B@A; the paper's Table I).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+
+def _list(text: str | None) -> list[str]:
+    return [t.strip() for t in (text or "").split(",") if t.strip()]
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--agents", default="", help="comma-separated agent names")
+    ap.add_argument("--k", default="2", help="comma-separated k values (default 2)")
+    ap.add_argument("--split", default="test")
+    ap.add_argument("--scenes", default=None, help="comma-separated scene names (default: all of the split)")
+    ap.add_argument("--episodes-per-scene", type=int, default=None, help="first N episodes of each scene")
+    ap.add_argument("--workers", type=int, default=1)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--pair", default=None, help="A:B: also run B pre-sequenced by A's found order")
+    ap.add_argument("--max-steps", type=int, default=None, help="override the paper's step limits")
+    ap.add_argument("--size", default="160x120", help="frame size WxH (default 160x120)")
+    ap.add_argument("--out", type=Path, required=True)
+    ap.add_argument("--no-progress", action="store_true")
+    args = ap.parse_args(argv)
+
+    from mjmultion.evaluation.evaluate import USER_ERRORS, EvaluationError, evaluate
+    from mjmultion.evaluation.rollout import parse_size
+
+    try:
+        agents = _list(args.agents)
+        if not agents and not args.pair:
+            raise EvaluationError("give --agents (comma-separated names) or --pair A:B")
+        try:
+            ks = [int(v) for v in _list(args.k)]
+        except ValueError as err:
+            raise EvaluationError(f"--k must be comma-separated integers, not {args.k!r}") from err
+        summary = evaluate(args.out, agents, ks, split=args.split, scenes=_list(args.scenes) or None,
+                           episodes_per_scene=args.episodes_per_scene, workers=args.workers, seed=args.seed,
+                           pair=args.pair, max_steps=args.max_steps, size=parse_size(args.size),
+                           progress=not args.no_progress)
+    except USER_ERRORS as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    except RuntimeError as err:  # a worker process died: what finished is kept, a rerun resumes
+        print(f"error: {err}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print(f"\ninterrupted: the finished episodes are in {args.out / 'episodes.csv'}; rerun to resume",
+              file=sys.stderr)
+        return 130
+    for agent, by_k in summary.items():
+        for k, s in by_k.items():
+            ts = "-" if s["timesteps"] is None else f"{s['timesteps']:.1f}"
+            print(f"{agent:>20} {k}-ON: success {s['success']:.1f}%  sub-success {s['sub_success']:.1f}%  "
+                  f"G-SPL {s['g_spl']:.1f}%  timesteps {ts}  ({s['episodes']} episodes)")
+    for name in ("episodes.csv", "summary.json", "tables.md"):
+        print(f"{name}: {args.out / name}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,61 @@
+"""Run one episode offscreen: video (RGB | depth | labels | map), trajectory figure and metrics.
+
+    python tools/rollout.py --agent random --scene Alderbrook --k 2 [--split test] [--episode 0]
+        [--seed 0] [--out DIR] [--size 160x120] [--no-video] [--max-steps N]
+
+Writes DIR/rollout.mp4, DIR/trajectory.png and DIR/metrics.json (default DIR:
+out/rollout/AGENT_SCENE_kK_epI). The agent is seeded as tools/evaluate.py seeds it, so a
+rollout replays the same episode of an evaluation with the same --seed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--agent", required=True)
+    ap.add_argument("--scene", required=True)
+    ap.add_argument("--k", type=int, required=True)
+    ap.add_argument("--split", default="test")
+    ap.add_argument("--episode", type=int, default=0, help="index among the scene's k-ON episodes (default 0)")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--out", type=Path, default=None)
+    ap.add_argument("--size", default="160x120", help="frame size WxH (default 160x120)")
+    ap.add_argument("--no-video", action="store_true", help="skip the video (faster)")
+    ap.add_argument("--max-steps", type=int, default=None, help="override the paper's step limit")
+    ap.add_argument("--fps", type=float, default=8.0)
+    args = ap.parse_args(argv)
+
+    from mjmultion.evaluation.evaluate import USER_ERRORS
+    from mjmultion.evaluation.rollout import parse_size, rollout
+
+    try:
+        size = parse_size(args.size)
+        if args.max_steps is not None and args.max_steps < 1:
+            raise ValueError(f"--max-steps must be >= 1, not {args.max_steps}")
+        report = rollout(args.agent, args.scene, args.k, split=args.split, episode=args.episode, seed=args.seed,
+                         out=args.out, size=size, video=not args.no_video, max_steps=args.max_steps, fps=args.fps,
+                         args={k: (str(v) if isinstance(v, Path) else v) for k, v in vars(args).items()})
+    except USER_ERRORS as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    except (ValueError, RuntimeError) as err:  # bad option values, a video writer that cannot open
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    r = report["result"]
+    print(f"{r.agent} on {r.scene} {r.k}-ON episode {args.episode}: success {r.success}, found "
+          f"{', '.join(r.found_order) or 'nothing'}, {r.timesteps} steps, {r.path_length:.2f} m, "
+          f"{report['wall_s']:.1f} s")
+    for name, path in report["files"].items():
+        print(f"{name}: {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
