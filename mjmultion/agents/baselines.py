@@ -38,19 +38,22 @@ def _disk(radius: int) -> np.ndarray:
 class FrontierSource:
     """Classical nearest-frontier exploration (Yamauchi 1997): the goal is the nearest frontier.
 
-    A frontier cell is explored, free (away from mapped obstacles) and next to unexplored space;
-    frontiers closer than MIN_DISTANCE are skipped so that the robot keeps moving.
+    A frontier cell is explored, free (away from mapped obstacles) and next to unexplored space.
+    Frontier cells still unexplored once the robot has stood within DEAD_RADIUS of them cannot be
+    seen from the floor (behind or under furniture) and are dropped for the episode; blobs smaller
+    than MIN_CELLS are noise. Without that, nearest-frontier exploration dithers between two tiny
+    unobservable frontiers.
     """
 
     name = "frontier"
-    MIN_CELLS = 4  # a frontier blob smaller than this is noise
-    MIN_DISTANCE = 1.0  # m
+    MIN_CELLS = 10  # half a metre of frontier
+    DEAD_RADIUS = 1.0  # m
 
     def __init__(self, rng: np.random.Generator):
         self._rng = rng
 
     def reset(self, info: EpisodeInfo) -> None:
-        pass
+        self._dead = None
 
     def choose(self, request: GoalRequest) -> np.ndarray:
         m = request.semantic_map
@@ -59,23 +62,28 @@ class FrontierSource:
         unknown = cv2.dilate((~explored).astype(np.uint8), _disk(1)).astype(bool)
         frontier = free & unknown
         row, col = (int(v) for v in m.grid.to_cell(request.pose[0], request.pose[1]))
+        rr, cc = np.ogrid[:frontier.shape[0], :frontier.shape[1]]
+        dist = np.sqrt((rr - row) ** 2 + (cc - col) ** 2) * m.grid.res
+        if self._dead is None:
+            self._dead = np.zeros_like(frontier)
+        self._dead |= frontier & (dist < self.DEAD_RADIUS)
+        frontier &= ~self._dead
         n, comp, stats, _ = cv2.connectedComponentsWithStats(frontier.astype(np.uint8), connectivity=8)
         best = None
         for k in range(1, n):
             if stats[k, cv2.CC_STAT_AREA] < self.MIN_CELLS:
                 continue
-            cells = np.argwhere(comp == k)
-            d = float(np.sqrt(((cells - (row, col)) ** 2).sum(axis=1)).min()) * m.grid.res
-            if d >= self.MIN_DISTANCE and (best is None or d < best[0]):
+            d = float(dist[comp == k].min())
+            if best is None or d < best[0]:
                 best = (d, k)
         if best is not None:
             return comp == best[1]
-        # nothing left to explore (or all too close): a random explored free cell far away
-        cells = np.argwhere(free) if free.any() else np.argwhere(np.ones_like(free))
-        far = cells[((cells - (row, col)) ** 2).sum(axis=1) * m.grid.res ** 2 >= self.MIN_DISTANCE ** 2]
-        pick = far if len(far) else cells
+        # nothing left to explore: a random explored free cell away from the robot
+        cells = np.argwhere(free & (dist >= self.DEAD_RADIUS))
+        if not len(cells):
+            cells = np.argwhere(free) if free.any() else np.argwhere(np.ones_like(free))
         goal = np.zeros_like(free)
-        goal[tuple(pick[int(self._rng.integers(len(pick)))])] = True
+        goal[tuple(cells[int(self._rng.integers(len(cells)))])] = True
         return goal
 
 
