@@ -12,6 +12,7 @@ pre-sequenced by the order A found the classes in (rows named B@A; the paper's T
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 from pathlib import Path
 
@@ -41,6 +42,10 @@ def main(argv=None) -> int:
     from mjmultion.evaluation.evaluate import USER_ERRORS, EvaluationError, evaluate
     from mjmultion.evaluation.rollout import parse_size
 
+    def _terminate(signum, frame):  # a kill ends the workers too, as Ctrl-C does
+        raise KeyboardInterrupt
+
+    signal.signal(signal.SIGTERM, _terminate)
     try:
         agents = _list(args.agents)
         if not agents and not args.pair:
