@@ -221,12 +221,15 @@ class _Floor:
             quality.offsamples = saved
         self.cam = mujoco.MjvCamera()
 
-    def frame(self, data: mujoco.MjData, pose: CameraPose) -> tuple[float, float, float]:
-        """Seconds of (rgb, depth, segmentation), the scene update counted with rgb."""
+    def frame(self, data: mujoco.MjData, pose: CameraPose | str) -> tuple[float, float, float]:
+        """Seconds of (rgb, depth, segmentation), the scene update counted with rgb.
+
+        pose: a free camera pose, or the name of a camera in the model."""
         plain = self.plain
-        _set_free_camera(self.cam, pose)
+        if not isinstance(pose, str):
+            _set_free_camera(self.cam, pose)
         t0 = time.perf_counter()
-        plain.update_scene(data, self.cam)
+        plain.update_scene(data, pose if isinstance(pose, str) else self.cam)
         plain.disable_depth_rendering()
         plain.disable_segmentation_rendering()
         plain.render()
@@ -359,17 +362,6 @@ def bench_scenes(scene: str | None, quick: bool = False) -> dict:
             "compile_s": round(statistics.median(comp), 4), "compile_first_s": round(comp[0], 4)}
 
 
-def _plain_three_passes(renderer: mujoco.Renderer, data: mujoco.MjData, camera: str) -> None:
-    renderer.update_scene(data, camera)
-    renderer.render()
-    renderer.enable_depth_rendering()
-    renderer.render()
-    renderer.disable_depth_rendering()
-    renderer.enable_segmentation_rendering()
-    renderer.render()
-    renderer.disable_segmentation_rendering()
-
-
 def bench_env(scene: str | None, quick: bool = False) -> dict:
     """One environment step (action in physics + RGB, depth, labels at 160x120) and one reset."""
     path = resolve_scene(scene)
@@ -389,14 +381,11 @@ def bench_env(scene: str | None, quick: bool = False) -> dict:
         t = time.perf_counter()
         env.step(action)
         steps.append(time.perf_counter() - t)
-    # the floor: a plain mujoco.Renderer, same model and robot camera, three passes, nothing else
-    model, data = env.physics.model.ptr, env.physics.data.ptr
-    floor = []
-    with mujoco.Renderer(model, 120, 160) as plain:
-        for _ in range(n // 3):
-            t = time.perf_counter()
-            _plain_three_passes(plain, data, "robot/camera")
-            floor.append(time.perf_counter() - t)
+    # the floor: a plain mujoco.Renderer (no multisampling, as ours), same model and robot camera,
+    # the three passes and nothing else
+    plain = _Floor(env.physics.model.ptr, 160, 120, offsamples=0)
+    floor = [sum(plain.frame(env.physics.data.ptr, "robot/camera")) for _ in range(n // 3)]
+    plain.close()
     env.close()
     step_ms, floor_ms = _median_ms(steps), _median_ms(floor)
     return {"env_step_ms": step_ms, "env_steps_per_s": round(1e3 / step_ms, 1), "env_floor_ms_160": floor_ms,

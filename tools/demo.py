@@ -21,17 +21,10 @@ import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
 from mjmultion import catalog  # noqa: E402
+from mjmultion.evaluation.plots import colour_depth  # noqa: E402
 from mjmultion.scene import navgrid  # noqa: E402
 from mjmultion.scene.generate import generate_scene, write_scene  # noqa: E402
 from mjmultion.sim.render import CameraPose, Renderer  # noqa: E402
-
-
-def colour_depth(depth: np.ndarray, far: float) -> np.ndarray:
-    """Depth as an RGB picture: near bright, far dark, no reading black."""
-    scaled = np.clip(255 * (1 - depth / far), 0, 255).astype(np.uint8)
-    rgb = cv2.cvtColor(cv2.applyColorMap(scaled, cv2.COLORMAP_VIRIDIS), cv2.COLOR_BGR2RGB)
-    rgb[depth <= 0] = 0
-    return rgb
 
 
 def room_views(scene) -> list[CameraPose]:

@@ -50,7 +50,7 @@ def run_episode(env: MultiONEnvironment, agent: Agent,
     seen: set[str] = set()
 
     def record(ts):
-        pose = env.task._base.pose()
+        pose = env.task.robot.pose()
         traj.poses.append([float(v) for v in pose])
         for c, step in sorted(env.task.state.found_steps.items(), key=lambda kv: kv[1]):
             if c not in seen:

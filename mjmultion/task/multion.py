@@ -101,6 +101,11 @@ class MultiONTask(base.Task):
         self._renderer: Renderer | None = None
         self.state: EpisodeState | None = None
 
+    @property
+    def robot(self) -> DiffDriveBase:
+        """The robot's base (ground-truth pose, odometry); exists after the first reset."""
+        return self._base
+
     # ---- episode life cycle ------------------------------------------------------------
     def seed(self, seed: int | None) -> None:
         self._rng = np.random.default_rng(seed)
