@@ -26,6 +26,7 @@ class RecordingSource(FrontierSource):
         self.requests, self.finished = [], []
 
     def reset(self, info):
+        super().reset(info)
         self.requests.clear()
 
     def choose(self, request):
