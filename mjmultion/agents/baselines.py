@@ -141,4 +141,6 @@ class OracleSource:
         return self.truth.on_map(goal.astype(bool) & self.regions[j])
 
     def obstacles(self) -> np.ndarray:
-        return self.truth.on_map(self.geo.obstacles)
+        """Where the robot's centre may not be: the complement of the exact navigable grid
+        (plan with no further dilation)."""
+        return self.truth.on_map(~self.geo.navigable)

@@ -20,6 +20,8 @@ from mjmultion.mapping import MapConfig, SemanticMap
 from mjmultion.planning import FMMPlanner, PlannerConfig
 
 SUPPRESS_RADIUS = 10  # cells grown around a confirm goal that turned out wrong
+STUCK_STALLS = 8  # consecutive stalled forwards after which the collision marks are forgotten
+STALL_DISTANCE = 0.02  # m: a forward that moved less than this stalled
 
 
 def remaining_classes(timestep, info: EpisodeInfo) -> list[str]:
@@ -51,7 +53,7 @@ class ModularNavigator:
         self.source.reset(info)
         self._suppressed = np.zeros(self.semantic_map.grid.shape, dtype=bool)
         self.goal_mask, self.goal_kind, self._goal_step, self._confirm_class = None, "", 0, None
-        self._step, self._reward, self._last_action = 0, 0.0, None
+        self._step, self._reward, self._last_action, self._stalls = 0, 0.0, None, 0
         self.semantic_map.update(obs["rgb"], obs["depth"], obs["labels"], obs["pose"])
         self._first = True  # act() is first called on the reset timestep, already mapped
 
@@ -96,6 +98,16 @@ class ModularNavigator:
         elif self.goal_kind != "ltg" or self._step - self._goal_step >= self.ltg_interval:
             self.goal_mask = self.source.choose(self._request(timestep, remaining))
             self.goal_kind, self._goal_step = "ltg", self._step
+        if self._last_action == 1 and np.hypot(*obs["displacement"][:2]) < STALL_DISTANCE:
+            self._stalls += 1
+        elif self._last_action == 1:
+            self._stalls = 0
+        if self._stalls >= STUCK_STALLS:
+            # wedged: the marks of its own stalls have sealed it in; forget them and turn away
+            self.planner.reset(self.semantic_map.grid)
+            self._stalls, self._last_action = 0, 2
+            self._step += 1
+            return 2
         stop = self.info.found_mode == "stop" and self.goal_kind == "confirm"
         known = getattr(self.source, "obstacles", None)  # a source with its own (ground-truth) map
         result = self.planner.act(known() if known else self.semantic_map.obstacles(), pose, self.goal_mask,
