@@ -84,7 +84,6 @@ class EpisodeState:
     dtg: dict[str, float] = field(default_factory=dict)
     reward: float = 0.0
     stopped: bool = False
-    failed_stop: bool = False
     displacement: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
 
@@ -171,9 +170,8 @@ class MultiONTask(base.Task):
         s.collisions += result.status == "blocked"
         stop = int(a) == 0
         new = self._update_found(stop=stop)
-        if stop:
+        if stop:  # auto mode: stop ends the episode; stop mode: only a stop that finds nothing does
             s.stopped = self.options.found_mode == "auto" or not new
-            s.failed_stop = self.options.found_mode == "stop" and not new
         now = self._dtg(before)
         prev = np.array([s.dtg[c] for c in before])
         cur = np.array([now[c] for c in before])
@@ -247,10 +245,6 @@ class MultiONTask(base.Task):
 
 class MultiONEnvironment(control.Environment):
     """control.Environment with the task's bookkeeping and a seedable episode draw."""
-
-    @property
-    def multion(self) -> MultiONTask:
-        return self.task
 
     def episode_stats(self) -> dict:
         return self.task.episode_stats()
