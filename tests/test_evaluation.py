@@ -15,16 +15,9 @@ import pytest
 
 from mjmultion import catalog
 from mjmultion.evaluation import plots
-from mjmultion.evaluation.evaluate import (
-    COLUMNS,
-    EvaluationError,
-    episode_seed,
-    evaluate,
-    pair_sequence,
-    parse_pair,
-    read_rows,
-)
+from mjmultion.evaluation.evaluate import episode_seed, evaluate, parse_pair
 from mjmultion.evaluation.rollout import VideoWriter, rollout
+from mjmultion.evaluation.store import COLUMNS, EvaluationError, pair_sequence, read_rows
 from mjmultion.geometry import GridSpec
 from mjmultion.scene.scene import load_scene
 from mjmultion.task.geodesics import scene_geodesics

@@ -39,8 +39,9 @@ def main(argv=None) -> int:
     ap.add_argument("--no-progress", action="store_true")
     args = ap.parse_args(argv)
 
-    from mjmultion.evaluation.evaluate import USER_ERRORS, EvaluationError, evaluate
+    from mjmultion.evaluation.evaluate import USER_ERRORS, evaluate
     from mjmultion.evaluation.rollout import parse_size
+    from mjmultion.evaluation.store import EvaluationError
 
     def _terminate(signum, frame):  # a kill ends the workers too, as Ctrl-C does
         raise KeyboardInterrupt

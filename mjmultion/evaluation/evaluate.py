@@ -22,7 +22,6 @@ writes ``summary.json`` and ``tables.md`` (`mjmultion.evaluation.tables`) from t
 
 from __future__ import annotations
 
-import csv
 import dataclasses
 import hashlib
 import json
@@ -38,48 +37,28 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from mjmultion import catalog
+from mjmultion.evaluation.store import (
+    SUMMARY_NAME,
+    TABLES_NAME,
+    EvaluationError,
+    ResultStore,
+    Settings,
+    pair_sequence,
+    result_row,
+    row_result,
+)
 from mjmultion.scene.scene import SPLITS, SceneError, list_scenes, load_scene
 from mjmultion.task.episodes import Episode, EpisodeError, present_goal_classes, split_episodes
 from mjmultion.task.metrics import EpisodeResult
 
-FORMAT_VERSION = 1
-CSV_NAME, CONFIG_NAME, SUMMARY_NAME, TABLES_NAME = "episodes.csv", "config.json", "summary.json", "tables.md"
-COLUMNS = ("agent", "k", "scene", "episode", "episode_id", "agent_seed", "success", "found", "sub_success",
-           "timesteps", "path_length", "g", "g_spl", "spl", "found_order", "found_steps", "sequence", "targets",
-           "d_ordered", "error", "extra")
-KEY_COLUMNS = ("agent", "k", "scene", "episode")
 PAIR_SEP = "@"
 MAX_CACHED_ENVS = 6  # per process; each holds a compiled scene and a GL context
-
-
-class EvaluationError(ValueError):
-    """Bad evaluation input (agents, scenes, k, pair) or an output directory of another evaluation."""
 
 
 USER_ERRORS = (EvaluationError, SceneError, EpisodeError, catalog.UnknownClassError)
 
 
 # ---- settings, seeds, agents ----------------------------------------------------------------------------
-@dataclass(frozen=True)
-class Settings:
-    """What defines an evaluation (stored in config.json; a directory holds one evaluation)."""
-
-    split: str = "test"
-    seed: int = 0
-    max_steps: int | None = None  # None: the paper's limits (600 / 1000 / 800 for k = 2 / 3 / 4)
-    width: int = 160
-    height: int = 120
-
-    def to_config(self) -> dict:
-        return {"format_version": FORMAT_VERSION, **dataclasses.asdict(self)}
-
-    def env_kwargs(self) -> dict:
-        kw = {"width": self.width, "height": self.height}
-        if self.max_steps is not None:
-            kw["max_steps"] = self.max_steps
-        return kw
-
-
 def episode_seed(seed: int, agent: str, k: int, scene: str, episode: int) -> int:
     """The agent seed of one episode: a stable hash of (seed, agent, k, scene, episode)."""
     key = f"{int(seed)}|{agent}|{int(k)}|{scene}|{int(episode)}".encode()
@@ -168,158 +147,6 @@ def check_request(split: str, ks: Iterable[int], scenes: Sequence[str] | None) -
                                       f"({', '.join(present)})")
             split_episodes(split, k, [s])  # raises EpisodeError when there are none
     return ks, scenes
-
-
-# ---- rows ------------------------------------------------------------------------------------------------
-def _num(x) -> str:
-    return "" if x is None else repr(float(x))
-
-
-def result_row(result: EpisodeResult, agent: str, episode: int, agent_seed: int) -> dict:
-    """One CSV row (all strings) of an episode result; dict / list fields JSON-encoded."""
-    return {
-        "agent": agent, "k": str(result.k), "scene": result.scene, "episode": str(int(episode)),
-        "episode_id": str(result.episode_id), "agent_seed": str(int(agent_seed)),
-        "success": str(int(bool(result.success))),
-        "found": str(sum(1 for s in result.found_steps.values() if s is not None)),
-        "sub_success": _num(result.sub_success), "timesteps": str(int(result.timesteps)),
-        "path_length": _num(result.path_length), "g": _num(result.g), "g_spl": _num(result.g_spl),
-        "spl": _num(result.spl), "found_order": json.dumps(list(result.found_order)),
-        "found_steps": json.dumps(result.found_steps), "sequence": "" if result.sequence is None else
-        json.dumps(list(result.sequence)), "targets": json.dumps(list(result.targets)),
-        "d_ordered": _num(result.d_ordered), "error": result.error, "extra": json.dumps(result.extra, sort_keys=True),
-    }
-
-
-def row_result(row: Mapping) -> EpisodeResult:
-    """The EpisodeResult of a CSV row (agent = the row's agent name, e.g. 'random@frontier')."""
-
-    def num(key):
-        return None if row[key] == "" else float(row[key])
-
-    return EpisodeResult(
-        agent=row["agent"], k=int(row["k"]), scene=row["scene"], episode_id=row["episode_id"],
-        targets=tuple(json.loads(row["targets"])), found_steps=json.loads(row["found_steps"]),
-        timesteps=int(row["timesteps"]), path_length=num("path_length"), g=num("g"),
-        success=row["success"] == "1", sub_success=num("sub_success"), g_spl=num("g_spl"), spl=num("spl"),
-        found_order=tuple(json.loads(row["found_order"])),
-        sequence=tuple(json.loads(row["sequence"])) if row["sequence"] else None, d_ordered=num("d_ordered"),
-        error=row["error"], extra=json.loads(row["extra"]) if row["extra"] else {})
-
-
-def row_key(row: Mapping) -> tuple:
-    return row["agent"], int(row["k"]), row["scene"], int(row["episode"])
-
-
-def pair_sequence(a_row: Mapping) -> tuple[str, ...]:
-    """The order A found the classes in, then the classes A did not find in the episode's target order."""
-    order = list(json.loads(a_row["found_order"]))
-    return tuple(order + [c for c in json.loads(a_row["targets"]) if c not in order])
-
-
-# ---- the output directory ---------------------------------------------------------------------------------
-class ResultStore:
-    """``episodes.csv`` + ``config.json`` of one evaluation; rows appended durably, one at a time."""
-
-    def __init__(self, out: Path, settings: Settings):
-        self.out, self.settings = Path(out), settings
-        self.csv_path, self.config_path = self.out / CSV_NAME, self.out / CONFIG_NAME
-        self.rows: list[dict] = []
-        self.index: dict = {}
-        self._file = None
-        self._check()
-
-    def _check(self) -> None:
-        if self.out.exists() and not self.out.is_dir():
-            raise EvaluationError(f"output {self.out} exists and is not a directory")
-        want = self.settings.to_config()
-        if self.config_path.exists():
-            try:
-                have = json.loads(self.config_path.read_text())
-            except (OSError, json.JSONDecodeError, UnicodeDecodeError) as err:
-                raise EvaluationError(f"{self.config_path} is unreadable ({err}); "
-                                      "use another output directory") from err
-            if not isinstance(have, dict):
-                raise EvaluationError(f"{self.config_path} is not an evaluation config; use another output directory")
-            diff = [f"{k}: {have.get(k)!r} there, {v!r} here" for k, v in want.items() if have.get(k) != v]
-            if diff:
-                raise EvaluationError(f"{self.out} holds a different evaluation ({'; '.join(diff)}); "
-                                      "use another output directory (or the same settings)")
-        elif self.csv_path.exists() and self.csv_path.stat().st_size > 0:
-            raise EvaluationError(f"{self.csv_path} exists but {self.config_path} does not: it is not this "
-                                  "evaluation's; use another output directory")
-        if self.csv_path.exists():
-            self.rows = self._read()
-            self.index = {row_key(r): r for r in self.rows}
-
-    def _read(self) -> list[dict]:
-        raw = self.csv_path.read_bytes()
-        if raw and not raw.endswith(b"\n"):  # an interrupted write: drop the partial last line
-            raw = raw[:raw.rfind(b"\n") + 1]
-            with open(self.csv_path, "r+b") as f:
-                f.truncate(len(raw))
-        text = raw.decode("utf-8", errors="replace")
-        if not text.strip():
-            return []
-        reader = csv.DictReader(text.splitlines())
-        if tuple(reader.fieldnames or ()) != COLUMNS:
-            raise EvaluationError(f"{self.csv_path} has columns {reader.fieldnames}, not this tool's "
-                                  f"({', '.join(COLUMNS)}); use another output directory")
-        rows, seen = [], set()
-        for row in reader:
-            if None in row or any(v is None for v in row.values()):
-                continue  # a damaged line: its episode is simply run again
-            try:
-                key = row_key(row)
-            except (ValueError, KeyError):
-                continue
-            if key not in seen:
-                seen.add(key)
-                rows.append(dict(row))
-        return rows
-
-    def open(self) -> None:
-        self.out.mkdir(parents=True, exist_ok=True)
-        config = self.settings.to_config()
-        if self.config_path.exists():
-            config = {**json.loads(self.config_path.read_text()), **config}
-        tmp = self.config_path.with_suffix(".json.tmp")
-        tmp.write_text(json.dumps(config, indent=2) + "\n")
-        os.replace(tmp, self.config_path)
-        new = not self.csv_path.exists() or self.csv_path.stat().st_size == 0
-        self._file = open(self.csv_path, "a", newline="", encoding="utf-8")
-        self._writer = csv.DictWriter(self._file, fieldnames=COLUMNS, lineterminator="\n")
-        if new:
-            self._writer.writeheader()
-            self._sync()
-
-    def _sync(self) -> None:
-        self._file.flush()
-        os.fsync(self._file.fileno())
-
-    def keys(self) -> set:
-        return set(self.index)
-
-    def get(self, key) -> dict | None:
-        return self.index.get(key)
-
-    def append(self, row: dict) -> None:
-        self._writer.writerow(row)
-        self._sync()
-        self.rows.append(dict(row))
-        self.index[row_key(row)] = self.rows[-1]
-
-    def close(self) -> None:
-        if self._file is not None:
-            self._file.close()
-            self._file = None
-
-
-def read_rows(out: Path) -> list[dict]:
-    """The rows of an evaluation directory's CSV (as strings)."""
-    path = Path(out) / CSV_NAME
-    with open(path, newline="", encoding="utf-8") as f:
-        return [dict(r) for r in csv.DictReader(f)]
 
 
 # ---- jobs and the worker side -------------------------------------------------------------------------------

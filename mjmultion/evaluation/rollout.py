@@ -22,13 +22,13 @@ import numpy as np
 
 from mjmultion.evaluation import plots
 from mjmultion.evaluation.evaluate import (
-    EvaluationError,
     agent_env_options,
     build_agent,
     check_agents,
     check_request,
     episode_seed,
 )
+from mjmultion.evaluation.store import EvaluationError
 
 VIDEO_NAME, TRAJECTORY_NAME, METRICS_NAME = "rollout.mp4", "trajectory.png", "metrics.json"
 
