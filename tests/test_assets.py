@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import shutil
-import time
 
 import mujoco
 import numpy as np
@@ -138,12 +137,9 @@ def test_all_assets_attached_together_compile():
             frame = spec.worldbody.add_frame(pos=[3.0 * k, 3.0 * row, 0])
             frame.attach_body(child.copy().body("root"), f"obj/{asset.cls}/{inst}/", "")
             count += len(child.geoms)
-    t0 = time.perf_counter()
-    m = spec.compile()
-    elapsed = time.perf_counter() - t0
+    m = spec.compile()  # its speed is tools/bench.py's compile_s, not asserted here
     assert m.ngeom == count and m.nbody == 1 + 2 * len(INDEX)
     assert m.geom("obj/chair/0/visual0").id >= 0 and m.body("obj/chair/1/root").id >= 0
-    assert elapsed < 10.0
 
 
 # ---- realism ------------------------------------------------------------------------------
