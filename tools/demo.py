@@ -22,6 +22,7 @@ import numpy as np  # noqa: E402
 
 from mjmultion import catalog  # noqa: E402
 from mjmultion.evaluation.plots import colour_depth  # noqa: E402
+from mjmultion.evaluation.rollout import parse_size  # noqa: E402
 from mjmultion.scene import navgrid  # noqa: E402
 from mjmultion.scene.generate import generate_scene, write_scene  # noqa: E402
 from mjmultion.sim.render import CameraPose, Renderer  # noqa: E402
@@ -70,9 +71,9 @@ def main(argv=None) -> int:
     ap.add_argument("--size", default="320x240", help="frame size WxH (default 320x240)")
     args = ap.parse_args(argv)
     try:
-        width, height = (int(v) for v in args.size.lower().split("x"))
-    except ValueError:
-        ap.error(f"--size must look like 320x240, not {args.size!r}")
+        width, height = parse_size(args.size)
+    except ValueError as err:
+        ap.error(str(err))
 
     t = time.perf_counter()
     scene = generate_scene(args.seed)

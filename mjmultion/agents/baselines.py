@@ -9,7 +9,6 @@ from mjmultion.agents.base import EpisodeInfo, GoalRequest
 from mjmultion.geometry import GridSpec
 from mjmultion.scene.scene import load_scene
 from mjmultion.task.geodesics import Geodesics, scene_geodesics
-from mjmultion.task.shortest import GridGraph
 
 
 class RandomAgent:
@@ -118,7 +117,7 @@ class OracleSource:
     def reset(self, info: EpisodeInfo) -> None:
         self.info = info
         self.geo = scene_geodesics(load_scene(info.scene))
-        self.graph = GridGraph(self.geo.navigable, self.geo.grid.res)
+        self.graph = self.geo.graph()
         self.order = [c for c in (info.g_order or info.targets)]
         regions = [self.geo.class_region(c) for c in self.order]
         # cost_to_go[j](x): shortest length from x through the classes after j, in order
@@ -126,7 +125,7 @@ class OracleSource:
         cost[-1] = np.zeros(self.geo.grid.shape)
         for j in range(len(self.order) - 2, -1, -1):
             cost[j] = self.graph.distance_field(regions[j + 1], initial=cost[j + 1])
-        self.regions, self.cost_to_go, self.truth = regions, cost, None
+        self.regions, self.cost_to_go, self.truth, self._blocked = regions, cost, None, None
 
     def choose(self, request: GoalRequest) -> np.ndarray:
         grid = request.semantic_map.grid
@@ -143,4 +142,6 @@ class OracleSource:
     def obstacles(self) -> np.ndarray:
         """Where the robot's centre may not be: the complement of the exact navigable grid
         (plan with no further dilation)."""
-        return self.truth.on_map(~self.geo.navigable)
+        if self._blocked is None:  # the same every step of the episode
+            self._blocked = self.truth.on_map(~self.geo.navigable)
+        return self._blocked

@@ -10,7 +10,7 @@ import numpy as np
 from mjmultion.agents.base import Agent, EpisodeInfo
 from mjmultion.task.metrics import EpisodeResult
 from mjmultion.task.multion import MultiONEnvironment
-from mjmultion.task.shortest import GridGraph, ordered_path_length
+from mjmultion.task.shortest import ordered_path_length
 
 
 @dataclass
@@ -34,8 +34,7 @@ def episode_info(env: MultiONEnvironment) -> EpisodeInfo:
 def ordered_length(env: MultiONEnvironment, order) -> float:
     """Shortest length that reaches the classes in a given order (PSM's optimal path, MultiON's SPL)."""
     geo, ep = env.task.geo, env.task.state.episode
-    graph = GridGraph(geo.navigable, geo.grid.res)
-    return ordered_path_length(graph, geo.cell(ep.start[0], ep.start[1]),
+    return ordered_path_length(geo.graph(), geo.cell(ep.start[0], ep.start[1]),
                                {c: geo.class_region(c) for c in order}, order)
 
 

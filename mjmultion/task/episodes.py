@@ -25,7 +25,7 @@ from mjmultion import catalog
 from mjmultion.scene import navgrid
 from mjmultion.scene.scene import SCENES_DIR, Scene
 from mjmultion.task.geodesics import Geodesics
-from mjmultion.task.shortest import GridGraph, shortest_visit_all
+from mjmultion.task.shortest import shortest_visit_all
 
 EPISODES_DIR = SCENES_DIR / "episodes"
 FORMAT_VERSION = 1
@@ -85,7 +85,7 @@ def generate_scene_episodes(scene: Scene, geo: Geodesics, k: int, n: int, rng: n
     if k > len(present):
         raise EpisodeError(f"scene {scene.name} holds {len(present)} goal classes ({', '.join(present)}); "
                            f"a {k}-ON episode needs {k}")
-    graph = GridGraph(geo.navigable, geo.grid.res)
+    graph = geo.graph()
     rooms = [np.argwhere(navgrid.rooms_mask(geo.grid, [r]) & geo.navigable) for r in scene.meta["rooms"]]
     rooms = [cells for cells in rooms if len(cells)]
     regions = {c: geo.class_region(c) for c in present}

@@ -22,6 +22,7 @@ from scipy import ndimage
 from mjmultion.geometry import GridSpec
 from mjmultion.scene import navgrid
 from mjmultion.scene.scene import Scene
+from mjmultion.task.shortest import GridGraph
 
 CACHE_VERSION = 2  # 2: round collision geoms count as obstacles
 DEFAULT_CACHE = Path(__file__).resolve().parents[2] / ".cache"
@@ -41,6 +42,13 @@ class Geodesics:
     fields: np.ndarray  # float32 (n, rows, cols): metres to the region; inf where unreachable
     nearest: np.ndarray  # int32 (2, rows, cols): the nearest navigable cell of every cell
     _class_fields: dict = field(default_factory=dict, repr=False)
+    _graph: GridGraph | None = field(default=None, repr=False)
+
+    def graph(self) -> GridGraph:
+        """The 16-connected graph of the navigable cells (for g and ordered path lengths), built once."""
+        if self._graph is None:
+            self._graph = GridGraph(self.navigable, self.grid.res)
+        return self._graph
 
     def classes(self) -> list[str]:
         return sorted({c for c, _ in self.keys})
