@@ -4,6 +4,11 @@
         [--scenes Alderbrook,...] [--episodes-per-scene N] [--workers W] [--seed S]
         [--pair A:B] [--max-steps N] [--size 160x120]
 
+--scenes takes shipped names of the split, apartments by path (NAME.xml, or a directory: each
+NAME.xml with its NAME.json) and procedural:SEED or procedural:FIRST-LAST (inclusive). Scenes
+that are not shipped run --episodes-per-scene episodes (default 20) drawn from --seed by the
+shipped episodes' rules; config.json records their files' fingerprints.
+
 Each finished episode is appended to OUT/episodes.csv at once; a rerun with the same OUT only
 runs the episodes it lacks (so an interrupted evaluation loses nothing). --pair A:B also runs B
 pre-sequenced by the order A found the classes in (rows named B@A; the paper's Table I).
@@ -28,8 +33,11 @@ def main(argv=None) -> int:
     ap.add_argument("--agents", default="", help="comma-separated agent names")
     ap.add_argument("--k", default="2", help="comma-separated k values (default 2)")
     ap.add_argument("--split", default="test")
-    ap.add_argument("--scenes", default=None, help="comma-separated scene names (default: all of the split)")
-    ap.add_argument("--episodes-per-scene", type=int, default=None, help="first N episodes of each scene")
+    ap.add_argument("--scenes", default=None,
+                    help="comma-separated: shipped names, NAME.xml paths, directories, procedural:SEED, "
+                         "procedural:FIRST-LAST (default: all of the split)")
+    ap.add_argument("--episodes-per-scene", type=int, default=None,
+                    help="first N episodes of each scene (default: all of a shipped scene's, 20 of others)")
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--pair", default=None, help="A:B: also run B pre-sequenced by A's found order")

@@ -3,6 +3,11 @@
     python tools/rollout.py --agent random --scene Alderbrook --k 2 [--split test] [--episode 0]
         [--seed 0] [--out DIR] [--size 160x120] [--no-video] [--max-steps N]
 
+--scene: a shipped scene's name, an apartment's NAME.xml (NAME.json beside it, as
+tools/generate_scenes.py --out DIR writes them) or procedural:SEED (generated on first use,
+kept under .cache/procedural/). Apartments that are not shipped have no episode files: their
+episodes are drawn from --seed by the shipped episodes' rules (the same on every machine).
+
 Writes DIR/rollout.mp4, DIR/trajectory.png and DIR/metrics.json (default DIR:
 out/rollout/AGENT_SCENE_kK_epI). The agent is seeded as tools/evaluate.py seeds it, so a
 rollout replays the same episode of an evaluation with the same --seed.
@@ -20,10 +25,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--agent", required=True)
-    ap.add_argument("--scene", required=True)
+    ap.add_argument("--scene", required=True, help="shipped name, path/to/NAME.xml or procedural:SEED")
     ap.add_argument("--k", type=int, required=True)
     ap.add_argument("--split", default="test")
-    ap.add_argument("--episode", type=int, default=0, help="index among the scene's k-ON episodes (default 0)")
+    ap.add_argument("--episode", type=int, default=0,
+                    help="index among the scene's k-ON episodes (default 0; drawn from --seed for scenes not shipped)")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--out", type=Path, default=None)
     ap.add_argument("--size", default="160x120", help="frame size WxH (default 160x120)")

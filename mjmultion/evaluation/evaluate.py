@@ -15,6 +15,13 @@ writes ``summary.json`` and ``tables.md`` (`mjmultion.evaluation.tables`) from t
   The parent writes the CSV as results arrive.
 - Each episode's agent seed is `episode_seed(seed, agent, k, scene, episode)`, so results do not
   depend on the number of workers or the order of work.
+- Scenes: shipped names of the split, apartments on disk (a NAME.xml, or a directory: each of its
+  NAME.xml with its NAME.json) and ``procedural:SEED`` or ``procedural:FIRST-LAST``
+  (`resolve_scenes`). A scene that is not shipped is identified in the rows by its reference (the
+  XML's absolute path, or procedural:SEED), runs ``episodes_per_scene`` episodes (default
+  `DEFAULT_DRAWN_EPISODES`) drawn from ``seed`` (`episodes.stream_episodes`, the same in every
+  worker), and is recorded in config.json with a fingerprint of its files: a rerun resumes it, a
+  changed apartment under the same reference is refused.
 - ``pair=(A, B)`` (the paper's Table I): B runs pre-sequenced (``reward="psm"``) with the order in
   which A found the classes in the same episode, the classes A did not find appended in the
   episode's target order; its rows are named ``B@A``.
@@ -47,12 +54,30 @@ from mjmultion.evaluation.store import (
     result_row,
     row_result,
 )
-from mjmultion.scene.scene import SPLITS, SceneError, list_scenes, load_scene
-from mjmultion.task.episodes import Episode, EpisodeError, present_goal_classes, split_episodes
+from mjmultion.scene.scene import (
+    PROCEDURAL_PREFIX,
+    SPLITS,
+    Scene,
+    SceneError,
+    apartment_files,
+    is_shipped_ref,
+    list_scenes,
+    load_scene,
+    parse_procedural,
+    scene_name,
+)
+from mjmultion.task.episodes import (
+    Episode,
+    EpisodeError,
+    present_goal_classes,
+    split_episodes,
+    stream_episodes,
+)
 from mjmultion.task.metrics import EpisodeResult
 
 PAIR_SEP = "@"
 MAX_CACHED_ENVS = 6  # per process; each holds a compiled scene and a GL context
+DEFAULT_DRAWN_EPISODES = 20  # episodes per scene without episode files, unless episodes_per_scene says
 
 
 USER_ERRORS = (EvaluationError, SceneError, EpisodeError, catalog.UnknownClassError)
@@ -60,8 +85,12 @@ USER_ERRORS = (EvaluationError, SceneError, EpisodeError, catalog.UnknownClassEr
 
 # ---- settings, seeds, agents ----------------------------------------------------------------------------
 def episode_seed(seed: int, agent: str, k: int, scene: str, episode: int) -> int:
-    """The agent seed of one episode: a stable hash of (seed, agent, k, scene, episode)."""
-    key = f"{int(seed)}|{agent}|{int(k)}|{scene}|{int(episode)}".encode()
+    """The agent seed of one episode: a stable hash of (seed, agent, k, scene name, episode).
+
+    scene may be any reference; its name is hashed (an apartment's path: its stem), so a moved
+    directory of apartments gives the same seeds.
+    """
+    key = f"{int(seed)}|{agent}|{int(k)}|{scene_name(scene)}|{int(episode)}".encode()
     return int.from_bytes(hashlib.sha256(key).digest()[:4], "little") & 0x7FFFFFFF
 
 
@@ -122,16 +151,45 @@ def parse_pair(text: str | Sequence | None, factories: Mapping | None = None) ->
     return parts[0], parts[1]
 
 
-def check_request(split: str, ks: Iterable[int], scenes: Sequence[str] | None) -> tuple[list[int], list[str]]:
-    """Validate the split, the k values and the scenes; returns (ks, scenes)."""
+def resolve_scenes(split: str, tokens: Sequence[str] | None) -> list[str]:
+    """Scene references (`Scene.ref`) for what the user gave, in order, without duplicates.
+
+    A token is a shipped scene of the split, a NAME.xml path, a directory (its apartments),
+    ``procedural:SEED`` or ``procedural:FIRST-LAST``; none: every scene of the split.
+    """
     if split not in SPLITS:
         raise EvaluationError(f"unknown split {split!r}; splits are {', '.join(SPLITS)}")
     available = list_scenes(split)
-    scenes = list(scenes) if scenes else available
-    bad = [s for s in scenes if s not in available]
-    if bad:
-        raise EvaluationError(f"scene(s) {', '.join(bad)} not in the {split} split; its scenes are "
-                              f"{', '.join(available)}")
+    if not tokens:
+        return available
+    refs: list[str] = []
+    for token in tokens:
+        token = str(token)
+        if token.startswith(PROCEDURAL_PREFIX):
+            refs += [f"{PROCEDURAL_PREFIX}{s}" for s in parse_procedural(token, allow_range=True)]
+        elif is_shipped_ref(token) and not Path(token).exists():
+            if token not in available:
+                raise EvaluationError(f"scene(s) {token} not in the {split} split; its scenes are "
+                                      f"{', '.join(available)} (or give apartments by path or procedural:SEED)")
+            refs.append(token)
+        elif Path(token).is_dir():
+            refs += [_path_ref(p, split) for p in apartment_files(token)]
+        else:
+            refs.append(_path_ref(Path(token), split))
+    return list(dict.fromkeys(refs))
+
+
+def _path_ref(path: Path, split: str) -> str:
+    sc = load_scene(path, check=False)
+    if sc.shipped and sc.split != split:
+        raise EvaluationError(f"{path} is the shipped {sc.split} scene {sc.name}: evaluate it with --split {sc.split}")
+    return sc.ref
+
+
+def check_request(split: str, ks: Iterable[int], scenes: Sequence[str] | None,
+                  seed: int = 0) -> tuple[list[int], list[str]]:
+    """Validate the split, the k values and the scenes; returns (ks, scene references)."""
+    scenes = resolve_scenes(split, scenes)
     ks = list(ks)
     if not ks:
         raise EvaluationError("no k given")
@@ -140,13 +198,38 @@ def check_request(split: str, ks: Iterable[int], scenes: Sequence[str] | None) -
     for k in ks:
         if isinstance(k, bool) or not isinstance(k, int) or k < 1:
             raise EvaluationError(f"k must be a positive integer, not {k!r}")
-        for s in scenes:
-            present = present_goal_classes(scene_geodesics(load_scene(s, split)))
+    for s in scenes:
+        sc = load_scene(s, split)  # cross-checks the JSON against the XML
+        geo = scene_geodesics(sc)
+        present = present_goal_classes(geo)
+        for k in ks:
             if k > len(present):
                 raise EvaluationError(f"k={k} but scene {s} holds only {len(present)} goal classes "
                                       f"({', '.join(present)})")
-            split_episodes(split, k, [s])  # raises EpisodeError when there are none
+            if sc.shipped:
+                split_episodes(split, k, [s])  # raises EpisodeError when there are none
+            else:
+                stream_episodes(sc, geo, k, 1, seed)  # raises EpisodeError when none can be drawn
     return ks, scenes
+
+
+def scene_records(scenes: Sequence[str], split: str) -> dict:
+    """config.json's record of the scenes without episode files: what their rows were run on."""
+    out = {}
+    for ref in scenes:
+        if not is_shipped_ref(ref):
+            sc = load_scene(ref, split, check=False)
+            out[ref] = {"name": sc.name, "fingerprint": sc.fingerprint(), "episodes": "drawn: stream_episodes"}
+    return out
+
+
+def scene_episodes(scene: Scene, k: int, n: int, split: str, seed: int) -> list[Episode]:
+    """The first n k-ON episodes of a scene: its split's file, or its stream for the seed."""
+    if scene.shipped:
+        return split_episodes(split, k, [scene.name])[:n]
+    from mjmultion.task.geodesics import scene_geodesics
+
+    return stream_episodes(scene, scene_geodesics(scene), k, n, seed)
 
 
 # ---- jobs and the worker side -------------------------------------------------------------------------------
@@ -176,12 +259,17 @@ class Worker:
         self.settings, self.factories = settings, dict(factories or {})
         self.envs: OrderedDict = OrderedDict()
         self.episodes: dict = {}
+        self.scenes: dict[str, Scene] = {}
 
-    def _episodes(self, scene: str, k: int) -> list[Episode]:
-        key = (scene, k)
-        if key not in self.episodes:
-            self.episodes[key] = split_episodes(self.settings.split, k, [scene])
-        return self.episodes[key]
+    def _episode(self, scene: str, k: int, index: int) -> Episode:
+        if is_shipped_ref(scene):
+            key = (scene, k)
+            if key not in self.episodes:
+                self.episodes[key] = split_episodes(self.settings.split, k, [scene])
+            return self.episodes[key][index]
+        if scene not in self.scenes:
+            self.scenes[scene] = load_scene(scene, self.settings.split, check=False)  # the parent checked it
+        return scene_episodes(self.scenes[scene], k, index + 1, self.settings.split, self.settings.seed)[index]
 
     def _env(self, scene: str, k: int, options: dict):
         import mjmultion
@@ -211,7 +299,7 @@ class Worker:
         from mjmultion.evaluation.runner import run_episode
 
         seed = episode_seed(self.settings.seed, job.agent, job.k, job.scene, job.episode)
-        ep = self._episodes(job.scene, job.k)[job.episode]
+        ep = self._episode(job.scene, job.k, job.episode)
         options = agent_env_options(job.base, self.factories)
         if job.sequence is not None:
             options["reward"] = "psm"
@@ -261,8 +349,11 @@ def plan_jobs(agents: Sequence[str], ks: Sequence[int], scenes: Sequence[str], s
     jobs = []
     for k in ks:
         for scene in scenes:
-            n = len(split_episodes(split, k, [scene]))
-            n = n if episodes_per_scene is None else min(n, episodes_per_scene)
+            if is_shipped_ref(scene):
+                n = len(split_episodes(split, k, [scene]))
+                n = n if episodes_per_scene is None else min(n, episodes_per_scene)
+            else:
+                n = DEFAULT_DRAWN_EPISODES if episodes_per_scene is None else episodes_per_scene
             for agent in agents:
                 jobs.extend(Job(agent, agent, k, scene, i) for i in range(n))
     return jobs
@@ -297,9 +388,17 @@ def evaluate(out: Path | str, agents: Sequence[str] = (), ks: Sequence[int] = (2
     width, height = size
     if width < 1 or height < 1:
         raise EvaluationError(f"frame size must be positive, not {width}x{height}")
-    ks, scenes = check_request(split, ks, scenes)
+    ks, scenes = check_request(split, ks, scenes, int(seed))
+    from mjmultion.task.episodes import MAX_STREAM_EPISODES
+
+    if episodes_per_scene is not None and episodes_per_scene > MAX_STREAM_EPISODES and not all(
+            is_shipped_ref(s) for s in scenes):
+        raise EvaluationError(f"episodes per scene must be <= {MAX_STREAM_EPISODES} for scenes whose episodes are "
+                              f"drawn on the fly, not {episodes_per_scene}")
     settings = Settings(split=split, seed=int(seed), max_steps=max_steps, width=int(width), height=int(height))
     store = ResultStore(Path(out), settings)
+    records = scene_records(scenes, split)
+    store.check_scenes(records)
 
     jobs = plan_jobs(agents, ks, scenes, split, episodes_per_scene)
     pairs = []  # (A's key, B@A's job without its sequence)
@@ -310,7 +409,7 @@ def evaluate(out: Path | str, agents: Sequence[str] = (), ks: Sequence[int] = (2
     todo = [j for j in jobs if j.key not in done]
     pending = [(ak, pj) for ak, pj in pairs if pj.key not in done]
 
-    store.open()
+    store.open(records)
     bar = _progress(len(todo) + len(pending), progress)
     t0 = time.perf_counter()
     ran = 0

@@ -2,7 +2,8 @@
 
 `rollout(agent, scene, k, ...)` runs episode ``episode`` of the scene's k-ON episodes with the
 agent seeded as `evaluate` seeds it (`episode_seed`), so a rollout replays an evaluated episode,
-and writes into ``out``:
+and writes into ``out``. The scene is a shipped name, an apartment's NAME.xml or
+``procedural:SEED``; the episodes of the last two are drawn from ``seed`` as `evaluate` draws them.
 
 - ``rollout.mp4``: per step one frame RGB | depth | labels | map (`plots.FrameComposer`), ~8 fps;
 - ``trajectory.png``: the path over the apartment map, start, numbered finds, legend, metrics;
@@ -27,6 +28,7 @@ from mjmultion.evaluation.evaluate import (
     check_agents,
     check_request,
     episode_seed,
+    scene_episodes,
 )
 from mjmultion.evaluation.store import EvaluationError
 
@@ -92,28 +94,38 @@ def rollout(agent: str, scene: str, k: int, split: str = "test", episode: int = 
     """Run one episode offscreen and write the video, trajectory figure and metrics; returns a report."""
     import mjmultion
     from mjmultion.evaluation.runner import run_episode
-    from mjmultion.task.episodes import EpisodeError, split_episodes
+    from mjmultion.scene.scene import load_scene
+    from mjmultion.task.episodes import MAX_STREAM_EPISODES, EpisodeError
 
     check_agents([agent], agent_factories)
-    check_request(split, [k], [scene])
-    episodes = split_episodes(split, k, [scene])
-    n = len(episodes)
-    if isinstance(episode, bool) or not isinstance(episode, int) or not 0 <= episode < n:
-        raise EpisodeError(f"scene {scene} has {n} {k}-ON {split} episodes (0..{n - 1}); episode {episode!r} "
-                           "does not exist")
+    _, refs = check_request(split, [k], [scene], seed)
+    if len(refs) != 1:
+        raise EvaluationError(f"a rollout runs one scene; {scene!r} names {len(refs)}")
+    ref = refs[0]
+    sc = load_scene(ref, split, check=False)  # check_request checked it
+    if isinstance(episode, bool) or not isinstance(episode, int):
+        raise EpisodeError(f"episode must be an index, not {episode!r}")
+    if sc.shipped:
+        n = len(scene_episodes(sc, k, 10**9, split, seed))
+        if not 0 <= episode < n:
+            raise EpisodeError(f"scene {scene} has {n} {k}-ON {split} episodes (0..{n - 1}); episode {episode!r} "
+                               "does not exist")
+    elif not 0 <= episode < MAX_STREAM_EPISODES:
+        raise EpisodeError(f"scene {scene} draws its episodes on the fly, numbered 0..{MAX_STREAM_EPISODES - 1}; "
+                           f"episode {episode!r} does not exist")
+    ep = scene_episodes(sc, k, episode + 1, split, seed)[episode]
     width, height = size
-    out = Path(out) if out is not None else Path("out/rollout") / f"{agent}_{scene}_k{k}_ep{episode}"
+    out = Path(out) if out is not None else Path("out/rollout") / f"{agent}_{sc.name}_k{k}_ep{episode}"
     out.mkdir(parents=True, exist_ok=True)
     options = agent_env_options(agent, agent_factories)
     if max_steps is not None:
         options["max_steps"] = max_steps
-    agent_seed = episode_seed(seed, agent, k, scene, episode)
-    env = mjmultion.load(scene, k=k, split=split, episode=episode, seed=seed, width=width, height=height, **options)
+    agent_seed = episode_seed(seed, agent, k, ref, episode)
+    env = mjmultion.load(ref, k=k, split=split, episode=ep, seed=seed, width=width, height=height, **options)
     writer = None
     t0 = time.perf_counter()
     try:
         task = env.task
-        ep = episodes[episode]
         bot = build_agent(agent, agent_seed, agent_factories)
         on_step = None
         if video:
@@ -132,7 +144,9 @@ def rollout(agent: str, scene: str, k: int, split: str = "test", episode: int = 
             writer.close()
         scene_obj = env.task.scene
         env.close()
-    title = (f"{agent} | {scene} ({split}) | {k}-ON episode {episode} (id {result.episode_id}) | targets: "
+    where = f"{sc.name} ({split})" if sc.shipped else (
+        f"{sc.name} ({ref})" if ref.startswith("procedural:") else sc.xml_path.name)
+    title = (f"{agent} | {where} | {k}-ON episode {episode} (id {result.episode_id}) | targets: "
              + ", ".join(result.targets))
     fig = plots.trajectory_figure(scene_obj, traj.poses, traj.found, result.targets, _caption(result), title)
     plots.write_png(out / TRAJECTORY_NAME, fig)

@@ -26,7 +26,7 @@ def episode_info(env: MultiONEnvironment) -> EpisodeInfo:
     task = env.task
     s = task.state
     psm = task.options.reward == "psm"
-    return EpisodeInfo(scene=task.scene.name, k=task.k, targets=tuple(s.episode.targets), max_steps=task.max_steps,
+    return EpisodeInfo(scene=task.scene.ref, k=task.k, targets=tuple(s.episode.targets), max_steps=task.max_steps,
                        found_mode=task.options.found_mode, sequence=tuple(s.sequence) if psm else None,
                        episode_id=s.episode.episode_id, g_order=tuple(s.episode.g_order))
 

@@ -2,6 +2,8 @@
 
 One row per finished episode, appended at once (flush + fsync); `ResultStore` refuses a
 directory that holds a different evaluation (other settings, a foreign CSV) rather than mix them.
+config.json also records the scenes without episode files (apartments on disk, procedural ones)
+with a fingerprint of their files (`check_scenes`): a changed apartment is refused, not mixed in.
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ COLUMNS = ("agent", "k", "scene", "episode", "episode_id", "agent_seed", "succes
            "timesteps", "path_length", "g", "g_spl", "spl", "found_order", "found_steps", "sequence", "targets",
            "d_ordered", "error", "extra")
 KEY_COLUMNS = ("agent", "k", "scene", "episode")
+SCENES_KEY = "scenes"  # config.json: scenes without episode files -> {name, fingerprint, episodes}
 
 
 class EvaluationError(ValueError):
@@ -156,11 +159,31 @@ class ResultStore:
                 rows.append(dict(row))
         return rows
 
-    def open(self) -> None:
+    def _recorded_scenes(self) -> dict:
+        if not self.config_path.exists():
+            return {}
+        scenes = json.loads(self.config_path.read_text()).get(SCENES_KEY, {})
+        return scenes if isinstance(scenes, dict) else {}
+
+    def check_scenes(self, records: Mapping[str, Mapping]) -> None:
+        """Refuse scenes (without episode files) whose files changed since this directory ran them."""
+        have = self._recorded_scenes()
+        for ref, rec in records.items():
+            old = have.get(ref)
+            if isinstance(old, Mapping) and old.get("fingerprint") != rec.get("fingerprint"):
+                raise EvaluationError(f"{self.out} ran scene {ref} from other files (fingerprint "
+                                      f"{old.get('fingerprint')!r} there, {rec.get('fingerprint')!r} now): the "
+                                      "apartment changed; use another output directory")
+
+    def open(self, scenes: Mapping[str, Mapping] | None = None) -> None:
+        """Write config.json (with the records of the scenes without episode files) and open the CSV."""
         self.out.mkdir(parents=True, exist_ok=True)
         config = self.settings.to_config()
+        recorded = {**self._recorded_scenes(), **{k: dict(v) for k, v in (scenes or {}).items()}}
         if self.config_path.exists():
             config = {**json.loads(self.config_path.read_text()), **config}
+        if recorded:
+            config[SCENES_KEY] = dict(sorted(recorded.items()))
         tmp = self.config_path.with_suffix(".json.tmp")
         tmp.write_text(json.dumps(config, indent=2) + "\n")
         os.replace(tmp, self.config_path)

@@ -10,11 +10,16 @@ shortest path that comes within d_s of one instance of every target class
 
 Files: ``scenes/episodes/{split}_{k}on.json.gz``, one JSON document
 ``{"version", "split", "k", "episodes": [...]}``.
+
+Scenes that are not shipped (apartments on disk, ``procedural:SEED``) have no files: their
+episodes are drawn by the same rules from one generator per (seed, k, scene seed)
+(`stream_rng`), so episode i of such a scene is the same on every machine (`stream_episodes`).
 """
 
 from __future__ import annotations
 
 import gzip
+import hashlib
 import json
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -33,6 +38,7 @@ MIN_START_DTG = 1.5  # metres: no target may be (almost) found at the start
 EASY_DTG = 3.0  # a nearest target closer than this and in line of sight is "easy"
 EASY_KEEP = 0.1  # the fraction of easy episodes kept
 MAX_STEPS = {2: 600, 3: 1000, 4: 800}  # the paper's step limits (section IV; 800 for 4-ON)
+MAX_STREAM_EPISODES = 10_000  # episode indices of a drawn stream: 0 .. MAX_STREAM_EPISODES - 1
 
 
 class EpisodeError(ValueError):
@@ -165,3 +171,50 @@ def split_episodes(split: str, k: int, scenes: list[str] | None = None, root: Pa
         raise EpisodeError(f"no {k}-ON {split} episodes for scene(s) {', '.join(unknown)}; "
                            f"scenes with episodes: {', '.join(known)}")
     return [e for e in episodes if e.scene in scenes]
+
+
+# ---- episodes drawn on the fly (scenes without episode files) --------------------------------------------
+def scene_stream_seed(scene: Scene) -> int:
+    """The scene's part of its episode stream's seed: the apartment's generator seed (its JSON's
+    ``seed``), or a stable hash of its name when the JSON holds no usable seed."""
+    seed = scene.meta.get("seed")
+    if isinstance(seed, int) and not isinstance(seed, bool) and seed >= 0:
+        return seed
+    return int.from_bytes(hashlib.sha256(scene.name.encode()).digest()[:4], "little")
+
+
+def stream_rng(scene: Scene, k: int, seed: int | None) -> np.random.Generator:
+    """The generator of a scene's k-ON episode stream for a user seed (None counts as 0)."""
+    return np.random.default_rng([int(seed or 0), int(k), scene_stream_seed(scene)])
+
+
+@dataclass
+class _Stream:
+    geo: Geodesics
+    rng: np.random.Generator
+    episodes: list[Episode]
+
+
+_STREAMS: dict[tuple, _Stream] = {}
+
+
+def stream_episodes(scene: Scene, geo: Geodesics, k: int, n: int, seed: int | None = 0) -> list[Episode]:
+    """The first n k-ON episodes of the scene's deterministic stream for a seed (`stream_rng`).
+
+    Episode i never depends on n: the stream is drawn in order and extended as needed (kept in memory).
+    """
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or not 0 <= n <= MAX_STREAM_EPISODES:
+        raise EpisodeError(f"scene {scene.name}: on-the-fly episodes are numbered 0..{MAX_STREAM_EPISODES - 1}; "
+                           f"{n!r} of them cannot be drawn")
+    key = (scene.ref, scene.name, id(geo), int(k), int(seed or 0))
+    stream = _STREAMS.get(key)
+    if stream is None or stream.geo is not geo:
+        stream = _STREAMS[key] = _Stream(geo, stream_rng(scene, k, seed), [])
+    if len(stream.episodes) < n:
+        try:
+            stream.episodes += generate_scene_episodes(scene, geo, k, n - len(stream.episodes), stream.rng,
+                                                       first_id=len(stream.episodes))
+        except EpisodeError:
+            del _STREAMS[key]  # its generator has moved on: start again from the beginning next time
+            raise
+    return stream.episodes[:n]

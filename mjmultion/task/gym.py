@@ -4,6 +4,8 @@ The observation space is a Dict with the dm_control environment's observations
 (same names, shapes and dtypes); actions are Discrete(4). ``info`` carries the
 episode's bookkeeping (`MultiONTask.episode_stats`). ``reset(seed=...)`` reseeds the
 episode draw, so the same seed gives the same episode and the same observations.
+``scene`` is anything `mjmultion.load` takes: a shipped name, an apartment's NAME.xml path or
+``procedural:SEED`` (a fresh apartment; its episodes are drawn at every reset from the seed).
 """
 
 from __future__ import annotations

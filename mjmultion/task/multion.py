@@ -21,6 +21,11 @@ only when stop is called within d_s of it, and a stop that finds nothing ends th
 episode. With ``reward="psm"`` the episode is pre-sequenced: only the current
 class of the sequence (default: the episode's target order) can be found.
 A found step is the number of actions taken when the class was found (0 = at the start).
+
+Scenes: a shipped name, the path of an apartment's NAME.xml, or ``procedural:SEED``
+(`scene.scene.load_scene`). Shipped scenes use their episode files; the others draw episodes
+by the same rules on the fly (`episodes.stream_episodes`: ``episode=i`` is the i-th of the
+stream for ``seed``; ``episode=None`` draws a fresh one at every reset from the task's rng).
 """
 
 from __future__ import annotations
@@ -36,11 +41,20 @@ from dm_env import specs
 
 from mjmultion import catalog
 from mjmultion.robot.base import CAMERA_NAME, DiffDriveBase, check_action
-from mjmultion.robot.model import load_scene_with_robot
+from mjmultion.robot.model import attach_robot
 from mjmultion.scene.scene import SPLITS, Scene, load_scene
 from mjmultion.sim.render import Renderer
 from mjmultion.task import rewards
-from mjmultion.task.episodes import MAX_STEPS, Episode, EpisodeError, present_goal_classes, split_episodes
+from mjmultion.task.episodes import (
+    MAX_STEPS,
+    MAX_STREAM_EPISODES,
+    Episode,
+    EpisodeError,
+    generate_scene_episodes,
+    present_goal_classes,
+    split_episodes,
+    stream_episodes,
+)
 from mjmultion.task.geodesics import Geodesics, scene_geodesics
 
 REWARDS = ("sam", "msemexp", "psm")
@@ -90,11 +104,13 @@ class EpisodeState:
 class MultiONTask(base.Task):
     """Find one instance of each of k target classes, in any order."""
 
-    def __init__(self, scene: Scene, geo: Geodesics, k: int, episodes: list[Episode], options: TaskOptions,
+    def __init__(self, scene: Scene, geo: Geodesics, k: int, episodes: list[Episode] | None, options: TaskOptions,
                  rng: np.random.Generator, fixed: Episode | None = None):
+        """episodes: the list a reset draws from; None: a reset draws a fresh episode from the rules."""
         super().__init__(random=None)
         self.scene, self.geo, self.k, self.options = scene, geo, k, options
         self._episodes, self._fixed, self._rng = episodes, fixed, rng
+        self._draws = 0  # episodes drawn on the fly since the last seed (their episode ids)
         self.max_steps = options.max_steps or MAX_STEPS.get(k, 1000)
         self._base: DiffDriveBase | None = None
         self._renderer: Renderer | None = None
@@ -108,6 +124,7 @@ class MultiONTask(base.Task):
     # ---- episode life cycle ------------------------------------------------------------
     def seed(self, seed: int | None) -> None:
         self._rng = np.random.default_rng(seed)
+        self._draws = 0
 
     def set_episode(self, episode: Episode | None, sequence=None) -> None:
         """Run this episode (None: draw again) with this PSM sequence from the next reset on.
@@ -128,7 +145,13 @@ class MultiONTask(base.Task):
 
     def initialize_episode(self, physics) -> None:
         self._setup(physics)
-        ep = self._fixed or self._episodes[int(self._rng.integers(len(self._episodes)))]
+        if self._fixed is not None:
+            ep = self._fixed
+        elif self._episodes is None:
+            ep = generate_scene_episodes(self.scene, self.geo, self.k, 1, self._rng, first_id=self._draws)[0]
+            self._draws += 1
+        else:
+            ep = self._episodes[int(self._rng.integers(len(self._episodes)))]
         sequence = tuple(self.options.sequence or ep.targets)
         if sorted(sequence) != sorted(ep.targets):
             raise ValueError(f"sequence {sequence} is not an order of the episode's targets {ep.targets}")
@@ -258,8 +281,11 @@ def load(scene: str, k: int = 2, split: str = "test", episode: int | Episode | N
          seed: int | None = None, **options) -> MultiONEnvironment:
     """A MultiON environment for one scene (suite.load style).
 
+    scene: a shipped scene's name (looked up in `split`), the path of an apartment's NAME.xml
+    (NAME.json beside it) or ``procedural:SEED``.
     episode: None draws an episode of the scene at every reset (from `seed`); an int picks
-    the scene's i-th k-ON episode of the split; an `Episode` runs that episode.
+    the scene's i-th k-ON episode (of the split's file for a shipped scene, of the scene's
+    stream for `seed` otherwise); an `Episode` runs that episode.
     options: see `TaskOptions` (width, height, pose_source, max_steps, reward, found_mode, sequence).
     """
     if split not in SPLITS:
@@ -274,28 +300,40 @@ def load(scene: str, k: int = 2, split: str = "test", episode: int | Episode | N
         options["sequence"] = tuple(catalog.class_by_name(c).name for c in options["sequence"])
     opts = TaskOptions(**options)
     opts.validate()
-    sc = load_scene(scene, split)
+    if episode is not None and not isinstance(episode, Episode) and (
+            isinstance(episode, bool) or not isinstance(episode, (int, np.integer))):
+        raise ValueError(f"episode must be an index, an Episode or None, not {episode!r}")
+    sc = load_scene(scene, split, check=False)
+    spec = sc.spec()
+    attach_robot(spec)
+    model = sc.compile_spec(spec)
+    sc.check(model)  # the JSON against the model just compiled: no second compile
     geo = scene_geodesics(sc)
     present = present_goal_classes(geo)
     if k > len(present):
         raise ValueError(f"k={k} but scene {sc.name} holds only {len(present)} goal classes: {', '.join(present)}")
     fixed = episode if isinstance(episode, Episode) else None
-    episodes: list[Episode] = []
-    if fixed is None:
-        episodes = split_episodes(split, k, [sc.name])
+    episodes: list[Episode] | None = []
+    if fixed is None and sc.shipped:
+        episodes = split_episodes(sc.split, k, [sc.name])
         if episode is not None:
-            if isinstance(episode, bool) or not isinstance(episode, (int, np.integer)):
-                raise ValueError(f"episode must be an index, an Episode or None, not {episode!r}")
             if not 0 <= episode < len(episodes):
-                raise EpisodeError(f"scene {sc.name} has {len(episodes)} {k}-ON {split} episodes; "
+                raise EpisodeError(f"scene {sc.name} has {len(episodes)} {k}-ON {sc.split} episodes; "
                                    f"episode {episode} does not exist")
             fixed = episodes[int(episode)]
+    elif fixed is None:
+        episodes = None  # drawn at every reset
+        if episode is not None:
+            if not 0 <= episode < MAX_STREAM_EPISODES:
+                raise EpisodeError(f"scene {sc.name} draws its episodes on the fly, numbered "
+                                   f"0..{MAX_STREAM_EPISODES - 1}; episode {episode} does not exist")
+            fixed = stream_episodes(sc, geo, k, int(episode) + 1, seed)[int(episode)]
     elif fixed.k != k or fixed.scene != sc.name:
         raise ValueError(f"episode is a {fixed.k}-ON episode of {fixed.scene}, not a {k}-ON episode of {sc.name}")
     for c in fixed.targets if fixed else ():
         catalog.class_by_name(c)
         if c not in present:
             raise ValueError(f"target {c!r} has no instance in scene {sc.name}")
-    physics = dm_mujoco.Physics.from_model(dm_mujoco.wrapper.MjModel(load_scene_with_robot(sc.xml_path)))
+    physics = dm_mujoco.Physics.from_model(dm_mujoco.wrapper.MjModel(model))
     task = MultiONTask(sc, geo, k, episodes, opts, np.random.default_rng(seed), fixed)
     return MultiONEnvironment(physics, task, n_sub_steps=0, legacy_step=False)
