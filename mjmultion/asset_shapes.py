@@ -81,16 +81,21 @@ class Col:
 
 @dataclass
 class Part:
+    """One visual mesh: its default colour, its primitives and its material family."""
+
     rgba: tuple[float, float, float, float]
-    meshes: list[trimesh.Trimesh] = field(default_factory=list)
+    meshes: list[trimesh.Trimesh]
+    material: str  # a family of `mjmultion.assets.MATERIAL_PALETTES` ("wood", "fabric", ...)
 
 
 @dataclass
 class Design:
     parts: list[Part]
-    cols: list[Col]
-    placement: str  # "wall" | "free" | "corner" | "surface"
+    cols: list[Col]  # may be empty only for placement "floor" (rugs: the robot drives over them)
+    placement: str  # "wall" | "free" | "corner" | "surface" | "floor"
     surface_height: float | None = None  # z of a usable flat top, in the design frame
+    # open shelf levels (z of the board top, free height above it), in the design frame
+    shelves: list[tuple[float, float]] = field(default_factory=list)
 
 
 # ---- closed primitives ----------------------------------------------------------------
@@ -182,8 +187,8 @@ def chair_0(s: Style) -> Design:
             col_box(x0, x0 + leg, y0, y0 + leg, 0, seat_z - seat_t),
             col_box(x0, x0 + leg, y1 - leg, y1, 0, seat_z - seat_t),
             col_box(x0, x1, y0, y1, seat_z - seat_t, h), col_box(x0, x0 + leg, y0, y1, h, top)]
-    return Design([Part(s.color(s.pick((WOOD, DARK_WOOD, LIGHT_WOOD))), wood),
-                   Part(s.color(s.pick(FABRICS)), cushion)], cols, "free")
+    return Design([Part(s.color(s.pick((WOOD, DARK_WOOD, LIGHT_WOOD))), wood, "wood"),
+                   Part(s.color(s.pick(FABRICS)), cushion, "fabric")], cols, "free")
 
 
 def chair_1(s: Style) -> Design:
@@ -202,8 +207,8 @@ def chair_1(s: Style) -> Design:
     cols = [col_box(x0, x1, y0, y1, 0, seat), col_box(x0, x0 + back, y0, y1, seat, top),
             col_box(x0 + back, x1, y0, y0 + arm, seat, 0.62),
             col_box(x0 + back, x1, y1 - arm, y1, seat, 0.62)]
-    return Design([Part(s.color(fabric), frame), Part(s.color(np.asarray(fabric) * 1.12), cushions),
-                   Part(s.color(DARK_WOOD), legs)], cols, "free")
+    return Design([Part(s.color(fabric), frame, "fabric"), Part(s.color(np.asarray(fabric) * 1.12), cushions, "fabric"),
+                   Part(s.color(DARK_WOOD), legs, "wood")], cols, "free")
 
 
 def chair_2(s: Style) -> Design:
@@ -228,8 +233,8 @@ def chair_2(s: Style) -> Design:
             col_box(bx - 0.02, bx + 0.04, -0.22, 0.22, h, top),
             col_box(-0.15, 0.1, -sw / 2 - 0.02, -sw / 2 + 0.04, h, h + 0.23),
             col_box(-0.15, 0.1, sw / 2 - 0.04, sw / 2 + 0.02, h, h + 0.23)]
-    return Design([Part(s.color(s.pick((BLACK, FABRICS[1], FABRICS[0]))), fabric),
-                   Part(s.color(DARK_GREY), plastic), Part(s.color(CHROME), base)], cols, "free")
+    return Design([Part(s.color(s.pick((BLACK, FABRICS[1], FABRICS[0]))), fabric, "fabric"),
+                   Part(s.color(DARK_GREY), plastic, "plastic"), Part(s.color(CHROME), base, "metal")], cols, "free")
 
 
 # ---- couches --------------------------------------------------------------------------
@@ -250,8 +255,8 @@ def couch_0(s: Style) -> Design:
     fabric = s.pick(FABRICS)
     cols = [col_box(x0, x1, y0, y1, 0, seat), col_box(x0, x0 + back + 0.15, y0 + arm, y1 - arm, seat, top),
             col_box(x0, x1, y0, y0 + arm, seat, 0.63), col_box(x0, x1, y1 - arm, y1, seat, 0.63)]
-    return Design([Part(s.color(fabric), frame), Part(s.color(np.asarray(fabric) * 1.1), cushions),
-                   Part(s.color(DARK_WOOD), legs)], cols, "wall")
+    return Design([Part(s.color(fabric), frame, "fabric"), Part(s.color(np.asarray(fabric) * 1.1), cushions, "fabric"),
+                   Part(s.color(DARK_WOOD), legs, "wood")], cols, "wall")
 
 
 def couch_1(s: Style) -> Design:
@@ -278,7 +283,8 @@ def couch_1(s: Style) -> Design:
             col_box(x0, x1, y0, y0 + arm, seat, 0.56 + ra), col_box(x0, x1, y1 - arm, y1, seat, 0.56 + ra)]
     fabric = s.pick(FABRICS)
     pillow = FABRICS[(FABRICS.index(fabric) + 2) % len(FABRICS)]
-    return Design([Part(s.color(fabric), frame), Part(s.color(pillow), cushions), Part(s.color(BLACK), legs)],
+    return Design([Part(s.color(fabric), frame, "fabric"), Part(s.color(pillow), cushions, "fabric"),
+                   Part(s.color(BLACK), legs, "metal")],
                   cols, "wall")
 
 
@@ -298,8 +304,9 @@ def bed_0(s: Style) -> Design:
     duvet = [box(fold, x1, y0, y1, frame_top - 0.02, mat_top + 0.03),
              box(fold - 0.15, fold + 0.05, y0 + 0.005, y1 - 0.005, frame_top, mat_top + 0.05)]
     cols = [col_box(x0 + hb, x1, y0, y1, 0, mat_top + 0.05), col_box(x0, x0 + hb, y0, y1, 0, head_h)]
-    return Design([Part(s.color(s.pick((WOOD, DARK_WOOD, FABRICS[0]))), wood), Part(s.color(LINEN), bedding),
-                   Part(s.color(s.pick(FABRICS)), duvet)], cols, "wall")
+    return Design([Part(s.color(s.pick((WOOD, DARK_WOOD, FABRICS[0]))), wood, "wood"),
+                   Part(s.color(LINEN), bedding, "linen"),
+                   Part(s.color(s.pick(FABRICS)), duvet, "fabric")], cols, "wall")
 
 
 def bed_1(s: Style) -> Design:
@@ -321,8 +328,9 @@ def bed_1(s: Style) -> Design:
                ellipsoid((x0 + p + 0.25, 0, mat_top + 0.03), (0.18, w / 2 - 0.12, 0.07), 1)]
     blanket = [box(x0 + 0.75, x1 - p - 0.01, y0 + 0.01, y1 - 0.01, 0.4, mat_top + 0.025)]
     cols = [col_box(x0 + p, x1, y0, y1, 0, foot_h), col_box(x0, x0 + p, y0, y1, 0, head_h)]
-    return Design([Part(s.color(s.pick((LIGHT_WOOD, WOOD, BLACK))), frame), Part(s.color(LINEN), bedding),
-                   Part(s.color(s.pick(FABRICS)), blanket)], cols, "wall")
+    return Design([Part(s.color(s.pick((LIGHT_WOOD, WOOD, BLACK))), frame, "wood"),
+                   Part(s.color(LINEN), bedding, "linen"),
+                   Part(s.color(s.pick(FABRICS)), blanket, "fabric")], cols, "wall")
 
 
 # ---- toilets --------------------------------------------------------------------------
@@ -340,7 +348,8 @@ def toilet_0(s: Style) -> Design:
     seat = [cyl(c, 0, 0.4, 0.44, 1, 16, bx + 0.005, by + 0.005), box(-0.17, c, -0.13, 0.13, 0.4, 0.44)]
     cols = [col_box(-0.17, c + bx, -by, by, 0, 0.44),
             col_box(-0.355, -0.16, -0.205, 0.205, 0.38, 0.42 + tank_h)]
-    return Design([Part(s.color(PORCELAIN, 0.01), bowl), Part(s.color((0.97, 0.97, 0.96), 0.01), seat)],
+    return Design([Part(s.color(PORCELAIN, 0.01), bowl, "porcelain"),
+                   Part(s.color((0.97, 0.97, 0.96), 0.01), seat, "porcelain")],
                   cols, "wall")
 
 
@@ -356,8 +365,8 @@ def toilet_1(s: Style) -> Design:
             cyl(bowl_front - 0.2, 0, 0.4, 0.43, 1, 16, 0.2, 0.17)]
     plate = [box(xw, xw + 0.012, -0.11, 0.11, top - 0.22, top - 0.07)]
     cols = [col_box(x0, xw, -0.2, 0.2, 0, top), col_box(xw, bowl_front, -0.17, 0.17, 0.24, 0.43)]
-    return Design([Part(s.color(PORCELAIN, 0.01), bowl), Part(s.color((0.8, 0.8, 0.78)), wall),
-                   Part(s.color(CHROME), plate)], cols, "wall")
+    return Design([Part(s.color(PORCELAIN, 0.01), bowl, "porcelain"), Part(s.color((0.8, 0.8, 0.78)), wall, "paint"),
+                   Part(s.color(CHROME), plate, "metal")], cols, "wall")
 
 
 # ---- tvs ------------------------------------------------------------------------------
@@ -385,9 +394,9 @@ def tv_0(s: Style) -> Design:
     bezel, glass = _screen(sw, ch + 0.06, sh, -0.06)
     cols = [col_box(x0, x1, -cw / 2, cw / 2, 0, ch),
             col_box(-0.11, -0.017, -sw / 2, sw / 2, ch, ch + 0.06 + sh)]
-    return Design([Part(s.color(s.pick((WOOD, DARK_WOOD, LIGHT_WOOD))), wood),
-                   Part(s.color(BLACK), black + bezel),
-                   Part(s.color(SCREEN, 0.02), glass)], cols, "wall")
+    return Design([Part(s.color(s.pick((WOOD, DARK_WOOD, LIGHT_WOOD))), wood, "wood"),
+                   Part(s.color(BLACK), black + bezel, "plastic"),
+                   Part(s.color(SCREEN, 0.02), glass, "screen")], cols, "wall")
 
 
 def tv_1(s: Style) -> Design:
@@ -399,8 +408,8 @@ def tv_1(s: Style) -> Design:
     bezel, glass = _screen(sw, z0, sh, -0.06)
     cols = [col_box(-0.2, 0.2, -0.3, 0.3, 0, 0.03), col_box(-0.12, -0.06, -0.05, 0.05, 0.03, z0),
             col_box(-0.12, -0.017, -sw / 2, sw / 2, z0, z0 + sh)]
-    return Design([Part(s.color(DARK_GREY), stand), Part(s.color(BLACK), bezel),
-                   Part(s.color(SCREEN, 0.02), glass)],
+    return Design([Part(s.color(DARK_GREY), stand, "metal"), Part(s.color(BLACK), bezel, "plastic"),
+                   Part(s.color(SCREEN, 0.02), glass, "screen")],
                   cols, "wall")
 
 
@@ -421,7 +430,8 @@ def potted_plant_0(s: Style) -> Design:
     hi = np.max([m.vertices[:, :2].max(0) for m in foliage], axis=0)
     r_fol = min(float((-lo).min()), float(hi.min())) * 0.9  # a cylinder inside the leaves' footprint
     cols = [col_cyl(0, 0, 0, ph, r1 + 0.015), col_cyl(0, 0, ph, fol_top, r_fol)]
-    return Design([Part(s.color(TERRACOTTA), pot), Part(s.color(FOLIAGE), foliage)], cols, "corner")
+    return Design([Part(s.color(TERRACOTTA), pot, "ceramic"), Part(s.color(FOLIAGE), foliage, "foliage")],
+                  cols, "corner")
 
 
 def potted_plant_1(s: Style) -> Design:
@@ -442,7 +452,8 @@ def potted_plant_1(s: Style) -> Design:
     top = max(float(m.vertices[:, 2].max()) for m in leaves)
     cols = [col_box(-half, half, -half, half, 0, ph), col_box(-0.08, 0.08, -0.08, 0.08, ph, top)]
     color = s.pick(((0.88, 0.88, 0.86), DARK_GREY, TERRACOTTA))
-    return Design([Part(s.color(color), planter), Part(s.color(DARK_FOLIAGE), leaves)], cols, "corner")
+    return Design([Part(s.color(color), planter, "ceramic"), Part(s.color(DARK_FOLIAGE), leaves, "foliage")],
+                  cols, "corner")
 
 
 # ---- tables ---------------------------------------------------------------------------
@@ -462,7 +473,7 @@ def dining_table_0(s: Style) -> Design:
              box(lx0 + leg, lx1 - leg, ly1 - 0.035, ly1 - 0.01, under - ap, under)]
     cols = [col_box(x0, x1, y0, y1, under - ap, h)]
     cols += [col_box(x, x + leg, y, y + leg, 0, under - ap) for x, y in legs]
-    return Design([Part(s.color(s.pick((WOOD, DARK_WOOD, LIGHT_WOOD))), wood)], cols, "free", h)
+    return Design([Part(s.color(s.pick((WOOD, DARK_WOOD, LIGHT_WOOD))), wood, "wood")], cols, "free", h)
 
 
 def dining_table_1(s: Style) -> Design:
@@ -474,8 +485,8 @@ def dining_table_1(s: Style) -> Design:
              cyl(0, 0, 0.15, h - t - 0.03, 0.055, 12)]
     cols = [col_cyl(0, 0, h - t - 0.03, h, r), col_cyl(0, 0, 0.15, h - t - 0.03, 0.06),
             col_cyl(0, 0, 0, 0.15, 0.28)]
-    return Design([Part(s.color(s.pick((WOOD, LIGHT_WOOD))), top),
-                   Part(s.color(s.pick((BLACK, DARK_WOOD))), stand)],
+    return Design([Part(s.color(s.pick((WOOD, LIGHT_WOOD))), top, "wood"),
+                   Part(s.color(s.pick((BLACK, DARK_WOOD))), stand, "metal")],
                   cols, "free", h)
 
 
@@ -497,7 +508,8 @@ def oven(s: Style) -> Design:
     for i in range(5):
         black.append(cyl_along("x", xf + 0.02, xf + 0.04, y0 + 0.1 + i * (w - 0.2) / 4, h - 0.08, 0.018))
     cols = [col_box(x0, xf + 0.04, y0, y1, 0, h)]
-    return Design([Part(s.color(STEEL, 0.02), steel), Part(s.color(BLACK), black)], cols, "wall")
+    return Design([Part(s.color(STEEL, 0.02), steel, "appliance"), Part(s.color(BLACK), black, "plastic")],
+                  cols, "wall")
 
 
 def _base_cabinet(w: float, h: float, doors: int, drawers: bool):
@@ -533,8 +545,8 @@ def sink(s: Style) -> Design:
               cyl(-0.08, 0, h + 0.19, h + 0.245, 0.012, 12),
               box(-0.26, -0.22, 0.015, 0.08, h + 0.08, h + 0.095)]
     cols = [col_box(x0, x1, y0, y1, 0, h + 0.02), col_cyl(-0.24, 0, h + 0.02, h + 0.26, 0.03)]
-    return Design([Part(s.color(s.pick((CABINET_WHITE, LIGHT_WOOD, FABRICS[0]))), body),
-                   Part(s.color(STONE), worktop), Part(s.color(CHROME), steel)], cols, "wall")
+    return Design([Part(s.color(s.pick((CABINET_WHITE, LIGHT_WOOD, FABRICS[0]))), body, "paint"),
+                   Part(s.color(STONE), worktop, "stone"), Part(s.color(CHROME), steel, "metal")], cols, "wall")
 
 
 def counter(s: Style) -> Design:
@@ -542,9 +554,9 @@ def counter(s: Style) -> Design:
     w, h = s.j(1.2, 0.02), s.j(0.9, 0.02)
     body, handles, worktop, (x0, x1, y0, y1, _) = _base_cabinet(w, h, 2, True)
     cols = [col_box(x0, x1, y0, y1, 0, h)]
-    return Design([Part(s.color(s.pick((CABINET_WHITE, LIGHT_WOOD, WOOD))), body),
-                   Part(s.color(s.pick((STONE, (0.2, 0.2, 0.21), (0.85, 0.84, 0.8)))), worktop),
-                   Part(s.color(CHROME), handles)], cols, "wall", h)
+    return Design([Part(s.color(s.pick((CABINET_WHITE, LIGHT_WOOD, WOOD))), body, "paint"),
+                   Part(s.color(s.pick((STONE, (0.2, 0.2, 0.21), (0.85, 0.84, 0.8)))), worktop, "stone"),
+                   Part(s.color(CHROME), handles, "metal")], cols, "wall", h)
 
 
 def refrigerator(s: Style) -> Design:
@@ -561,7 +573,8 @@ def refrigerator(s: Style) -> Design:
                     box(xf + 0.04, xf + 0.06, yh - 0.008, yh + 0.008, z0, z0 + 0.02),
                     box(xf + 0.04, xf + 0.06, yh - 0.008, yh + 0.008, z1 - 0.02, z1)]
     cols = [col_box(x0, xf + 0.04, y0, y1, 0, h)]
-    return Design([Part(s.color(s.pick((STEEL, CABINET_WHITE))), body), Part(s.color(DARK_GREY), handles)],
+    return Design([Part(s.color(s.pick((STEEL, CABINET_WHITE))), body, "appliance"),
+                   Part(s.color(DARK_GREY), handles, "plastic")],
                   cols, "wall")
 
 
@@ -573,8 +586,8 @@ def book(s: Style) -> Design:
     cover = [box(x0, x1, y0, y1, 0, 0.004), box(x0, x1, y0, y1, t - 0.004, t),
              box(x0, x0 + 0.005, y0, y1, 0, t)]
     pages = [box(x0 + 0.004, x1 - 0.003, y0 + 0.003, y1 - 0.003, 0.003, t - 0.003)]
-    return Design([Part(s.color(s.pick(((0.6, 0.1, 0.1), (0.1, 0.2, 0.45), (0.15, 0.35, 0.2)))), cover),
-                   Part(s.color(PAPER), pages)], [col_box(x0, x1, y0, y1, 0, t)], "surface")
+    return Design([Part(s.color(s.pick(((0.6, 0.1, 0.1), (0.1, 0.2, 0.45), (0.15, 0.35, 0.2)))), cover, "leather"),
+                   Part(s.color(PAPER), pages, "paper")], [col_box(x0, x1, y0, y1, 0, t)], "surface")
 
 
 def clock(s: Style) -> Design:
@@ -591,8 +604,9 @@ def clock(s: Style) -> Design:
         hands.append(box(0.025, 0.028, -0.004, 0.004, zc + r - 0.035, zc + r - 0.02)
                      .apply_transform(tf.rotation_matrix(k * np.pi / 2, [1, 0, 0], [0, 0, zc])))
     cols = [col_box(-0.035, 0.025, -0.1, 0.1, 0, zc + r)]
-    return Design([Part(s.color(s.pick((DARK_WOOD, (0.7, 0.15, 0.12), CHROME))), case),
-                   Part(s.color((0.96, 0.95, 0.92)), dial), Part(s.color(BLACK), hands)], cols, "surface")
+    return Design([Part(s.color(s.pick((DARK_WOOD, (0.7, 0.15, 0.12), CHROME))), case, "wood"),
+                   Part(s.color((0.96, 0.95, 0.92)), dial, "paper"), Part(s.color(BLACK), hands, "metal")],
+                  cols, "surface")
 
 
 def vase(s: Style) -> Design:
@@ -602,7 +616,7 @@ def vase(s: Style) -> Design:
             frustum(0, 0, 0.2, hgt - 0.03, 0.036, 0.028, 16),
             frustum(0, 0, hgt - 0.031, hgt, 0.028, 0.045, 16)]
     cols = [col_cyl(0, 0, 0, hgt, 0.045)]
-    return Design([Part(s.color(s.pick(((0.2, 0.35, 0.6), (0.85, 0.82, 0.75), (0.6, 0.25, 0.2)))), body)],
+    return Design([Part(s.color(s.pick(((0.2, 0.35, 0.6), (0.85, 0.82, 0.75), (0.6, 0.25, 0.2)))), body, "ceramic")],
                   cols, "surface")
 
 
@@ -612,8 +626,8 @@ def cup(s: Style) -> Design:
     mug = [cyl(0, 0, 0, hgt, r, 16), torus((0, r + 0.008, hgt * 0.55), 0.022, 0.0065, "x")]
     coffee = [cyl(0, 0, hgt, hgt + 0.001, r - 0.005, 16)]
     cols = [col_cyl(0, 0, 0, hgt, r)]
-    return Design([Part(s.color(s.pick((PORCELAIN, (0.75, 0.2, 0.15), (0.2, 0.35, 0.55)))), mug),
-                   Part(s.color((0.25, 0.14, 0.07)), coffee)], cols, "surface")
+    return Design([Part(s.color(s.pick((PORCELAIN, (0.75, 0.2, 0.15), (0.2, 0.35, 0.55)))), mug, "ceramic"),
+                   Part(s.color((0.25, 0.14, 0.07)), coffee, "liquid")], cols, "surface")
 
 
 def bottle(s: Style) -> Design:
@@ -625,11 +639,13 @@ def bottle(s: Style) -> Design:
     label = [cyl(0, 0, hgt * 0.2, hgt * 0.5, r + 0.0008, 16)]
     cap = [cyl(0, 0, hgt - 0.02, hgt, 0.016, 12)]
     cols = [col_cyl(0, 0, 0, hgt, r)]
-    return Design([Part(s.color(s.pick(((0.15, 0.4, 0.2), (0.4, 0.22, 0.08)))), glass),
-                   Part(s.color(PAPER), label), Part(s.color(s.pick((CHROME, BLACK))), cap)], cols, "surface")
+    return Design([Part(s.color(s.pick(((0.15, 0.4, 0.2), (0.4, 0.22, 0.08)))), glass, "tinted_glass"),
+                   Part(s.color(PAPER), label, "paper"), Part(s.color(s.pick((CHROME, BLACK))), cap, "metal")],
+                  cols, "surface")
 
 
-# (class, variant, builder), in generation order (the order the rng is consumed in).
+# (class, variant, builder), in generation order (the order the rng is consumed in); generated
+# first, before `asset_clutter.BUILDERS` (see `assets.BUILDERS`).
 BUILDERS: tuple[tuple[str, int, Callable[[Style], Design]], ...] = (
     ("chair", 0, chair_0), ("chair", 1, chair_1), ("chair", 2, chair_2),
     ("couch", 0, couch_0), ("couch", 1, couch_1),

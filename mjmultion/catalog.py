@@ -118,11 +118,20 @@ def palette() -> np.ndarray:
 # ---- names -----------------------------------------------------------------------------
 OBJECT_PREFIX = "obj"
 STRUCT_PREFIX = "struct"
+CLUTTER_PREFIX = "clutter"  # furniture outside the catalogue: parse_object_name gives None, label 0
 
 
 def object_prefix(cls: str, instance: int) -> str:
     """Name prefix of every body and geom of one object instance: 'obj/chair/2/'."""
     return f"{OBJECT_PREFIX}/{class_by_name(cls).name}/{int(instance)}/"
+
+
+def clutter_prefix(kind: str, instance: int) -> str:
+    """Name prefix of every body and geom of one clutter piece: 'clutter/wardrobe/0/'."""
+    kind = str(kind).strip().lower()
+    if not kind or "/" in kind:
+        raise ValueError(f"bad clutter kind {kind!r}: expected a snake_case name such as 'wardrobe'")
+    return f"{CLUTTER_PREFIX}/{kind}/{int(instance)}/"
 
 
 def parse_object_name(name: str) -> tuple[int, int] | None:
