@@ -42,6 +42,8 @@ MAX_SIZE = 8192  # pixels per side; larger is a mistake (and beyond most GL rend
 PASSES = ("rgb", "depth", "labels", "instances")
 DEFAULT_PASSES = ("rgb", "depth", "labels")
 DRAWN_GEOM_GROUPS = (0, 1, 2)  # group 3 holds collision geoms, never drawn
+HIDDEN_GROUP = 5  # a geom outside the view is moved here while the scene is built (never drawn)
+ALWAYS_DRAWN_RADIUS = 3.0  # m: geoms with a larger bounding sphere (walls, floors) are never culled
 
 _FLAG = mujoco.mjtRndFlag
 _OBJ_GEOM = int(mujoco.mjtObj.mjOBJ_GEOM)
@@ -160,6 +162,14 @@ class Renderer:
         self._frustum_width = self._near * math.tan(math.radians(self._hfov) / 2.0)
 
         self._build_tables()
+        # Frustum culling (llvmpipe's cost grows with the geoms drawn, most of an apartment is out of view).
+        groups = model.geom_group
+        drawn = np.isin(groups, DRAWN_GEOM_GROUPS)
+        self._cull_ids = np.flatnonzero(drawn & (model.geom_rbound < ALWAYS_DRAWN_RADIUS)
+                                        & (model.geom_rbound > 0))
+        self._cull_rbound = model.geom_rbound[self._cull_ids].copy()
+        self._cull_groups = groups[self._cull_ids].copy()
+        self.cull = True
 
         self._option = mujoco.MjvOption()
         self._option.geomgroup[:] = [1 if g in DRAWN_GEOM_GROUPS else 0 for g in range(mujoco.mjNGROUP)]
@@ -276,7 +286,12 @@ class Renderer:
         cam = self._camera(camera)
         self._gl_context.make_current()
         scene = self._scene
-        mujoco.mjv_updateScene(self._model, data, self._option, None, cam, _CATMASK, scene)
+        hidden = self._cull(data, camera) if self.cull else None
+        try:
+            mujoco.mjv_updateScene(self._model, data, self._option, None, cam, _CATMASK, scene)
+        finally:
+            if hidden is not None:
+                self._model.geom_group[hidden] = self._cull_groups[self._hidden_mask]
         self._fix_frustum()
 
         seg = "labels" in want or "instances" in want
@@ -326,6 +341,35 @@ class Renderer:
             self._fixed_camera.fixedcamid = camid
             return self._fixed_camera
         raise TypeError(f"camera must be a camera name (str) or a CameraPose, got {type(camera).__name__}")
+
+    def _eye(self, data: mujoco.MjData, camera) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Eye position and the right, up and forward unit vectors of the camera, in the world."""
+        if isinstance(camera, CameraPose):
+            cy, sy = math.cos(camera.yaw), math.sin(camera.yaw)
+            cp, sp = math.cos(camera.pitch), math.sin(camera.pitch)
+            fwd = np.array([cp * cy, cp * sy, sp])
+            right = np.array([sy, -cy, 0.0])
+            return np.array([camera.x, camera.y, camera.z]), right, np.cross(right, fwd), fwd
+        camid = self._fixed_camera.fixedcamid
+        mat = data.cam_xmat[camid].reshape(3, 3)  # columns: camera x (right), y (up), z (backwards)
+        return data.cam_xpos[camid].copy(), mat[:, 0], mat[:, 1], -mat[:, 2]
+
+    def _cull(self, data: mujoco.MjData, camera) -> np.ndarray:
+        """Move the geoms whose bounding sphere lies outside the view frustum to HIDDEN_GROUP.
+
+        Returns the geom ids moved (the caller restores their groups). Only the side planes cull:
+        RGB shows far walls, whatever the depth range.
+        """
+        eye, right, up, fwd = self._eye(data, camera)
+        v = data.geom_xpos[self._cull_ids] - eye
+        x, y, d = np.abs(v @ right), np.abs(v @ up), v @ fwd
+        r = self._cull_rbound
+        a, b = math.radians(self._hfov) / 2, math.radians(self._fovy) / 2
+        out = (d < -r) | (d * math.sin(a) - x * math.cos(a) < -r) | (d * math.sin(b) - y * math.cos(b) < -r)
+        self._hidden_mask = out
+        hidden = self._cull_ids[out]
+        self._model.geom_group[hidden] = HIDDEN_GROUP
+        return hidden
 
     def _fix_frustum(self) -> None:
         """This renderer's projection on the scene cameras, whatever camera mjv_updateScene used."""
