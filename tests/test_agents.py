@@ -62,13 +62,13 @@ def test_oracle_succeeds_with_a_high_g_spl():
 
 
 def test_frontier_agent_explores_and_finds():
-    env = mjmultion.load(SCENE, k=2, episode=1)
+    env = mjmultion.load(SCENE, k=2, episode=2)
     result, _ = run_episode(env, make_agent("frontier", seed=1))
-    assert result.success and result.timesteps < 200
+    assert result.success and result.timesteps < 300 and result.path_length < 3 * result.g
 
 
 def test_goal_source_is_asked_every_25_steps_with_the_reward_since_its_last_goal():
-    env = mjmultion.load(SCENE, k=3, episode=4, max_steps=120)
+    env = mjmultion.load(SCENE, k=3, episode=3, max_steps=120)
     source = RecordingSource()
     agent = ModularNavigator(source, confirm=False)
     rewards = []

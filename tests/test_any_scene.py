@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import shutil
 import subprocess
 import sys
@@ -199,7 +200,7 @@ def test_a_copy_of_a_shipped_scene_loads_and_is_not_the_shipped_one(cache, tmp_p
     env.close()
     assert load_scene(SCENES_DIR / "test" / "Alderbrook.xml").shipped  # the shipped file itself is shipped
     # a mesh that cannot be found: the error names the scene file
-    text = xml.read_text().replace('file="meshes/bed_1_visual0.obj"', 'file="meshes/no_such_mesh.obj"', 1)
+    text = re.sub(r'file="meshes/[^"]+\.obj"', 'file="meshes/no_such_mesh.obj"', xml.read_text(), count=1)
     assert "no_such_mesh" in text
     xml.write_text(text)
     with pytest.raises(SceneError, match="cannot compile") as err:
@@ -277,9 +278,15 @@ def test_matching_description_passes_and_clutter_positions_are_checked(apartment
     scene = load_scene(apartments / "apt_00012.xml")
     model = scene.compile()
     scene.check(model)
-    # clutter bodies: checked when the key is present (here against a model that has none)
+    assert scene.meta["clutter"], "the generator places furniture outside the catalogue"
+    # a description that leaves out the clutter, or moves a piece of it, does not match the XML
     meta = dict(scene.meta, clutter=[])
-    scenelib.Scene(scene.name, scene.xml_path, meta).check(model)
+    with pytest.raises(SceneError, match="is not in the JSON's clutter"):
+        scenelib.Scene(scene.name, scene.xml_path, meta).check(model)
+    moved = [dict(c) for c in scene.meta["clutter"]]
+    moved[0]["position"] = [moved[0]["position"][0] + 0.5, *moved[0]["position"][1:]]
+    with pytest.raises(SceneError, match="from the XML body"):
+        scenelib.Scene(scene.name, scene.xml_path, dict(scene.meta, clutter=moved)).check(model)
 
 
 # ---- the tools --------------------------------------------------------------------------------------------

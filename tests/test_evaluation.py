@@ -204,7 +204,7 @@ def test_rows_summary_tables(base_eval):
 
 def test_pair_rows_follow_a_found_order(tmp_path):
     out = tmp_path / "pair"
-    evaluate(out, [], ks=[2], scenes=["Cedarvale"], episodes_per_scene=2, max_steps=STEPS, pair="greedy:random",
+    evaluate(out, [], ks=[2], scenes=["Cedarvale"], episodes_per_scene=2, max_steps=4 * STEPS, pair="greedy:random",
              agent_factories={"greedy": greedy_factory}, progress=False)
     rows = {(r["agent"], r["episode"]): r for r in read_rows(out)}
     assert len(rows) == 4
@@ -292,7 +292,7 @@ def _cli(tool, *args):
 @pytest.mark.parametrize("args, message", [
     (["--agents", "nope"], "unknown agent"),
     (["--agents", "random", "--scenes", "Ashford"], "not in the test split"),
-    (["--agents", "random", "--scenes", "Elmstead", "--k", "6"], "holds only 5 goal classes"),
+    (["--agents", "random", "--scenes", "Elmstead", "--k", "7"], "holds only 6 goal classes"),
     (["--pair", "random"], "invalid pair"),
 ])
 def test_evaluate_cli_bad_input(tmp_path, args, message):
@@ -310,7 +310,7 @@ def test_evaluate_cli_refuses_other_evaluation(base_eval):
 @pytest.mark.parametrize("args, message", [
     (["--agent", "nope", "--scene", "Alderbrook", "--k", "2"], "unknown agent"),
     (["--agent", "random", "--scene", "Ashford", "--k", "2"], "not in the test split"),
-    (["--agent", "random", "--scene", "Elmstead", "--k", "6"], "holds only 5 goal classes"),
+    (["--agent", "random", "--scene", "Elmstead", "--k", "7"], "holds only 6 goal classes"),
     (["--agent", "random", "--scene", "Alderbrook", "--k", "2", "--episode", "999"], "episode 999 does not exist"),
 ])
 def test_rollout_cli_bad_input(tmp_path, args, message):

@@ -144,14 +144,14 @@ def test_shapes_channels_and_grid(survey):
     assert NUM_CHANNELS == 20 and FIRST_CATEGORY == 4
     assert (OBSTACLES, EXPLORED, CURRENT, PAST) == (0, 1, 2, 3)
     assert category_channel(1) == 4 and category_channel(16) == 19
-    assert smap.map.shape == (20, 480, 480) and smap.map.dtype == np.float32
+    assert smap.map.shape == (20, 680, 680) and smap.map.dtype == np.float32
     assert set(np.unique(smap.map).tolist()) <= {0.0, 1.0}
     start = survey["poses"][0]
-    assert tuple(int(v) for v in smap.grid.to_cell(start[0], start[1])) == (240, 240)
-    assert smap.grid.res == 0.05 and smap.grid.shape == (480, 480)
+    assert tuple(int(v) for v in smap.grid.to_cell(start[0], start[1])) == (340, 340)  # the centre cell
+    assert smap.grid.res == 0.05 and smap.grid.shape == (680, 680)
     # The map's cells coincide with the navigable grid's (both on the 5 cm world lattice).
     assert abs(smap.grid.x0 / 0.05 - round(smap.grid.x0 / 0.05)) < 1e-6
-    assert smap.obstacles().dtype == bool and smap.explored().shape == (480, 480)
+    assert smap.obstacles().dtype == bool and smap.explored().shape == (680, 680)
     assert np.array_equal(smap.category(2), smap.map[category_channel(2)] > 0)
     assert all(smap.map[k].any() for k in range(FIRST_CATEGORY))  # obstacles, explored, current, past
 
@@ -272,7 +272,7 @@ def test_bad_inputs(survey):
     with pytest.raises(ValueError, match=r"outside the map.*x -?\d+\.\d+\.\.\d+\.\d+ m"):
         smap.update(f.rgb, f.depth, f.labels, [p[0] + 30.0, p[1], 0.0])
     with pytest.raises(ValueError, match="outside the map"):
-        smap.local([p[0], p[1] - 13.0, 0.0])
+        smap.local([p[0], p[1] - 18.0, 0.0])
     with pytest.raises(ValueError, match="depth"):
         smap.update(f.rgb, f.depth[:, :100], f.labels, p)
     with pytest.raises(ValueError, match="depth"):

@@ -313,7 +313,7 @@ def test_bad_input_raises_clear_errors():
 
 
 def test_full_map_grid_embeds_a_scene_grid_cell_aligned():
-    big, r_off, c_off = full_map_grid(GridSpec(-0.25, -0.25, 98, 230))
+    big, r_off, c_off = full_map_grid(GridSpec(-0.25, -0.25, 98, 230), cells=480)
     assert big.shape == (480, 480)
     x, y = big.to_world(r_off, c_off)
     assert (float(x), float(y)) == pytest.approx((-0.225, -0.225))

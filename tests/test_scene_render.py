@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from mjmultion import catalog
+from mjmultion.geometry import footprint_corners
 from mjmultion.scene import navgrid
 from mjmultion.scene.scene import list_scenes, load_scene
 from mjmultion.sim.render import CameraPose, Renderer
@@ -75,6 +76,16 @@ def _doorless_walls(scene):
     return out
 
 
+def _tall_clutter_between(scene, x0: float, x1: float, y: float, half_width: float = 0.6) -> bool:
+    """Furniture outside the catalogue (labelled 0, like walls) taller than 1.4 m in the strip ahead."""
+    for obj in scene.meta["clutter"]:
+        xs, ys = footprint_corners(obj["position"], obj["size"], obj["yaw"]).T
+        if obj["size"][2] > 1.4 and xs.max() > x0 and xs.min() < x1 and ys.max() > y - half_width \
+                and ys.min() < y + half_width:
+            return True
+    return False
+
+
 def test_wall_depth_at_known_distance(rendered):
     scene, data, nav, renderer = rendered
     checked = 0
@@ -84,7 +95,7 @@ def test_wall_depth_at_known_distance(rendered):
             for y in np.linspace(y0 + 0.5, y1 - 0.5, 7):
                 x = inner_east - dist
                 row, col = nav.grid.to_cell(x, y)
-                if not nav.navigable[row, col]:
+                if not nav.navigable[row, col] or _tall_clutter_between(scene, x, inner_east, y):
                     continue
                 frame = renderer.render(data, CameraPose(x, float(y), 0.88, 0.0, 0.0))
                 # the top rows see the wall 1.5-1.9 m high, above nearly all furniture
@@ -132,3 +143,51 @@ def test_labels_agree_with_scene_json(rendered):
                 assert inside.mean() > 0.97, (obj["body"], inside.mean())
                 seen.add((cls, inst))
     assert len(seen) >= 5
+
+
+def test_frustum_culling_changes_no_pixel(rendered):
+    """Geoms outside the view are left out of the scene: fewer drawn, the same frame to the bit."""
+    scene, data, nav, renderer = rendered
+    cells = np.argwhere(nav.navigable)
+    rng = np.random.default_rng(3)
+    drawn = []
+    for i in rng.choice(len(cells), 6, replace=False):
+        x, y = nav.grid.to_world(*cells[i])
+        pose = CameraPose(float(x), float(y), 0.88, float(rng.uniform(-np.pi, np.pi)), float(rng.uniform(-0.3, 0.3)))
+        frames = []
+        for cull in (True, False):
+            renderer.cull = cull
+            frames.append(renderer.render(data, pose, passes=("rgb", "depth", "labels", "instances")))
+            drawn.append(renderer.scene.ngeom)
+        renderer.cull = True
+        for name in ("rgb", "depth", "labels", "instances"):
+            np.testing.assert_array_equal(getattr(frames[0], name), getattr(frames[1], name), err_msg=name)
+    assert np.mean(drawn[0::2]) < 0.7 * np.mean(drawn[1::2])
+
+
+def test_furniture_outside_the_catalogue_is_labelled_zero(rendered):
+    """A wardrobe, bookshelf or bathtub seen up close: depth reads it, labels read 0 (as SemExp's)."""
+    scene, data, nav, renderer = rendered
+    checked = 0
+    for obj in scene.meta["clutter"]:
+        if obj["kind"] == "rug" or obj["on"] is not None or obj["size"][2] < 0.8:
+            continue
+        for gap in (1.0, 1.4, 0.7):  # stand in front of it (its +x side), looking back at it, at mid height
+            yaw = obj["yaw"]
+            front = np.array([np.cos(yaw), np.sin(yaw)])
+            x, y = np.asarray(obj["position"][:2]) + front * (obj["size"][0] / 2 + gap)
+            row, col = nav.grid.to_cell(x, y)
+            if nav.grid.contains(row, col) and nav.navigable[row, col]:
+                break
+        else:
+            continue
+        frame = renderer.render(data, CameraPose(float(x), float(y), max(obj["size"][2] / 2, 0.55), yaw + np.pi, 0.0),
+                                passes=("depth", "labels", "instances"))
+        centre = (slice(57, 63), slice(77, 83))
+        if not ((frame.depth[centre] > gap - 0.05) & (frame.depth[centre] < gap + obj["size"][0])).all():
+            continue  # something stands in between
+        assert (frame.labels[centre] == 0).all() and (frame.instances[centre] == 0).all(), obj["body"]
+        checked += 1
+    assert checked >= 1
+    clutter_geoms = [i for i in range(renderer.model.ngeom) if renderer.model.geom(i).name.startswith("clutter/")]
+    assert clutter_geoms and not renderer._geom_class[clutter_geoms].any()

@@ -143,10 +143,11 @@ def test_step_limit_truncates_and_auto_stop_terminates():
 
 
 def test_odometry_pose_follows_the_base():
-    env = _env(k=2, episode=1, pose_source="odometry")
+    env = _env(k=2, episode=4, pose_source="odometry")
     env.reset()
     for a in (2, 1, 1, 3, 1):
         ts = env.step(a)
+    assert env.episode_stats()["collisions"] == 0  # on free floor: bumps make the wheels slip
     odo, gt = ts.observation["pose"], np.asarray(env.task._base.pose(), dtype=np.float32)
     assert np.hypot(*(odo[:2] - gt[:2])) < 0.05 and abs(odo[2] - gt[2]) < np.radians(3)
 

@@ -96,11 +96,11 @@ def render_survey(scene: Scene, poses, width: int = 160, height: int = 120,
                 for p in poses]
 
 
-def bench_mapper(quick: bool) -> dict:
-    """Median time (ms) of one 160 x 120 frame into a 480 x 480 map, on rendered frames of a test apartment."""
+def bench_mapper(quick: bool, scene_name: str = BENCH_SCENE) -> dict:
+    """Median time (ms) of one 160 x 120 frame into the default full map, on rendered frames of a test apartment."""
     from mjmultion.mapping.semantic_map import SemanticMap
 
-    scene = load_scene(BENCH_SCENE, "test")
+    scene = load_scene(scene_name, "test")
     poses = survey_poses(scene, spots=2 if quick else 5)
     frames = render_survey(scene, poses)
     smap = SemanticMap()

@@ -16,7 +16,9 @@ vision square: up to ``vision_range`` ahead and ``vision_range / 2`` to either s
 cells). Channel 2 marks the robot's current cell (a disk of `LOCATION_RADIUS` cells, re-marked each
 update), channel 3 every cell it has been on (the same disk, accumulated).
 
-The map is ``size`` x ``size`` cells (SemExp's 480 x 480 full map at 5 cm); `reset` puts the start
+The map is ``size`` x ``size`` cells: 680 x 680 at 5 cm (34 m) by default, where SemExp's full map is
+480 x 480 (24 m): our largest homes are 16 m across, and the map must hold the whole home from any
+start, a corner included, as the start sits in the centre cell. `reset` puts the start
 in its centre cell, with the cell lattice aligned to multiples of ``res`` in the world (so the map's
 cells coincide with those of the navigable grid). Work per frame touches only the window of the map
 the frame's points fall in.
@@ -49,7 +51,7 @@ def category_channel(class_id: int) -> int:
 class MapConfig:
     """Mapping constants; the defaults are SemExp's (shared/reference/anchors.md, "SemExp")."""
 
-    size: int = 480  # M: 24 m at 5 cm, SemExp's full map
+    size: int = 680  # M: 34 m at 5 cm (SemExp's 480 = 24 m is too small for our homes, see the module doc)
     res: float = CELL  # metres per cell
     local_size: int = 240  # SemExp's local map, the window around the robot that policies see
     camera_height: float = 0.88  # metres above the floor

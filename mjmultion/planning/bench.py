@@ -1,8 +1,8 @@
-"""Speed of the FMM local policy in episode-like runs of the real environment, on 480x480 maps.
+"""Speed of the FMM local policy in episode-like runs of the real environment, on the navigator's full map.
 
 `bench_planner(quick)` drives the robot of `mjmultion.load(scene, k=2)` with `FMMPlanner` to each
-target class's success region in turn (an oracle long-term goal), on SemExp's 480x480 full map
-(24 m at 5 cm) with the apartment's ground-truth obstacles embedded in it, two ways:
+target class's success region in turn (an oracle long-term goal), on the navigator's full map
+(34 m at 5 cm) with the apartment's ground-truth obstacles embedded in it, two ways:
 
 - "revealed" (what an agent with a mapper sees): the map starts empty and after every step the
   obstacle cells within SemExp's 5 m vision range and 79 deg field of view are added (no occlusion:
@@ -23,9 +23,10 @@ import time
 import numpy as np
 
 from mjmultion.geometry import GridSpec
+from mjmultion.mapping.semantic_map import MapConfig
 from mjmultion.planning.fmm import FMMPlanner, PlannerConfig
 
-MAP_CELLS = 480  # SemExp's full map: 2400 cm at 5 cm
+MAP_CELLS = MapConfig().size  # the navigator's full map (SemExp's is 480: 2400 cm at 5 cm)
 VISION_CELLS = 100  # SemExp: 5 m vision range
 HFOV_DEG = 79.0  # SemExp's camera
 
@@ -77,14 +78,13 @@ def _run(env, geo, revealed: bool, max_steps: int, config: PlannerConfig) -> dic
     return {"times": times, "replans": replans, "found": found, "targets": len(targets)}
 
 
-def bench_planner(quick: bool = False) -> dict:
+def bench_planner(quick: bool = False, scenes: tuple[str, ...] = ("Alderbrook", "Birchwood", "Cedarvale")) -> dict:
     """Median time of one `FMMPlanner.act` in episode-like runs (module docstring); times in ms."""
     import mjmultion
     from mjmultion.scene.scene import load_scene
     from mjmultion.task.geodesics import scene_geodesics
 
-    runs = [("Alderbrook", 0)] if quick else [(s, e) for s in ("Alderbrook", "Birchwood", "Cedarvale")
-                                               for e in (0, 1)]
+    runs = [(scenes[0], 0)] if quick else [(s, e) for s in scenes for e in (0, 1)]
     max_steps = 150 if quick else 400
     config = PlannerConfig()
     out = {"revealed": [], "static": []}

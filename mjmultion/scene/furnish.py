@@ -1,12 +1,12 @@
-"""Furniture placement by room-type rules (ProcTHOR-style, see shared/reference/anchors.md).
+"""Furniture placement: where a piece may go in a room (ProcTHOR-style, shared/reference/anchors.md).
 
-Each room gets its must-haves (bed in a bedroom; toilet and sink in a bathroom;
-couch and tv in the living room; a kitchen run of fridge, counters, oven and sink)
-and optional pieces drawn with fixed probabilities. Pieces go against walls, in
-corners, or in groups (a dining table with chairs around it), always with
-clearance for the robot between groups, never overlapping and never in front of
-a door. Small objects (book, vase, cup, bottle, clock) stand on table and
-counter tops.
+`RoomFurnisher` holds one room's placement state and the ways a piece is placed: against a wall,
+in a corner, beside or in front of another piece of its group (nightstands by a bed, a coffee
+table before a couch, a chair at a desk), a kitchen run along one wall, a dining set in the open,
+a rug on the floor. Groups keep `CLEARANCE` between them so the robot can pass, pieces against a
+wall keep their front free, and nothing stands in front of a door. Small objects stand on table,
+counter and cabinet tops and on open shelves (`place_on_surfaces`). What goes in which room is
+`mjmultion.scene.room_rules`.
 """
 
 from __future__ import annotations
@@ -22,10 +22,11 @@ from mjmultion.scene.floorplan import FloorPlan, Room
 CLEARANCE = 0.45  # between groups: the robot (0.36 m wide) must pass
 WALL_GAP = 0.02  # between a piece's back and its wall
 FREE_WALL_MARGIN = 0.6  # free-standing groups keep this far from walls
-DOOR_DEPTH = 1.0  # keep-out in front of a door, each side
+DOOR_DEPTH = 0.7  # keep-out in front of a door, each side (ProcTHOR pads 0.35 m)
+OPEN_DEPTH = 0.45  # keep-out along a wide opening (an open kitchen): the robot passes anywhere along it
 DOOR_SIDE = 0.15  # keep-out beyond each jamb
 CHAIR_GAP = 0.03  # between a dining chair's front and its table
-SURFACE_CLASSES = ("book", "vase", "cup", "bottle", "clock")
+SURFACE_MARGIN = 0.04  # small objects keep this far inside a top's or shelf's edge
 
 
 class FurnishError(RuntimeError):
@@ -34,7 +35,7 @@ class FurnishError(RuntimeError):
 
 @dataclass
 class Placement:
-    cls: str
+    cls: str  # catalogue class, or clutter kind for furniture outside the catalogue (labelled 0)
     asset: str
     position: tuple[float, float, float]
     yaw: float
@@ -42,6 +43,9 @@ class Placement:
     room: int
     group: int
     on: int | None = None  # index of the supporting placement for surface objects
+    labelled: bool = True  # a catalogue class (obj/...) or clutter (clutter/..., label 0)
+    floor: bool = False  # lies flat on the floor (a rug): never in anybody's way
+    colors: tuple | None = None  # rgba per visual geom (a style drawn per piece); None: the asset's own
 
     def rect(self) -> tuple[float, float, float, float]:
         dx, dy = footprint_extent(self.size, self.yaw)
@@ -69,6 +73,14 @@ def _front(p: Placement, depth: float = CLEARANCE) -> tuple[float, float, float,
 WALL_YAW = {"west": 0.0, "east": np.pi, "south": np.pi / 2, "north": -np.pi / 2}
 
 
+def pick(kind: str, rng: np.random.Generator, variants: tuple[int, ...] | None = None) -> assetlib.Asset:
+    """A random style of a class or clutter kind (optionally among some variants)."""
+    options = assetlib.assets_for_class(kind)
+    if variants is not None:
+        options = [a for a in options if a.variant in variants] or options
+    return options[int(rng.integers(len(options)))]
+
+
 class RoomFurnisher:
     """Placement state of one room: interior, door keep-out zones, placed groups."""
 
@@ -80,18 +92,24 @@ class RoomFurnisher:
             if room.index not in door.rooms:
                 continue
             a, b = door.start - DOOR_SIDE, door.end + DOOR_SIDE
+            depth = OPEN_DEPTH if door.open else DOOR_DEPTH
             if door.axis == "x":
-                self.keepout.append((a, door.line - DOOR_DEPTH, b, door.line + DOOR_DEPTH))
+                self.keepout.append((a, door.line - depth, b, door.line + depth))
             else:
-                self.keepout.append((door.line - DOOR_DEPTH, a, door.line + DOOR_DEPTH, b))
+                self.keepout.append((door.line - depth, a, door.line + depth, b))
         self._next_group = 1 + max((p.group for p in placed), default=0)
+
+    @property
+    def size(self) -> tuple[float, float]:
+        x0, y0, x1, y1 = self.box
+        return x1 - x0, y1 - y0
 
     def _fits(self, rects, group: int) -> bool:
         for r in rects:
             if not _inside(r, self.box) or any(_overlap(r, k) for k in self.keepout):
                 return False
             for p in self.placed:
-                if p.on is None and p.group != group and _overlap(r, p.rect(), CLEARANCE):
+                if p.on is None and not p.floor and p.group != group and _overlap(r, p.rect(), CLEARANCE):
                     return False
         return True
 
@@ -105,7 +123,8 @@ class RoomFurnisher:
 
     def _make(self, asset: assetlib.Asset, x: float, y: float, yaw: float, group: int) -> Placement:
         return Placement(asset.cls, asset.name, (round(x, 4), round(y, 4), 0.0), float(yaw),
-                         asset.size, self.room.index, group)
+                         asset.size, self.room.index, group, labelled=asset.labelled,
+                         floor=asset.placement == "floor")
 
     def against_wall(self, asset, side: str | None = None, centered: bool = False,
                      tries: int = 30) -> Placement | None:
@@ -129,22 +148,72 @@ class RoomFurnisher:
             centered = False  # a centred spot that failed: try random ones
         return None
 
-    def corner(self, asset, tries: int = 12) -> Placement | None:
+    def corner(self, asset, tries: int = 12, oriented: bool = False) -> Placement | None:
+        """In a corner; `oriented`: the asset's back (-x) and right (-y) sides against the walls (a shower)."""
         x0, y0, x1, y1 = self.box
         for _ in range(tries):
+            east, north = self.rng.random() < 0.5, self.rng.random() < 0.5
             yaw = float(self.rng.choice(list(WALL_YAW.values())))
+            if oriented:
+                yaw = {(False, False): 0.0, (True, False): np.pi / 2, (True, True): np.pi,
+                       (False, True): -np.pi / 2}[(east, north)]
             dx, dy = footprint_extent(asset.size, yaw)
-            cx = x0 + 0.05 + dx / 2 if self.rng.random() < 0.5 else x1 - 0.05 - dx / 2
-            cy = y0 + 0.05 + dy / 2 if self.rng.random() < 0.5 else y1 - 0.05 - dy / 2
+            cx = x1 - 0.05 - dx / 2 if east else x0 + 0.05 + dx / 2
+            cy = y1 - 0.05 - dy / 2 if north else y0 + 0.05 + dy / 2
             group = self.new_group()
             p = self._make(asset, cx, cy, yaw, group)
             if self._fits([p.rect()], group):
                 return self._commit([p])[0]
         return self.against_wall(asset)
 
-    def wall_run(self, items: list, tries: int = 20) -> list[Placement]:
-        """Pieces side by side along one wall (a kitchen run); as many as fit, in order."""
+    def _relative(self, anchor: Placement, asset, along: float, ahead: float, turn: float) -> Placement:
+        """A piece in anchor's group at (ahead, along) in the anchor's frame, turned by `turn`."""
+        c, s = np.cos(anchor.yaw), np.sin(anchor.yaw)
+        x = anchor.position[0] + c * ahead - s * along
+        y = anchor.position[1] + s * ahead + c * along
+        yaw = float(np.mod(anchor.yaw + turn + np.pi, 2 * np.pi) - np.pi)
+        return self._make(asset, x, y, yaw, anchor.group)
+
+    def beside(self, anchor: Placement, asset, side: int, gap: float = 0.05) -> Placement | None:
+        """Next to anchor along its wall (side -1 / +1 of its width), backs flush: a nightstand by a bed."""
+        along = side * (anchor.size[1] / 2 + gap + asset.size[1] / 2)
+        p = self._relative(anchor, asset, along, (asset.size[0] - anchor.size[0]) / 2, 0.0)
+        if self._fits([p.rect()], anchor.group) and _inside(_front(p), self.box):
+            return self._commit([p])[0]
+        return None
+
+    def in_front(self, anchor: Placement, asset, distance: float, facing: bool = False) -> Placement | None:
+        """`distance` in front of anchor (a coffee table before a couch; facing: a chair at a desk)."""
+        ahead = anchor.size[0] / 2 + distance + asset.size[0] / 2
+        p = self._relative(anchor, asset, 0.0, ahead, np.pi if facing else 0.0)
+        if self._fits([p.rect()], anchor.group):
+            return self._commit([p])[0]
+        return None
+
+    def rug(self, asset, under: Placement | None = None, tries: int = 10) -> Placement | None:
+        """A rug under a piece (centred on it) or anywhere on the free floor; never over another rug."""
+        x0, y0, x1, y1 = self.box
         for _ in range(tries):
+            yaw = float(self.rng.choice([0.0, np.pi / 2])) if under is None else under.yaw
+            dx, dy = footprint_extent(asset.size, yaw)
+            if under is not None:
+                cx, cy = under.position[0], under.position[1]
+            elif x1 - x0 > dx + 0.2 and y1 - y0 > dy + 0.2:
+                cx = float(self.rng.uniform(x0 + 0.1 + dx / 2, x1 - 0.1 - dx / 2))
+                cy = float(self.rng.uniform(y0 + 0.1 + dy / 2, y1 - 0.1 - dy / 2))
+            else:
+                return None
+            p = self._make(asset, cx, cy, yaw, self.new_group())
+            if _inside(p.rect(), self.box) and not any(q.floor and _overlap(p.rect(), q.rect()) for q in self.placed):
+                return self._commit([p])[0]
+            under = None
+        return None
+
+    def wall_run(self, items: list, tries: int = 30) -> list[Placement]:
+        """Pieces side by side along one wall (a kitchen run); as many as fit, in order."""
+        for attempt in range(tries):
+            if attempt and attempt % 6 == 0 and len(items) > 1:
+                items = items[:-1]  # a shorter run fits between more doors
             s = str(self.rng.choice(list(WALL_YAW)))
             yaw = WALL_YAW[s]
             x0, y0, x1, y1 = self.box
@@ -173,51 +242,55 @@ class RoomFurnisher:
         return []
 
     def dining_set(self, table, chairs: list, tries: int = 30) -> list[Placement]:
-        """A table in the open with chairs around it, facing it; fewer chairs if need be."""
+        """A table in the open with chairs around it, facing it; fewer chairs if need be.
+
+        The set keeps FREE_WALL_MARGIN from the walls where the room allows, less in a narrow room.
+        """
+        x0, y0, x1, y1 = self.box
         for attempt in range(tries):
             n = max(1, len(chairs) - attempt // 8)
             yaw_t = float(self.rng.choice([0.0, np.pi / 2]))
-            x0, y0, x1, y1 = self.box
-            reach = max(table.size[0], table.size[1]) / 2 + 0.55 + FREE_WALL_MARGIN
-            if x1 - x0 < 2 * reach - 0.6 or y1 - y0 < 2 * reach - 0.6:
-                lo_x, hi_x = x0 + reach - 0.3, x1 - reach + 0.3
-                lo_y, hi_y = y0 + reach - 0.3, y1 - reach + 0.3
-            else:
-                lo_x, hi_x, lo_y, hi_y = x0 + reach, x1 - reach, y0 + reach, y1 - reach
-            if hi_x < lo_x or hi_y < lo_y:
-                return []
-            cx, cy = float(self.rng.uniform(lo_x, hi_x)), float(self.rng.uniform(lo_y, hi_y))
             group = self.new_group()
-            items = [self._make(table, cx, cy, yaw_t, group)]
-            hx, hy = table.size[0] / 2, table.size[1] / 2
-            # slots in the table frame: (x, y, chair yaw) with the chair facing the table
-            slots = [(-1, -0.5), (1, 0.5), (-1, 0.5), (1, -0.5)] if hy > 0.6 else [(-1, 0), (1, 0)]
-            slots = [(sx * hx, f * hy, np.pi if sx > 0 else 0.0) for sx, f in slots]
-            if len(slots) < n:
-                slots += [(0.0, -hy, np.pi / 2), (0.0, hy, -np.pi / 2)]
-            c, s = np.cos(yaw_t), np.sin(yaw_t)
-            for chair, (lx, ly, lyaw) in zip(chairs[:n], slots):
-                # pulled out just clear of the table: footprints never overlap
-                push = chair.size[0] / 2 + CHAIR_GAP
-                if abs(lx) > 0:
-                    lx += np.sign(lx) * push
-                else:
-                    ly += np.sign(ly) * push
-                items.append(self._make(chair, cx + c * lx - s * ly, cy + s * lx + c * ly,
-                                        float(np.mod(lyaw + yaw_t + np.pi, 2 * np.pi) - np.pi), group))
+            items = self._dining_items(table, chairs[:n], yaw_t, group)
+            rects = np.array([p.rect() for p in items])
+            lo, hi = rects[:, :2].min(0), rects[:, 2:].max(0)
+            slack = np.array([x1 - x0, y1 - y0]) - (hi - lo)
+            if np.any(slack < 0):
+                continue
+            margin = np.minimum(FREE_WALL_MARGIN, slack / 2)
+            room = slack - 2 * margin  # where the set's low corner may go, beyond its margins
+            cx = x0 + margin[0] + float(self.rng.uniform(0.0, max(room[0], 0.0))) - lo[0]
+            cy = y0 + margin[1] + float(self.rng.uniform(0.0, max(room[1], 0.0))) - lo[1]
+            for p in items:
+                p.position = (round(p.position[0] + cx, 4), round(p.position[1] + cy, 4), 0.0)
             if self._fits([p.rect() for p in items], group):
                 return self._commit(items)
         return []
 
+    def _dining_items(self, table, chairs: list, yaw_t: float, group: int) -> list[Placement]:
+        """A dining set centred on the origin: the table, then chairs pulled out just clear of it."""
+        items = [self._make(table, 0.0, 0.0, yaw_t, group)]
+        hx, hy = table.size[0] / 2, table.size[1] / 2
+        # slots in the table frame: (x, y, chair yaw) with the chair facing the table
+        slots = [(-1, -0.5), (1, 0.5), (-1, 0.5), (1, -0.5)] if hy > 0.6 else [(-1, 0), (1, 0)]
+        slots = [(sx * hx, f * hy, np.pi if sx > 0 else 0.0) for sx, f in slots]
+        if len(slots) < len(chairs):
+            slots += [(0.0, -hy, np.pi / 2), (0.0, hy, -np.pi / 2)]
+        c, s = np.cos(yaw_t), np.sin(yaw_t)
+        for chair, (lx, ly, lyaw) in zip(chairs, slots):
+            push = chair.size[0] / 2 + CHAIR_GAP  # footprints never overlap
+            if abs(lx) > 0:
+                lx += np.sign(lx) * push
+            else:
+                ly += np.sign(ly) * push
+            items.append(self._make(chair, c * lx - s * ly, s * lx + c * ly,
+                                    float(np.mod(lyaw + yaw_t + np.pi, 2 * np.pi) - np.pi), group))
+        return items
 
-def _pick(cls: str, rng) -> assetlib.Asset:
-    options = assetlib.assets_for_class(cls)
-    return options[int(rng.integers(len(options)))]
 
-
-def _must(place, cls: str, rng, **kwargs) -> Placement | None:
+def must(place, kind: str, rng, **kwargs) -> Placement | None:
     """Place a must-have: a drawn style first, then the other styles (a single bed fits where a double does not)."""
-    options = assetlib.assets_for_class(cls)
+    options = assetlib.assets_for_class(kind)
     first = int(rng.integers(len(options)))
     for asset in options[first:] + options[:first]:
         p = place(asset, **kwargs)
@@ -226,127 +299,43 @@ def _must(place, cls: str, rng, **kwargs) -> Placement | None:
     return None
 
 
-def _furnish_room(plan, room, placed, rng, has_kitchen: bool) -> list[str]:
-    """Place one room's furniture; returns the must-have classes that did not fit."""
-    f = RoomFurnisher(plan, room, placed, rng)
-    missing = []
-
-    def need(p, cls):
-        if not p:
-            missing.append(cls)
-
-    def maybe_plants(p_one, p_two):
-        u = rng.random()
-        for _ in range(2 if u < p_two else 1 if u < p_one + p_two else 0):
-            f.corner(_pick("potted_plant", rng))
-
-    def dining(p, n_lo=2, n_hi=4):
-        if rng.random() < p:
-            n = int(rng.integers(n_lo, n_hi + 1))
-            chair = _pick("chair", rng)
-            f.dining_set(_pick("dining_table", rng), [chair] * n)
-
-    t = room.type
-    if t == "living_room":
-        couch = _must(f.against_wall, "couch", rng)
-        need(couch, "couch")
-        opposite = None
-        if couch is not None:
-            opposite = {0.0: "east", np.pi: "west", np.pi / 2: "north", -np.pi / 2: "south"}[couch.yaw]
-        tv = f.against_wall(_pick("tv", rng), side=opposite, centered=True) or _must(f.against_wall, "tv", rng)
-        need(tv, "tv")
-        if rng.random() < 0.45:
-            f.against_wall(_pick("couch", rng))
-        if rng.random() < 0.7:
-            f.against_wall(_pick("chair", rng))
-        dining(0.35 if has_kitchen else 0.8)
-        maybe_plants(0.55, 0.35)
-    elif t == "kitchen":
-        names = ["refrigerator", "counter", "oven", "sink"]
-        if rng.random() < 0.5:
-            names.append("counter")
-        run = f.wall_run([_pick(n, rng) for n in names])
-        need(run, "counter")
-        dining(0.75)
-        maybe_plants(0.3, 0.0)
-    elif t == "bedroom":
-        need(_must(f.against_wall, "bed", rng, centered=True), "bed")
-        if rng.random() < 0.35:
-            f.against_wall(_pick("tv", rng))
-        if rng.random() < 0.6:
-            f.against_wall(_pick("chair", rng))
-        maybe_plants(0.35, 0.05)
-    elif t == "bathroom":
-        need(_must(f.against_wall, "toilet", rng), "toilet")
-        need(_must(f.against_wall, "sink", rng), "sink")
-        maybe_plants(0.15, 0.0)
-    elif t == "hallway":
-        maybe_plants(0.45, 0.15)
-        if rng.random() < 0.3:
-            f.against_wall(_pick("chair", rng))
-    return missing
+def support_levels(base: Placement) -> list[tuple[float, float]]:
+    """(height, clearance) of each level of a support: its open shelves and its top (no limit)."""
+    asset = assetlib.load_index()[base.asset]
+    levels = [(float(z), float(clear)) for z, clear in asset.shelves]
+    if asset.surface_height:
+        levels.append((float(asset.surface_height), np.inf))
+    return levels
 
 
-# Which rooms take an extra instance of a class asked for by the user, and how it is placed.
-EXTRA_ROOMS = {"bed": ("bedroom",), "toilet": ("bathroom",), "sink": ("bathroom", "kitchen"),
-               "oven": ("kitchen",), "refrigerator": ("kitchen",), "counter": ("kitchen",)}
-
-
-def _place_extra(plan, placed, cls, rng) -> bool:
-    rooms = [r for r in plan.rooms if r.type in EXTRA_ROOMS.get(cls, (r.type,))]
-    for i in rng.permutation(len(rooms)):
-        f = RoomFurnisher(plan, rooms[int(i)], placed, rng)
-        asset = _pick(cls, rng)
-        if asset.placement == "surface":
-            if _place_on_surfaces(placed, [asset], rng, force=True):
-                return True
-            continue
-        if asset.placement == "corner" and f.corner(asset):
-            return True
-        if asset.placement in ("wall", "free") and f.against_wall(asset):
-            return True
-    return False
-
-
-def _place_on_surfaces(placed: list[Placement], small: list, rng, force: bool = False) -> int:
-    """Stand small objects on table and counter tops; returns how many were placed."""
-    index = assetlib.load_index()
-    supports = [i for i, p in enumerate(placed) if p.on is None and index[p.asset].surface_height]
+def place_on_surfaces(placed: list[Placement], support: int, small: list, rng) -> int:
+    """Stand small objects on one support's top or shelves; returns how many were placed."""
+    base = placed[support]
+    levels = support_levels(base)
     count = 0
     for asset in small:
-        for _ in range(20):
-            if not supports:
-                return count
-            i = supports[int(rng.integers(len(supports)))]
-            base = placed[i]
-            r = base.rect()
-            margin = 0.08 + max(asset.size[0], asset.size[1]) / 2
-            if r[2] - r[0] < 2 * margin or r[3] - r[1] < 2 * margin:
-                continue
-            x, y = float(rng.uniform(r[0] + margin, r[2] - margin)), float(rng.uniform(r[1] + margin, r[3] - margin))
-            yaw = float(rng.uniform(-np.pi, np.pi))
-            p = Placement(asset.cls, asset.name, (round(x, 4), round(y, 4), index[base.asset].surface_height),
-                          round(yaw, 4), asset.size, base.room, base.group, on=i)
-            if any(q.on == i and _overlap(p.rect(), q.rect(), 0.03) for q in placed):
+        fits = [lv for lv in levels if lv[1] > asset.size[2] + 0.02]
+        for _ in range(12 if fits else 0):
+            z = fits[int(rng.integers(len(fits)))][0]
+            # in the support's frame: inside its footprint, turned by a multiple of 90 deg on shelves
+            turn = float(rng.uniform(-np.pi, np.pi)) if z == levels[-1][0] and np.isinf(levels[-1][1]) \
+                else float(rng.choice([0.0, np.pi]))
+            ex, ey = footprint_extent(asset.size, turn)
+            hx = base.size[0] / 2 - SURFACE_MARGIN - ex / 2
+            hy = base.size[1] / 2 - SURFACE_MARGIN - ey / 2
+            if hx < 0 or hy < 0:
+                break
+            lx, ly = float(rng.uniform(-hx, hx)), float(rng.uniform(-hy, hy))
+            c, s = np.cos(base.yaw), np.sin(base.yaw)
+            x, y = base.position[0] + c * lx - s * ly, base.position[1] + s * lx + c * ly
+            yaw = float(np.mod(base.yaw + turn + np.pi, 2 * np.pi) - np.pi)
+            p = Placement(asset.cls, asset.name, (round(x, 4), round(y, 4), round(z, 4)), round(yaw, 4),
+                          asset.size, base.room, base.group, on=support, labelled=asset.labelled)
+            if any(q.on == support and abs(q.position[2] - z) < 1e-6 and _overlap(p.rect(), q.rect(), 0.03)
+                   for q in placed):
                 continue
             placed.append(p)
             count += 1
             break
     return count
 
-
-def furnish(plan: FloorPlan, rng: np.random.Generator, extra: dict[str, int] | None = None) -> list[Placement]:
-    """All placements for a floor plan; raises FurnishError when a must-have does not fit."""
-    placed: list[Placement] = []
-    has_kitchen = any(r.type == "kitchen" for r in plan.rooms)
-    for room in plan.rooms:
-        missing = _furnish_room(plan, room, placed, rng, has_kitchen)
-        if missing:
-            raise FurnishError(f"no room for {', '.join(missing)} in {room.type} {room.name}")
-    for cls, n in sorted((extra or {}).items()):
-        for k in range(n):
-            if not _place_extra(plan, placed, cls, rng):
-                raise FurnishError(f"no room for extra {cls} ({k} of {n} placed)")
-    n_small = int(rng.integers(2, 7))
-    _place_on_surfaces(placed, [_pick(str(rng.choice(SURFACE_CLASSES)), rng) for _ in range(n_small)], rng)
-    return placed

@@ -21,11 +21,20 @@ import numpy as np
 from mjmultion import assets as assetlib
 from mjmultion import catalog
 from mjmultion.scene import navgrid
-from mjmultion.scene.build import _pieces, _slab, build_spec, object_records, room_colours
+from mjmultion.scene.build import (
+    _pieces,
+    _slab,
+    build_spec,
+    draw_lighting,
+    object_records,
+    room_colours,
+)
 from mjmultion.scene.floorplan import FloorPlan, FloorPlanError, draw_room_count, generate_floorplan
-from mjmultion.scene.furnish import FurnishError, furnish
+from mjmultion.scene.furnish import FurnishError, Placement
+from mjmultion.scene.room_rules import furnish_plan
+from mjmultion.textures import TEXTURE_DIR
 
-GENERATOR_VERSION = 1
+GENERATOR_VERSION = 2  # 2: homes of 4-12 rooms with corridors, L/U outlines, clutter, textures, lighting
 PICTURE_RES = 0.025  # metres per pixel of the top-down PNG
 
 
@@ -56,8 +65,8 @@ def _wall_polygons(plan: FloorPlan) -> list[list[list[float]]]:
     return out
 
 
-def _meta(name: str, seed: int, plan: FloorPlan, colours, placements) -> dict:
-    objects = object_records(placements)
+def _meta(name: str, seed: int, plan: FloorPlan, colours, lighting, placements) -> dict:
+    objects, clutter = object_records(placements)
     counts: dict[str, int] = {}
     for o in objects:
         counts[o["class"]] = counts.get(o["class"], 0) + 1
@@ -66,16 +75,27 @@ def _meta(name: str, seed: int, plan: FloorPlan, colours, placements) -> dict:
         "seed": int(seed),
         "generator_version": GENERATOR_VERSION,
         "bounds": [round(v, 4) for v in plan.bounds],
-        "cell_size": plan.cell_size,
+        "area": round(plan.area, 2),
+        "outline": plan.outline,
         "rooms": [{"name": r.name, "type": r.type, "polygon": [[round(x, 4), round(y, 4)] for x, y in r.polygon()],
-                   "floor_color": c["floor"], "wall_color": c["wall"]} for r, c in zip(plan.rooms, colours)],
+                   "area": round(r.area, 2), "floor_color": c["floor"], "floor_texture": c["floor_texture"],
+                   "wall_color": c["wall"], "wall_texture": c["wall_texture"]} for r, c in zip(plan.rooms, colours)],
+        "lighting": lighting,
         "doors": [{"rooms": list(d.rooms), "center": [round(v, 4) for v in d.center], "width": round(d.width, 4),
                    "open": d.open} for d in plan.doors],
         "walls": _wall_polygons(plan),
         "objects": objects,
+        "clutter": clutter,
         "counts": dict(sorted(counts.items())),
         "topdown": navgrid.topdown_transform(plan.bounds, PICTURE_RES),
     }
+
+
+def _style(placements: list[Placement], rng: np.random.Generator) -> None:
+    """Colours per placed piece from its materials' palettes: one asset, many looks."""
+    index = assetlib.load_index()
+    for p in placements:
+        p.colors = tuple(tuple(c) for c in assetlib.style_colors(index[p.asset], rng))
 
 
 def generate_scene(seed: int, name: str | None = None, n_rooms: int | None = None,
@@ -99,17 +119,20 @@ def generate_scene(seed: int, name: str | None = None, n_rooms: int | None = Non
             raise SceneGenerationError(str(err)) from err
         colours = room_colours(plan, rng)
         try:
-            placements = furnish(plan, rng, extra)
+            placements = furnish_plan(plan, rng, extra)
         except FurnishError as err:
             reasons.append(str(err))
             continue
-        spec = build_spec(name, plan, placements, colours, meshdir=str(assetlib.ASSET_DIR))
+        _style(placements, rng)
+        lighting = draw_lighting(rng)
+        spec = build_spec(name, plan, placements, colours, lighting, meshdir=str(assetlib.ASSET_DIR),
+                          texturedir=str(TEXTURE_DIR))
         model = spec.compile()
         data = mujoco.MjData(model)
         mujoco.mj_kinematics(model, data)
-        meta = _meta(name, seed, plan, colours, placements)
+        meta = _meta(name, seed, plan, colours, lighting, placements)
         nav = navgrid.compute_navgrid(model, data, meta["bounds"], meta["rooms"])
-        problems = navgrid.validate(nav, meta["rooms"], meta["objects"])
+        problems = navgrid.validate(nav, meta["rooms"], meta["objects"], meta["doors"])
         if problems:
             reasons.append("; ".join(problems[:3]))
             continue
@@ -122,9 +145,13 @@ def write_scene(scene: GeneratedScene, out_dir: str | os.PathLike) -> Path:
     """Write NAME.xml, NAME.json and NAME.png into out_dir; returns the XML path."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    scene.spec.meshdir = os.path.relpath(assetlib.ASSET_DIR, out.resolve())
     xml = scene.spec.to_xml()
-    scene.spec.meshdir = str(assetlib.ASSET_DIR)
+    # the asset folders relative to the written file, so that the repository can move
+    for attr, folder in (("meshdir", assetlib.ASSET_DIR), ("texturedir", TEXTURE_DIR)):
+        absolute = f'{attr}="{folder}'
+        if absolute not in xml:
+            raise SceneGenerationError(f"{attr} {folder} not found in the XML of {scene.name}")
+        xml = xml.replace(absolute, f'{attr}="{os.path.relpath(folder, out.resolve())}', 1)
     (out / f"{scene.name}.xml").write_text(xml)
     (out / f"{scene.name}.json").write_text(json.dumps(scene.meta, indent=1) + "\n")
     cv2.imwrite(str(out / f"{scene.name}.png"), cv2.cvtColor(scene.picture(), cv2.COLOR_RGB2BGR))

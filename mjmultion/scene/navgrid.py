@@ -21,6 +21,7 @@ from mjmultion.geometry import CELL, GridSpec, footprint_corners
 ROBOT_RADIUS = 0.18  # LoCoBot, as SemExp's agent radius
 OBSTACLE_BAND = (0.02, 1.0)  # metres: geoms below the robot's top (camera mast ~0.9 m) block it
 SUCCESS_DISTANCE = 1.0  # d_s of the paper
+DOOR_REACH = 0.2  # metres: a navigable cell this close to a doorway's centre
 MIN_ROOM_CELLS = 40  # a room counts as reachable with at least 0.1 m^2 of navigable floor
 
 
@@ -119,18 +120,17 @@ def geodesic(source: np.ndarray, domain: np.ndarray, res: float = CELL) -> np.nd
     return np.maximum(dist, 0.0).astype(np.float32)
 
 
-def success_region(nav: NavGrid, obj: dict, objects: list[dict] | None = None,
-                   distance: float = SUCCESS_DISTANCE) -> np.ndarray:
+def success_region(nav: NavGrid, obj: dict, distance: float = SUCCESS_DISTANCE) -> np.ndarray:
     """Navigable cells within `distance` geodesic of an object's footprint (the paper's d_s rule).
 
     The distance runs through free space (not shrunk by the robot's radius) from the footprint's edge,
-    and across the top of the table or counter an object stands on (`objects[obj["on"]]`); it is
+    and across the top or shelf of the piece an object stands on (`obj["support"]`); it is
     computed on a crop around the object: nothing farther than `distance` can count.
     """
     foot = footprint_mask(nav.grid, obj)
     free = ~nav.obstacles & nav.inside
-    if obj.get("on") is not None:
-        free = free | footprint_mask(nav.grid, objects[obj["on"]])
+    if obj.get("support") is not None:
+        free = free | footprint_mask(nav.grid, obj["support"])
     rows, cols = np.nonzero(foot)
     pad = int(np.ceil(distance / nav.grid.res)) + 2
     r0, r1 = max(rows.min() - pad, 0), min(rows.max() + pad + 1, nav.grid.rows)
@@ -142,20 +142,31 @@ def success_region(nav: NavGrid, obj: dict, objects: list[dict] | None = None,
     return region
 
 
-def validate(nav: NavGrid, rooms: list[dict], objects: list[dict]) -> list[str]:
-    """What makes an apartment invalid for navigation; empty when it is valid."""
+def validate(nav: NavGrid, rooms: list[dict], objects: list[dict], doors: list[dict] = ()) -> list[str]:
+    """What makes an apartment invalid for navigation; empty when it is valid.
+
+    Every room must be reachable, every object must have a navigable cell within d_s, and the robot
+    must be able to stand in every doorway (nothing blocks a door).
+    """
     problems = []
+    for door in doors:
+        row, col = nav.grid.to_cell(*door["center"])
+        r = int(np.ceil(DOOR_REACH / nav.grid.res))
+        if not nav.navigable[max(row - r, 0):row + r + 1, max(col - r, 0):col + r + 1].any():
+            problems.append(f"the door between rooms {door['rooms'][0]} and {door['rooms'][1]} is blocked")
     for room in rooms:
         cells = int((rooms_mask(nav.grid, [room]) & nav.navigable).sum())
         if cells < MIN_ROOM_CELLS:
             problems.append(f"{room['name']} ({room['type']}) is not reachable")
     for obj in objects:
-        if not success_region(nav, obj, objects).any():
+        if not success_region(nav, obj).any():
             problems.append(f"{obj['body']} has no reachable cell within {SUCCESS_DISTANCE} m")
     return problems
 
 
 # ---- pictures ------------------------------------------------------------------------------
+CLUTTER_COLOR = (165, 165, 165)  # furniture outside the catalogue (labelled 0)
+RUG_COLOR = (214, 204, 186)
 def topdown_transform(bounds, res: float, margin: float = 0.25) -> dict:
     """Picture geometry: [col, row] = A @ [x, y, 1], pixel centres at integer coordinates, row 0 at the top."""
     grid = GridSpec.covering(bounds, res=res, margin=margin)
@@ -176,6 +187,11 @@ def draw_topdown(meta: dict, res: float = 0.025) -> np.ndarray:
     for w in meta["walls"]:
         fill_polygon(walls, grid, np.array(w))
     img[walls.astype(bool)] = catalog.WALL_COLOR
+    # furniture outside the catalogue in grey, rugs first (under everything else)
+    for obj in sorted(meta.get("clutter", []), key=lambda o: o["kind"] != "rug"):
+        m = np.zeros(grid.shape, dtype=np.uint8)
+        fill_polygon(m, grid, footprint_corners(obj["position"], obj["size"], obj["yaw"]))
+        img[m.astype(bool)] = RUG_COLOR if obj["kind"] == "rug" else CLUTTER_COLOR
     for obj in sorted(meta["objects"], key=lambda o: o["on"] is not None):
         m = np.zeros(grid.shape, dtype=np.uint8)
         fill_polygon(m, grid, footprint_corners(obj["position"], obj["size"], obj["yaw"]))

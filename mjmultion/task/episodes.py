@@ -117,8 +117,8 @@ def generate_scene_episodes(scene: Scene, geo: Geodesics, k: int, n: int, rng: n
             visible = False
             for o in objs:
                 foot = navgrid.footprint_mask(geo.grid, o)
-                if o.get("on") is not None:
-                    foot |= navgrid.footprint_mask(geo.grid, scene.objects[o["on"]])
+                if o.get("support") is not None:  # a small object on a table: the table hides nothing
+                    foot |= navgrid.footprint_mask(geo.grid, o["support"])
                 visible |= _line_of_sight(geo, (x, y), o["position"], foot)
             if visible and rng.random() >= EASY_KEEP:
                 continue

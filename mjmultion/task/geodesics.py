@@ -1,6 +1,6 @@
 """Ground-truth geodesics of a scene: navigable grid, success regions and distance fields.
 
-For every object instance: its success region (navigable cells within d_s = 1.0 m
+For every instance of a goal class: its success region (navigable cells within d_s = 1.0 m
 geodesic of its footprint, `navgrid.success_region`) and a distance field (metres,
 scikit-fmm over the navigable cells) from each cell to that region, 0 inside it.
 dtg of a class = min over its instances. Computed once per scene and cached in
@@ -19,12 +19,13 @@ import mujoco
 import numpy as np
 from scipy import ndimage
 
+from mjmultion import catalog
 from mjmultion.geometry import GridSpec
 from mjmultion.scene import navgrid
 from mjmultion.scene.scene import Scene
 from mjmultion.task.shortest import GridGraph
 
-CACHE_VERSION = 2  # 2: round collision geoms count as obstacles
+CACHE_VERSION = 3  # 2: round collision geoms count as obstacles; 3: goal-class instances only
 DEFAULT_CACHE = Path(__file__).resolve().parents[2] / ".cache"
 
 
@@ -104,13 +105,15 @@ def _fingerprint(scene: Scene) -> str:
 
 
 def compute(scene: Scene) -> Geodesics:
-    model = scene.compile()
+    model = scene.model  # compiled once per Scene (load_scene compiled it to check it)
     data = mujoco.MjData(model)
     mujoco.mj_kinematics(model, data)
     nav = navgrid.compute_navgrid(model, data, scene.bounds, scene.meta["rooms"])
     keys, regions, fields = [], [], []
     for obj in scene.objects:
-        region = navgrid.success_region(nav, obj, scene.objects)
+        if obj["class"] not in catalog.GOAL_CLASSES:  # only targets need a reach and a distance field
+            continue
+        region = navgrid.success_region(nav, obj)
         keys.append((obj["class"], int(obj["instance"])))
         regions.append(region)
         fields.append(navgrid.geodesic(region, nav.navigable, nav.grid.res))
