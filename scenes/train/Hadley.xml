@@ -1,213 +1,480 @@
 <mujoco model="Hadley">
-  <compiler angle="radian" meshdir="../../assets/furniture"/>
+  <compiler angle="radian" meshdir="../../assets/furniture" texturedir="../../assets/textures"/>
 
   <option timestep="0.004" integrator="implicitfast"/>
 
   <visual>
     <quality shadowsize="0"/>
-    <headlight ambient="0.35 0.35 0.35" diffuse="0.35 0.35 0.35" specular="0 0 0"/>
+    <headlight ambient="0.261 0.272 0.284" diffuse="0.332 0.332 0.332" specular="0 0 0"/>
   </visual>
 
   <default>
+    <default class="obj/couch/0/main"/>
+    <default class="clutter/coffee_table/0/main"/>
+    <default class="obj/tv/0/main"/>
+    <default class="obj/chair/0/main"/>
+    <default class="obj/chair/1/main"/>
+    <default class="clutter/bookshelf/0/main"/>
+    <default class="obj/dining_table/0/main"/>
+    <default class="obj/chair/2/main"/>
+    <default class="obj/chair/3/main"/>
+    <default class="obj/refrigerator/0/main"/>
+    <default class="obj/counter/0/main"/>
+    <default class="obj/potted_plant/0/main"/>
     <default class="obj/bed/0/main"/>
+    <default class="clutter/side_table/0/main"/>
+    <default class="clutter/side_table/1/main"/>
+    <default class="clutter/rug/0/main"/>
+    <default class="clutter/dresser/0/main"/>
     <default class="obj/toilet/0/main"/>
     <default class="obj/sink/0/main"/>
-    <default class="obj/couch/0/main"/>
-    <default class="obj/tv/0/main"/>
-    <default class="obj/couch/1/main"/>
-    <default class="obj/chair/0/main"/>
-    <default class="obj/dining_table/0/main"/>
-    <default class="obj/chair/1/main"/>
-    <default class="obj/potted_plant/0/main"/>
-    <default class="obj/clock/0/main"/>
+    <default class="obj/potted_plant/1/main"/>
+    <default class="obj/book/0/main"/>
     <default class="obj/cup/0/main"/>
     <default class="obj/vase/0/main"/>
+    <default class="obj/vase/1/main"/>
+    <default class="obj/bottle/0/main"/>
+    <default class="obj/vase/2/main"/>
+    <default class="obj/book/1/main"/>
+    <default class="obj/cup/1/main"/>
+    <default class="obj/bottle/1/main"/>
+    <default class="obj/cup/2/main"/>
+    <default class="clutter/table_lamp/0/main"/>
+    <default class="clutter/table_lamp/1/main"/>
+    <default class="clutter/table_lamp/2/main"/>
+    <default class="obj/book/2/main"/>
   </default>
 
   <asset>
-    <mesh name="struct/room0/walls" vertex="-0.05 0 0 -0.05 0 2.5 -0.05 0.05 0 -0.05 0.05 2.5 6.77 0 0 6.77 0 2.5 6.77 0.05 0 6.77 0.05 2.5 -0.05 2.19 0 -0.05 2.19 2.5 -0.05 2.24 0 -0.05 2.24 2.5 2.29 2.19 0 2.29 2.19 2.5 2.29 2.24 0 2.29 2.24 2.5 2.19 2.19 0 2.19 2.19 2.5 2.19 2.24 0 2.19 2.24 2.5 5.453 2.19 0 5.453 2.19 2.5 5.453 2.24 0 5.453 2.24 2.5 6.353 2.19 0 6.353 2.19 2.5 6.353 2.24 0 6.353 2.24 2.5 6.77 2.19 0 6.77 2.19 2.5 6.77 2.24 0 6.77 2.24 2.5 5.403 2.19 2.1 5.403 2.19 2.5 5.403 2.24 2.1 5.403 2.24 2.5 6.403 2.19 2.1 6.403 2.19 2.5 6.403 2.24 2.1 6.403 2.24 2.5 0 -0.05 0 0 -0.05 2.5 0 2.29 0 0 2.29 2.5 0.05 -0.05 0 0.05 -0.05 2.5 0.05 2.29 0 0.05 2.29 2.5 6.67 -0.05 0 6.67 -0.05 2.5 6.67 2.29 0 6.67 2.29 2.5 6.72 -0.05 0 6.72 -0.05 2.5 6.72 2.29 0 6.72 2.29 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54"/>
-    <mesh name="struct/room1/walls" vertex="-0.05 2.24 0 -0.05 2.24 2.5 -0.05 2.29 0 -0.05 2.29 2.5 2.29 2.24 0 2.29 2.24 2.5 2.29 2.29 0 2.29 2.29 2.5 -0.05 6.67 0 -0.05 6.67 2.5 -0.05 6.72 0 -0.05 6.72 2.5 2.29 6.67 0 2.29 6.67 2.5 2.29 6.72 0 2.29 6.72 2.5 0 2.19 0 0 2.19 2.5 0 6.77 0 0 6.77 2.5 0.05 2.19 0 0.05 2.19 2.5 0.05 6.77 0 0.05 6.77 2.5 2.19 2.19 0 2.19 2.19 2.5 2.19 3.882 0 2.19 3.882 2.5 2.24 2.19 0 2.24 2.19 2.5 2.24 3.882 0 2.24 3.882 2.5 2.19 4.782 0 2.19 4.782 2.5 2.19 6.77 0 2.19 6.77 2.5 2.24 4.782 0 2.24 4.782 2.5 2.24 6.77 0 2.24 6.77 2.5 2.19 3.832 2.1 2.19 3.832 2.5 2.19 4.832 2.1 2.19 4.832 2.5 2.24 3.832 2.1 2.24 3.832 2.5 2.24 4.832 2.1 2.24 4.832 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46"/>
-    <mesh name="struct/room2/walls" vertex="2.19 2.24 0 2.19 2.24 2.5 2.19 2.29 0 2.19 2.29 2.5 5.453 2.24 0 5.453 2.24 2.5 5.453 2.29 0 5.453 2.29 2.5 6.353 2.24 0 6.353 2.24 2.5 6.353 2.29 0 6.353 2.29 2.5 6.77 2.24 0 6.77 2.24 2.5 6.77 2.29 0 6.77 2.29 2.5 5.403 2.24 2.1 5.403 2.24 2.5 5.403 2.29 2.1 5.403 2.29 2.5 6.403 2.24 2.1 6.403 2.24 2.5 6.403 2.29 2.1 6.403 2.29 2.5 2.19 6.67 0 2.19 6.67 2.5 2.19 6.72 0 2.19 6.72 2.5 6.77 6.67 0 6.77 6.67 2.5 6.77 6.72 0 6.77 6.72 2.5 2.24 2.19 0 2.24 2.19 2.5 2.24 3.882 0 2.24 3.882 2.5 2.29 2.19 0 2.29 2.19 2.5 2.29 3.882 0 2.29 3.882 2.5 2.24 4.782 0 2.24 4.782 2.5 2.24 6.77 0 2.24 6.77 2.5 2.29 4.782 0 2.29 4.782 2.5 2.29 6.77 0 2.29 6.77 2.5 2.24 3.832 2.1 2.24 3.832 2.5 2.24 4.832 2.1 2.24 4.832 2.5 2.29 3.832 2.1 2.29 3.832 2.5 2.29 4.832 2.1 2.29 4.832 2.5 6.67 2.19 0 6.67 2.19 2.5 6.67 6.77 0 6.67 6.77 2.5 6.72 2.19 0 6.72 2.19 2.5 6.72 6.77 0 6.72 6.77 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54 57 59 56 60 57 56 56 59 58 58 60 56 57 63 59 61 57 60 61 63 57 59 63 58 62 60 58 58 63 62 62 61 60 63 61 62"/>
-    <mesh name="struct/exterior/walls" vertex="-0.05 -0.05 0 -0.05 -0.05 2.5 -0.05 0 0 -0.05 0 2.5 6.77 -0.05 0 6.77 -0.05 2.5 6.77 0 0 6.77 0 2.5 -0.05 6.72 0 -0.05 6.72 2.5 -0.05 6.77 0 -0.05 6.77 2.5 2.29 6.72 0 2.29 6.72 2.5 2.29 6.77 0 2.29 6.77 2.5 2.19 6.72 0 2.19 6.72 2.5 2.19 6.77 0 2.19 6.77 2.5 6.77 6.72 0 6.77 6.72 2.5 6.77 6.77 0 6.77 6.77 2.5 -0.05 -0.05 0 -0.05 -0.05 2.5 -0.05 2.29 0 -0.05 2.29 2.5 0 -0.05 0 0 -0.05 2.5 0 2.29 0 0 2.29 2.5 -0.05 2.19 0 -0.05 2.19 2.5 -0.05 6.77 0 -0.05 6.77 2.5 0 2.19 0 0 2.19 2.5 0 6.77 0 0 6.77 2.5 6.72 -0.05 0 6.72 -0.05 2.5 6.72 2.29 0 6.72 2.29 2.5 6.77 -0.05 0 6.77 -0.05 2.5 6.77 2.29 0 6.77 2.29 2.5 6.72 2.19 0 6.72 2.19 2.5 6.72 6.77 0 6.72 6.77 2.5 6.77 2.19 0 6.77 2.19 2.5 6.77 6.77 0 6.77 6.77 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54"/>
-    <mesh name="obj/bed/0/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
-    <mesh name="obj/bed/0/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
-    <mesh name="obj/bed/0/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
+    <texture type="2d" colorspace="linear" name="wood_0" file="wood_0.png"/>
+    <texture type="2d" colorspace="linear" name="plaster_0" file="plaster_0.png"/>
+    <texture type="2d" colorspace="linear" name="tiles_0" file="tiles_0.png"/>
+    <texture type="2d" colorspace="linear" name="tiles_1" file="tiles_1.png"/>
+    <material name="struct/room0/floor" texture="wood_0" texuniform="true" specular="0.1" shininess="0.2" rgba="0.928 0.812 0.638 1"/>
+    <material name="struct/room0/walls" texture="plaster_0" texuniform="true" specular="0.1" shininess="0.2" rgba="0.703 0.773 0.848 1"/>
+    <material name="struct/room1/floor" texture="tiles_0" texrepeat="0.833333 0.833333" texuniform="true" specular="0.1" shininess="0.2" rgba="0.695 0.739 0.745 1"/>
+    <material name="struct/room1/walls" texture="plaster_0" texuniform="true" specular="0.1" shininess="0.2" rgba="0.921 0.895 0.775 1"/>
+    <material name="struct/room2/floor" texture="wood_0" texuniform="true" specular="0.1" shininess="0.2" rgba="0.814 0.768 0.718 1"/>
+    <material name="struct/room2/walls" texture="plaster_0" texuniform="true" specular="0.1" shininess="0.2" rgba="0.826 0.87 0.91 1"/>
+    <material name="struct/room3/floor" texture="tiles_1" texrepeat="1.66667 1.66667" texuniform="true" specular="0.1" shininess="0.2" rgba="0.983 0.968 0.936 1"/>
+    <material name="struct/room3/walls" texture="plaster_0" texuniform="true" specular="0.1" shininess="0.2" rgba="0.866 0.86 0.94 1"/>
+    <mesh name="struct/room0/walls" vertex="-0.05 0 0 -0.05 0 2.5 -0.05 0.05 0 -0.05 0.05 2.5 4.8 0 0 4.8 0 2.5 4.8 0.05 0 4.8 0.05 2.5 -0.05 4.45 0 -0.05 4.45 2.5 -0.05 4.5 0 -0.05 4.5 2.5 1.47 4.45 0 1.47 4.45 2.5 1.47 4.5 0 1.47 4.5 2.5 2.37 4.45 0 2.37 4.45 2.5 2.37 4.5 0 2.37 4.5 2.5 3.2 4.45 0 3.2 4.45 2.5 3.2 4.5 0 3.2 4.5 2.5 1.42 4.45 2.1 1.42 4.45 2.5 1.42 4.5 2.1 1.42 4.5 2.5 2.42 4.45 2.1 2.42 4.45 2.5 2.42 4.5 2.1 2.42 4.5 2.5 3.1 4.45 0 3.1 4.45 2.5 3.1 4.5 0 3.1 4.5 2.5 3.5 4.45 0 3.5 4.45 2.5 3.5 4.5 0 3.5 4.5 2.5 4.4 4.45 0 4.4 4.45 2.5 4.4 4.5 0 4.4 4.5 2.5 4.8 4.45 0 4.8 4.45 2.5 4.8 4.5 0 4.8 4.5 2.5 3.45 4.45 2.1 3.45 4.45 2.5 3.45 4.5 2.1 3.45 4.5 2.5 4.45 4.45 2.1 4.45 4.45 2.5 4.45 4.5 2.1 4.45 4.5 2.5 0 -0.05 0 0 -0.05 2.5 0 4.55 0 0 4.55 2.5 0.05 -0.05 0 0.05 -0.05 2.5 0.05 4.55 0 0.05 4.55 2.5 4.7 -0.05 0 4.7 -0.05 2.5 4.7 0.3 0 4.7 0.3 2.5 4.75 -0.05 0 4.75 -0.05 2.5 4.75 0.3 0 4.75 0.3 2.5 4.7 4.2 0 4.7 4.2 2.5 4.7 4.55 0 4.7 4.55 2.5 4.75 4.2 0 4.75 4.2 2.5 4.75 4.55 0 4.75 4.55 2.5" texcoord="-0.025 0 -0.025 1.25 0 0 0 1.25 2.4 0 2.4 1.25 2.425 0 2.425 1.25 2.2 0 2.2 1.25 2.225 0 2.225 1.25 2.96 0 2.96 1.25 2.985 0 2.985 1.25 3.41 0 3.41 1.25 3.435 0 3.435 1.25 3.825 0 3.825 1.25 3.85 0 3.85 1.25 2.935 1.05 2.935 1.25 2.96 1.05 2.96 1.25 3.435 1.05 3.435 1.25 3.46 1.05 3.46 1.25 3.775 0 3.775 1.25 3.8 0 3.8 1.25 3.975 0 3.975 1.25 4 0 4 1.25 4.425 0 4.425 1.25 4.45 0 4.45 1.25 4.625 0 4.625 1.25 4.65 0 4.65 1.25 3.95 1.05 3.95 1.25 3.975 1.05 3.975 1.25 4.45 1.05 4.45 1.25 4.475 1.05 4.475 1.25 -0.025 0 -0.025 1.25 2.275 0 2.275 1.25 0 0 0 1.25 2.3 0 2.3 1.25 2.325 0 2.325 1.25 2.5 0 2.5 1.25 2.35 0 2.35 1.25 2.525 0 2.525 1.25 4.45 0 4.45 1.25 4.625 0 4.625 1.25 4.475 0 4.475 1.25 4.65 0 4.65 1.25" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54 57 59 56 60 57 56 56 59 58 58 60 56 57 63 59 61 57 60 61 63 57 59 63 58 62 60 58 58 63 62 62 61 60 63 61 62 65 67 64 68 65 64 64 67 66 66 68 64 65 71 67 69 65 68 69 71 65 67 71 66 70 68 66 66 71 70 70 69 68 71 69 70 73 75 72 76 73 72 72 75 74 74 76 72 73 79 75 77 73 76 77 79 73 75 79 74 78 76 74 74 79 78 78 77 76 79 77 78"/>
+    <mesh name="struct/room1/walls" vertex="4.7 0 0 4.7 0 2.5 4.7 0.05 0 4.7 0.05 2.5 7.2 0 0 7.2 0 2.5 7.2 0.05 0 7.2 0.05 2.5 4.7 4.45 0 4.7 4.45 2.5 4.7 4.5 0 4.7 4.5 2.5 4.9 4.45 0 4.9 4.45 2.5 4.9 4.5 0 4.9 4.5 2.5 4.8 4.45 0 4.8 4.45 2.5 4.8 4.5 0 4.8 4.5 2.5 7.2 4.45 0 7.2 4.45 2.5 7.2 4.5 0 7.2 4.5 2.5 4.75 -0.05 0 4.75 -0.05 2.5 4.75 0.3 0 4.75 0.3 2.5 4.8 -0.05 0 4.8 -0.05 2.5 4.8 0.3 0 4.8 0.3 2.5 4.75 4.2 0 4.75 4.2 2.5 4.75 4.55 0 4.75 4.55 2.5 4.8 4.2 0 4.8 4.2 2.5 4.8 4.55 0 4.8 4.55 2.5 7.1 -0.05 0 7.1 -0.05 2.5 7.1 4.55 0 7.1 4.55 2.5 7.15 -0.05 0 7.15 -0.05 2.5 7.15 4.55 0 7.15 4.55 2.5" texcoord="2.35 0 2.35 1.25 2.375 0 2.375 1.25 3.6 0 3.6 1.25 3.625 0 3.625 1.25 4.575 0 4.575 1.25 4.6 0 4.6 1.25 4.675 0 4.675 1.25 4.7 0 4.7 1.25 4.625 0 4.625 1.25 4.65 0 4.65 1.25 5.825 0 5.825 1.25 5.85 0 5.85 1.25 2.35 0 2.35 1.25 2.525 0 2.525 1.25 2.375 0 2.375 1.25 2.55 0 2.55 1.25 4.475 0 4.475 1.25 4.65 0 4.65 1.25 4.5 0 4.5 1.25 4.675 0 4.675 1.25 3.525 0 3.525 1.25 5.825 0 5.825 1.25 3.55 0 3.55 1.25 5.85 0 5.85 1.25" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46"/>
+    <mesh name="struct/room2/walls" vertex="-0.05 4.5 0 -0.05 4.5 2.5 -0.05 4.55 0 -0.05 4.55 2.5 1.47 4.5 0 1.47 4.5 2.5 1.47 4.55 0 1.47 4.55 2.5 2.37 4.5 0 2.37 4.5 2.5 2.37 4.55 0 2.37 4.55 2.5 3.2 4.5 0 3.2 4.5 2.5 3.2 4.55 0 3.2 4.55 2.5 1.42 4.5 2.1 1.42 4.5 2.5 1.42 4.55 2.1 1.42 4.55 2.5 2.42 4.5 2.1 2.42 4.5 2.5 2.42 4.55 2.1 2.42 4.55 2.5 -0.05 7.7 0 -0.05 7.7 2.5 -0.05 7.75 0 -0.05 7.75 2.5 3.2 7.7 0 3.2 7.7 2.5 3.2 7.75 0 3.2 7.75 2.5 0 4.45 0 0 4.45 2.5 0 7.8 0 0 7.8 2.5 0.05 4.45 0 0.05 4.45 2.5 0.05 7.8 0 0.05 7.8 2.5 3.1 4.45 0 3.1 4.45 2.5 3.1 7.8 0 3.1 7.8 2.5 3.15 4.45 0 3.15 4.45 2.5 3.15 7.8 0 3.15 7.8 2.5" texcoord="2.225 0 2.225 1.25 2.25 0 2.25 1.25 2.985 0 2.985 1.25 3.01 0 3.01 1.25 3.435 0 3.435 1.25 3.46 0 3.46 1.25 3.85 0 3.85 1.25 3.875 0 3.875 1.25 2.96 1.05 2.96 1.25 2.985 1.05 2.985 1.25 3.46 1.05 3.46 1.25 3.485 1.05 3.485 1.25 3.825 0 3.825 1.25 3.85 0 3.85 1.25 5.45 0 5.45 1.25 5.475 0 5.475 1.25 2.225 0 2.225 1.25 3.9 0 3.9 1.25 2.25 0 2.25 1.25 3.925 0 3.925 1.25 3.775 0 3.775 1.25 5.45 0 5.45 1.25 3.8 0 3.8 1.25 5.475 0 5.475 1.25" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46"/>
+    <mesh name="struct/room3/walls" vertex="3.1 4.5 0 3.1 4.5 2.5 3.1 4.55 0 3.1 4.55 2.5 3.5 4.5 0 3.5 4.5 2.5 3.5 4.55 0 3.5 4.55 2.5 4.4 4.5 0 4.4 4.5 2.5 4.4 4.55 0 4.4 4.55 2.5 4.8 4.5 0 4.8 4.5 2.5 4.8 4.55 0 4.8 4.55 2.5 3.45 4.5 2.1 3.45 4.5 2.5 3.45 4.55 2.1 3.45 4.55 2.5 4.45 4.5 2.1 4.45 4.5 2.5 4.45 4.55 2.1 4.45 4.55 2.5 4.7 4.5 0 4.7 4.5 2.5 4.7 4.55 0 4.7 4.55 2.5 4.9 4.5 0 4.9 4.5 2.5 4.9 4.55 0 4.9 4.55 2.5 3.1 7.7 0 3.1 7.7 2.5 3.1 7.75 0 3.1 7.75 2.5 4.9 7.7 0 4.9 7.7 2.5 4.9 7.75 0 4.9 7.75 2.5 3.15 4.45 0 3.15 4.45 2.5 3.15 7.8 0 3.15 7.8 2.5 3.2 4.45 0 3.2 4.45 2.5 3.2 7.8 0 3.2 7.8 2.5 4.8 4.45 0 4.8 4.45 2.5 4.8 7.8 0 4.8 7.8 2.5 4.85 4.45 0 4.85 4.45 2.5 4.85 7.8 0 4.85 7.8 2.5" texcoord="3.8 0 3.8 1.25 3.825 0 3.825 1.25 4 0 4 1.25 4.025 0 4.025 1.25 4.45 0 4.45 1.25 4.475 0 4.475 1.25 4.65 0 4.65 1.25 4.675 0 4.675 1.25 3.975 1.05 3.975 1.25 4 1.05 4 1.25 4.475 1.05 4.475 1.25 4.5 1.05 4.5 1.25 4.6 0 4.6 1.25 4.625 0 4.625 1.25 4.7 0 4.7 1.25 4.725 0 4.725 1.25 5.4 0 5.4 1.25 5.425 0 5.425 1.25 6.3 0 6.3 1.25 6.325 0 6.325 1.25 3.8 0 3.8 1.25 5.475 0 5.475 1.25 3.825 0 3.825 1.25 5.5 0 5.5 1.25 4.625 0 4.625 1.25 6.3 0 6.3 1.25 4.65 0 4.65 1.25 6.325 0 6.325 1.25" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54"/>
+    <mesh name="struct/exterior/walls" vertex="-0.05 -0.05 0 -0.05 -0.05 2.5 -0.05 0 0 -0.05 0 2.5 4.8 -0.05 0 4.8 -0.05 2.5 4.8 0 0 4.8 0 2.5 4.7 -0.05 0 4.7 -0.05 2.5 4.7 0 0 4.7 0 2.5 7.2 -0.05 0 7.2 -0.05 2.5 7.2 0 0 7.2 0 2.5 4.8 4.5 0 4.8 4.5 2.5 4.8 4.55 0 4.8 4.55 2.5 7.2 4.5 0 7.2 4.5 2.5 7.2 4.55 0 7.2 4.55 2.5 -0.05 7.75 0 -0.05 7.75 2.5 -0.05 7.8 0 -0.05 7.8 2.5 3.2 7.75 0 3.2 7.75 2.5 3.2 7.8 0 3.2 7.8 2.5 3.1 7.75 0 3.1 7.75 2.5 3.1 7.8 0 3.1 7.8 2.5 4.9 7.75 0 4.9 7.75 2.5 4.9 7.8 0 4.9 7.8 2.5 -0.05 -0.05 0 -0.05 -0.05 2.5 -0.05 4.55 0 -0.05 4.55 2.5 0 -0.05 0 0 -0.05 2.5 0 4.55 0 0 4.55 2.5 -0.05 4.45 0 -0.05 4.45 2.5 -0.05 7.8 0 -0.05 7.8 2.5 0 4.45 0 0 4.45 2.5 0 7.8 0 0 7.8 2.5 4.85 4.45 0 4.85 4.45 2.5 4.85 7.8 0 4.85 7.8 2.5 4.9 4.45 0 4.9 4.45 2.5 4.9 7.8 0 4.9 7.8 2.5 7.15 -0.05 0 7.15 -0.05 2.5 7.15 4.55 0 7.15 4.55 2.5 7.2 -0.05 0 7.2 -0.05 2.5 7.2 4.55 0 7.2 4.55 2.5" face="1 3 0 4 1 0 0 3 2 2 4 0 1 7 3 5 1 4 5 7 1 3 7 2 6 4 2 2 7 6 6 5 4 7 5 6 9 11 8 12 9 8 8 11 10 10 12 8 9 15 11 13 9 12 13 15 9 11 15 10 14 12 10 10 15 14 14 13 12 15 13 14 17 19 16 20 17 16 16 19 18 18 20 16 17 23 19 21 17 20 21 23 17 19 23 18 22 20 18 18 23 22 22 21 20 23 21 22 25 27 24 28 25 24 24 27 26 26 28 24 25 31 27 29 25 28 29 31 25 27 31 26 30 28 26 26 31 30 30 29 28 31 29 30 33 35 32 36 33 32 32 35 34 34 36 32 33 39 35 37 33 36 37 39 33 35 39 34 38 36 34 34 39 38 38 37 36 39 37 38 41 43 40 44 41 40 40 43 42 42 44 40 41 47 43 45 41 44 45 47 41 43 47 42 46 44 42 42 47 46 46 45 44 47 45 46 49 51 48 52 49 48 48 51 50 50 52 48 49 55 51 53 49 52 53 55 49 51 55 50 54 52 50 50 55 54 54 53 52 55 53 54 57 59 56 60 57 56 56 59 58 58 60 56 57 63 59 61 57 60 61 63 57 59 63 58 62 60 58 58 63 62 62 61 60 63 61 62 65 67 64 68 65 64 64 67 66 66 68 64 65 71 67 69 65 68 69 71 65 67 71 66 70 68 66 66 71 70 70 69 68 71 69 70"/>
+    <mesh name="obj/couch/0/visual0" content_type="model/obj" file="meshes/couch_1_visual0.obj"/>
+    <mesh name="obj/couch/0/visual1" content_type="model/obj" file="meshes/couch_1_visual1.obj"/>
+    <mesh name="obj/couch/0/visual2" content_type="model/obj" file="meshes/couch_1_visual2.obj"/>
+    <mesh name="clutter/coffee_table/0/visual0" content_type="model/obj" file="meshes/coffee_table_0_visual0.obj"/>
+    <mesh name="clutter/coffee_table/0/visual1" content_type="model/obj" file="meshes/coffee_table_0_visual1.obj"/>
+    <mesh name="obj/tv/0/visual0" content_type="model/obj" file="meshes/tv_0_visual0.obj"/>
+    <mesh name="obj/tv/0/visual1" content_type="model/obj" file="meshes/tv_0_visual1.obj"/>
+    <mesh name="obj/tv/0/visual2" content_type="model/obj" file="meshes/tv_0_visual2.obj"/>
+    <mesh name="obj/chair/0/visual0" content_type="model/obj" file="meshes/chair_1_visual0.obj"/>
+    <mesh name="obj/chair/0/visual1" content_type="model/obj" file="meshes/chair_1_visual1.obj"/>
+    <mesh name="obj/chair/0/visual2" content_type="model/obj" file="meshes/chair_1_visual2.obj"/>
+    <mesh name="obj/chair/1/visual0" content_type="model/obj" file="meshes/chair_1_visual0.obj"/>
+    <mesh name="obj/chair/1/visual1" content_type="model/obj" file="meshes/chair_1_visual1.obj"/>
+    <mesh name="obj/chair/1/visual2" content_type="model/obj" file="meshes/chair_1_visual2.obj"/>
+    <mesh name="clutter/bookshelf/0/visual0" content_type="model/obj" file="meshes/bookshelf_0_visual0.obj"/>
+    <mesh name="clutter/bookshelf/0/visual1" content_type="model/obj" file="meshes/bookshelf_0_visual1.obj"/>
+    <mesh name="obj/dining_table/0/visual0" content_type="model/obj" file="meshes/dining_table_1_visual0.obj"/>
+    <mesh name="obj/dining_table/0/visual1" content_type="model/obj" file="meshes/dining_table_1_visual1.obj"/>
+    <mesh name="obj/chair/2/visual0" content_type="model/obj" file="meshes/chair_0_visual0.obj"/>
+    <mesh name="obj/chair/2/visual1" content_type="model/obj" file="meshes/chair_0_visual1.obj"/>
+    <mesh name="obj/chair/3/visual0" content_type="model/obj" file="meshes/chair_0_visual0.obj"/>
+    <mesh name="obj/chair/3/visual1" content_type="model/obj" file="meshes/chair_0_visual1.obj"/>
+    <mesh name="obj/refrigerator/0/visual0" content_type="model/obj" file="meshes/refrigerator_0_visual0.obj"/>
+    <mesh name="obj/refrigerator/0/visual1" content_type="model/obj" file="meshes/refrigerator_0_visual1.obj"/>
+    <mesh name="obj/counter/0/visual0" content_type="model/obj" file="meshes/counter_0_visual0.obj"/>
+    <mesh name="obj/counter/0/visual1" content_type="model/obj" file="meshes/counter_0_visual1.obj"/>
+    <mesh name="obj/counter/0/visual2" content_type="model/obj" file="meshes/counter_0_visual2.obj"/>
+    <mesh name="obj/potted_plant/0/visual0" content_type="model/obj" file="meshes/potted_plant_0_visual0.obj"/>
+    <mesh name="obj/potted_plant/0/visual1" content_type="model/obj" file="meshes/potted_plant_0_visual1.obj"/>
+    <mesh name="obj/bed/0/visual0" content_type="model/obj" file="meshes/bed_0_visual0.obj"/>
+    <mesh name="obj/bed/0/visual1" content_type="model/obj" file="meshes/bed_0_visual1.obj"/>
+    <mesh name="obj/bed/0/visual2" content_type="model/obj" file="meshes/bed_0_visual2.obj"/>
+    <mesh name="clutter/side_table/0/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
+    <mesh name="clutter/side_table/0/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
+    <mesh name="clutter/side_table/1/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
+    <mesh name="clutter/side_table/1/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
+    <mesh name="clutter/rug/0/visual0" content_type="model/obj" file="meshes/rug_0_visual0.obj"/>
+    <mesh name="clutter/rug/0/visual1" content_type="model/obj" file="meshes/rug_0_visual1.obj"/>
+    <mesh name="clutter/dresser/0/visual0" content_type="model/obj" file="meshes/dresser_0_visual0.obj"/>
+    <mesh name="clutter/dresser/0/visual1" content_type="model/obj" file="meshes/dresser_0_visual1.obj"/>
     <mesh name="obj/toilet/0/visual0" content_type="model/obj" file="meshes/toilet_1_visual0.obj"/>
     <mesh name="obj/toilet/0/visual1" content_type="model/obj" file="meshes/toilet_1_visual1.obj"/>
     <mesh name="obj/toilet/0/visual2" content_type="model/obj" file="meshes/toilet_1_visual2.obj"/>
     <mesh name="obj/sink/0/visual0" content_type="model/obj" file="meshes/sink_0_visual0.obj"/>
     <mesh name="obj/sink/0/visual1" content_type="model/obj" file="meshes/sink_0_visual1.obj"/>
     <mesh name="obj/sink/0/visual2" content_type="model/obj" file="meshes/sink_0_visual2.obj"/>
-    <mesh name="obj/couch/0/visual0" content_type="model/obj" file="meshes/couch_0_visual0.obj"/>
-    <mesh name="obj/couch/0/visual1" content_type="model/obj" file="meshes/couch_0_visual1.obj"/>
-    <mesh name="obj/couch/0/visual2" content_type="model/obj" file="meshes/couch_0_visual2.obj"/>
-    <mesh name="obj/tv/0/visual0" content_type="model/obj" file="meshes/tv_1_visual0.obj"/>
-    <mesh name="obj/tv/0/visual1" content_type="model/obj" file="meshes/tv_1_visual1.obj"/>
-    <mesh name="obj/tv/0/visual2" content_type="model/obj" file="meshes/tv_1_visual2.obj"/>
-    <mesh name="obj/couch/1/visual0" content_type="model/obj" file="meshes/couch_0_visual0.obj"/>
-    <mesh name="obj/couch/1/visual1" content_type="model/obj" file="meshes/couch_0_visual1.obj"/>
-    <mesh name="obj/couch/1/visual2" content_type="model/obj" file="meshes/couch_0_visual2.obj"/>
-    <mesh name="obj/chair/0/visual0" content_type="model/obj" file="meshes/chair_0_visual0.obj"/>
-    <mesh name="obj/chair/0/visual1" content_type="model/obj" file="meshes/chair_0_visual1.obj"/>
-    <mesh name="obj/dining_table/0/visual0" content_type="model/obj" file="meshes/dining_table_1_visual0.obj"/>
-    <mesh name="obj/dining_table/0/visual1" content_type="model/obj" file="meshes/dining_table_1_visual1.obj"/>
-    <mesh name="obj/chair/1/visual0" content_type="model/obj" file="meshes/chair_2_visual0.obj"/>
-    <mesh name="obj/chair/1/visual1" content_type="model/obj" file="meshes/chair_2_visual1.obj"/>
-    <mesh name="obj/chair/1/visual2" content_type="model/obj" file="meshes/chair_2_visual2.obj"/>
-    <mesh name="obj/potted_plant/0/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
-    <mesh name="obj/potted_plant/0/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
-    <mesh name="obj/clock/0/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
-    <mesh name="obj/clock/0/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
-    <mesh name="obj/clock/0/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
+    <mesh name="obj/potted_plant/1/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
+    <mesh name="obj/potted_plant/1/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
+    <mesh name="obj/book/0/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/0/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/0/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
     <mesh name="obj/cup/0/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
     <mesh name="obj/cup/0/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
-    <mesh name="obj/vase/0/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
+    <mesh name="obj/vase/0/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
+    <mesh name="obj/vase/0/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
+    <mesh name="obj/vase/1/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
+    <mesh name="obj/bottle/0/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
+    <mesh name="obj/bottle/0/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
+    <mesh name="obj/bottle/0/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
+    <mesh name="obj/vase/2/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
+    <mesh name="obj/vase/2/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
+    <mesh name="obj/book/1/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/1/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
+    <mesh name="obj/cup/1/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
+    <mesh name="obj/cup/1/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="obj/bottle/1/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
+    <mesh name="obj/bottle/1/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
+    <mesh name="obj/bottle/1/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
+    <mesh name="obj/cup/2/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
+    <mesh name="obj/cup/2/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="clutter/table_lamp/0/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
+    <mesh name="clutter/table_lamp/0/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
+    <mesh name="clutter/table_lamp/0/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
+    <mesh name="clutter/table_lamp/1/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
+    <mesh name="clutter/table_lamp/1/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
+    <mesh name="clutter/table_lamp/1/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
+    <mesh name="clutter/table_lamp/2/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
+    <mesh name="clutter/table_lamp/2/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
+    <mesh name="clutter/table_lamp/2/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
+    <mesh name="obj/book/2/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/2/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
   </asset>
 
   <worldbody>
-    <geom name="struct/floor/col" size="4.36 4.36 0.1" pos="3.36 3.36 0" type="plane" group="3"/>
-    <geom name="struct/ceiling" size="3.41 3.41 0.025" pos="3.36 3.36 2.525" type="box" contype="0" conaffinity="0" group="1" rgba="0.96 0.96 0.95 1"/>
-    <geom name="struct/wall/col0" size="3.41 0.05 1.25" pos="3.36 0 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col1" size="1.17 0.05 1.25" pos="1.12 2.24 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col2" size="1.6315 0.05 1.25" pos="3.8215 2.24 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col3" size="0.2085 0.05 1.25" pos="6.5615 2.24 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col4" size="1.17 0.05 1.25" pos="1.12 6.72 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col5" size="2.29 0.05 1.25" pos="4.48 6.72 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col6" size="0.05 1.17 1.25" pos="0 1.12 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col7" size="0.05 2.29 1.25" pos="0 4.48 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col8" size="0.05 0.846 1.25" pos="2.24 3.036 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col9" size="0.05 0.994 1.25" pos="2.24 5.776 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col10" size="0.05 1.17 1.25" pos="6.72 1.12 1.25" type="box" group="3"/>
-    <geom name="struct/wall/col11" size="0.05 2.29 1.25" pos="6.72 4.48 1.25" type="box" group="3"/>
-    <geom name="struct/room0/floor" size="3.36 1.12 0.005" pos="3.36 1.12 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.706 0.565 0.414 1"/>
-    <geom name="struct/room0/walls" pos="-3.10862e-14 -1.04361e-14 -1.17684e-14" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.8 0.84 0.86 1" mesh="struct/room0/walls"/>
-    <geom name="struct/room1/floor" size="1.12 2.24 0.005" pos="1.12 4.48 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.755 0.882 0.846 1"/>
-    <geom name="struct/room1/walls" pos="-5.32907e-15 -2.22045e-14 -6.21725e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.88 0.85 0.93 1" mesh="struct/room1/walls"/>
-    <geom name="struct/room2/floor" size="2.24 2.24 0.005" pos="4.48 4.48 -0.005" type="box" contype="0" conaffinity="0" group="1" rgba="0.59 0.464 0.348 1"/>
-    <geom name="struct/room2/walls" pos="-2.57572e-14 -2.66454e-14 -7.10543e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.95 0.93 0.88 1" mesh="struct/room2/walls"/>
-    <geom name="struct/exterior/walls" pos="-2.66454e-14 -2.70894e-14 -9.99201e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.6 0.6 0.62 1" mesh="struct/exterior/walls"/>
-    <light name="struct/light0" castshadow="false" pos="3.36 3.36 4.5" dir="0.282216 0.188144 -0.940721" diffuse="0.45 0.45 0.45" specular="0.05 0.05 0.05" type="directional"/>
-    <light name="struct/light1" castshadow="false" pos="3.36 3.36 4.5" dir="-0.357771 -0.268328 -0.894427" diffuse="0.45 0.45 0.45" specular="0.05 0.05 0.05" type="directional"/>
-    <frame pos="1.0503 1.2233 0">
-      <body name="obj/bed/0/root">
-        <geom name="obj/bed/0/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.061 0.061 0.072 1" mesh="obj/bed/0/visual0"/>
-        <geom name="obj/bed/0/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.903 0.876 0.854 1" mesh="obj/bed/0/visual1"/>
-        <geom name="obj/bed/0/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.707 0.644 0.547 1" mesh="obj/bed/0/visual2"/>
-        <geom name="obj/bed/0/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/bed/0/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="0.6301 6.3462 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/toilet/0/root">
-        <geom name="obj/toilet/0/visual0" pos="-5.06539e-16 1.11072e-26 -3.10862e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.963 0.949 0.937 1" mesh="obj/toilet/0/visual0"/>
-        <geom name="obj/toilet/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.818 0.807 0.791 1" mesh="obj/toilet/0/visual1"/>
-        <geom name="obj/toilet/0/visual2" pos="3.88578e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.855 0.866 0.879 1" mesh="obj/toilet/0/visual2"/>
-        <geom name="obj/toilet/0/col0" size="0.075 0.2 0.4213" pos="-0.2288 0 0.4213" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/toilet/0/col1" size="0.2288 0.17 0.095" pos="0.075 0 0.335" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="0.38 4.6318 0">
-      <body name="obj/sink/0/root">
-        <geom name="obj/sink/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.803 0.629 0.44 1" mesh="obj/sink/0/visual0"/>
-        <geom name="obj/sink/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.596 0.594 0.575 1" mesh="obj/sink/0/visual1"/>
-        <geom name="obj/sink/0/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.841 0.861 0.87 1" mesh="obj/sink/0/visual2"/>
-        <geom name="obj/sink/0/col0" size="0.31 0.3981 0.4569" pos="0 0 0.4569" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/sink/0/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="3.9476 2.767 0" quat="0.707107 0 0 0.707107">
+    <geom name="struct/floor/col" size="4.575 4.875 0.1" pos="3.575 3.875 0" type="plane" group="3"/>
+    <geom name="struct/ceiling" size="3.625 3.925 0.025" pos="3.575 3.875 2.525" type="box" contype="0" conaffinity="0" group="1" rgba="0.96 0.96 0.95 1"/>
+    <geom name="struct/wall/col0" size="2.425 0.05 1.25" pos="2.375 0 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col1" size="1.25 0.05 1.25" pos="5.95 0 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col2" size="0.76 0.05 1.25" pos="0.71 4.5 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col3" size="0.415 0.05 1.25" pos="2.785 4.5 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col4" size="0.2 0.05 1.25" pos="3.3 4.5 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col5" size="0.2 0.05 1.25" pos="4.6 4.5 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col6" size="0.1 0.05 1.25" pos="4.8 4.5 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col7" size="1.2 0.05 1.25" pos="6 4.5 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col8" size="1.625 0.05 1.25" pos="1.575 7.75 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col9" size="0.9 0.05 1.25" pos="4 7.75 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col10" size="0.05 2.3 1.25" pos="0 2.25 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col11" size="0.05 1.675 1.25" pos="0 6.125 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col12" size="0.05 1.675 1.25" pos="3.15 6.125 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col13" size="0.05 0.175 1.25" pos="4.75 0.125 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col14" size="0.05 0.175 1.25" pos="4.75 4.375 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col15" size="0.05 1.675 1.25" pos="4.85 6.125 1.25" type="box" group="3"/>
+    <geom name="struct/wall/col16" size="0.05 2.3 1.25" pos="7.15 2.25 1.25" type="box" group="3"/>
+    <geom name="struct/room0/floor" size="2.375 2.25 0.005" pos="2.375 2.25 -0.005" type="box" contype="0" conaffinity="0" group="1" material="struct/room0/floor"/>
+    <geom name="struct/room0/walls" pos="-1.22125e-14 -1.42109e-14 -8.43769e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.703 0.773 0.848 1" material="struct/room0/walls" mesh="struct/room0/walls"/>
+    <geom name="struct/room1/floor" size="1.2 2.25 0.005" pos="5.95 2.25 -0.005" type="box" contype="0" conaffinity="0" group="1" material="struct/room1/floor"/>
+    <geom name="struct/room1/walls" pos="-3.55271e-14 -1.33227e-14 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.921 0.895 0.775 1" material="struct/room1/walls" mesh="struct/room1/walls"/>
+    <geom name="struct/room2/floor" size="1.575 1.625 0.005" pos="1.575 6.125 -0.005" type="box" contype="0" conaffinity="0" group="1" material="struct/room2/floor"/>
+    <geom name="struct/room2/walls" pos="-1.04361e-14 -4.08562e-14 -8.43769e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.826 0.87 0.91 1" material="struct/room2/walls" mesh="struct/room2/walls"/>
+    <geom name="struct/room3/floor" size="0.85 1.625 0.005" pos="4 6.125 -0.005" type="box" contype="0" conaffinity="0" group="1" material="struct/room3/floor"/>
+    <geom name="struct/room3/walls" pos="-1.59872e-14 -2.4869e-14 -5.10703e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.866 0.86 0.94 1" material="struct/room3/walls" mesh="struct/room3/walls"/>
+    <geom name="struct/exterior/walls" pos="-1.82077e-14 -2.04281e-14 -7.54952e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.6 0.6 0.62 1" mesh="struct/exterior/walls"/>
+    <light name="struct/light0" castshadow="false" pos="3.575 3.875 4.5" dir="0.282216 0.188144 -0.940721" diffuse="0.322 0.336 0.35" specular="0.05 0.05 0.05" type="directional"/>
+    <light name="struct/light1" castshadow="false" pos="3.575 3.875 4.5" dir="-0.357771 -0.268328 -0.894427" diffuse="0.322 0.336 0.35" specular="0.05 0.05 0.05" type="directional"/>
+    <frame pos="1.6679 0.4975 0" quat="0.707107 0 0 0.707107">
       <body name="obj/couch/0/root">
-        <geom name="obj/couch/0/visual0" pos="4.02456e-16 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.29 0.405 0.305 1" mesh="obj/couch/0/visual0"/>
-        <geom name="obj/couch/0/visual1" pos="1.51788e-17 0 -2.88658e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.339 0.478 0.362 1" mesh="obj/couch/0/visual1"/>
-        <geom name="obj/couch/0/visual2" pos="0 0 -2.63678e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.331 0.217 0.138 1" mesh="obj/couch/0/visual2"/>
-        <geom name="obj/couch/0/col0" size="0.457 1.0234 0.26" pos="0 0 0.26" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/couch/0/col1" size="0.175 0.8434 0.158" pos="-0.282 0 0.678" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/couch/0/col2" size="0.457 0.09 0.055" pos="0 -0.9334 0.575" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/couch/0/col3" size="0.457 0.09 0.055" pos="0 0.9334 0.575" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/couch/0/visual0" pos="3.05311e-16 0 -2.16493e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.561 0.245 0.201 1" mesh="obj/couch/0/visual0"/>
+        <geom name="obj/couch/0/visual1" pos="-1.94289e-16 0 -3.21965e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.244 0.321 0.459 1" mesh="obj/couch/0/visual1"/>
+        <geom name="obj/couch/0/visual2" pos="4.26205e-18 0 -4.02456e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.721 0.555 0.302 1" mesh="obj/couch/0/visual2"/>
+        <geom name="obj/couch/0/col0" size="0.4275 0.7364 0.265" pos="0 0 0.265" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/couch/0/col1" size="0.09 0.5764 0.1447" pos="-0.3375 0 0.6747" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/couch/0/col2" size="0.4275 0.08 0.055" pos="0 -0.6564 0.585" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/couch/0/col3" size="0.4275 0.08 0.055" pos="0 0.6564 0.585" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="4.48 6.45 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="1.6679 1.7333 0" quat="0.707107 0 0 0.707107">
+      <body name="clutter/coffee_table/0/root">
+        <geom name="clutter/coffee_table/0/visual0" pos="0 0 -1.38778e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.747 0.598 0.415 1" mesh="clutter/coffee_table/0/visual0"/>
+        <geom name="clutter/coffee_table/0/visual1" pos="0 0 -1.02696e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.29 0.296 0.318 1" mesh="clutter/coffee_table/0/visual1"/>
+        <geom name="clutter/coffee_table/0/col0" size="0.3083 0.5578 0.015" pos="0 0 0.4006" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/coffee_table/0/col1" size="0.2683 0.5178 0.01" pos="0 0 0.11" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/coffee_table/0/col2" size="0.0225 0.0225 0.1928" pos="-0.2558 -0.5053 0.1928" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/coffee_table/0/col3" size="0.0225 0.0225 0.1928" pos="-0.2558 0.5053 0.1928" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/coffee_table/0/col4" size="0.0225 0.0225 0.1928" pos="0.2558 -0.5053 0.1928" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/coffee_table/0/col5" size="0.0225 0.0225 0.1928" pos="0.2558 0.5053 0.1928" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.2863 2.4768 0">
       <body name="obj/tv/0/root">
-        <geom name="obj/tv/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.224 0.225 0.243 1" mesh="obj/tv/0/visual0"/>
-        <geom name="obj/tv/0/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.061 0.061 0.072 1" mesh="obj/tv/0/visual1"/>
-        <geom name="obj/tv/0/visual2" pos="4.85723e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.101 0.111 0.151 1" mesh="obj/tv/0/visual2"/>
-        <geom name="obj/tv/0/col0" size="0.2 0.3 0.015" pos="0 0 0.015" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/tv/0/col1" size="0.03 0.05 0.26" pos="-0.09 0 0.29" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/tv/0/col2" size="0.0515 0.5846 0.3332" pos="-0.0685 0 0.8832" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/tv/0/visual0" pos="-1.14492e-16 0 -1.38778e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.542 0.365 0.216 1" mesh="obj/tv/0/visual0"/>
+        <geom name="obj/tv/0/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.539 0.537 0.571 1" mesh="obj/tv/0/visual1"/>
+        <geom name="obj/tv/0/visual2" pos="6.59195e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.102 0.114 0.156 1" mesh="obj/tv/0/visual2"/>
+        <geom name="obj/tv/0/col0" size="0.2103 0.651 0.2341" pos="-0.006 0 0.2341" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/tv/0/col1" size="0.0465 0.5762 0.3642" pos="-0.0695 0 0.8324" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="6.193 5.3251 0" quat="0 0 0 1">
-      <body name="obj/couch/1/root">
-        <geom name="obj/couch/1/visual0" pos="4.02456e-16 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.29 0.405 0.305 1" mesh="obj/couch/1/visual0"/>
-        <geom name="obj/couch/1/visual1" pos="1.51788e-17 0 -2.88658e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.339 0.478 0.362 1" mesh="obj/couch/1/visual1"/>
-        <geom name="obj/couch/1/visual2" pos="0 0 -2.63678e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.331 0.217 0.138 1" mesh="obj/couch/1/visual2"/>
-        <geom name="obj/couch/1/col0" size="0.457 1.0234 0.26" pos="0 0 0.26" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/couch/1/col1" size="0.175 0.8434 0.158" pos="-0.282 0 0.678" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/couch/1/col2" size="0.457 0.09 0.055" pos="0 -0.9334 0.575" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/couch/1/col3" size="0.457 0.09 0.055" pos="0 0.9334 0.575" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="2.5318 5.2891 0">
+    <frame pos="0.516 4.0509 0" quat="0.707107 0 0 -0.707107">
       <body name="obj/chair/0/root">
-        <geom name="obj/chair/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.574 0.387 0.229 1" mesh="obj/chair/0/visual0"/>
-        <geom name="obj/chair/0/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.578 0.248 0.21 1" mesh="obj/chair/0/visual1"/>
-        <geom name="obj/chair/0/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/0/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/0/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/0/col3" size="0.02 0.02 0.1913" pos="-0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/0/col4" size="0.2218 0.2268 0.0275" pos="0 0 0.4101" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/0/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/0/visual0" pos="4.02456e-16 0 -3.16414e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.248 0.321 0.476 1" mesh="obj/chair/0/visual0"/>
+        <geom name="obj/chair/0/visual1" pos="2.01228e-16 0 -4.44089e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.284 0.367 0.536 1" mesh="obj/chair/0/visual1"/>
+        <geom name="obj/chair/0/visual2" pos="7.11874e-18 0 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.815 0.632 0.449 1" mesh="obj/chair/0/visual2"/>
+        <geom name="obj/chair/0/col0" size="0.3791 0.3852 0.225" pos="0 0 0.225" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/0/col1" size="0.08 0.3852 0.1966" pos="-0.2991 0 0.6466" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/0/col2" size="0.2991 0.07 0.085" pos="0.08 -0.3152 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/0/col3" size="0.2991 0.07 0.085" pos="0.08 0.3152 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="4.3663 4.7169 0">
+    <frame pos="3.6086 0.4491 0" quat="0.707107 0 0 0.707107">
+      <body name="obj/chair/1/root">
+        <geom name="obj/chair/1/visual0" pos="4.02456e-16 0 -3.16414e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.298 0.412 0.31 1" mesh="obj/chair/1/visual0"/>
+        <geom name="obj/chair/1/visual1" pos="2.01228e-16 0 -4.44089e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.342 0.479 0.36 1" mesh="obj/chair/1/visual1"/>
+        <geom name="obj/chair/1/visual2" pos="7.11874e-18 0 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.525 0.355 0.213 1" mesh="obj/chair/1/visual2"/>
+        <geom name="obj/chair/1/col0" size="0.3791 0.3852 0.225" pos="0 0 0.225" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/1/col1" size="0.08 0.3852 0.1966" pos="-0.2991 0 0.6466" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/1/col2" size="0.2991 0.07 0.085" pos="0.08 -0.3152 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/1/col3" size="0.2991 0.07 0.085" pos="0.08 0.3152 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.227 0.8947 0">
+      <body name="clutter/bookshelf/0/root">
+        <geom name="clutter/bookshelf/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.68 0.495 0.321 1" mesh="clutter/bookshelf/0/visual0"/>
+        <geom name="clutter/bookshelf/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.637 0.64 0.65 1" mesh="clutter/bookshelf/0/visual1"/>
+        <geom name="clutter/bookshelf/0/col0" size="0.157 0.01 0.9437" pos="0 -0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/col1" size="0.157 0.01 0.9437" pos="0 0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/col2" size="0.006 0.4327 0.9437" pos="-0.151 0 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/col3" size="0.157 0.4327 0.035" pos="0 0 0.035" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/col4" size="0.157 0.4327 0.01" pos="0 0 1.8774" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/col5" size="0.1485 0.4327 0.01" pos="0.0035 0 0.5094" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/col6" size="0.1485 0.4327 0.01" pos="0.0035 0 0.9587" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/col7" size="0.1485 0.4327 0.01" pos="0.0035 0 1.4081" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="2.8265 3.1647 0">
       <body name="obj/dining_table/0/root">
-        <geom name="obj/dining_table/0/visual0" pos="0 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.757 0.602 0.414 1" mesh="obj/dining_table/0/visual0"/>
-        <geom name="obj/dining_table/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.059 0.058 0.069 1" mesh="obj/dining_table/0/visual1"/>
+        <geom name="obj/dining_table/0/visual0" pos="0 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.649 0.47 0.304 1" mesh="obj/dining_table/0/visual0"/>
+        <geom name="obj/dining_table/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.738 0.732 0.75 1" mesh="obj/dining_table/0/visual1"/>
         <geom name="obj/dining_table/0/col0" size="0.4945 0.0325" pos="0 0 0.727" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/dining_table/0/col1" size="0.06 0.2722" pos="0 0 0.4222" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/dining_table/0/col2" size="0.28 0.075" pos="0 0 0.075" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="3.5596 4.7169 0">
-      <body name="obj/chair/1/root">
-        <geom name="obj/chair/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.436 0.453 0.479 1" mesh="obj/chair/1/visual0"/>
-        <geom name="obj/chair/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.222 0.222 0.239 1" mesh="obj/chair/1/visual1"/>
-        <geom name="obj/chair/1/visual2" pos="-1.38778e-16 0 -6.66134e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.822 0.838 0.853 1" mesh="obj/chair/1/visual2"/>
-        <geom name="obj/chair/1/col0" size="0.2449 0.055" pos="0.0243 0 0.055" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/1/col1" size="0.03 0.1477" pos="0.0243 0 0.2577" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/1/col2" size="0.23 0.24 0.04" pos="0.0243 0 0.4454" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/1/col3" size="0.03 0.22 0.2639" pos="-0.1957 0 0.7493" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/1/col4" size="0.125 0.03 0.115" pos="-0.0007 -0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/1/col5" size="0.125 0.03 0.115" pos="-0.0007 0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="2.0802 3.1647 0">
+      <body name="obj/chair/2/root">
+        <geom name="obj/chair/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.535 0.364 0.213 1" mesh="obj/chair/2/visual0"/>
+        <geom name="obj/chair/2/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.317 0.443 0.335 1" mesh="obj/chair/2/visual1"/>
+        <geom name="obj/chair/2/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/2/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/2/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/2/col3" size="0.02 0.02 0.1913" pos="-0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/2/col4" size="0.2218 0.2268 0.0275" pos="0 0 0.4101" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/2/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.4638 6.5029 0">
+    <frame pos="3.5728 3.1647 0" quat="0 0 0 -1">
+      <body name="obj/chair/3/root">
+        <geom name="obj/chair/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.462 0.286 0.173 1" mesh="obj/chair/3/visual0"/>
+        <geom name="obj/chair/3/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.638 0.523 0.266 1" mesh="obj/chair/3/visual1"/>
+        <geom name="obj/chair/3/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/3/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/3/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/3/col3" size="0.02 0.02 0.1913" pos="-0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/3/col4" size="0.2218 0.2268 0.0275" pos="0 0 0.4101" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/3/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="6.7485 2.222 0" quat="0 0 0 1">
+      <body name="obj/refrigerator/0/root">
+        <geom name="obj/refrigerator/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.697 0.71 0.721 1" mesh="obj/refrigerator/0/visual0"/>
+        <geom name="obj/refrigerator/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.836 0.825 0.83 1" mesh="obj/refrigerator/0/visual1"/>
+        <geom name="obj/refrigerator/0/col0" size="0.3155 0.3729 0.897" pos="-0.016 0 0.897" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="6.77 3.1935 0" quat="0 0 0 1">
+      <body name="obj/counter/0/root">
+        <geom name="obj/counter/0/visual0" pos="-3.46945e-17 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.913 0.905 0.855 1" mesh="obj/counter/0/visual0"/>
+        <geom name="obj/counter/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.42 0.404 0.376 1" mesh="obj/counter/0/visual1"/>
+        <geom name="obj/counter/0/visual2" pos="-7.77156e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.079 0.091 1" mesh="obj/counter/0/visual2"/>
+        <geom name="obj/counter/0/col0" size="0.31 0.5886 0.4439" pos="0 0 0.4439" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="6.8224 0.3388 0">
       <body name="obj/potted_plant/0/root">
-        <geom name="obj/potted_plant/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.908 0.906 0.889 1" mesh="obj/potted_plant/0/visual0"/>
-        <geom name="obj/potted_plant/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.172 0.366 0.162 1" mesh="obj/potted_plant/0/visual1"/>
-        <geom name="obj/potted_plant/0/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/0/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.569 0.238 0.191 1" mesh="obj/potted_plant/0/visual0"/>
+        <geom name="obj/potted_plant/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.232 0.473 0.188 1" mesh="obj/potted_plant/0/visual1"/>
+        <geom name="obj/potted_plant/0/col0" size="0.1862 0.1853" pos="0.0118 0.0032 0.1853" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/0/col1" size="0.1942 0.2975" pos="0.0118 0.0032 0.6681" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="4.3316 5.0028 0.7595" quat="0.144835 0 0 -0.989456">
-      <body name="obj/clock/0/root">
-        <geom name="obj/clock/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.67 0.142 0.115 1" mesh="obj/clock/0/visual0"/>
-        <geom name="obj/clock/0/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.951 0.945 0.905 1" mesh="obj/clock/0/visual1"/>
-        <geom name="obj/clock/0/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.063 0.063 0.074 1" mesh="obj/clock/0/visual2"/>
-        <geom name="obj/clock/0/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="2.068 6.125 0" quat="0 0 0 1">
+      <body name="obj/bed/0/root">
+        <geom name="obj/bed/0/visual0" pos="2.83107e-15 0 -2.44249e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.466 0.289 0.176 1" mesh="obj/bed/0/visual0"/>
+        <geom name="obj/bed/0/visual1" pos="2.70617e-16 0 -3.44169e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.902 0.876 0.872 1" mesh="obj/bed/0/visual1"/>
+        <geom name="obj/bed/0/visual2" pos="-1.05471e-15 0 -3.9968e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.43 0.452 0.489 1" mesh="obj/bed/0/visual2"/>
+        <geom name="obj/bed/0/col0" size="0.982 0.8058 0.305" pos="0.03 0 0.305" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/0/col1" size="0.03 0.8058 0.535" pos="-0.982 0 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="4.6137 4.8678 0.7595" quat="0.200821 0 0 -0.979628">
+    <frame pos="2.8862 7.1929 0" quat="0 0 0 -1">
+      <body name="clutter/side_table/0/root">
+        <geom name="clutter/side_table/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.727 0.577 0.397 1" mesh="clutter/side_table/0/visual0"/>
+        <geom name="clutter/side_table/0/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.281 0.282 0.299 1" mesh="clutter/side_table/0/visual1"/>
+        <geom name="clutter/side_table/0/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/0/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/0/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/0/col3" size="0.1713 0.2121 0.05" pos="-0.0225 0 0.05" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/0/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="2.8862 5.0571 0" quat="0 0 0 -1">
+      <body name="clutter/side_table/1/root">
+        <geom name="clutter/side_table/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.428 0.264 0.163 1" mesh="clutter/side_table/1/visual0"/>
+        <geom name="clutter/side_table/1/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.076 0.076 0.085 1" mesh="clutter/side_table/1/visual1"/>
+        <geom name="clutter/side_table/1/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/1/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/1/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/1/col3" size="0.1713 0.2121 0.05" pos="-0.0225 0 0.05" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/1/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="2.068 6.125 0" quat="0 0 0 1">
+      <body name="clutter/rug/0/root">
+        <geom name="clutter/rug/0/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.639 0.56 0.459 1" mesh="clutter/rug/0/visual0"/>
+        <geom name="clutter/rug/0/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.456 0.477 0.515 1" mesh="clutter/rug/0/visual1"/>
+      </body>
+    </frame>
+    <frame pos="0.2962 6.5472 0">
+      <body name="clutter/dresser/0/root">
+        <geom name="clutter/dresser/0/visual0" pos="-2.77556e-17 -1.15805e-23 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.667 0.485 0.313 1" mesh="clutter/dresser/0/visual0"/>
+        <geom name="clutter/dresser/0/visual1" pos="-5.82867e-16 0 -1.27676e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.818 0.836 0.869 1" mesh="clutter/dresser/0/visual1"/>
+        <geom name="clutter/dresser/0/col0" size="0.2137 0.5157 0.4409" pos="-0.0125 0 0.4409" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="4.4294 7.3762 0" quat="0.707107 0 0 -0.707107">
+      <body name="obj/toilet/0/root">
+        <geom name="obj/toilet/0/visual0" pos="-5.06539e-16 1.11072e-26 -3.10862e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.921 0.886 0.859 1" mesh="obj/toilet/0/visual0"/>
+        <geom name="obj/toilet/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.638 0.659 0.67 1" mesh="obj/toilet/0/visual1"/>
+        <geom name="obj/toilet/0/visual2" pos="3.88578e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.702 0.71 0.736 1" mesh="obj/toilet/0/visual2"/>
+        <geom name="obj/toilet/0/col0" size="0.075 0.2 0.4213" pos="-0.2288 0 0.4213" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/toilet/0/col1" size="0.2288 0.17 0.095" pos="0.075 0 0.335" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="4.47 5.9508 0" quat="0 0 0 1">
+      <body name="obj/sink/0/root">
+        <geom name="obj/sink/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.531 0.592 0.498 1" mesh="obj/sink/0/visual0"/>
+        <geom name="obj/sink/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.188 0.191 0.201 1" mesh="obj/sink/0/visual1"/>
+        <geom name="obj/sink/0/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.729 0.734 0.741 1" mesh="obj/sink/0/visual2"/>
+        <geom name="obj/sink/0/col0" size="0.31 0.3981 0.4569" pos="0 0 0.4569" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/sink/0/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.21 0.6853 0.07">
+      <body name="obj/potted_plant/1/root">
+        <geom name="obj/potted_plant/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.212 0.372 0.628 1" mesh="obj/potted_plant/1/visual0"/>
+        <geom name="obj/potted_plant/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.21 0.431 0.173 1" mesh="obj/potted_plant/1/visual1"/>
+        <geom name="obj/potted_plant/1/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/1/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.2188 0.8486 0.9687" quat="-3.67321e-06 0 0 -1">
+      <body name="obj/book/0/root">
+        <geom name="obj/book/0/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.158 0.367 0.212 1" mesh="obj/book/0/visual0"/>
+        <geom name="obj/book/0/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.155 0.206 0.327 1" mesh="obj/book/0/visual1"/>
+        <geom name="obj/book/0/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.942 0.932 0.901 1" mesh="obj/book/0/visual2"/>
+        <geom name="obj/book/0/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.2655 0.8177 0.5194" quat="-3.67321e-06 0 0 -1">
       <body name="obj/cup/0/root">
-        <geom name="obj/cup/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.916 0.925 0.908 1" mesh="obj/cup/0/visual0"/>
-        <geom name="obj/cup/0/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.25 0.142 0.07 1" mesh="obj/cup/0/visual1"/>
+        <geom name="obj/cup/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.933 0.919 0.892 1" mesh="obj/cup/0/visual0"/>
+        <geom name="obj/cup/0/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.334 0.192 0.094 1" mesh="obj/cup/0/visual1"/>
         <geom name="obj/cup/0/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="4.529 4.6584 0.7595" quat="0.170805 0 0 -0.985305">
+    <frame pos="0.2629 1.2037 0.9687" quat="-3.67321e-06 0 0 -1">
       <body name="obj/vase/0/root">
-        <geom name="obj/vase/0/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.869 0.844 0.766 1" mesh="obj/vase/0/visual0"/>
-        <geom name="obj/vase/0/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/vase/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.181 0.18 0.2 1" mesh="obj/vase/0/visual0"/>
+        <geom name="obj/vase/0/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.307 0.513 0.225 1" mesh="obj/vase/0/visual1"/>
+        <geom name="obj/vase/0/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.2662 0.5786 0.5194">
+      <body name="obj/vase/1/root">
+        <geom name="obj/vase/1/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.612 0.254 0.205 1" mesh="obj/vase/1/visual0"/>
+        <geom name="obj/vase/1/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.1992 0.9104 0.07">
+      <body name="obj/bottle/0/root">
+        <geom name="obj/bottle/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.142 0.238 0.425 1" mesh="obj/bottle/0/visual0"/>
+        <geom name="obj/bottle/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.92 0.905 0.873 1" mesh="obj/bottle/0/visual1"/>
+        <geom name="obj/bottle/0/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.678 0.702 0.708 1" mesh="obj/bottle/0/visual2"/>
+        <geom name="obj/bottle/0/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="2.7927 3.4115 0.7595" quat="0.997756 0 0 -0.0669499">
+      <body name="obj/vase/2/root">
+        <geom name="obj/vase/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.571 0.237 0.188 1" mesh="obj/vase/2/visual0"/>
+        <geom name="obj/vase/2/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.159 0.342 0.15 1" mesh="obj/vase/2/visual1"/>
+        <geom name="obj/vase/2/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="2.9236 2.9909 0.7595" quat="0.388862 0 0 -0.921296">
+      <body name="obj/book/1/root">
+        <geom name="obj/book/1/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.081 0.071 0.07 1" mesh="obj/book/1/visual0"/>
+        <geom name="obj/book/1/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.894 0.886 0.795 1" mesh="obj/book/1/visual1"/>
+        <geom name="obj/book/1/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="2.5324 2.9151 0.7595" quat="0.36464 0 0 0.931149">
+      <body name="obj/cup/1/root">
+        <geom name="obj/cup/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.891 0.851 0.78 1" mesh="obj/cup/1/visual0"/>
+        <geom name="obj/cup/1/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.363 0.208 0.105 1" mesh="obj/cup/1/visual1"/>
+        <geom name="obj/cup/1/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="6.9057 3.1675 0.8879" quat="0.271255 0 0 0.962508">
+      <body name="obj/bottle/1/root">
+        <geom name="obj/bottle/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.703 0.758 0.78 1" mesh="obj/bottle/1/visual0"/>
+        <geom name="obj/bottle/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.847 0.829 0.718 1" mesh="obj/bottle/1/visual1"/>
+        <geom name="obj/bottle/1/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.722 0.733 0.756 1" mesh="obj/bottle/1/visual2"/>
+        <geom name="obj/bottle/1/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="6.7229 2.9177 0.8879" quat="0.295087 0 0 0.95547">
+      <body name="obj/cup/2/root">
+        <geom name="obj/cup/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.743 0.398 0.254 1" mesh="obj/cup/2/visual0"/>
+        <geom name="obj/cup/2/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.337 0.196 0.095 1" mesh="obj/cup/2/visual1"/>
+        <geom name="obj/cup/2/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="2.9003 7.1815 0.5462" quat="0.733493 0 0 0.679697">
+      <body name="clutter/table_lamp/0/root">
+        <geom name="clutter/table_lamp/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.951 0.935 0.932 1" mesh="clutter/table_lamp/0/visual0"/>
+        <geom name="clutter/table_lamp/0/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.919 0.905 0.894 1" mesh="clutter/table_lamp/0/visual1"/>
+        <geom name="clutter/table_lamp/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.309 0.309 0.331 1" mesh="clutter/table_lamp/0/visual2"/>
+        <geom name="clutter/table_lamp/0/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/table_lamp/0/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="2.8918 5.0333 0.5462" quat="0.708483 0 0 0.705728">
+      <body name="clutter/table_lamp/1/root">
+        <geom name="clutter/table_lamp/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.302 0.451 0.382 1" mesh="clutter/table_lamp/1/visual0"/>
+        <geom name="clutter/table_lamp/1/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.776 0.785 0.822 1" mesh="clutter/table_lamp/1/visual1"/>
+        <geom name="clutter/table_lamp/1/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.739 0.567 0.311 1" mesh="clutter/table_lamp/1/visual2"/>
+        <geom name="clutter/table_lamp/1/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/table_lamp/1/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.3181 6.488 0.8817" quat="0.0278427 0 0 -0.999612">
+      <body name="clutter/table_lamp/2/root">
+        <geom name="clutter/table_lamp/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.876 0.865 0.794 1" mesh="clutter/table_lamp/2/visual0"/>
+        <geom name="clutter/table_lamp/2/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.876 0.829 0.753 1" mesh="clutter/table_lamp/2/visual1"/>
+        <geom name="clutter/table_lamp/2/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.079 0.079 0.088 1" mesh="clutter/table_lamp/2/visual2"/>
+        <geom name="clutter/table_lamp/2/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/table_lamp/2/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.2744 6.8166 0.8817" quat="0.598715 0 0 0.800962">
+      <body name="obj/book/2/root">
+        <geom name="obj/book/2/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.402 0.121 0.101 1" mesh="obj/book/2/visual0"/>
+        <geom name="obj/book/2/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.959 0.956 0.935 1" mesh="obj/book/2/visual1"/>
+        <geom name="obj/book/2/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
   </worldbody>
