@@ -285,7 +285,7 @@ def _pass_times(model, data, poses, width, height, sweeps, passes) -> list[float
     return times
 
 
-def bench_render(scene: str | None, quick: bool = False) -> dict:
+def bench_render(scene: str | None, quick: bool = False, large: bool = False) -> dict:
     """Per-frame times of mjmultion's Renderer and of the plain-mujoco floor at 160x120 and 640x480.
 
     ``render_ms_*``: median frame (rgb + depth + labels) through `Renderer` (no antialiasing, its
@@ -309,7 +309,7 @@ def bench_render(scene: str | None, quick: bool = False) -> dict:
         out["render_offsamples_model"] = int(model.vis.quality.offsamples)
     for width, height in ((160, 120), (640, 480)):
         tag = str(width)
-        for aa in (False, True):
+        for aa in (False,) if large else (False, True):
             times = _compare(model, data, poses, width, height, sweeps if not aa else max(1, sweeps // 2), aa)
             sfx = f"aa_ms_{tag}" if aa else f"ms_{tag}"
             out[f"render_{sfx}"] = _median_ms(times["ours"])
@@ -319,9 +319,9 @@ def bench_render(scene: str | None, quick: bool = False) -> dict:
                     out[f"render_floor_{k}_ms_{tag}"] = _median_ms(times[f"floor_{k}"])
             ratio = out[f"render_{sfx}"] / out[f"render_floor_{sfx}"]
             out[f"render_overhead_ratio{'_aa' if aa else ''}_{tag}"] = round(ratio, 3)
-        for name, passes in (("rgb", ("rgb",)), ("depth", ("depth",)), ("labels", ("labels",)),
-                             ("depth_labels", ("depth", "labels")),
-                             ("all4", ("rgb", "depth", "labels", "instances"))):
+        for name, passes in () if large else (("rgb", ("rgb",)), ("depth", ("depth",)), ("labels", ("labels",)),
+                                              ("depth_labels", ("depth", "labels")),
+                                              ("all4", ("rgb", "depth", "labels", "instances"))):
             out[f"render_{name}_ms_{tag}"] = _median_ms(
                 _pass_times(model, data, poses, width, height, max(1, sweeps // 2), passes))
     return out
@@ -338,9 +338,15 @@ def machine_info() -> dict:
     }
 
 
-def bench_scenes(scene: str | None, quick: bool = False) -> dict:
-    """Generating one apartment (median over seeds, files not written) and compiling a shipped one."""
+def bench_scenes(scene: str | None, quick: bool = False, large: bool = False) -> dict:
+    """Generating one apartment (median over seeds, files not written), compiling a shipped one, and
+    the geodesics of a new apartment (every goal instance's reach and distance field, no cache).
+
+    ``large``: the generation times are of the benchmarked apartment's own seed, repeated.
+    """
     from mjmultion.scene.generate import generate_scene
+    from mjmultion.scene.scene import load_scene as load_shipped
+    from mjmultion.task.geodesics import compute
 
     path = resolve_scene(scene)
     comp = []
@@ -351,7 +357,18 @@ def bench_scenes(scene: str | None, quick: bool = False) -> dict:
         else:
             mujoco.MjModel.from_xml_path(path)
         comp.append(time.perf_counter() - t)
-    seeds = range(9000, 9003 if quick else 9010)
+    out = {}
+    if path is not None:
+        shipped = load_shipped(path)
+        seeds = [shipped.meta["seed"]] * (2 if quick else 5) if large else range(9000, 9003 if quick else 9010)
+        geo = []
+        for _ in range(2 if quick else 5):
+            t = time.perf_counter()
+            compute(load_shipped(path))
+            geo.append(time.perf_counter() - t)
+        out["geodesics_s"] = round(statistics.median(geo), 4)
+    else:
+        seeds = range(9000, 9003 if quick else 9010)
     gen = []
     for seed in seeds:
         t = time.perf_counter()
@@ -359,10 +376,10 @@ def bench_scenes(scene: str | None, quick: bool = False) -> dict:
         gen.append(time.perf_counter() - t)
     # the first compile in a process reads the mesh files; MuJoCo caches them for later ones
     return {"scene_gen_s": round(statistics.median(gen), 4), "scene_gen_max_s": round(max(gen), 4),
-            "compile_s": round(statistics.median(comp), 4), "compile_first_s": round(comp[0], 4)}
+            "compile_s": round(statistics.median(comp), 4), "compile_first_s": round(comp[0], 4), **out}
 
 
-def bench_env(scene: str | None, quick: bool = False) -> dict:
+def bench_env(scene: str | None, quick: bool = False, large: bool = False) -> dict:
     """One environment step (action in physics + RGB, depth, labels at 160x120) and one reset."""
     path = resolve_scene(scene)
     if path is None:
@@ -393,7 +410,7 @@ def bench_env(scene: str | None, quick: bool = False) -> dict:
             "reset_first_s": round(resets[0], 4)}
 
 
-def bench_robot(scene: str | None, quick: bool = False) -> dict:
+def bench_robot(scene: str | None, quick: bool = False, large: bool = False) -> dict:
     """Physics alone: one forward and one turn action of the robot in the apartment."""
     from mjmultion.robot.bench import bench_actions
 
@@ -404,21 +421,23 @@ def bench_robot(scene: str | None, quick: bool = False) -> dict:
     return {f"robot_{k}": v for k, v in bench_actions(path, start=start, repeats=5 if quick else 20).items()}
 
 
-def bench_mapping(scene: str | None, quick: bool = False) -> dict:
-    """One 160x120 frame into the 480x480 semantic map (real frames of a shipped apartment)."""
-    from mjmultion.mapping.bench import bench_mapper
+def bench_mapping(scene: str | None, quick: bool = False, large: bool = False) -> dict:
+    """One 160x120 frame into the full semantic map (real frames of a shipped test apartment)."""
+    from mjmultion.mapping.bench import BENCH_SCENE, bench_mapper
 
-    return bench_mapper(quick)
+    path = resolve_scene(scene)
+    return bench_mapper(quick, Path(path).stem if large and path else BENCH_SCENE)
 
 
-def bench_planning(scene: str | None, quick: bool = False) -> dict:
-    """One FMM local-policy step on a 480x480 map (median over episodes driven in the environment)."""
+def bench_planning(scene: str | None, quick: bool = False, large: bool = False) -> dict:
+    """One FMM local-policy step on the full map (median over episodes driven in the environment)."""
     from mjmultion.planning.bench import bench_planner
 
-    return bench_planner(quick)
+    path = resolve_scene(scene)
+    return bench_planner(quick, (Path(path).stem,)) if large and path else bench_planner(quick)
 
 
-def bench_agent(scene: str | None, quick: bool = False) -> dict:
+def bench_agent(scene: str | None, quick: bool = False, large: bool = False) -> dict:
     """One step of the modular navigator (environment + mapper + planner) in one process."""
     from mjmultion.agents import make_agent
     from mjmultion.evaluation.runner import episode_info
@@ -443,13 +462,22 @@ def bench_agent(scene: str | None, quick: bool = False) -> dict:
         1e3 * statistics.fmean(times), 3), "agent_steps_timed": steps}
 
 
-# Each group: f(scene: str | None, quick: bool) -> flat dict.
+# Each group: f(scene: str | None, quick: bool, large: bool) -> flat dict.
 GROUPS = (bench_scenes, bench_render, bench_robot, bench_env, bench_mapping, bench_planning, bench_agent)
+LARGE_GROUPS = (bench_scenes, bench_render, bench_env, bench_mapping, bench_planning, bench_agent)
+
+
+def largest_test_scene() -> str | None:
+    """The shipped test apartment with the largest floor area (its XML path), for the ``*_large`` keys."""
+    metas = [(json.loads(p.read_text()).get("area", 0.0), p.with_suffix(".xml"))
+             for p in sorted((ROOT / "scenes" / "test").glob("*.json"))]
+    return str(max(metas)[1]) if metas else None
 
 
 def main(argv: list[str] | None = None) -> dict:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", required=True, help="JSON file to write the metrics to")
+    parser.add_argument("--no-large", action="store_true", help="skip the *_large figures (the largest test home)")
     parser.add_argument("--quick", action="store_true", help="fewer poses and repeats (well under a minute)")
     parser.add_argument("--scene", default=None,
                         help=f"MJCF file, or '{STANDIN}' for the built-in stand-in apartment "
@@ -459,6 +487,11 @@ def main(argv: list[str] | None = None) -> dict:
     t0 = time.perf_counter()
     for group in GROUPS:
         metrics.update(group(args.scene, quick=args.quick))
+    large = largest_test_scene() if not args.no_large else None
+    if large is not None:  # the same figures on the largest shipped test apartment, as *_large
+        metrics["scene_large"] = scene_source(large)
+        for group in LARGE_GROUPS:
+            metrics.update({f"{k}_large": v for k, v in group(large, quick=args.quick, large=True).items()})
     metrics["bench_wall_s"] = round(time.perf_counter() - t0, 2)
     for key, value in metrics.items():
         print(f"{key:32s} {value}")
