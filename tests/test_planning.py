@@ -170,6 +170,24 @@ def test_turns_towards_a_goal_behind_it():
     assert results[-1].action == 0
 
 
+def test_a_heading_midway_between_two_turns_moves_forward_instead_of_swinging():
+    """A goal just over 15 deg off both headings 30 deg apart: SemExp's rule would swing forever."""
+    grid, world = room(100, 100)
+    planner = fresh(grid)
+    x, y = 2.525, 2.525  # a cell centre
+    goal = cell_of(grid, x, y + 2.0)  # straight north (90 deg)
+    yaw_right_of_it = math.radians(90 - 15.5)
+    first = planner.act(world, (x, y, yaw_right_of_it), goal)
+    assert first.action == 2  # 15.5 deg to the left: turn left
+    back = planner.act(world, (x, y, yaw_right_of_it + math.radians(30)), goal, last_action=2,
+                       last_displacement=[0.0, 0.0, math.radians(30)])
+    assert back.action == 1  # 14.5 deg the other way is within 15: forward anyway
+    swung = planner.act(world, (x, y, yaw_right_of_it + math.radians(31)), goal, last_action=2,
+                        last_displacement=[0.0, 0.0, math.radians(31)])
+    assert swung.action == 1  # 15.5 deg to the right after a left turn: forward, not back
+    assert planner.act(world, (x, y, yaw_right_of_it + math.radians(31)), goal).action == 3  # no turn before
+
+
 def test_stops_only_when_told_to_and_within_stop_cells():
     grid, world = room(100, 100)
     goal = cell_of(grid, 2.5, 2.5)

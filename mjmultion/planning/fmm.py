@@ -32,6 +32,9 @@ Departures from SemExp, each for a reason:
   while that is finite (goal cells inside an obstacle are not). Remaining ties on the ring go to
   the cell nearest to the undilated goal, then to the one needing the least turning; SemExp takes
   the first in raster order, a drift in an arbitrary direction.
+- a turn that would undo the previous turn while the heading error is under 30 deg moves forward
+  instead: with 30 deg turns and SemExp's 15 deg threshold, a heading about midway between two
+  reachable headings is more than 15 deg from both, and SemExp's rule swings between them forever.
 - an unreachable goal: the crop is enlarged to the whole map once (kept for that goal); if the goal
   is still unreachable the robot heads to the reachable cell nearest (Euclidean) to the goal, with
   `distance = inf`; once there it turns to face the goal and pushes forward (the map may be wrong),
@@ -264,6 +267,11 @@ class FMMPlanner:
         elif err < -cfg.turn_threshold_deg:
             action = RIGHT
         else:
+            action = FORWARD
+        if action in (LEFT, RIGHT) and last_action == (RIGHT if action == LEFT else LEFT) and not stuck \
+                and abs(err) < 2 * cfg.turn_threshold_deg:
+            # undoing the last turn: the heading lies between the two, both just over the threshold
+            # (a 30 deg turn is twice it); turning again would swing between them forever
             action = FORWARD
         distance = d0 * grid.res if g.mode != "nearest" and math.isfinite(d0) else math.inf
         return PlanResult(action, bool(reached), float(distance), (int(stg[0]), int(stg[1])), g.mode, replanned)
