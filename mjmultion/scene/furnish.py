@@ -22,6 +22,7 @@ from mjmultion.scene.floorplan import FloorPlan, Room
 CLEARANCE = 0.45  # between groups: the robot (0.36 m wide) must pass
 WALL_GAP = 0.02  # between a piece's back and its wall
 FREE_WALL_MARGIN = 0.6  # free-standing groups keep this far from walls
+MIN_WALL_GAP = 0.5  # ... and never less, in a narrow room (the robot is 0.36 m wide)
 DOOR_DEPTH = 0.7  # keep-out in front of a door, each side (ProcTHOR pads 0.35 m)
 OPEN_DEPTH = 0.45  # keep-out along a wide opening (an open kitchen): the robot passes anywhere along it
 DOOR_SIDE = 0.15  # keep-out beyond each jamb
@@ -244,7 +245,7 @@ class RoomFurnisher:
     def dining_set(self, table, chairs: list, tries: int = 30) -> list[Placement]:
         """A table in the open with chairs around it, facing it; fewer chairs if need be.
 
-        The set keeps FREE_WALL_MARGIN from the walls where the room allows, less in a narrow room.
+        The set keeps FREE_WALL_MARGIN from the walls where the room allows, at least MIN_WALL_GAP.
         """
         x0, y0, x1, y1 = self.box
         for attempt in range(tries):
@@ -258,6 +259,8 @@ class RoomFurnisher:
             if np.any(slack < 0):
                 continue
             margin = np.minimum(FREE_WALL_MARGIN, slack / 2)
+            if np.any(margin < MIN_WALL_GAP):  # a gap the robot could only just squeeze through
+                continue
             room = slack - 2 * margin  # where the set's low corner may go, beyond its margins
             cx = x0 + margin[0] + float(self.rng.uniform(0.0, max(room[0], 0.0))) - lo[0]
             cy = y0 + margin[1] + float(self.rng.uniform(0.0, max(room[1], 0.0))) - lo[1]
