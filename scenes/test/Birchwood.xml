@@ -5,7 +5,7 @@
 
   <visual>
     <quality shadowsize="0"/>
-    <headlight ambient="0.4 0.4 0.4" diffuse="0.338 0.338 0.338" specular="0 0 0"/>
+    <headlight ambient="0.406 0.393 0.373" diffuse="0.303 0.303 0.303" specular="0 0 0"/>
   </visual>
 
   <default>
@@ -23,50 +23,67 @@
     <default class="obj/chair/0/main"/>
     <default class="obj/chair/1/main"/>
     <default class="obj/chair/2/main"/>
-    <default class="obj/chair/3/main"/>
-    <default class="obj/potted_plant/1/main"/>
+    <default class="clutter/rug/0/main"/>
+    <default class="clutter/bookshelf/0/main"/>
     <default class="obj/toilet/0/main"/>
     <default class="obj/sink/1/main"/>
+    <default class="clutter/shower/0/main"/>
+    <default class="obj/potted_plant/1/main"/>
     <default class="obj/bed/0/main"/>
     <default class="clutter/side_table/1/main"/>
-    <default class="clutter/rug/0/main"/>
-    <default class="clutter/wardrobe/0/main"/>
-    <default class="obj/bed/1/main"/>
     <default class="clutter/side_table/2/main"/>
-    <default class="clutter/side_table/3/main"/>
-    <default class="clutter/wardrobe/1/main"/>
+    <default class="clutter/wardrobe/0/main"/>
     <default class="clutter/dresser/0/main"/>
+    <default class="clutter/desk/0/main"/>
+    <default class="obj/chair/3/main"/>
+    <default class="obj/bed/1/main"/>
+    <default class="clutter/side_table/3/main"/>
+    <default class="clutter/side_table/4/main"/>
+    <default class="clutter/wardrobe/1/main"/>
+    <default class="clutter/desk/1/main"/>
     <default class="obj/potted_plant/2/main"/>
+    <default class="obj/potted_plant/3/main"/>
     <default class="obj/toilet/1/main"/>
     <default class="obj/sink/2/main"/>
+    <default class="clutter/washing_machine/1/main"/>
     <default class="obj/bed/2/main"/>
-    <default class="clutter/side_table/4/main"/>
     <default class="clutter/side_table/5/main"/>
+    <default class="clutter/rug/1/main"/>
     <default class="clutter/wardrobe/2/main"/>
     <default class="obj/bed/3/main"/>
-    <default class="clutter/side_table/6/main"/>
-    <default class="clutter/side_table/7/main"/>
-    <default class="clutter/rug/1/main"/>
-    <default class="clutter/wardrobe/3/main"/>
-    <default class="clutter/floor_lamp/0/main"/>
-    <default class="obj/potted_plant/3/main"/>
+    <default class="clutter/rug/2/main"/>
     <default class="obj/toilet/2/main"/>
     <default class="obj/sink/3/main"/>
-    <default class="clutter/washing_machine/1/main"/>
+    <default class="clutter/washing_machine/2/main"/>
+    <default class="clutter/shelf/0/main"/>
     <default class="obj/potted_plant/4/main"/>
     <default class="obj/book/0/main"/>
-    <default class="obj/vase/0/main"/>
+    <default class="obj/cup/0/main"/>
+    <default class="obj/book/1/main"/>
     <default class="obj/bottle/0/main"/>
     <default class="obj/bottle/1/main"/>
-    <default class="obj/cup/0/main"/>
     <default class="obj/bottle/2/main"/>
+    <default class="obj/book/2/main"/>
+    <default class="obj/bottle/3/main"/>
     <default class="obj/potted_plant/5/main"/>
-    <default class="clutter/table_lamp/0/main"/>
-    <default class="obj/cup/1/main"/>
-    <default class="obj/vase/1/main"/>
+    <default class="obj/bottle/4/main"/>
+    <default class="obj/book/3/main"/>
+    <default class="obj/potted_plant/6/main"/>
     <default class="obj/clock/0/main"/>
-    <default class="obj/vase/2/main"/>
+    <default class="obj/potted_plant/7/main"/>
+    <default class="clutter/table_lamp/0/main"/>
+    <default class="obj/book/4/main"/>
+    <default class="clutter/table_lamp/1/main"/>
+    <default class="obj/cup/1/main"/>
+    <default class="obj/vase/0/main"/>
+    <default class="obj/book/5/main"/>
+    <default class="obj/vase/1/main"/>
+    <default class="obj/bottle/5/main"/>
+    <default class="clutter/table_lamp/2/main"/>
+    <default class="obj/clock/1/main"/>
     <default class="obj/cup/2/main"/>
+    <default class="obj/book/6/main"/>
+    <default class="obj/potted_plant/8/main"/>
   </default>
 
   <asset>
@@ -143,109 +160,157 @@
     <mesh name="obj/chair/1/visual1" content_type="model/obj" file="meshes/chair_0_visual1.obj"/>
     <mesh name="obj/chair/2/visual0" content_type="model/obj" file="meshes/chair_0_visual0.obj"/>
     <mesh name="obj/chair/2/visual1" content_type="model/obj" file="meshes/chair_0_visual1.obj"/>
-    <mesh name="obj/chair/3/visual0" content_type="model/obj" file="meshes/chair_0_visual0.obj"/>
-    <mesh name="obj/chair/3/visual1" content_type="model/obj" file="meshes/chair_0_visual1.obj"/>
-    <mesh name="obj/potted_plant/1/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
-    <mesh name="obj/potted_plant/1/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
-    <mesh name="obj/toilet/0/visual0" content_type="model/obj" file="meshes/toilet_0_visual0.obj"/>
-    <mesh name="obj/toilet/0/visual1" content_type="model/obj" file="meshes/toilet_0_visual1.obj"/>
+    <mesh name="clutter/rug/0/visual0" content_type="model/obj" file="meshes/rug_0_visual0.obj"/>
+    <mesh name="clutter/rug/0/visual1" content_type="model/obj" file="meshes/rug_0_visual1.obj"/>
+    <mesh name="clutter/bookshelf/0/visual0" content_type="model/obj" file="meshes/bookshelf_0_visual0.obj"/>
+    <mesh name="clutter/bookshelf/0/visual1" content_type="model/obj" file="meshes/bookshelf_0_visual1.obj"/>
+    <mesh name="obj/toilet/0/visual0" content_type="model/obj" file="meshes/toilet_1_visual0.obj"/>
+    <mesh name="obj/toilet/0/visual1" content_type="model/obj" file="meshes/toilet_1_visual1.obj"/>
+    <mesh name="obj/toilet/0/visual2" content_type="model/obj" file="meshes/toilet_1_visual2.obj"/>
     <mesh name="obj/sink/1/visual0" content_type="model/obj" file="meshes/sink_0_visual0.obj"/>
     <mesh name="obj/sink/1/visual1" content_type="model/obj" file="meshes/sink_0_visual1.obj"/>
     <mesh name="obj/sink/1/visual2" content_type="model/obj" file="meshes/sink_0_visual2.obj"/>
+    <mesh name="clutter/shower/0/visual0" content_type="model/obj" file="meshes/shower_0_visual0.obj"/>
+    <mesh name="clutter/shower/0/visual1" content_type="model/obj" file="meshes/shower_0_visual1.obj"/>
+    <mesh name="clutter/shower/0/visual2" content_type="model/obj" file="meshes/shower_0_visual2.obj"/>
+    <mesh name="obj/potted_plant/1/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
+    <mesh name="obj/potted_plant/1/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
     <mesh name="obj/bed/0/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
     <mesh name="obj/bed/0/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
     <mesh name="obj/bed/0/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
     <mesh name="clutter/side_table/1/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
     <mesh name="clutter/side_table/1/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/rug/0/visual0" content_type="model/obj" file="meshes/rug_1_visual0.obj"/>
-    <mesh name="clutter/rug/0/visual1" content_type="model/obj" file="meshes/rug_1_visual1.obj"/>
-    <mesh name="clutter/wardrobe/0/visual0" content_type="model/obj" file="meshes/wardrobe_0_visual0.obj"/>
-    <mesh name="clutter/wardrobe/0/visual1" content_type="model/obj" file="meshes/wardrobe_0_visual1.obj"/>
-    <mesh name="obj/bed/1/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
-    <mesh name="obj/bed/1/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
-    <mesh name="obj/bed/1/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
     <mesh name="clutter/side_table/2/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
     <mesh name="clutter/side_table/2/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/side_table/3/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
-    <mesh name="clutter/side_table/3/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/wardrobe/1/visual0" content_type="model/obj" file="meshes/wardrobe_1_visual0.obj"/>
-    <mesh name="clutter/wardrobe/1/visual1" content_type="model/obj" file="meshes/wardrobe_1_visual1.obj"/>
-    <mesh name="clutter/wardrobe/1/visual2" content_type="model/obj" file="meshes/wardrobe_1_visual2.obj"/>
+    <mesh name="clutter/wardrobe/0/visual0" content_type="model/obj" file="meshes/wardrobe_0_visual0.obj"/>
+    <mesh name="clutter/wardrobe/0/visual1" content_type="model/obj" file="meshes/wardrobe_0_visual1.obj"/>
     <mesh name="clutter/dresser/0/visual0" content_type="model/obj" file="meshes/dresser_0_visual0.obj"/>
     <mesh name="clutter/dresser/0/visual1" content_type="model/obj" file="meshes/dresser_0_visual1.obj"/>
+    <mesh name="clutter/desk/0/visual0" content_type="model/obj" file="meshes/desk_0_visual0.obj"/>
+    <mesh name="clutter/desk/0/visual1" content_type="model/obj" file="meshes/desk_0_visual1.obj"/>
+    <mesh name="clutter/desk/0/visual2" content_type="model/obj" file="meshes/desk_0_visual2.obj"/>
+    <mesh name="obj/chair/3/visual0" content_type="model/obj" file="meshes/chair_2_visual0.obj"/>
+    <mesh name="obj/chair/3/visual1" content_type="model/obj" file="meshes/chair_2_visual1.obj"/>
+    <mesh name="obj/chair/3/visual2" content_type="model/obj" file="meshes/chair_2_visual2.obj"/>
+    <mesh name="obj/bed/1/visual0" content_type="model/obj" file="meshes/bed_0_visual0.obj"/>
+    <mesh name="obj/bed/1/visual1" content_type="model/obj" file="meshes/bed_0_visual1.obj"/>
+    <mesh name="obj/bed/1/visual2" content_type="model/obj" file="meshes/bed_0_visual2.obj"/>
+    <mesh name="clutter/side_table/3/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
+    <mesh name="clutter/side_table/3/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
+    <mesh name="clutter/side_table/4/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
+    <mesh name="clutter/side_table/4/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
+    <mesh name="clutter/wardrobe/1/visual0" content_type="model/obj" file="meshes/wardrobe_0_visual0.obj"/>
+    <mesh name="clutter/wardrobe/1/visual1" content_type="model/obj" file="meshes/wardrobe_0_visual1.obj"/>
+    <mesh name="clutter/desk/1/visual0" content_type="model/obj" file="meshes/desk_0_visual0.obj"/>
+    <mesh name="clutter/desk/1/visual1" content_type="model/obj" file="meshes/desk_0_visual1.obj"/>
+    <mesh name="clutter/desk/1/visual2" content_type="model/obj" file="meshes/desk_0_visual2.obj"/>
     <mesh name="obj/potted_plant/2/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
     <mesh name="obj/potted_plant/2/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
-    <mesh name="obj/toilet/1/visual0" content_type="model/obj" file="meshes/toilet_0_visual0.obj"/>
-    <mesh name="obj/toilet/1/visual1" content_type="model/obj" file="meshes/toilet_0_visual1.obj"/>
+    <mesh name="obj/potted_plant/3/visual0" content_type="model/obj" file="meshes/potted_plant_0_visual0.obj"/>
+    <mesh name="obj/potted_plant/3/visual1" content_type="model/obj" file="meshes/potted_plant_0_visual1.obj"/>
+    <mesh name="obj/toilet/1/visual0" content_type="model/obj" file="meshes/toilet_1_visual0.obj"/>
+    <mesh name="obj/toilet/1/visual1" content_type="model/obj" file="meshes/toilet_1_visual1.obj"/>
+    <mesh name="obj/toilet/1/visual2" content_type="model/obj" file="meshes/toilet_1_visual2.obj"/>
     <mesh name="obj/sink/2/visual0" content_type="model/obj" file="meshes/sink_0_visual0.obj"/>
     <mesh name="obj/sink/2/visual1" content_type="model/obj" file="meshes/sink_0_visual1.obj"/>
     <mesh name="obj/sink/2/visual2" content_type="model/obj" file="meshes/sink_0_visual2.obj"/>
+    <mesh name="clutter/washing_machine/1/visual0" content_type="model/obj" file="meshes/washing_machine_0_visual0.obj"/>
+    <mesh name="clutter/washing_machine/1/visual1" content_type="model/obj" file="meshes/washing_machine_0_visual1.obj"/>
+    <mesh name="clutter/washing_machine/1/visual2" content_type="model/obj" file="meshes/washing_machine_0_visual2.obj"/>
     <mesh name="obj/bed/2/visual0" content_type="model/obj" file="meshes/bed_0_visual0.obj"/>
     <mesh name="obj/bed/2/visual1" content_type="model/obj" file="meshes/bed_0_visual1.obj"/>
     <mesh name="obj/bed/2/visual2" content_type="model/obj" file="meshes/bed_0_visual2.obj"/>
-    <mesh name="clutter/side_table/4/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
-    <mesh name="clutter/side_table/4/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
     <mesh name="clutter/side_table/5/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
     <mesh name="clutter/side_table/5/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/wardrobe/2/visual0" content_type="model/obj" file="meshes/wardrobe_1_visual0.obj"/>
-    <mesh name="clutter/wardrobe/2/visual1" content_type="model/obj" file="meshes/wardrobe_1_visual1.obj"/>
-    <mesh name="clutter/wardrobe/2/visual2" content_type="model/obj" file="meshes/wardrobe_1_visual2.obj"/>
-    <mesh name="obj/bed/3/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
-    <mesh name="obj/bed/3/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
-    <mesh name="obj/bed/3/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
-    <mesh name="clutter/side_table/6/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
-    <mesh name="clutter/side_table/6/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/side_table/7/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
-    <mesh name="clutter/side_table/7/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/rug/1/visual0" content_type="model/obj" file="meshes/rug_0_visual0.obj"/>
-    <mesh name="clutter/rug/1/visual1" content_type="model/obj" file="meshes/rug_0_visual1.obj"/>
-    <mesh name="clutter/wardrobe/3/visual0" content_type="model/obj" file="meshes/wardrobe_0_visual0.obj"/>
-    <mesh name="clutter/wardrobe/3/visual1" content_type="model/obj" file="meshes/wardrobe_0_visual1.obj"/>
-    <mesh name="clutter/floor_lamp/0/visual0" content_type="model/obj" file="meshes/floor_lamp_0_visual0.obj"/>
-    <mesh name="clutter/floor_lamp/0/visual1" content_type="model/obj" file="meshes/floor_lamp_0_visual1.obj"/>
-    <mesh name="obj/potted_plant/3/visual0" content_type="model/obj" file="meshes/potted_plant_0_visual0.obj"/>
-    <mesh name="obj/potted_plant/3/visual1" content_type="model/obj" file="meshes/potted_plant_0_visual1.obj"/>
+    <mesh name="clutter/rug/1/visual0" content_type="model/obj" file="meshes/rug_1_visual0.obj"/>
+    <mesh name="clutter/rug/1/visual1" content_type="model/obj" file="meshes/rug_1_visual1.obj"/>
+    <mesh name="clutter/wardrobe/2/visual0" content_type="model/obj" file="meshes/wardrobe_0_visual0.obj"/>
+    <mesh name="clutter/wardrobe/2/visual1" content_type="model/obj" file="meshes/wardrobe_0_visual1.obj"/>
+    <mesh name="obj/bed/3/visual0" content_type="model/obj" file="meshes/bed_0_visual0.obj"/>
+    <mesh name="obj/bed/3/visual1" content_type="model/obj" file="meshes/bed_0_visual1.obj"/>
+    <mesh name="obj/bed/3/visual2" content_type="model/obj" file="meshes/bed_0_visual2.obj"/>
+    <mesh name="clutter/rug/2/visual0" content_type="model/obj" file="meshes/rug_0_visual0.obj"/>
+    <mesh name="clutter/rug/2/visual1" content_type="model/obj" file="meshes/rug_0_visual1.obj"/>
     <mesh name="obj/toilet/2/visual0" content_type="model/obj" file="meshes/toilet_0_visual0.obj"/>
     <mesh name="obj/toilet/2/visual1" content_type="model/obj" file="meshes/toilet_0_visual1.obj"/>
     <mesh name="obj/sink/3/visual0" content_type="model/obj" file="meshes/sink_0_visual0.obj"/>
     <mesh name="obj/sink/3/visual1" content_type="model/obj" file="meshes/sink_0_visual1.obj"/>
     <mesh name="obj/sink/3/visual2" content_type="model/obj" file="meshes/sink_0_visual2.obj"/>
-    <mesh name="clutter/washing_machine/1/visual0" content_type="model/obj" file="meshes/washing_machine_0_visual0.obj"/>
-    <mesh name="clutter/washing_machine/1/visual1" content_type="model/obj" file="meshes/washing_machine_0_visual1.obj"/>
-    <mesh name="clutter/washing_machine/1/visual2" content_type="model/obj" file="meshes/washing_machine_0_visual2.obj"/>
+    <mesh name="clutter/washing_machine/2/visual0" content_type="model/obj" file="meshes/washing_machine_0_visual0.obj"/>
+    <mesh name="clutter/washing_machine/2/visual1" content_type="model/obj" file="meshes/washing_machine_0_visual1.obj"/>
+    <mesh name="clutter/washing_machine/2/visual2" content_type="model/obj" file="meshes/washing_machine_0_visual2.obj"/>
+    <mesh name="clutter/shelf/0/visual0" content_type="model/obj" file="meshes/shelf_0_visual0.obj"/>
+    <mesh name="clutter/shelf/0/visual1" content_type="model/obj" file="meshes/shelf_0_visual1.obj"/>
     <mesh name="obj/potted_plant/4/visual0" content_type="model/obj" file="meshes/potted_plant_0_visual0.obj"/>
     <mesh name="obj/potted_plant/4/visual1" content_type="model/obj" file="meshes/potted_plant_0_visual1.obj"/>
-    <mesh name="obj/book/0/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
-    <mesh name="obj/book/0/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
-    <mesh name="obj/vase/0/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
-    <mesh name="obj/vase/0/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
+    <mesh name="obj/book/0/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/0/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/0/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
+    <mesh name="obj/cup/0/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
+    <mesh name="obj/cup/0/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="obj/book/1/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/1/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/1/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
     <mesh name="obj/bottle/0/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
     <mesh name="obj/bottle/0/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
     <mesh name="obj/bottle/0/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
     <mesh name="obj/bottle/1/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
     <mesh name="obj/bottle/1/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
     <mesh name="obj/bottle/1/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="obj/cup/0/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
-    <mesh name="obj/cup/0/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
     <mesh name="obj/bottle/2/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
     <mesh name="obj/bottle/2/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
     <mesh name="obj/bottle/2/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
+    <mesh name="obj/book/2/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/2/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
+    <mesh name="obj/bottle/3/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
+    <mesh name="obj/bottle/3/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
+    <mesh name="obj/bottle/3/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
     <mesh name="obj/potted_plant/5/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
     <mesh name="obj/potted_plant/5/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
-    <mesh name="clutter/table_lamp/0/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
-    <mesh name="clutter/table_lamp/0/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
-    <mesh name="clutter/table_lamp/0/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
-    <mesh name="obj/cup/1/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
-    <mesh name="obj/cup/1/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
-    <mesh name="obj/vase/1/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
-    <mesh name="obj/vase/1/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
+    <mesh name="obj/bottle/4/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
+    <mesh name="obj/bottle/4/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
+    <mesh name="obj/bottle/4/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
+    <mesh name="obj/book/3/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/3/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/3/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
+    <mesh name="obj/potted_plant/6/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
+    <mesh name="obj/potted_plant/6/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
     <mesh name="obj/clock/0/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
     <mesh name="obj/clock/0/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
     <mesh name="obj/clock/0/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
-    <mesh name="obj/vase/2/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
-    <mesh name="obj/vase/2/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
+    <mesh name="obj/potted_plant/7/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
+    <mesh name="obj/potted_plant/7/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
+    <mesh name="clutter/table_lamp/0/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
+    <mesh name="clutter/table_lamp/0/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
+    <mesh name="clutter/table_lamp/0/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
+    <mesh name="obj/book/4/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/4/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
+    <mesh name="clutter/table_lamp/1/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
+    <mesh name="clutter/table_lamp/1/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
+    <mesh name="clutter/table_lamp/1/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
+    <mesh name="obj/cup/1/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
+    <mesh name="obj/cup/1/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="obj/vase/0/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
+    <mesh name="obj/book/5/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/5/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
+    <mesh name="obj/vase/1/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
+    <mesh name="obj/vase/1/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
+    <mesh name="obj/bottle/5/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
+    <mesh name="obj/bottle/5/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
+    <mesh name="obj/bottle/5/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
+    <mesh name="clutter/table_lamp/2/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
+    <mesh name="clutter/table_lamp/2/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
+    <mesh name="clutter/table_lamp/2/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
+    <mesh name="obj/clock/1/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
+    <mesh name="obj/clock/1/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
+    <mesh name="obj/clock/1/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
     <mesh name="obj/cup/2/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
     <mesh name="obj/cup/2/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="obj/book/6/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/6/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/6/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
+    <mesh name="obj/potted_plant/8/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
+    <mesh name="obj/potted_plant/8/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
   </asset>
 
   <worldbody>
@@ -321,13 +386,13 @@
     <geom name="struct/room10/floor" size="5.8 0.625 0.005" pos="9 5.975 -0.005" type="box" contype="0" conaffinity="0" group="1" material="struct/room10/floor"/>
     <geom name="struct/room10/walls" pos="-6.21725e-14 -3.81917e-14 -7.99361e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.794 0.844 0.86 1" material="struct/room10/walls" mesh="struct/room10/walls"/>
     <geom name="struct/exterior/walls" pos="-6.03961e-14 -4.35207e-14 -1.13243e-14" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.6 0.6 0.62 1" mesh="struct/exterior/walls"/>
-    <light name="struct/light0" castshadow="false" pos="7.4 5.475 4.5" dir="0.282216 0.188144 -0.940721" diffuse="0.377 0.377 0.377" specular="0.05 0.05 0.05" type="directional"/>
-    <light name="struct/light1" castshadow="false" pos="7.4 5.475 4.5" dir="-0.357771 -0.268328 -0.894427" diffuse="0.377 0.377 0.377" specular="0.05 0.05 0.05" type="directional"/>
+    <light name="struct/light0" castshadow="false" pos="7.4 5.475 4.5" dir="0.282216 0.188144 -0.940721" diffuse="0.462 0.448 0.425" specular="0.05 0.05 0.05" type="directional"/>
+    <light name="struct/light1" castshadow="false" pos="7.4 5.475 4.5" dir="-0.357771 -0.268328 -0.894427" diffuse="0.462 0.448 0.425" specular="0.05 0.05 0.05" type="directional"/>
     <frame pos="0.527 3.8523 0">
       <body name="obj/couch/0/root">
-        <geom name="obj/couch/0/visual0" pos="4.02456e-16 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.328 0.327 0.348 1" mesh="obj/couch/0/visual0"/>
-        <geom name="obj/couch/0/visual1" pos="1.51788e-17 0 -2.88658e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.439 0.436 0.46 1" mesh="obj/couch/0/visual1"/>
-        <geom name="obj/couch/0/visual2" pos="0 0 -2.63678e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.465 0.29 0.176 1" mesh="obj/couch/0/visual2"/>
+        <geom name="obj/couch/0/visual0" pos="4.02456e-16 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.733 0.662 0.563 1" mesh="obj/couch/0/visual0"/>
+        <geom name="obj/couch/0/visual1" pos="1.51788e-17 0 -2.88658e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.789 0.733 0.624 1" mesh="obj/couch/0/visual1"/>
+        <geom name="obj/couch/0/visual2" pos="0 0 -2.63678e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.444 0.279 0.169 1" mesh="obj/couch/0/visual2"/>
         <geom name="obj/couch/0/col0" size="0.457 1.0234 0.26" pos="0 0 0.26" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/couch/0/col1" size="0.175 0.8434 0.158" pos="-0.282 0 0.678" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/couch/0/col2" size="0.457 0.09 0.055" pos="0 -0.9334 0.575" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -336,8 +401,8 @@
     </frame>
     <frame pos="0.3259 5.1816 0">
       <body name="clutter/side_table/0/root">
-        <geom name="clutter/side_table/0/visual0" pos="0 0 -2.77556e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.613 0.451 0.291 1" mesh="clutter/side_table/0/visual0"/>
-        <geom name="clutter/side_table/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.661 0.53 0.287 1" mesh="clutter/side_table/0/visual1"/>
+        <geom name="clutter/side_table/0/visual0" pos="0 0 -2.77556e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.526 0.352 0.211 1" mesh="clutter/side_table/0/visual0"/>
+        <geom name="clutter/side_table/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.078 0.08 0.088 1" mesh="clutter/side_table/0/visual1"/>
         <geom name="clutter/side_table/0/col0" size="0.2559 0.0125" pos="0 0 0.5208" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/0/col1" size="0.02 0.2441" pos="0 0 0.2641" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/0/col2" size="0.18 0.01" pos="0 0 0.01" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -345,9 +410,9 @@
     </frame>
     <frame pos="0.9919 0.27 0" quat="0.707107 0 0 0.707107">
       <body name="obj/tv/0/root">
-        <geom name="obj/tv/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.316 0.309 0.334 1" mesh="obj/tv/0/visual0"/>
-        <geom name="obj/tv/0/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.925 0.935 0.926 1" mesh="obj/tv/0/visual1"/>
-        <geom name="obj/tv/0/visual2" pos="4.85723e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.073 0.086 0.105 1" mesh="obj/tv/0/visual2"/>
+        <geom name="obj/tv/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.076 0.077 0.086 1" mesh="obj/tv/0/visual0"/>
+        <geom name="obj/tv/0/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.514 0.532 0.545 1" mesh="obj/tv/0/visual1"/>
+        <geom name="obj/tv/0/visual2" pos="4.85723e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.1 0.111 0.148 1" mesh="obj/tv/0/visual2"/>
         <geom name="obj/tv/0/col0" size="0.2 0.3 0.015" pos="0 0 0.015" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/tv/0/col1" size="0.03 0.05 0.26" pos="-0.09 0 0.29" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/tv/0/col2" size="0.0515 0.5846 0.3332" pos="-0.0685 0 0.8832" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -355,72 +420,72 @@
     </frame>
     <frame pos="1.9427 6.3024 0" quat="0.707107 0 0 -0.707107">
       <body name="obj/potted_plant/0/root">
-        <geom name="obj/potted_plant/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.916 0.909 0.888 1" mesh="obj/potted_plant/0/visual0"/>
-        <geom name="obj/potted_plant/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.195 0.401 0.275 1" mesh="obj/potted_plant/0/visual1"/>
+        <geom name="obj/potted_plant/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.864 0.866 0.839 1" mesh="obj/potted_plant/0/visual0"/>
+        <geom name="obj/potted_plant/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.187 0.381 0.265 1" mesh="obj/potted_plant/0/visual1"/>
         <geom name="obj/potted_plant/0/col0" size="0.1862 0.1853" pos="0.0118 0.0032 0.1853" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/potted_plant/0/col1" size="0.1942 0.2975" pos="0.0118 0.0032 0.6681" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
     <frame pos="5.1985 0.4777 0" quat="0 0 0 1">
       <body name="obj/refrigerator/0/root">
-        <geom name="obj/refrigerator/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.755 0.769 0.796 1" mesh="obj/refrigerator/0/visual0"/>
-        <geom name="obj/refrigerator/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.57 0.577 0.598 1" mesh="obj/refrigerator/0/visual1"/>
+        <geom name="obj/refrigerator/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.823 0.802 0.745 1" mesh="obj/refrigerator/0/visual0"/>
+        <geom name="obj/refrigerator/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.828 0.834 0.809 1" mesh="obj/refrigerator/0/visual1"/>
         <geom name="obj/refrigerator/0/col0" size="0.3155 0.3729 0.897" pos="-0.016 0 0.897" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
     <frame pos="5.22 1.4492 0" quat="0 0 0 1">
       <body name="obj/counter/0/root">
-        <geom name="obj/counter/0/visual0" pos="-3.46945e-17 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.611 0.632 0.641 1" mesh="obj/counter/0/visual0"/>
-        <geom name="obj/counter/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.403 0.384 0.365 1" mesh="obj/counter/0/visual1"/>
-        <geom name="obj/counter/0/visual2" pos="-7.77156e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.078 0.077 0.087 1" mesh="obj/counter/0/visual2"/>
+        <geom name="obj/counter/0/visual0" pos="-3.46945e-17 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.779 0.721 0.613 1" mesh="obj/counter/0/visual0"/>
+        <geom name="obj/counter/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.202 0.202 0.215 1" mesh="obj/counter/0/visual1"/>
+        <geom name="obj/counter/0/visual2" pos="-7.77156e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.705 0.712 0.737 1" mesh="obj/counter/0/visual2"/>
         <geom name="obj/counter/0/col0" size="0.31 0.5886 0.4439" pos="0 0 0.4439" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
     <frame pos="5.209 2.344 0" quat="0 0 0 1">
       <body name="obj/oven/0/root">
-        <geom name="obj/oven/0/visual0" pos="-3.98986e-17 8.47033e-21 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.704 0.718 0.729 1" mesh="obj/oven/0/visual0"/>
-        <geom name="obj/oven/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.525 0.543 0.547 1" mesh="obj/oven/0/visual1"/>
+        <geom name="obj/oven/0/visual0" pos="-3.98986e-17 8.47033e-21 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.888 0.879 0.877 1" mesh="obj/oven/0/visual0"/>
+        <geom name="obj/oven/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.059 0.058 0.069 1" mesh="obj/oven/0/visual1"/>
         <geom name="obj/oven/0/col0" size="0.31 0.2962 0.4583" pos="-0.011 0 0.4583" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
     <frame pos="5.22 3.0483 0" quat="0 0 0 1">
       <body name="obj/sink/0/root">
-        <geom name="obj/sink/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.931 0.939 0.913 1" mesh="obj/sink/0/visual0"/>
-        <geom name="obj/sink/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.82 0.804 0.779 1" mesh="obj/sink/0/visual1"/>
-        <geom name="obj/sink/0/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.745 0.578 0.318 1" mesh="obj/sink/0/visual2"/>
+        <geom name="obj/sink/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.642 0.654 0.667 1" mesh="obj/sink/0/visual0"/>
+        <geom name="obj/sink/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.617 0.599 0.575 1" mesh="obj/sink/0/visual1"/>
+        <geom name="obj/sink/0/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.299 0.298 0.32 1" mesh="obj/sink/0/visual2"/>
         <geom name="obj/sink/0/col0" size="0.31 0.3981 0.4569" pos="0 0 0.4569" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/sink/0/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
     <frame pos="5.22 4.045 0" quat="0 0 0 1">
       <body name="obj/counter/1/root">
-        <geom name="obj/counter/1/visual0" pos="-3.46945e-17 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.209 0.283 0.416 1" mesh="obj/counter/1/visual0"/>
-        <geom name="obj/counter/1/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.41 0.388 0.373 1" mesh="obj/counter/1/visual1"/>
-        <geom name="obj/counter/1/visual2" pos="-7.77156e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.082 0.082 0.093 1" mesh="obj/counter/1/visual2"/>
+        <geom name="obj/counter/1/visual0" pos="-3.46945e-17 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.877 0.871 0.851 1" mesh="obj/counter/1/visual0"/>
+        <geom name="obj/counter/1/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.415 0.401 0.38 1" mesh="obj/counter/1/visual1"/>
+        <geom name="obj/counter/1/visual2" pos="-7.77156e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.296 0.299 0.32 1" mesh="obj/counter/1/visual2"/>
         <geom name="obj/counter/1/col0" size="0.31 0.5886 0.4439" pos="0 0 0.4439" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
     <frame pos="5.2285 4.9483 0" quat="0 0 0 1">
       <body name="clutter/washing_machine/0/root">
-        <geom name="clutter/washing_machine/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.828 0.801 0.755 1" mesh="clutter/washing_machine/0/visual0"/>
-        <geom name="clutter/washing_machine/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.926 0.934 0.91 1" mesh="clutter/washing_machine/0/visual1"/>
-        <geom name="clutter/washing_machine/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.697 0.76 0.814 1" mesh="clutter/washing_machine/0/visual2"/>
+        <geom name="clutter/washing_machine/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.882 0.89 0.881 1" mesh="clutter/washing_machine/0/visual0"/>
+        <geom name="clutter/washing_machine/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.89 0.889 0.869 1" mesh="clutter/washing_machine/0/visual1"/>
+        <geom name="clutter/washing_machine/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.758 0.828 0.823 1" mesh="clutter/washing_machine/0/visual2"/>
         <geom name="clutter/washing_machine/0/col0" size="0.2765 0.3047 0.4194" pos="-0.025 0 0.4194" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7 2.7654 0" quat="0.707107 0 0 0.707107">
+    <frame pos="6.7721 1.9236 0" quat="0.707107 0 0 0.707107">
       <body name="obj/dining_table/0/root">
-        <geom name="obj/dining_table/0/visual0" pos="0 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.606 0.445 0.285 1" mesh="obj/dining_table/0/visual0"/>
-        <geom name="obj/dining_table/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.838 0.865 0.886 1" mesh="obj/dining_table/0/visual1"/>
+        <geom name="obj/dining_table/0/visual0" pos="0 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.777 0.659 0.519 1" mesh="obj/dining_table/0/visual0"/>
+        <geom name="obj/dining_table/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.075 0.076 0.086 1" mesh="obj/dining_table/0/visual1"/>
         <geom name="obj/dining_table/0/col0" size="0.4945 0.0325" pos="0 0 0.727" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/dining_table/0/col1" size="0.06 0.2722" pos="0 0 0.4222" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/dining_table/0/col2" size="0.28 0.075" pos="0 0 0.075" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7 2.0191 0" quat="0.707107 0 0 0.707107">
+    <frame pos="6.7721 1.1773 0" quat="0.707107 0 0 0.707107">
       <body name="obj/chair/0/root">
-        <geom name="obj/chair/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.601 0.446 0.28 1" mesh="obj/chair/0/visual0"/>
-        <geom name="obj/chair/0/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.255 0.328 0.483 1" mesh="obj/chair/0/visual1"/>
+        <geom name="obj/chair/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.867 0.738 0.574 1" mesh="obj/chair/0/visual0"/>
+        <geom name="obj/chair/0/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.455 0.477 0.5 1" mesh="obj/chair/0/visual1"/>
         <geom name="obj/chair/0/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/0/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/0/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -429,10 +494,10 @@
         <geom name="obj/chair/0/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7 3.5117 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="6.7721 2.6699 0" quat="0.707107 0 0 -0.707107">
       <body name="obj/chair/1/root">
-        <geom name="obj/chair/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.332 0.22 0.139 1" mesh="obj/chair/1/visual0"/>
-        <geom name="obj/chair/1/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.713 0.646 0.556 1" mesh="obj/chair/1/visual1"/>
+        <geom name="obj/chair/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.439 0.279 0.166 1" mesh="obj/chair/1/visual0"/>
+        <geom name="obj/chair/1/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.333 0.332 0.355 1" mesh="obj/chair/1/visual1"/>
         <geom name="obj/chair/1/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/1/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/1/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -441,10 +506,10 @@
         <geom name="obj/chair/1/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7.7463 2.7654 0" quat="0 0 0 -1">
+    <frame pos="7.5184 1.9236 0" quat="0 0 0 -1">
       <body name="obj/chair/2/root">
-        <geom name="obj/chair/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.471 0.292 0.175 1" mesh="obj/chair/2/visual0"/>
-        <geom name="obj/chair/2/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.45 0.476 0.503 1" mesh="obj/chair/2/visual1"/>
+        <geom name="obj/chair/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.876 0.739 0.588 1" mesh="obj/chair/2/visual0"/>
+        <geom name="obj/chair/2/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.671 0.602 0.522 1" mesh="obj/chair/2/visual1"/>
         <geom name="obj/chair/2/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/2/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/2/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -453,56 +518,73 @@
         <geom name="obj/chair/2/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="6.2537 2.7654 0">
-      <body name="obj/chair/3/root">
-        <geom name="obj/chair/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.632 0.472 0.299 1" mesh="obj/chair/3/visual0"/>
-        <geom name="obj/chair/3/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.542 0.23 0.197 1" mesh="obj/chair/3/visual1"/>
-        <geom name="obj/chair/3/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/3/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/3/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/3/col3" size="0.02 0.02 0.1913" pos="-0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/3/col4" size="0.2218 0.2268 0.0275" pos="0 0 0.4101" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/3/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="6.6975 2.0368 0">
+      <body name="clutter/rug/0/root">
+        <geom name="clutter/rug/0/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.53 0.229 0.194 1" mesh="clutter/rug/0/visual0"/>
+        <geom name="clutter/rug/0/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.342 0.349 0.367 1" mesh="clutter/rug/0/visual1"/>
       </body>
     </frame>
-    <frame pos="8.1462 0.2538 0">
-      <body name="obj/potted_plant/1/root">
-        <geom name="obj/potted_plant/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.17 0.174 0.192 1" mesh="obj/potted_plant/1/visual0"/>
-        <geom name="obj/potted_plant/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.162 0.346 0.155 1" mesh="obj/potted_plant/1/visual1"/>
-        <geom name="obj/potted_plant/1/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/1/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="8.173 4.3915 0" quat="0 0 0 1">
+      <body name="clutter/bookshelf/0/root">
+        <geom name="clutter/bookshelf/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.862 0.731 0.58 1" mesh="clutter/bookshelf/0/visual0"/>
+        <geom name="clutter/bookshelf/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.529 0.603 0.505 1" mesh="clutter/bookshelf/0/visual1"/>
+        <geom name="clutter/bookshelf/0/col0" size="0.157 0.01 0.9437" pos="0 -0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/col1" size="0.157 0.01 0.9437" pos="0 0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/col2" size="0.006 0.4327 0.9437" pos="-0.151 0 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/col3" size="0.157 0.4327 0.035" pos="0 0 0.035" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/col4" size="0.157 0.4327 0.01" pos="0 0 1.8774" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/col5" size="0.1485 0.4327 0.01" pos="0.0035 0 0.5094" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/col6" size="0.1485 0.4327 0.01" pos="0.0035 0 0.9587" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/col7" size="0.1485 0.4327 0.01" pos="0.0035 0 1.4081" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.8132 1.5164 0">
+    <frame pos="9.7261 3.193 0" quat="0 0 0 1">
       <body name="obj/toilet/0/root">
-        <geom name="obj/toilet/0/visual0" pos="2.77556e-16 1.13659e-17 -1.16573e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.983 0.977 0.977 1" mesh="obj/toilet/0/visual0"/>
-        <geom name="obj/toilet/0/visual1" pos="-4.23273e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="1 1 1 1" mesh="obj/toilet/0/visual1"/>
-        <geom name="obj/toilet/0/col0" size="0.2483 0.1839 0.22" pos="0.09 0 0.22" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/toilet/0/col1" size="0.0975 0.205 0.2041" pos="-0.2458 0 0.5841" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/toilet/0/visual0" pos="-5.06539e-16 1.11072e-26 -3.10862e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.951 0.954 0.916 1" mesh="obj/toilet/0/visual0"/>
+        <geom name="obj/toilet/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.652 0.66 0.685 1" mesh="obj/toilet/0/visual1"/>
+        <geom name="obj/toilet/0/visual2" pos="3.88578e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.831 0.839 0.873 1" mesh="obj/toilet/0/visual2"/>
+        <geom name="obj/toilet/0/col0" size="0.075 0.2 0.4213" pos="-0.2288 0 0.4213" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/toilet/0/col1" size="0.2288 0.17 0.095" pos="0.075 0 0.335" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="9.1722 0.38 0" quat="0.707107 0 0 0.707107">
+    <frame pos="8.78 2.0004 0">
       <body name="obj/sink/1/root">
-        <geom name="obj/sink/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.306 0.337 0.359 1" mesh="obj/sink/1/visual0"/>
-        <geom name="obj/sink/1/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.861 0.85 0.814 1" mesh="obj/sink/1/visual1"/>
-        <geom name="obj/sink/1/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.703 0.565 0.309 1" mesh="obj/sink/1/visual2"/>
+        <geom name="obj/sink/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.908 0.882 0.828 1" mesh="obj/sink/1/visual0"/>
+        <geom name="obj/sink/1/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.745 0.691 0.642 1" mesh="obj/sink/1/visual1"/>
+        <geom name="obj/sink/1/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.815 0.828 0.855 1" mesh="obj/sink/1/visual2"/>
         <geom name="obj/sink/1/col0" size="0.31 0.3981 0.4569" pos="0 0 0.4569" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/sink/1/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
+    <frame pos="8.9437 0.5461 0">
+      <body name="clutter/shower/0/root">
+        <geom name="clutter/shower/0/visual0" pos="2.498e-16 2.498e-16 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.975 0.97 0.928 1" mesh="clutter/shower/0/visual0"/>
+        <geom name="clutter/shower/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.744 0.818 0.789 1" mesh="clutter/shower/0/visual1"/>
+        <geom name="clutter/shower/0/visual2" pos="-5.27356e-16 -1.05471e-15 -8.43769e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.784 0.793 0.796 1" mesh="clutter/shower/0/visual2"/>
+        <geom name="clutter/shower/0/col0" size="0.4437 0.4461 0.9892" pos="0 0 0.9892" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="9.8762 1.9279 0" quat="0 0 0 1">
+      <body name="obj/potted_plant/1/root">
+        <geom name="obj/potted_plant/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.208 0.371 0.633 1" mesh="obj/potted_plant/1/visual0"/>
+        <geom name="obj/potted_plant/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.17 0.364 0.161 1" mesh="obj/potted_plant/1/visual1"/>
+        <geom name="obj/potted_plant/1/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/1/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
     <frame pos="13.0503 2.675 0">
       <body name="obj/bed/0/root">
-        <geom name="obj/bed/0/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.429 0.271 0.165 1" mesh="obj/bed/0/visual0"/>
-        <geom name="obj/bed/0/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.975 0.957 0.917 1" mesh="obj/bed/0/visual1"/>
-        <geom name="obj/bed/0/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.55 0.238 0.198 1" mesh="obj/bed/0/visual2"/>
+        <geom name="obj/bed/0/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.801 0.626 0.441 1" mesh="obj/bed/0/visual0"/>
+        <geom name="obj/bed/0/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.963 0.95 0.917 1" mesh="obj/bed/0/visual1"/>
+        <geom name="obj/bed/0/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.466 0.484 0.509 1" mesh="obj/bed/0/visual2"/>
         <geom name="obj/bed/0/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/bed/0/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="12.2638 3.4231 0">
+    <frame pos="12.2638 1.9269 0">
       <body name="clutter/side_table/1/root">
-        <geom name="clutter/side_table/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.344 0.226 0.144 1" mesh="clutter/side_table/1/visual0"/>
-        <geom name="clutter/side_table/1/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.824 0.85 0.857 1" mesh="clutter/side_table/1/visual1"/>
+        <geom name="clutter/side_table/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.774 0.617 0.435 1" mesh="clutter/side_table/1/visual0"/>
+        <geom name="clutter/side_table/1/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.084 0.084 0.095 1" mesh="clutter/side_table/1/visual1"/>
         <geom name="clutter/side_table/1/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/1/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/1/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -510,32 +592,10 @@
         <geom name="clutter/side_table/1/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="13.0503 2.675 0">
-      <body name="clutter/rug/0/root">
-        <geom name="clutter/rug/0/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.304 0.422 0.326 1" mesh="clutter/rug/0/visual0"/>
-        <geom name="clutter/rug/0/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.586 0.529 0.431 1" mesh="clutter/rug/0/visual1"/>
-      </body>
-    </frame>
-    <frame pos="12.3687 1.0886 0">
-      <body name="clutter/wardrobe/0/root">
-        <geom name="clutter/wardrobe/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.843 0.713 0.561 1" mesh="clutter/wardrobe/0/visual0"/>
-        <geom name="clutter/wardrobe/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.082 0.082 0.091 1" mesh="clutter/wardrobe/0/visual1"/>
-        <geom name="clutter/wardrobe/0/col0" size="0.2912 0.5148 1.0424" pos="-0.0075 0 1.0424" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="2.3997 8.775 0" quat="0 0 0 1">
-      <body name="obj/bed/1/root">
-        <geom name="obj/bed/1/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.479 0.299 0.181 1" mesh="obj/bed/1/visual0"/>
-        <geom name="obj/bed/1/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.839 0.821 0.783 1" mesh="obj/bed/1/visual1"/>
-        <geom name="obj/bed/1/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.313 0.444 0.34 1" mesh="obj/bed/1/visual2"/>
-        <geom name="obj/bed/1/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/bed/1/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="3.1862 9.5231 0" quat="0 0 0 -1">
+    <frame pos="12.2638 3.4231 0">
       <body name="clutter/side_table/2/root">
-        <geom name="clutter/side_table/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.791 0.679 0.518 1" mesh="clutter/side_table/2/visual0"/>
-        <geom name="clutter/side_table/2/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.841 0.848 0.87 1" mesh="clutter/side_table/2/visual1"/>
+        <geom name="clutter/side_table/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.441 0.27 0.164 1" mesh="clutter/side_table/2/visual0"/>
+        <geom name="clutter/side_table/2/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.076 0.077 0.086 1" mesh="clutter/side_table/2/visual1"/>
         <geom name="clutter/side_table/2/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/2/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/2/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -543,10 +603,57 @@
         <geom name="clutter/side_table/2/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="3.1862 8.0269 0" quat="0 0 0 -1">
+    <frame pos="14.4313 4.2873 0" quat="0 0 0 1">
+      <body name="clutter/wardrobe/0/root">
+        <geom name="clutter/wardrobe/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.425 0.268 0.163 1" mesh="clutter/wardrobe/0/visual0"/>
+        <geom name="clutter/wardrobe/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.078 0.078 0.087 1" mesh="clutter/wardrobe/0/visual1"/>
+        <geom name="clutter/wardrobe/0/col0" size="0.2912 0.5148 1.0424" pos="-0.0075 0 1.0424" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="14.5038 0.9985 0" quat="0 0 0 1">
+      <body name="clutter/dresser/0/root">
+        <geom name="clutter/dresser/0/visual0" pos="-2.77556e-17 -1.15805e-23 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.316 0.21 0.134 1" mesh="clutter/dresser/0/visual0"/>
+        <geom name="clutter/dresser/0/visual1" pos="-5.82867e-16 0 -1.27676e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.847 0.871 0.892 1" mesh="clutter/dresser/0/visual1"/>
+        <geom name="clutter/dresser/0/col0" size="0.2137 0.5157 0.4409" pos="-0.0125 0 0.4409" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="12.7145 0.3786 0" quat="0.707107 0 0 0.707107">
+      <body name="clutter/desk/0/root">
+        <geom name="clutter/desk/0/visual0" pos="1.249e-16 5.0307e-17 -1.66533e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.793 0.673 0.534 1" mesh="clutter/desk/0/visual0"/>
+        <geom name="clutter/desk/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.576 0.594 0.606 1" mesh="clutter/desk/0/visual1"/>
+        <geom name="clutter/desk/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.288 0.291 0.308 1" mesh="clutter/desk/0/visual2"/>
+        <geom name="clutter/desk/0/col0" size="0.3086 0.6539 0.015" pos="0 0 0.7495" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/desk/0/col1" size="0.2986 0.21 0.3673" pos="-0.01 0.4439 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/desk/0/col2" size="0.2836 0.015 0.3673" pos="-0.005 -0.6389 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/desk/0/col3" size="0.01 0.6539 0.1923" pos="-0.2786 0 0.5423" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="12.7145 0.8494 0" quat="0.707107 0 0 -0.707107">
+      <body name="obj/chair/3/root">
+        <geom name="obj/chair/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.58 0.246 0.206 1" mesh="obj/chair/3/visual0"/>
+        <geom name="obj/chair/3/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.564 0.567 0.594 1" mesh="obj/chair/3/visual1"/>
+        <geom name="obj/chair/3/visual2" pos="-1.38778e-16 0 -6.66134e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.7 0.714 0.728 1" mesh="obj/chair/3/visual2"/>
+        <geom name="obj/chair/3/col0" size="0.2449 0.055" pos="0.0243 0 0.055" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/3/col1" size="0.03 0.1477" pos="0.0243 0 0.2577" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/3/col2" size="0.23 0.24 0.04" pos="0.0243 0 0.4454" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/3/col3" size="0.03 0.22 0.2639" pos="-0.1957 0 0.7493" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/3/col4" size="0.125 0.03 0.115" pos="-0.0007 -0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/3/col5" size="0.125 0.03 0.115" pos="-0.0007 0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="2.368 8.775 0" quat="0 0 0 1">
+      <body name="obj/bed/1/root">
+        <geom name="obj/bed/1/visual0" pos="2.83107e-15 0 -2.44249e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.659 0.484 0.315 1" mesh="obj/bed/1/visual0"/>
+        <geom name="obj/bed/1/visual1" pos="2.70617e-16 0 -3.44169e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.958 0.947 0.913 1" mesh="obj/bed/1/visual1"/>
+        <geom name="obj/bed/1/visual2" pos="-1.05471e-15 0 -3.9968e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.303 0.422 0.321 1" mesh="obj/bed/1/visual2"/>
+        <geom name="obj/bed/1/col0" size="0.982 0.8058 0.305" pos="0.03 0 0.305" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/1/col1" size="0.03 0.8058 0.535" pos="-0.982 0 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="3.1862 9.8429 0" quat="0 0 0 -1">
       <body name="clutter/side_table/3/root">
-        <geom name="clutter/side_table/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.576 0.386 0.226 1" mesh="clutter/side_table/3/visual0"/>
-        <geom name="clutter/side_table/3/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.789 0.795 0.825 1" mesh="clutter/side_table/3/visual1"/>
+        <geom name="clutter/side_table/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.722 0.565 0.396 1" mesh="clutter/side_table/3/visual0"/>
+        <geom name="clutter/side_table/3/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.787 0.796 0.809 1" mesh="clutter/side_table/3/visual1"/>
         <geom name="clutter/side_table/3/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/3/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/3/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -554,59 +661,10 @@
         <geom name="clutter/side_table/3/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="0.3669 9.9907 0">
-      <body name="clutter/wardrobe/1/root">
-        <geom name="clutter/wardrobe/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.813 0.703 0.543 1" mesh="clutter/wardrobe/1/visual0"/>
-        <geom name="clutter/wardrobe/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.882 0.862 0.803 1" mesh="clutter/wardrobe/1/visual1"/>
-        <geom name="clutter/wardrobe/1/visual2" pos="-7.77156e-16 -4.16334e-17 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.085 0.084 0.093 1" mesh="clutter/wardrobe/1/visual2"/>
-        <geom name="clutter/wardrobe/1/col0" size="0.2894 0.8257 1.0787" pos="-0.0075 0 1.0787" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="2.1987 10.6538 0" quat="0.707107 0 0 -0.707107">
-      <body name="clutter/dresser/0/root">
-        <geom name="clutter/dresser/0/visual0" pos="-2.77556e-17 -1.15805e-23 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.561 0.379 0.225 1" mesh="clutter/dresser/0/visual0"/>
-        <geom name="clutter/dresser/0/visual1" pos="-5.82867e-16 0 -1.27676e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.855 0.867 0.877 1" mesh="clutter/dresser/0/visual1"/>
-        <geom name="clutter/dresser/0/col0" size="0.2137 0.5157 0.4409" pos="-0.0125 0 0.4409" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="3.1962 6.8538 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/potted_plant/2/root">
-        <geom name="obj/potted_plant/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.798 0.776 0.721 1" mesh="obj/potted_plant/2/visual0"/>
-        <geom name="obj/potted_plant/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.197 0.398 0.279 1" mesh="obj/potted_plant/2/visual1"/>
-        <geom name="obj/potted_plant/2/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/2/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="4.3848 10.5368 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/toilet/1/root">
-        <geom name="obj/toilet/1/visual0" pos="2.77556e-16 1.13659e-17 -1.16573e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.941 0.933 0.888 1" mesh="obj/toilet/1/visual0"/>
-        <geom name="obj/toilet/1/visual1" pos="-4.23273e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.925 0.908 0.886 1" mesh="obj/toilet/1/visual1"/>
-        <geom name="obj/toilet/1/col0" size="0.2483 0.1839 0.22" pos="0.09 0 0.22" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/toilet/1/col1" size="0.0975 0.205 0.2041" pos="-0.2458 0 0.5841" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="4.77 8.9735 0" quat="0 0 0 1">
-      <body name="obj/sink/2/root">
-        <geom name="obj/sink/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.646 0.672 0.691 1" mesh="obj/sink/2/visual0"/>
-        <geom name="obj/sink/2/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.2 0.202 0.215 1" mesh="obj/sink/2/visual1"/>
-        <geom name="obj/sink/2/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.082 0.083 0.093 1" mesh="obj/sink/2/visual2"/>
-        <geom name="obj/sink/2/col0" size="0.31 0.3981 0.4569" pos="0 0 0.4569" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/sink/2/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="6.55 9.868 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/bed/2/root">
-        <geom name="obj/bed/2/visual0" pos="2.83107e-15 0 -2.44249e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.718 0.571 0.4 1" mesh="obj/bed/2/visual0"/>
-        <geom name="obj/bed/2/visual1" pos="2.70617e-16 0 -3.44169e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.9 0.88 0.851 1" mesh="obj/bed/2/visual1"/>
-        <geom name="obj/bed/2/visual2" pos="-1.05471e-15 0 -3.9968e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.44 0.468 0.497 1" mesh="obj/bed/2/visual2"/>
-        <geom name="obj/bed/2/col0" size="0.982 0.8058 0.305" pos="0.03 0 0.305" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/bed/2/col1" size="0.03 0.8058 0.535" pos="-0.982 0 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="5.4821 10.6862 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="3.1862 7.7071 0" quat="0 0 0 -1">
       <body name="clutter/side_table/4/root">
-        <geom name="clutter/side_table/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.465 0.293 0.179 1" mesh="clutter/side_table/4/visual0"/>
-        <geom name="clutter/side_table/4/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.682 0.7 0.721 1" mesh="clutter/side_table/4/visual1"/>
+        <geom name="clutter/side_table/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.806 0.7 0.555 1" mesh="clutter/side_table/4/visual0"/>
+        <geom name="clutter/side_table/4/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.744 0.767 0.771 1" mesh="clutter/side_table/4/visual1"/>
         <geom name="clutter/side_table/4/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/4/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/4/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -614,10 +672,79 @@
         <geom name="clutter/side_table/4/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
+    <frame pos="0.3687 9.1979 0">
+      <body name="clutter/wardrobe/1/root">
+        <geom name="clutter/wardrobe/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.739 0.58 0.4 1" mesh="clutter/wardrobe/1/visual0"/>
+        <geom name="clutter/wardrobe/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.73 0.567 0.315 1" mesh="clutter/wardrobe/1/visual1"/>
+        <geom name="clutter/wardrobe/1/col0" size="0.2912 0.5148 1.0424" pos="-0.0075 0 1.0424" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="1.5011 10.5714 0" quat="0.707107 0 0 -0.707107">
+      <body name="clutter/desk/1/root">
+        <geom name="clutter/desk/1/visual0" pos="1.249e-16 5.0307e-17 -1.66533e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.325 0.216 0.14 1" mesh="clutter/desk/1/visual0"/>
+        <geom name="clutter/desk/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.556 0.626 0.523 1" mesh="clutter/desk/1/visual1"/>
+        <geom name="clutter/desk/1/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.848 0.866 0.882 1" mesh="clutter/desk/1/visual2"/>
+        <geom name="clutter/desk/1/col0" size="0.3086 0.6539 0.015" pos="0 0 0.7495" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/desk/1/col1" size="0.2986 0.21 0.3673" pos="-0.01 0.4439 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/desk/1/col2" size="0.2836 0.015 0.3673" pos="-0.005 -0.6389 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/desk/1/col3" size="0.01 0.6539 0.1923" pos="-0.2786 0 0.5423" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="3.1962 6.8538 0" quat="0.707107 0 0 0.707107">
+      <body name="obj/potted_plant/2/root">
+        <geom name="obj/potted_plant/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.286 0.435 0.368 1" mesh="obj/potted_plant/2/visual0"/>
+        <geom name="obj/potted_plant/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.196 0.39 0.273 1" mesh="obj/potted_plant/2/visual1"/>
+        <geom name="obj/potted_plant/2/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/2/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.2976 7.8038 0">
+      <body name="obj/potted_plant/3/root">
+        <geom name="obj/potted_plant/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.175 0.178 0.196 1" mesh="obj/potted_plant/3/visual0"/>
+        <geom name="obj/potted_plant/3/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.188 0.375 0.267 1" mesh="obj/potted_plant/3/visual1"/>
+        <geom name="obj/potted_plant/3/col0" size="0.1862 0.1853" pos="0.0118 0.0032 0.1853" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/3/col1" size="0.1942 0.2975" pos="0.0118 0.0032 0.6681" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="4.8812 10.5761 0" quat="0.707107 0 0 -0.707107">
+      <body name="obj/toilet/1/root">
+        <geom name="obj/toilet/1/visual0" pos="-5.06539e-16 1.11072e-26 -3.10862e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.97 0.961 0.973 1" mesh="obj/toilet/1/visual0"/>
+        <geom name="obj/toilet/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.612 0.645 0.649 1" mesh="obj/toilet/1/visual1"/>
+        <geom name="obj/toilet/1/visual2" pos="3.88578e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.29 0.292 0.31 1" mesh="obj/toilet/1/visual2"/>
+        <geom name="obj/toilet/1/col0" size="0.075 0.2 0.4213" pos="-0.2288 0 0.4213" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/toilet/1/col1" size="0.2288 0.17 0.095" pos="0.075 0 0.335" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="4.77 8.1395 0" quat="0 0 0 1">
+      <body name="obj/sink/2/root">
+        <geom name="obj/sink/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.865 0.885 0.861 1" mesh="obj/sink/2/visual0"/>
+        <geom name="obj/sink/2/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.199 0.202 0.21 1" mesh="obj/sink/2/visual1"/>
+        <geom name="obj/sink/2/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.295 0.297 0.32 1" mesh="obj/sink/2/visual2"/>
+        <geom name="obj/sink/2/col0" size="0.31 0.3981 0.4569" pos="0 0 0.4569" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/sink/2/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="4.7785 9.3632 0" quat="0 0 0 1">
+      <body name="clutter/washing_machine/1/root">
+        <geom name="clutter/washing_machine/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.703 0.708 0.741 1" mesh="clutter/washing_machine/1/visual0"/>
+        <geom name="clutter/washing_machine/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.536 0.545 0.572 1" mesh="clutter/washing_machine/1/visual1"/>
+        <geom name="clutter/washing_machine/1/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.698 0.786 0.832 1" mesh="clutter/washing_machine/1/visual2"/>
+        <geom name="clutter/washing_machine/1/col0" size="0.2765 0.3047 0.4194" pos="-0.025 0 0.4194" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="6.55 9.868 0" quat="0.707107 0 0 -0.707107">
+      <body name="obj/bed/2/root">
+        <geom name="obj/bed/2/visual0" pos="2.83107e-15 0 -2.44249e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.776 0.613 0.424 1" mesh="obj/bed/2/visual0"/>
+        <geom name="obj/bed/2/visual1" pos="2.70617e-16 0 -3.44169e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.886 0.879 0.839 1" mesh="obj/bed/2/visual1"/>
+        <geom name="obj/bed/2/visual2" pos="-1.05471e-15 0 -3.9968e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.285 0.404 0.303 1" mesh="obj/bed/2/visual2"/>
+        <geom name="obj/bed/2/col0" size="0.982 0.8058 0.305" pos="0.03 0 0.305" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/2/col1" size="0.03 0.8058 0.535" pos="-0.982 0 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
     <frame pos="7.6179 10.6862 0" quat="0.707107 0 0 -0.707107">
       <body name="clutter/side_table/5/root">
-        <geom name="clutter/side_table/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.323 0.211 0.134 1" mesh="clutter/side_table/5/visual0"/>
-        <geom name="clutter/side_table/5/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.684 0.542 0.295 1" mesh="clutter/side_table/5/visual1"/>
+        <geom name="clutter/side_table/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.66 0.481 0.312 1" mesh="clutter/side_table/5/visual0"/>
+        <geom name="clutter/side_table/5/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.691 0.548 0.299 1" mesh="clutter/side_table/5/visual1"/>
         <geom name="clutter/side_table/5/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/5/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/5/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -625,203 +752,287 @@
         <geom name="clutter/side_table/5/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7.5831 7.5335 0" quat="0 0 0 1">
-      <body name="clutter/wardrobe/2/root">
-        <geom name="clutter/wardrobe/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.522 0.351 0.207 1" mesh="clutter/wardrobe/2/visual0"/>
-        <geom name="clutter/wardrobe/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.205 0.278 0.406 1" mesh="clutter/wardrobe/2/visual1"/>
-        <geom name="clutter/wardrobe/2/visual2" pos="-7.77156e-16 -4.16334e-17 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.288 0.287 0.302 1" mesh="clutter/wardrobe/2/visual2"/>
-        <geom name="clutter/wardrobe/2/col0" size="0.2894 0.8257 1.0787" pos="-0.0075 0 1.0787" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="9.6997 8.775 0" quat="0 0 0 1">
-      <body name="obj/bed/3/root">
-        <geom name="obj/bed/3/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.453 0.28 0.168 1" mesh="obj/bed/3/visual0"/>
-        <geom name="obj/bed/3/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.891 0.896 0.873 1" mesh="obj/bed/3/visual1"/>
-        <geom name="obj/bed/3/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.263 0.35 0.506 1" mesh="obj/bed/3/visual2"/>
-        <geom name="obj/bed/3/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/bed/3/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.4862 9.5231 0" quat="0 0 0 -1">
-      <body name="clutter/side_table/6/root">
-        <geom name="clutter/side_table/6/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.801 0.623 0.444 1" mesh="clutter/side_table/6/visual0"/>
-        <geom name="clutter/side_table/6/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.757 0.762 0.789 1" mesh="clutter/side_table/6/visual1"/>
-        <geom name="clutter/side_table/6/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/6/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/6/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/6/col3" size="0.1713 0.2121 0.05" pos="-0.0225 0 0.05" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/6/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.4862 8.0269 0" quat="0 0 0 -1">
-      <body name="clutter/side_table/7/root">
-        <geom name="clutter/side_table/7/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.655 0.476 0.307 1" mesh="clutter/side_table/7/visual0"/>
-        <geom name="clutter/side_table/7/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.083 0.083 0.093 1" mesh="clutter/side_table/7/visual1"/>
-        <geom name="clutter/side_table/7/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/7/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/7/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/7/col3" size="0.1713 0.2121 0.05" pos="-0.0225 0 0.05" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/7/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="9.6997 8.775 0" quat="0 0 0 1">
+    <frame pos="6.55 9.868 0" quat="0.707107 0 0 -0.707107">
       <body name="clutter/rug/1/root">
-        <geom name="clutter/rug/1/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.371 0.365 0.385 1" mesh="clutter/rug/1/visual0"/>
-        <geom name="clutter/rug/1/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.253 0.34 0.491 1" mesh="clutter/rug/1/visual1"/>
+        <geom name="clutter/rug/1/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.445 0.474 0.507 1" mesh="clutter/rug/1/visual0"/>
+        <geom name="clutter/rug/1/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.706 0.643 0.548 1" mesh="clutter/rug/1/visual1"/>
       </body>
     </frame>
-    <frame pos="9.9896 10.5813 0" quat="0.707107 0 0 -0.707107">
-      <body name="clutter/wardrobe/3/root">
-        <geom name="clutter/wardrobe/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.469 0.292 0.179 1" mesh="clutter/wardrobe/3/visual0"/>
-        <geom name="clutter/wardrobe/3/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.726 0.568 0.309 1" mesh="clutter/wardrobe/3/visual1"/>
-        <geom name="clutter/wardrobe/3/col0" size="0.2912 0.5148 1.0424" pos="-0.0075 0 1.0424" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="7.5813 7.4631 0" quat="0 0 0 1">
+      <body name="clutter/wardrobe/2/root">
+        <geom name="clutter/wardrobe/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.335 0.23 0.144 1" mesh="clutter/wardrobe/2/visual0"/>
+        <geom name="clutter/wardrobe/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.678 0.538 0.293 1" mesh="clutter/wardrobe/2/visual1"/>
+        <geom name="clutter/wardrobe/2/col0" size="0.2912 0.5148 1.0424" pos="-0.0075 0 1.0424" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.6175 10.705 0" quat="0.707107 0 0 -0.707107">
-      <body name="clutter/floor_lamp/0/root">
-        <geom name="clutter/floor_lamp/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.725 0.569 0.311 1" mesh="clutter/floor_lamp/0/visual0"/>
-        <geom name="clutter/floor_lamp/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.913 0.899 0.899 1" mesh="clutter/floor_lamp/0/visual1"/>
-        <geom name="clutter/floor_lamp/0/col0" size="0.14 0.015" pos="0 0 0.015" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/floor_lamp/0/col1" size="0.015 0.6224" pos="0 0 0.6524" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="9.35 9.868 0" quat="0.707107 0 0 -0.707107">
+      <body name="obj/bed/3/root">
+        <geom name="obj/bed/3/visual0" pos="2.83107e-15 0 -2.44249e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.856 0.715 0.564 1" mesh="obj/bed/3/visual0"/>
+        <geom name="obj/bed/3/visual1" pos="2.70617e-16 0 -3.44169e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.905 0.908 0.869 1" mesh="obj/bed/3/visual1"/>
+        <geom name="obj/bed/3/visual2" pos="-1.05471e-15 0 -3.9968e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.583 0.49 0.24 1" mesh="obj/bed/3/visual2"/>
+        <geom name="obj/bed/3/col0" size="0.982 0.8058 0.305" pos="0.03 0 0.305" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/3/col1" size="0.03 0.8058 0.535" pos="-0.982 0 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.575 6.8976 0" quat="0.707107 0 0 0.707107">
-      <body name="obj/potted_plant/3/root">
-        <geom name="obj/potted_plant/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.187 0.187 0.207 1" mesh="obj/potted_plant/3/visual0"/>
-        <geom name="obj/potted_plant/3/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.221 0.451 0.178 1" mesh="obj/potted_plant/3/visual1"/>
-        <geom name="obj/potted_plant/3/col0" size="0.1862 0.1853" pos="0.0118 0.0032 0.1853" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/3/col1" size="0.1942 0.2975" pos="0.0118 0.0032 0.6681" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="9.35 9.868 0" quat="0.707107 0 0 -0.707107">
+      <body name="clutter/rug/2/root">
+        <geom name="clutter/rug/2/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.573 0.253 0.21 1" mesh="clutter/rug/2/visual0"/>
+        <geom name="clutter/rug/2/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.424 0.445 0.474 1" mesh="clutter/rug/2/visual1"/>
       </body>
     </frame>
-    <frame pos="11.5524 10.5368 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="12.142 10.5368 0" quat="0.707107 0 0 -0.707107">
       <body name="obj/toilet/2/root">
-        <geom name="obj/toilet/2/visual0" pos="2.77556e-16 1.13659e-17 -1.16573e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.93 0.935 0.879 1" mesh="obj/toilet/2/visual0"/>
-        <geom name="obj/toilet/2/visual1" pos="-4.23273e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.923 0.93 0.879 1" mesh="obj/toilet/2/visual1"/>
+        <geom name="obj/toilet/2/visual0" pos="2.77556e-16 1.13659e-17 -1.16573e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.931 0.923 0.866 1" mesh="obj/toilet/2/visual0"/>
+        <geom name="obj/toilet/2/visual1" pos="-4.23273e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.904 0.904 0.849 1" mesh="obj/toilet/2/visual1"/>
         <geom name="obj/toilet/2/col0" size="0.2483 0.1839 0.22" pos="0.09 0 0.22" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/toilet/2/col1" size="0.0975 0.205 0.2041" pos="-0.2458 0 0.5841" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="12.07 7.8938 0" quat="0 0 0 1">
+    <frame pos="11.13 8.4556 0">
       <body name="obj/sink/3/root">
-        <geom name="obj/sink/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.827 0.754 0.644 1" mesh="obj/sink/3/visual0"/>
-        <geom name="obj/sink/3/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.872 0.859 0.813 1" mesh="obj/sink/3/visual1"/>
-        <geom name="obj/sink/3/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.313 0.311 0.336 1" mesh="obj/sink/3/visual2"/>
+        <geom name="obj/sink/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.974 0.964 0.901 1" mesh="obj/sink/3/visual0"/>
+        <geom name="obj/sink/3/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.708 0.653 0.606 1" mesh="obj/sink/3/visual1"/>
+        <geom name="obj/sink/3/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.791 0.795 0.819 1" mesh="obj/sink/3/visual2"/>
         <geom name="obj/sink/3/col0" size="0.31 0.3981 0.4569" pos="0 0 0.4569" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/sink/3/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="12.0785 9.2758 0" quat="0 0 0 1">
-      <body name="clutter/washing_machine/1/root">
-        <geom name="clutter/washing_machine/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.759 0.756 0.788 1" mesh="clutter/washing_machine/1/visual0"/>
-        <geom name="clutter/washing_machine/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.56 0.584 0.604 1" mesh="clutter/washing_machine/1/visual1"/>
-        <geom name="clutter/washing_machine/1/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.787 0.855 0.832 1" mesh="clutter/washing_machine/1/visual2"/>
-        <geom name="clutter/washing_machine/1/col0" size="0.2765 0.3047 0.4194" pos="-0.025 0 0.4194" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="11.1215 9.7647 0">
+      <body name="clutter/washing_machine/2/root">
+        <geom name="clutter/washing_machine/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.121 0.118 0.129 1" mesh="clutter/washing_machine/2/visual0"/>
+        <geom name="clutter/washing_machine/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.059 0.059 0.068 1" mesh="clutter/washing_machine/2/visual1"/>
+        <geom name="clutter/washing_machine/2/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.756 0.834 0.805 1" mesh="clutter/washing_machine/2/visual2"/>
+        <geom name="clutter/washing_machine/2/col0" size="0.2765 0.3047 0.4194" pos="-0.025 0 0.4194" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="14.4724 6.2612 0">
+    <frame pos="14.5762 5.9696 0" quat="0 0 0 1">
+      <body name="clutter/shelf/0/root">
+        <geom name="clutter/shelf/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.197 0.265 0.395 1" mesh="clutter/shelf/0/visual0"/>
+        <geom name="clutter/shelf/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.842 0.73 0.569 1" mesh="clutter/shelf/0/visual1"/>
+        <geom name="clutter/shelf/0/col0" size="0.1538 0.0125 0.6658" pos="0 -0.4751 0.6658" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/shelf/0/col1" size="0.1538 0.0125 0.6658" pos="0 0.4751 0.6658" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/shelf/0/col2" size="0.1538 0.4876 0.05" pos="0 0 0.05" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/shelf/0/col3" size="0.1538 0.4626 0.0125" pos="0 0 0.4897" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/shelf/0/col4" size="0.1538 0.4626 0.0125" pos="0 0 0.8918" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/shelf/0/col5" size="0.1538 0.4626 0.0125" pos="0 0 1.319" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="11.1924 5.6476 0" quat="0.707107 0 0 0.707107">
       <body name="obj/potted_plant/4/root">
-        <geom name="obj/potted_plant/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.21 0.364 0.622 1" mesh="obj/potted_plant/4/visual0"/>
-        <geom name="obj/potted_plant/4/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.166 0.349 0.152 1" mesh="obj/potted_plant/4/visual1"/>
+        <geom name="obj/potted_plant/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.623 0.26 0.208 1" mesh="obj/potted_plant/4/visual0"/>
+        <geom name="obj/potted_plant/4/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.179 0.383 0.17 1" mesh="obj/potted_plant/4/visual1"/>
         <geom name="obj/potted_plant/4/col0" size="0.1862 0.1853" pos="0.0118 0.0032 0.1853" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/potted_plant/4/col1" size="0.1942 0.2975" pos="0.0118 0.0032 0.6681" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="5.1885 1.3191 0.8879" quat="0.902438 0 0 0.430819">
+    <frame pos="0.2921 5.2932 0.5333" quat="0.0108461 0 0 0.999941">
       <body name="obj/book/0/root">
-        <geom name="obj/book/0/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.573 0.345 0.188 1" mesh="obj/book/0/visual0"/>
-        <geom name="obj/book/0/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.955 0.891 0.792 1" mesh="obj/book/0/visual1"/>
-        <geom name="obj/book/0/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/book/0/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.576 0.345 0.193 1" mesh="obj/book/0/visual0"/>
+        <geom name="obj/book/0/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.143 0.331 0.192 1" mesh="obj/book/0/visual1"/>
+        <geom name="obj/book/0/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.924 0.876 0.804 1" mesh="obj/book/0/visual2"/>
+        <geom name="obj/book/0/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="5.0241 0.9871 0.8879" quat="0.679475 0 0 0.733699">
-      <body name="obj/vase/0/root">
-        <geom name="obj/vase/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.291 0.441 0.369 1" mesh="obj/vase/0/visual0"/>
-        <geom name="obj/vase/0/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.278 0.476 0.209 1" mesh="obj/vase/0/visual1"/>
-        <geom name="obj/vase/0/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="5.2329 3.7189 0.8879" quat="0.637267 0 0 0.770643">
-      <body name="obj/bottle/0/root">
-        <geom name="obj/bottle/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.386 0.216 0.076 1" mesh="obj/bottle/0/visual0"/>
-        <geom name="obj/bottle/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.946 0.913 0.83 1" mesh="obj/bottle/0/visual1"/>
-        <geom name="obj/bottle/0/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.082 0.093 1" mesh="obj/bottle/0/visual2"/>
-        <geom name="obj/bottle/0/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="5.0631 4.9069 0.8388" quat="0.0286424 0 0 0.99959">
-      <body name="obj/bottle/1/root">
-        <geom name="obj/bottle/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.157 0.424 0.211 1" mesh="obj/bottle/1/visual0"/>
-        <geom name="obj/bottle/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.997 0.994 0.969 1" mesh="obj/bottle/1/visual1"/>
-        <geom name="obj/bottle/1/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.296 0.291 0.314 1" mesh="obj/bottle/1/visual2"/>
-        <geom name="obj/bottle/1/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="5.3517 4.8403 0.8388" quat="0.646163 0 0 -0.763199">
+    <frame pos="5.0317 1.6864 0.8879" quat="0.954132 0 0 -0.299387">
       <body name="obj/cup/0/root">
-        <geom name="obj/cup/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.312 0.471 0.39 1" mesh="obj/cup/0/visual0"/>
-        <geom name="obj/cup/0/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.243 0.139 0.068 1" mesh="obj/cup/0/visual1"/>
+        <geom name="obj/cup/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.699 0.38 0.246 1" mesh="obj/cup/0/visual0"/>
+        <geom name="obj/cup/0/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.181 0.1 0.05 1" mesh="obj/cup/0/visual1"/>
         <geom name="obj/cup/0/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="5.3864 4.9911 0.8388" quat="0.431718 0 0 0.902009">
+    <frame pos="5.1586 1.2416 0.8879" quat="0.199842 0 0 0.979828">
+      <body name="obj/book/1/root">
+        <geom name="obj/book/1/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.395 0.121 0.098 1" mesh="obj/book/1/visual0"/>
+        <geom name="obj/book/1/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.305 0.17 0.102 1" mesh="obj/book/1/visual1"/>
+        <geom name="obj/book/1/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.96 0.917 0.821 1" mesh="obj/book/1/visual2"/>
+        <geom name="obj/book/1/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="5.1008 3.7123 0.8879" quat="0.00379632 0 0 0.999993">
+      <body name="obj/bottle/0/root">
+        <geom name="obj/bottle/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.152 0.404 0.202 1" mesh="obj/bottle/0/visual0"/>
+        <geom name="obj/bottle/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.908 0.9 0.888 1" mesh="obj/bottle/0/visual1"/>
+        <geom name="obj/bottle/0/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.309 0.303 0.321 1" mesh="obj/bottle/0/visual2"/>
+        <geom name="obj/bottle/0/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="5.3617 4.3258 0.8879" quat="0.983978 0 0 -0.178292">
+      <body name="obj/bottle/1/root">
+        <geom name="obj/bottle/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.388 0.209 0.078 1" mesh="obj/bottle/1/visual0"/>
+        <geom name="obj/bottle/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.905 0.875 0.785 1" mesh="obj/bottle/1/visual1"/>
+        <geom name="obj/bottle/1/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.082 0.083 0.094 1" mesh="obj/bottle/1/visual2"/>
+        <geom name="obj/bottle/1/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="5.2481 4.8726 0.8388" quat="0.528851 0 0 0.848715">
       <body name="obj/bottle/2/root">
-        <geom name="obj/bottle/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.398 0.215 0.079 1" mesh="obj/bottle/2/visual0"/>
-        <geom name="obj/bottle/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.977 0.964 0.945 1" mesh="obj/bottle/2/visual1"/>
-        <geom name="obj/bottle/2/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.081 0.08 0.092 1" mesh="obj/bottle/2/visual2"/>
+        <geom name="obj/bottle/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.159 0.265 0.477 1" mesh="obj/bottle/2/visual0"/>
+        <geom name="obj/bottle/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.901 0.868 0.775 1" mesh="obj/bottle/2/visual1"/>
+        <geom name="obj/bottle/2/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.696 0.545 0.301 1" mesh="obj/bottle/2/visual2"/>
         <geom name="obj/bottle/2/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="3.2208 7.9923 0.5462" quat="0.99023 0 0 -0.139444">
+    <frame pos="7.073 2.1769 0.7595" quat="0.909652 0 0 0.41537">
+      <body name="obj/book/2/root">
+        <geom name="obj/book/2/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.581 0.342 0.189 1" mesh="obj/book/2/visual0"/>
+        <geom name="obj/book/2/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.857 0.804 0.714 1" mesh="obj/book/2/visual1"/>
+        <geom name="obj/book/2/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="8.1427 4.4134 1.4181" quat="-3.67321e-06 0 0 -1">
+      <body name="obj/bottle/3/root">
+        <geom name="obj/bottle/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.153 0.255 0.47 1" mesh="obj/bottle/3/visual0"/>
+        <geom name="obj/bottle/3/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.949 0.955 0.92 1" mesh="obj/bottle/3/visual1"/>
+        <geom name="obj/bottle/3/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.853 0.868 0.896 1" mesh="obj/bottle/3/visual2"/>
+        <geom name="obj/bottle/3/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="8.1572 4.2512 1.4181" quat="-3.67321e-06 0 0 -1">
       <body name="obj/potted_plant/5/root">
-        <geom name="obj/potted_plant/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.848 0.82 0.748 1" mesh="obj/potted_plant/5/visual0"/>
-        <geom name="obj/potted_plant/5/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.197 0.392 0.269 1" mesh="obj/potted_plant/5/visual1"/>
+        <geom name="obj/potted_plant/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.709 0.385 0.243 1" mesh="obj/potted_plant/5/visual0"/>
+        <geom name="obj/potted_plant/5/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.306 0.502 0.222 1" mesh="obj/potted_plant/5/visual1"/>
         <geom name="obj/potted_plant/5/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/potted_plant/5/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.4032 10.6651 0.8817" quat="0.512416 0 0 -0.858737">
+    <frame pos="8.193 4.1506 1.8874" quat="0.149435 0 0 -0.988772">
+      <body name="obj/bottle/4/root">
+        <geom name="obj/bottle/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.735 0.784 0.816 1" mesh="obj/bottle/4/visual0"/>
+        <geom name="obj/bottle/4/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.87 0.845 0.737 1" mesh="obj/bottle/4/visual1"/>
+        <geom name="obj/bottle/4/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.666 0.526 0.291 1" mesh="obj/bottle/4/visual2"/>
+        <geom name="obj/bottle/4/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="8.1487 4.3793 0.07">
+      <body name="obj/book/3/root">
+        <geom name="obj/book/3/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.605 0.103 0.102 1" mesh="obj/book/3/visual0"/>
+        <geom name="obj/book/3/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.582 0.347 0.191 1" mesh="obj/book/3/visual1"/>
+        <geom name="obj/book/3/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.943 0.894 0.821 1" mesh="obj/book/3/visual2"/>
+        <geom name="obj/book/3/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="8.1818 4.5847 0.5194" quat="-3.67321e-06 0 0 -1">
+      <body name="obj/potted_plant/6/root">
+        <geom name="obj/potted_plant/6/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.613 0.259 0.205 1" mesh="obj/potted_plant/6/visual0"/>
+        <geom name="obj/potted_plant/6/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.208 0.412 0.288 1" mesh="obj/potted_plant/6/visual1"/>
+        <geom name="obj/potted_plant/6/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/6/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="8.1765 4.4682 1.8874" quat="0.704236 0 0 -0.709966">
+      <body name="obj/clock/0/root">
+        <geom name="obj/clock/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.774 0.662 0.512 1" mesh="obj/clock/0/visual0"/>
+        <geom name="obj/clock/0/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.941 0.896 0.775 1" mesh="obj/clock/0/visual1"/>
+        <geom name="obj/clock/0/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.825 0.841 0.859 1" mesh="obj/clock/0/visual2"/>
+        <geom name="obj/clock/0/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="12.2457 3.4236 0.5462" quat="0.232596 0 0 -0.972573">
+      <body name="obj/potted_plant/7/root">
+        <geom name="obj/potted_plant/7/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.836 0.811 0.742 1" mesh="obj/potted_plant/7/visual0"/>
+        <geom name="obj/potted_plant/7/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.23 0.467 0.187 1" mesh="obj/potted_plant/7/visual1"/>
+        <geom name="obj/potted_plant/7/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/7/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="14.481 0.7825 0.8817" quat="0.03354 0 0 0.999437">
       <body name="clutter/table_lamp/0/root">
-        <geom name="clutter/table_lamp/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.306 0.467 0.392 1" mesh="clutter/table_lamp/0/visual0"/>
-        <geom name="clutter/table_lamp/0/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.849 0.847 0.881 1" mesh="clutter/table_lamp/0/visual1"/>
-        <geom name="clutter/table_lamp/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.077 0.077 0.087 1" mesh="clutter/table_lamp/0/visual2"/>
+        <geom name="clutter/table_lamp/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.805 0.785 0.713 1" mesh="clutter/table_lamp/0/visual0"/>
+        <geom name="clutter/table_lamp/0/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="1 0.98 0.965 1" mesh="clutter/table_lamp/0/visual1"/>
+        <geom name="clutter/table_lamp/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.711 0.723 0.739 1" mesh="clutter/table_lamp/0/visual2"/>
         <geom name="clutter/table_lamp/0/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/table_lamp/0/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="5.4848 10.7417 0.5462" quat="0.455467 0 0 -0.890253">
+    <frame pos="14.5203 1.2422 0.8817" quat="0.463593 0 0 -0.886048">
+      <body name="obj/book/4/root">
+        <geom name="obj/book/4/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.716 0.579 0.413 1" mesh="obj/book/4/visual0"/>
+        <geom name="obj/book/4/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.879 0.84 0.748 1" mesh="obj/book/4/visual1"/>
+        <geom name="obj/book/4/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="12.3885 0.3105 0.7645" quat="0.363662 0 0 0.931531">
+      <body name="clutter/table_lamp/1/root">
+        <geom name="clutter/table_lamp/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.612 0.249 0.199 1" mesh="clutter/table_lamp/1/visual0"/>
+        <geom name="clutter/table_lamp/1/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.808 0.823 0.873 1" mesh="clutter/table_lamp/1/visual1"/>
+        <geom name="clutter/table_lamp/1/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.075 0.074 0.084 1" mesh="clutter/table_lamp/1/visual2"/>
+        <geom name="clutter/table_lamp/1/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/table_lamp/1/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="13.0601 0.1862 0.7645" quat="0.508504 0 0 -0.86106">
       <body name="obj/cup/1/root">
-        <geom name="obj/cup/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.199 0.349 0.6 1" mesh="obj/cup/1/visual0"/>
-        <geom name="obj/cup/1/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.242 0.135 0.067 1" mesh="obj/cup/1/visual1"/>
+        <geom name="obj/cup/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.688 0.365 0.235 1" mesh="obj/cup/1/visual0"/>
+        <geom name="obj/cup/1/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.345 0.197 0.099 1" mesh="obj/cup/1/visual1"/>
         <geom name="obj/cup/1/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7.6233 10.7355 0.5462" quat="0.999422 0 0 0.0339934">
+    <frame pos="12.8603 0.4242 0.7645" quat="0.366595 0 0 -0.930381">
+      <body name="obj/vase/0/root">
+        <geom name="obj/vase/0/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.206 0.368 0.631 1" mesh="obj/vase/0/visual0"/>
+        <geom name="obj/vase/0/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="13.1365 0.5279 0.7645" quat="0.852001 0 0 0.523539">
+      <body name="obj/book/5/root">
+        <geom name="obj/book/5/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.53 0.323 0.173 1" mesh="obj/book/5/visual0"/>
+        <geom name="obj/book/5/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.932 0.926 0.909 1" mesh="obj/book/5/visual1"/>
+        <geom name="obj/book/5/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="3.1387 7.7326 0.5462" quat="0.10719 0 0 -0.994239">
       <body name="obj/vase/1/root">
-        <geom name="obj/vase/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.201 0.349 0.605 1" mesh="obj/vase/1/visual0"/>
-        <geom name="obj/vase/1/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.203 0.398 0.279 1" mesh="obj/vase/1/visual1"/>
+        <geom name="obj/vase/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.923 0.907 0.904 1" mesh="obj/vase/1/visual0"/>
+        <geom name="obj/vase/1/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.3 0.496 0.218 1" mesh="obj/vase/1/visual1"/>
         <geom name="obj/vase/1/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7.6596 10.6361 0.1" quat="0.707105 0 0 0.707108">
-      <body name="obj/clock/0/root">
-        <geom name="obj/clock/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.461 0.29 0.175 1" mesh="obj/clock/0/visual0"/>
-        <geom name="obj/clock/0/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.941 0.904 0.811 1" mesh="obj/clock/0/visual1"/>
-        <geom name="obj/clock/0/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.659 0.517 0.289 1" mesh="obj/clock/0/visual2"/>
-        <geom name="obj/clock/0/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="3.2899 7.7052 0.5462" quat="0.997237 0 0 -0.0742815">
+      <body name="obj/bottle/5/root">
+        <geom name="obj/bottle/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.142 0.384 0.19 1" mesh="obj/bottle/5/visual0"/>
+        <geom name="obj/bottle/5/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.936 0.909 0.875 1" mesh="obj/bottle/5/visual1"/>
+        <geom name="obj/bottle/5/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.776 0.8 0.811 1" mesh="obj/bottle/5/visual2"/>
+        <geom name="obj/bottle/5/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="10.4946 8.0592 0.5462" quat="0.274574 0 0 -0.961566">
-      <body name="obj/vase/2/root">
-        <geom name="obj/vase/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.698 0.386 0.243 1" mesh="obj/vase/2/visual0"/>
-        <geom name="obj/vase/2/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.297 0.496 0.216 1" mesh="obj/vase/2/visual1"/>
-        <geom name="obj/vase/2/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="1.7573 10.693 0.7645" quat="0.77293 0 0 0.634491">
+      <body name="clutter/table_lamp/2/root">
+        <geom name="clutter/table_lamp/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.886 0.89 0.859 1" mesh="clutter/table_lamp/2/visual0"/>
+        <geom name="clutter/table_lamp/2/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.801 0.817 0.838 1" mesh="clutter/table_lamp/2/visual1"/>
+        <geom name="clutter/table_lamp/2/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.691 0.541 0.289 1" mesh="clutter/table_lamp/2/visual2"/>
+        <geom name="clutter/table_lamp/2/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/table_lamp/2/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="10.5267 8.0105 0.1">
+    <frame pos="1.1527 10.6937 0.7645" quat="0.0169455 0 0 -0.999856">
+      <body name="obj/clock/1/root">
+        <geom name="obj/clock/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.443 0.274 0.163 1" mesh="obj/clock/1/visual0"/>
+        <geom name="obj/clock/1/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="1 1 0.965 1" mesh="obj/clock/1/visual1"/>
+        <geom name="obj/clock/1/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.696 0.71 0.734 1" mesh="obj/clock/1/visual2"/>
+        <geom name="obj/clock/1/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="4.8902 9.433 0.8388" quat="0.992414 0 0 0.122938">
       <body name="obj/cup/2/root">
-        <geom name="obj/cup/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.32 0.472 0.405 1" mesh="obj/cup/2/visual0"/>
-        <geom name="obj/cup/2/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.33 0.187 0.095 1" mesh="obj/cup/2/visual1"/>
+        <geom name="obj/cup/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.208 0.364 0.633 1" mesh="obj/cup/2/visual0"/>
+        <geom name="obj/cup/2/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.336 0.198 0.097 1" mesh="obj/cup/2/visual1"/>
         <geom name="obj/cup/2/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="14.577 5.917 1.3315" quat="0.316034 0 0 0.948748">
+      <body name="obj/book/6/root">
+        <geom name="obj/book/6/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.159 0.367 0.213 1" mesh="obj/book/6/visual0"/>
+        <geom name="obj/book/6/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.417 0.125 0.105 1" mesh="obj/book/6/visual1"/>
+        <geom name="obj/book/6/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.955 0.907 0.792 1" mesh="obj/book/6/visual2"/>
+        <geom name="obj/book/6/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="14.5589 6.2067 1.3315" quat="0.999854 0 0 -0.0170992">
+      <body name="obj/potted_plant/8/root">
+        <geom name="obj/potted_plant/8/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.669 0.363 0.232 1" mesh="obj/potted_plant/8/visual0"/>
+        <geom name="obj/potted_plant/8/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.188 0.379 0.266 1" mesh="obj/potted_plant/8/visual1"/>
+        <geom name="obj/potted_plant/8/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/8/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
   </worldbody>

@@ -5,7 +5,7 @@
 
   <visual>
     <quality shadowsize="0"/>
-    <headlight ambient="0.332 0.332 0.332" diffuse="0.39 0.39 0.39" specular="0 0 0"/>
+    <headlight ambient="0.306 0.285 0.251" diffuse="0.332 0.332 0.332" specular="0 0 0"/>
   </visual>
 
   <default>
@@ -21,61 +21,74 @@
     <default class="obj/sink/0/main"/>
     <default class="obj/toilet/0/main"/>
     <default class="obj/sink/1/main"/>
-    <default class="clutter/shower/0/main"/>
     <default class="obj/toilet/1/main"/>
     <default class="obj/sink/2/main"/>
+    <default class="clutter/cabinet/0/main"/>
     <default class="obj/toilet/2/main"/>
     <default class="obj/sink/3/main"/>
+    <default class="clutter/shower/0/main"/>
     <default class="obj/bed/0/main"/>
     <default class="clutter/side_table/0/main"/>
-    <default class="clutter/desk/0/main"/>
-    <default class="obj/bed/1/main"/>
     <default class="clutter/side_table/1/main"/>
-    <default class="clutter/side_table/2/main"/>
     <default class="clutter/wardrobe/0/main"/>
-    <default class="obj/chair/2/main"/>
     <default class="clutter/floor_lamp/0/main"/>
-    <default class="obj/bed/2/main"/>
+    <default class="obj/bed/1/main"/>
+    <default class="clutter/side_table/2/main"/>
     <default class="clutter/side_table/3/main"/>
-    <default class="clutter/wardrobe/1/main"/>
-    <default class="clutter/desk/1/main"/>
-    <default class="obj/chair/3/main"/>
-    <default class="clutter/washing_machine/0/main"/>
-    <default class="obj/sink/4/main"/>
-    <default class="obj/bed/3/main"/>
-    <default class="clutter/side_table/4/main"/>
-    <default class="clutter/wardrobe/2/main"/>
-    <default class="clutter/dresser/0/main"/>
-    <default class="clutter/desk/2/main"/>
-    <default class="obj/chair/4/main"/>
-    <default class="clutter/floor_lamp/1/main"/>
     <default class="obj/potted_plant/0/main"/>
+    <default class="obj/bed/2/main"/>
+    <default class="clutter/side_table/4/main"/>
+    <default class="clutter/side_table/5/main"/>
+    <default class="clutter/wardrobe/1/main"/>
+    <default class="clutter/dresser/0/main"/>
+    <default class="clutter/desk/0/main"/>
+    <default class="clutter/washing_machine/0/main"/>
+    <default class="obj/bed/3/main"/>
+    <default class="clutter/side_table/6/main"/>
+    <default class="clutter/side_table/7/main"/>
+    <default class="clutter/wardrobe/2/main"/>
+    <default class="clutter/dresser/1/main"/>
+    <default class="clutter/desk/1/main"/>
+    <default class="obj/chair/2/main"/>
+    <default class="clutter/bookshelf/1/main"/>
+    <default class="clutter/bookshelf/2/main"/>
     <default class="obj/potted_plant/1/main"/>
-    <default class="obj/potted_plant/2/main"/>
-    <default class="obj/bottle/0/main"/>
-    <default class="obj/vase/0/main"/>
-    <default class="obj/cup/0/main"/>
-    <default class="obj/vase/1/main"/>
-    <default class="obj/vase/2/main"/>
-    <default class="obj/potted_plant/3/main"/>
-    <default class="obj/vase/3/main"/>
-    <default class="obj/bottle/1/main"/>
-    <default class="obj/book/0/main"/>
-    <default class="obj/bottle/2/main"/>
-    <default class="clutter/table_lamp/0/main"/>
-    <default class="obj/vase/4/main"/>
-    <default class="obj/book/1/main"/>
-    <default class="obj/cup/1/main"/>
-    <default class="obj/potted_plant/4/main"/>
-    <default class="obj/bottle/3/main"/>
-    <default class="obj/book/2/main"/>
-    <default class="obj/cup/2/main"/>
     <default class="obj/clock/0/main"/>
-    <default class="obj/book/3/main"/>
+    <default class="obj/book/0/main"/>
+    <default class="obj/cup/0/main"/>
+    <default class="obj/vase/0/main"/>
+    <default class="obj/book/1/main"/>
+    <default class="obj/book/2/main"/>
+    <default class="obj/cup/1/main"/>
+    <default class="obj/bottle/0/main"/>
+    <default class="obj/cup/2/main"/>
+    <default class="obj/vase/1/main"/>
+    <default class="obj/cup/3/main"/>
+    <default class="clutter/table_lamp/0/main"/>
+    <default class="obj/potted_plant/2/main"/>
+    <default class="obj/bottle/1/main"/>
+    <default class="obj/vase/2/main"/>
     <default class="clutter/table_lamp/1/main"/>
-    <default class="obj/book/4/main"/>
+    <default class="obj/vase/3/main"/>
+    <default class="obj/potted_plant/3/main"/>
+    <default class="obj/vase/4/main"/>
+    <default class="obj/clock/1/main"/>
     <default class="clutter/table_lamp/2/main"/>
-    <default class="obj/potted_plant/5/main"/>
+    <default class="obj/book/3/main"/>
+    <default class="obj/vase/5/main"/>
+    <default class="obj/clock/2/main"/>
+    <default class="obj/clock/3/main"/>
+    <default class="obj/book/4/main"/>
+    <default class="obj/book/5/main"/>
+    <default class="obj/book/6/main"/>
+    <default class="obj/cup/4/main"/>
+    <default class="obj/book/7/main"/>
+    <default class="obj/book/8/main"/>
+    <default class="obj/book/9/main"/>
+    <default class="obj/book/10/main"/>
+    <default class="obj/book/11/main"/>
+    <default class="obj/clock/4/main"/>
+    <default class="obj/book/12/main"/>
   </default>
 
   <asset>
@@ -154,142 +167,170 @@
     <mesh name="obj/sink/1/visual0" content_type="model/obj" file="meshes/sink_0_visual0.obj"/>
     <mesh name="obj/sink/1/visual1" content_type="model/obj" file="meshes/sink_0_visual1.obj"/>
     <mesh name="obj/sink/1/visual2" content_type="model/obj" file="meshes/sink_0_visual2.obj"/>
-    <mesh name="clutter/shower/0/visual0" content_type="model/obj" file="meshes/shower_0_visual0.obj"/>
-    <mesh name="clutter/shower/0/visual1" content_type="model/obj" file="meshes/shower_0_visual1.obj"/>
-    <mesh name="clutter/shower/0/visual2" content_type="model/obj" file="meshes/shower_0_visual2.obj"/>
-    <mesh name="obj/toilet/1/visual0" content_type="model/obj" file="meshes/toilet_0_visual0.obj"/>
-    <mesh name="obj/toilet/1/visual1" content_type="model/obj" file="meshes/toilet_0_visual1.obj"/>
+    <mesh name="obj/toilet/1/visual0" content_type="model/obj" file="meshes/toilet_1_visual0.obj"/>
+    <mesh name="obj/toilet/1/visual1" content_type="model/obj" file="meshes/toilet_1_visual1.obj"/>
+    <mesh name="obj/toilet/1/visual2" content_type="model/obj" file="meshes/toilet_1_visual2.obj"/>
     <mesh name="obj/sink/2/visual0" content_type="model/obj" file="meshes/sink_0_visual0.obj"/>
     <mesh name="obj/sink/2/visual1" content_type="model/obj" file="meshes/sink_0_visual1.obj"/>
     <mesh name="obj/sink/2/visual2" content_type="model/obj" file="meshes/sink_0_visual2.obj"/>
+    <mesh name="clutter/cabinet/0/visual0" content_type="model/obj" file="meshes/cabinet_1_visual0.obj"/>
+    <mesh name="clutter/cabinet/0/visual1" content_type="model/obj" file="meshes/cabinet_1_visual1.obj"/>
     <mesh name="obj/toilet/2/visual0" content_type="model/obj" file="meshes/toilet_1_visual0.obj"/>
     <mesh name="obj/toilet/2/visual1" content_type="model/obj" file="meshes/toilet_1_visual1.obj"/>
     <mesh name="obj/toilet/2/visual2" content_type="model/obj" file="meshes/toilet_1_visual2.obj"/>
     <mesh name="obj/sink/3/visual0" content_type="model/obj" file="meshes/sink_0_visual0.obj"/>
     <mesh name="obj/sink/3/visual1" content_type="model/obj" file="meshes/sink_0_visual1.obj"/>
     <mesh name="obj/sink/3/visual2" content_type="model/obj" file="meshes/sink_0_visual2.obj"/>
-    <mesh name="obj/bed/0/visual0" content_type="model/obj" file="meshes/bed_0_visual0.obj"/>
-    <mesh name="obj/bed/0/visual1" content_type="model/obj" file="meshes/bed_0_visual1.obj"/>
-    <mesh name="obj/bed/0/visual2" content_type="model/obj" file="meshes/bed_0_visual2.obj"/>
+    <mesh name="clutter/shower/0/visual0" content_type="model/obj" file="meshes/shower_0_visual0.obj"/>
+    <mesh name="clutter/shower/0/visual1" content_type="model/obj" file="meshes/shower_0_visual1.obj"/>
+    <mesh name="clutter/shower/0/visual2" content_type="model/obj" file="meshes/shower_0_visual2.obj"/>
+    <mesh name="obj/bed/0/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
+    <mesh name="obj/bed/0/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
+    <mesh name="obj/bed/0/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
     <mesh name="clutter/side_table/0/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
     <mesh name="clutter/side_table/0/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/desk/0/visual0" content_type="model/obj" file="meshes/desk_0_visual0.obj"/>
-    <mesh name="clutter/desk/0/visual1" content_type="model/obj" file="meshes/desk_0_visual1.obj"/>
-    <mesh name="clutter/desk/0/visual2" content_type="model/obj" file="meshes/desk_0_visual2.obj"/>
-    <mesh name="obj/bed/1/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
-    <mesh name="obj/bed/1/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
-    <mesh name="obj/bed/1/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
     <mesh name="clutter/side_table/1/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
     <mesh name="clutter/side_table/1/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/side_table/2/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
-    <mesh name="clutter/side_table/2/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
     <mesh name="clutter/wardrobe/0/visual0" content_type="model/obj" file="meshes/wardrobe_0_visual0.obj"/>
     <mesh name="clutter/wardrobe/0/visual1" content_type="model/obj" file="meshes/wardrobe_0_visual1.obj"/>
-    <mesh name="obj/chair/2/visual0" content_type="model/obj" file="meshes/chair_1_visual0.obj"/>
-    <mesh name="obj/chair/2/visual1" content_type="model/obj" file="meshes/chair_1_visual1.obj"/>
-    <mesh name="obj/chair/2/visual2" content_type="model/obj" file="meshes/chair_1_visual2.obj"/>
     <mesh name="clutter/floor_lamp/0/visual0" content_type="model/obj" file="meshes/floor_lamp_0_visual0.obj"/>
     <mesh name="clutter/floor_lamp/0/visual1" content_type="model/obj" file="meshes/floor_lamp_0_visual1.obj"/>
+    <mesh name="obj/bed/1/visual0" content_type="model/obj" file="meshes/bed_0_visual0.obj"/>
+    <mesh name="obj/bed/1/visual1" content_type="model/obj" file="meshes/bed_0_visual1.obj"/>
+    <mesh name="obj/bed/1/visual2" content_type="model/obj" file="meshes/bed_0_visual2.obj"/>
+    <mesh name="clutter/side_table/2/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
+    <mesh name="clutter/side_table/2/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
+    <mesh name="clutter/side_table/3/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
+    <mesh name="clutter/side_table/3/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
+    <mesh name="obj/potted_plant/0/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
+    <mesh name="obj/potted_plant/0/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
     <mesh name="obj/bed/2/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
     <mesh name="obj/bed/2/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
     <mesh name="obj/bed/2/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
-    <mesh name="clutter/side_table/3/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
-    <mesh name="clutter/side_table/3/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/wardrobe/1/visual0" content_type="model/obj" file="meshes/wardrobe_1_visual0.obj"/>
-    <mesh name="clutter/wardrobe/1/visual1" content_type="model/obj" file="meshes/wardrobe_1_visual1.obj"/>
-    <mesh name="clutter/wardrobe/1/visual2" content_type="model/obj" file="meshes/wardrobe_1_visual2.obj"/>
-    <mesh name="clutter/desk/1/visual0" content_type="model/obj" file="meshes/desk_0_visual0.obj"/>
-    <mesh name="clutter/desk/1/visual1" content_type="model/obj" file="meshes/desk_0_visual1.obj"/>
-    <mesh name="clutter/desk/1/visual2" content_type="model/obj" file="meshes/desk_0_visual2.obj"/>
-    <mesh name="obj/chair/3/visual0" content_type="model/obj" file="meshes/chair_2_visual0.obj"/>
-    <mesh name="obj/chair/3/visual1" content_type="model/obj" file="meshes/chair_2_visual1.obj"/>
-    <mesh name="obj/chair/3/visual2" content_type="model/obj" file="meshes/chair_2_visual2.obj"/>
+    <mesh name="clutter/side_table/4/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
+    <mesh name="clutter/side_table/4/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
+    <mesh name="clutter/side_table/5/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
+    <mesh name="clutter/side_table/5/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
+    <mesh name="clutter/wardrobe/1/visual0" content_type="model/obj" file="meshes/wardrobe_0_visual0.obj"/>
+    <mesh name="clutter/wardrobe/1/visual1" content_type="model/obj" file="meshes/wardrobe_0_visual1.obj"/>
+    <mesh name="clutter/dresser/0/visual0" content_type="model/obj" file="meshes/dresser_0_visual0.obj"/>
+    <mesh name="clutter/dresser/0/visual1" content_type="model/obj" file="meshes/dresser_0_visual1.obj"/>
+    <mesh name="clutter/desk/0/visual0" content_type="model/obj" file="meshes/desk_0_visual0.obj"/>
+    <mesh name="clutter/desk/0/visual1" content_type="model/obj" file="meshes/desk_0_visual1.obj"/>
+    <mesh name="clutter/desk/0/visual2" content_type="model/obj" file="meshes/desk_0_visual2.obj"/>
     <mesh name="clutter/washing_machine/0/visual0" content_type="model/obj" file="meshes/washing_machine_0_visual0.obj"/>
     <mesh name="clutter/washing_machine/0/visual1" content_type="model/obj" file="meshes/washing_machine_0_visual1.obj"/>
     <mesh name="clutter/washing_machine/0/visual2" content_type="model/obj" file="meshes/washing_machine_0_visual2.obj"/>
-    <mesh name="obj/sink/4/visual0" content_type="model/obj" file="meshes/sink_0_visual0.obj"/>
-    <mesh name="obj/sink/4/visual1" content_type="model/obj" file="meshes/sink_0_visual1.obj"/>
-    <mesh name="obj/sink/4/visual2" content_type="model/obj" file="meshes/sink_0_visual2.obj"/>
     <mesh name="obj/bed/3/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
     <mesh name="obj/bed/3/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
     <mesh name="obj/bed/3/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
-    <mesh name="clutter/side_table/4/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
-    <mesh name="clutter/side_table/4/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/wardrobe/2/visual0" content_type="model/obj" file="meshes/wardrobe_0_visual0.obj"/>
-    <mesh name="clutter/wardrobe/2/visual1" content_type="model/obj" file="meshes/wardrobe_0_visual1.obj"/>
-    <mesh name="clutter/dresser/0/visual0" content_type="model/obj" file="meshes/dresser_0_visual0.obj"/>
-    <mesh name="clutter/dresser/0/visual1" content_type="model/obj" file="meshes/dresser_0_visual1.obj"/>
-    <mesh name="clutter/desk/2/visual0" content_type="model/obj" file="meshes/desk_0_visual0.obj"/>
-    <mesh name="clutter/desk/2/visual1" content_type="model/obj" file="meshes/desk_0_visual1.obj"/>
-    <mesh name="clutter/desk/2/visual2" content_type="model/obj" file="meshes/desk_0_visual2.obj"/>
-    <mesh name="obj/chair/4/visual0" content_type="model/obj" file="meshes/chair_2_visual0.obj"/>
-    <mesh name="obj/chair/4/visual1" content_type="model/obj" file="meshes/chair_2_visual1.obj"/>
-    <mesh name="obj/chair/4/visual2" content_type="model/obj" file="meshes/chair_2_visual2.obj"/>
-    <mesh name="clutter/floor_lamp/1/visual0" content_type="model/obj" file="meshes/floor_lamp_0_visual0.obj"/>
-    <mesh name="clutter/floor_lamp/1/visual1" content_type="model/obj" file="meshes/floor_lamp_0_visual1.obj"/>
-    <mesh name="obj/potted_plant/0/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
-    <mesh name="obj/potted_plant/0/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
-    <mesh name="obj/potted_plant/1/visual0" content_type="model/obj" file="meshes/potted_plant_0_visual0.obj"/>
-    <mesh name="obj/potted_plant/1/visual1" content_type="model/obj" file="meshes/potted_plant_0_visual1.obj"/>
-    <mesh name="obj/potted_plant/2/visual0" content_type="model/obj" file="meshes/potted_plant_0_visual0.obj"/>
-    <mesh name="obj/potted_plant/2/visual1" content_type="model/obj" file="meshes/potted_plant_0_visual1.obj"/>
-    <mesh name="obj/bottle/0/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/0/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/0/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="obj/vase/0/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
-    <mesh name="obj/vase/0/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
-    <mesh name="obj/cup/0/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
-    <mesh name="obj/cup/0/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
-    <mesh name="obj/vase/1/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
-    <mesh name="obj/vase/1/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
-    <mesh name="obj/vase/2/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
-    <mesh name="obj/vase/2/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
-    <mesh name="obj/potted_plant/3/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
-    <mesh name="obj/potted_plant/3/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
-    <mesh name="obj/vase/3/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
-    <mesh name="obj/bottle/1/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/1/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/1/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="obj/book/0/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
-    <mesh name="obj/book/0/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
-    <mesh name="obj/book/0/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
-    <mesh name="obj/bottle/2/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/2/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/2/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="clutter/table_lamp/0/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
-    <mesh name="clutter/table_lamp/0/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
-    <mesh name="clutter/table_lamp/0/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
-    <mesh name="obj/vase/4/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
-    <mesh name="obj/book/1/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
-    <mesh name="obj/book/1/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
-    <mesh name="obj/book/1/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
-    <mesh name="obj/cup/1/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
-    <mesh name="obj/cup/1/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
-    <mesh name="obj/potted_plant/4/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
-    <mesh name="obj/potted_plant/4/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
-    <mesh name="obj/bottle/3/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/3/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/3/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="obj/book/2/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
-    <mesh name="obj/book/2/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
-    <mesh name="obj/cup/2/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
-    <mesh name="obj/cup/2/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="clutter/side_table/6/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
+    <mesh name="clutter/side_table/6/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
+    <mesh name="clutter/side_table/7/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
+    <mesh name="clutter/side_table/7/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
+    <mesh name="clutter/wardrobe/2/visual0" content_type="model/obj" file="meshes/wardrobe_1_visual0.obj"/>
+    <mesh name="clutter/wardrobe/2/visual1" content_type="model/obj" file="meshes/wardrobe_1_visual1.obj"/>
+    <mesh name="clutter/wardrobe/2/visual2" content_type="model/obj" file="meshes/wardrobe_1_visual2.obj"/>
+    <mesh name="clutter/dresser/1/visual0" content_type="model/obj" file="meshes/dresser_0_visual0.obj"/>
+    <mesh name="clutter/dresser/1/visual1" content_type="model/obj" file="meshes/dresser_0_visual1.obj"/>
+    <mesh name="clutter/desk/1/visual0" content_type="model/obj" file="meshes/desk_0_visual0.obj"/>
+    <mesh name="clutter/desk/1/visual1" content_type="model/obj" file="meshes/desk_0_visual1.obj"/>
+    <mesh name="clutter/desk/1/visual2" content_type="model/obj" file="meshes/desk_0_visual2.obj"/>
+    <mesh name="obj/chair/2/visual0" content_type="model/obj" file="meshes/chair_2_visual0.obj"/>
+    <mesh name="obj/chair/2/visual1" content_type="model/obj" file="meshes/chair_2_visual1.obj"/>
+    <mesh name="obj/chair/2/visual2" content_type="model/obj" file="meshes/chair_2_visual2.obj"/>
+    <mesh name="clutter/bookshelf/1/visual0" content_type="model/obj" file="meshes/bookshelf_1_visual0.obj"/>
+    <mesh name="clutter/bookshelf/1/visual1" content_type="model/obj" file="meshes/bookshelf_1_visual1.obj"/>
+    <mesh name="clutter/bookshelf/2/visual0" content_type="model/obj" file="meshes/bookshelf_0_visual0.obj"/>
+    <mesh name="clutter/bookshelf/2/visual1" content_type="model/obj" file="meshes/bookshelf_0_visual1.obj"/>
+    <mesh name="obj/potted_plant/1/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
+    <mesh name="obj/potted_plant/1/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
     <mesh name="obj/clock/0/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
     <mesh name="obj/clock/0/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
     <mesh name="obj/clock/0/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
-    <mesh name="obj/book/3/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
-    <mesh name="obj/book/3/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
+    <mesh name="obj/book/0/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/0/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
+    <mesh name="obj/cup/0/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
+    <mesh name="obj/cup/0/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="obj/vase/0/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
+    <mesh name="obj/book/1/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/1/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/1/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
+    <mesh name="obj/book/2/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/2/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/2/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
+    <mesh name="obj/cup/1/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
+    <mesh name="obj/cup/1/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="obj/bottle/0/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
+    <mesh name="obj/bottle/0/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
+    <mesh name="obj/bottle/0/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
+    <mesh name="obj/cup/2/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
+    <mesh name="obj/cup/2/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="obj/vase/1/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
+    <mesh name="obj/vase/1/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
+    <mesh name="obj/cup/3/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
+    <mesh name="obj/cup/3/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="clutter/table_lamp/0/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
+    <mesh name="clutter/table_lamp/0/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
+    <mesh name="clutter/table_lamp/0/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
+    <mesh name="obj/potted_plant/2/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
+    <mesh name="obj/potted_plant/2/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
+    <mesh name="obj/bottle/1/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
+    <mesh name="obj/bottle/1/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
+    <mesh name="obj/bottle/1/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
+    <mesh name="obj/vase/2/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
+    <mesh name="obj/vase/2/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
     <mesh name="clutter/table_lamp/1/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
     <mesh name="clutter/table_lamp/1/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
     <mesh name="clutter/table_lamp/1/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
-    <mesh name="obj/book/4/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
-    <mesh name="obj/book/4/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
-    <mesh name="obj/book/4/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
+    <mesh name="obj/vase/3/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
+    <mesh name="obj/potted_plant/3/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
+    <mesh name="obj/potted_plant/3/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
+    <mesh name="obj/vase/4/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
+    <mesh name="obj/vase/4/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
+    <mesh name="obj/clock/1/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
+    <mesh name="obj/clock/1/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
+    <mesh name="obj/clock/1/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
     <mesh name="clutter/table_lamp/2/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
     <mesh name="clutter/table_lamp/2/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
     <mesh name="clutter/table_lamp/2/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
-    <mesh name="obj/potted_plant/5/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
-    <mesh name="obj/potted_plant/5/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
+    <mesh name="obj/book/3/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/3/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/3/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
+    <mesh name="obj/vase/5/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
+    <mesh name="obj/clock/2/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
+    <mesh name="obj/clock/2/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
+    <mesh name="obj/clock/2/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
+    <mesh name="obj/clock/3/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
+    <mesh name="obj/clock/3/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
+    <mesh name="obj/clock/3/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
+    <mesh name="obj/book/4/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/4/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/4/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
+    <mesh name="obj/book/5/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/5/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/5/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
+    <mesh name="obj/book/6/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/6/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/6/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
+    <mesh name="obj/cup/4/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
+    <mesh name="obj/cup/4/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="obj/book/7/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/7/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
+    <mesh name="obj/book/8/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/8/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
+    <mesh name="obj/book/9/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/9/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
+    <mesh name="obj/book/10/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/10/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/10/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
+    <mesh name="obj/book/11/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/11/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
+    <mesh name="obj/clock/4/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
+    <mesh name="obj/clock/4/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
+    <mesh name="obj/clock/4/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
+    <mesh name="obj/book/12/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/12/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
   </asset>
 
   <worldbody>
@@ -370,13 +411,13 @@
     <geom name="struct/room11/floor" size="6.175 0.65 0.005" pos="6.175 5.25 -0.005" type="box" contype="0" conaffinity="0" group="1" material="struct/room11/floor"/>
     <geom name="struct/room11/walls" pos="-2.66454e-14 -2.84217e-14 -6.88338e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.827 0.895 0.928 1" material="struct/room11/walls" mesh="struct/room11/walls"/>
     <geom name="struct/exterior/walls" pos="-6.92779e-14 -4.26326e-14 -1.04361e-14" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.6 0.6 0.62 1" mesh="struct/exterior/walls"/>
-    <light name="struct/light0" castshadow="false" pos="7.775 4.875 4.5" dir="0.282216 0.188144 -0.940721" diffuse="0.399 0.399 0.399" specular="0.05 0.05 0.05" type="directional"/>
-    <light name="struct/light1" castshadow="false" pos="7.775 4.875 4.5" dir="-0.357771 -0.268328 -0.894427" diffuse="0.399 0.399 0.399" specular="0.05 0.05 0.05" type="directional"/>
+    <light name="struct/light0" castshadow="false" pos="7.775 4.875 4.5" dir="0.282216 0.188144 -0.940721" diffuse="0.383 0.357 0.314" specular="0.05 0.05 0.05" type="directional"/>
+    <light name="struct/light1" castshadow="false" pos="7.775 4.875 4.5" dir="-0.357771 -0.268328 -0.894427" diffuse="0.383 0.357 0.314" specular="0.05 0.05 0.05" type="directional"/>
     <frame pos="15.0525 0.8807 0" quat="0 0 0 1">
       <body name="obj/couch/0/root">
-        <geom name="obj/couch/0/visual0" pos="3.05311e-16 0 -2.16493e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.31 0.441 0.332 1" mesh="obj/couch/0/visual0"/>
-        <geom name="obj/couch/0/visual1" pos="-1.94289e-16 0 -3.21965e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.449 0.472 0.498 1" mesh="obj/couch/0/visual1"/>
-        <geom name="obj/couch/0/visual2" pos="4.26205e-18 0 -4.02456e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.312 0.307 0.331 1" mesh="obj/couch/0/visual2"/>
+        <geom name="obj/couch/0/visual0" pos="3.05311e-16 0 -2.16493e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.254 0.335 0.488 1" mesh="obj/couch/0/visual0"/>
+        <geom name="obj/couch/0/visual1" pos="-1.94289e-16 0 -3.21965e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.28 0.399 0.305 1" mesh="obj/couch/0/visual1"/>
+        <geom name="obj/couch/0/visual2" pos="4.26205e-18 0 -4.02456e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.075 0.075 0.084 1" mesh="obj/couch/0/visual2"/>
         <geom name="obj/couch/0/col0" size="0.4275 0.7364 0.265" pos="0 0 0.265" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/couch/0/col1" size="0.09 0.5764 0.1447" pos="-0.3375 0 0.6747" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/couch/0/col2" size="0.4275 0.08 0.055" pos="0 -0.6564 0.585" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -385,8 +426,8 @@
     </frame>
     <frame pos="13.8167 0.8807 0" quat="0 0 0 -1">
       <body name="clutter/coffee_table/0/root">
-        <geom name="clutter/coffee_table/0/visual0" pos="0 0 -1.38778e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.345 0.232 0.145 1" mesh="clutter/coffee_table/0/visual0"/>
-        <geom name="clutter/coffee_table/0/visual1" pos="0 0 -1.02696e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.295 0.293 0.307 1" mesh="clutter/coffee_table/0/visual1"/>
+        <geom name="clutter/coffee_table/0/visual0" pos="0 0 -1.38778e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.609 0.453 0.285 1" mesh="clutter/coffee_table/0/visual0"/>
+        <geom name="clutter/coffee_table/0/visual1" pos="0 0 -1.02696e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.083 0.082 0.093 1" mesh="clutter/coffee_table/0/visual1"/>
         <geom name="clutter/coffee_table/0/col0" size="0.3083 0.5578 0.015" pos="0 0 0.4006" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/coffee_table/0/col1" size="0.2683 0.5178 0.01" pos="0 0 0.11" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/coffee_table/0/col2" size="0.0225 0.0225 0.1928" pos="-0.2558 -0.5053 0.1928" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -397,18 +438,18 @@
     </frame>
     <frame pos="12.6363 1.0316 0">
       <body name="obj/tv/0/root">
-        <geom name="obj/tv/0/visual0" pos="-1.14492e-16 0 -1.38778e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.632 0.468 0.299 1" mesh="obj/tv/0/visual0"/>
-        <geom name="obj/tv/0/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.227 0.227 0.252 1" mesh="obj/tv/0/visual1"/>
-        <geom name="obj/tv/0/visual2" pos="6.59195e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.069 0.079 0.1 1" mesh="obj/tv/0/visual2"/>
+        <geom name="obj/tv/0/visual0" pos="-1.14492e-16 0 -1.38778e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.553 0.373 0.221 1" mesh="obj/tv/0/visual0"/>
+        <geom name="obj/tv/0/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.894 0.887 0.872 1" mesh="obj/tv/0/visual1"/>
+        <geom name="obj/tv/0/visual2" pos="6.59195e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.066 0.075 0.094 1" mesh="obj/tv/0/visual2"/>
         <geom name="obj/tv/0/col0" size="0.2103 0.651 0.2341" pos="-0.006 0 0.2341" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/tv/0/col1" size="0.0465 0.5762 0.3642" pos="-0.0695 0 0.8324" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
     <frame pos="15.1009 3.2255 0" quat="0 0 0 1">
       <body name="obj/chair/0/root">
-        <geom name="obj/chair/0/visual0" pos="4.02456e-16 0 -3.16414e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.332 0.331 0.355 1" mesh="obj/chair/0/visual0"/>
-        <geom name="obj/chair/0/visual1" pos="2.01228e-16 0 -4.44089e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.353 0.36 0.377 1" mesh="obj/chair/0/visual1"/>
-        <geom name="obj/chair/0/visual2" pos="7.11874e-18 0 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.648 0.468 0.299 1" mesh="obj/chair/0/visual2"/>
+        <geom name="obj/chair/0/visual0" pos="4.02456e-16 0 -3.16414e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.685 0.614 0.528 1" mesh="obj/chair/0/visual0"/>
+        <geom name="obj/chair/0/visual1" pos="2.01228e-16 0 -4.44089e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.758 0.681 0.596 1" mesh="obj/chair/0/visual1"/>
+        <geom name="obj/chair/0/visual2" pos="7.11874e-18 0 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.667 0.498 0.312 1" mesh="obj/chair/0/visual2"/>
         <geom name="obj/chair/0/col0" size="0.3791 0.3852 0.225" pos="0 0 0.225" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/0/col1" size="0.08 0.3852 0.1966" pos="-0.2991 0 0.6466" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/0/col2" size="0.2991 0.07 0.085" pos="0.08 -0.3152 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -417,9 +458,9 @@
     </frame>
     <frame pos="12.7991 4.0302 0">
       <body name="obj/chair/1/root">
-        <geom name="obj/chair/1/visual0" pos="4.02456e-16 0 -3.16414e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.24 0.316 0.465 1" mesh="obj/chair/1/visual0"/>
-        <geom name="obj/chair/1/visual1" pos="2.01228e-16 0 -4.44089e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.278 0.362 0.532 1" mesh="obj/chair/1/visual1"/>
-        <geom name="obj/chair/1/visual2" pos="7.11874e-18 0 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.8 0.675 0.541 1" mesh="obj/chair/1/visual2"/>
+        <geom name="obj/chair/1/visual0" pos="4.02456e-16 0 -3.16414e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.281 0.4 0.304 1" mesh="obj/chair/1/visual0"/>
+        <geom name="obj/chair/1/visual1" pos="2.01228e-16 0 -4.44089e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.314 0.433 0.334 1" mesh="obj/chair/1/visual1"/>
+        <geom name="obj/chair/1/visual2" pos="7.11874e-18 0 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.324 0.215 0.137 1" mesh="obj/chair/1/visual2"/>
         <geom name="obj/chair/1/col0" size="0.3791 0.3852 0.225" pos="0 0 0.225" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/1/col1" size="0.08 0.3852 0.1966" pos="-0.2991 0 0.6466" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/1/col2" size="0.2991 0.07 0.085" pos="0.08 -0.3152 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -428,8 +469,8 @@
     </frame>
     <frame pos="15.312 5.2931 0" quat="0 0 0 1">
       <body name="clutter/bookshelf/0/root">
-        <geom name="clutter/bookshelf/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.526 0.356 0.214 1" mesh="clutter/bookshelf/0/visual0"/>
-        <geom name="clutter/bookshelf/0/visual1" pos="2.60209e-18 0 -4.44089e-16" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.754 0.752 0.785 1" mesh="clutter/bookshelf/0/visual1"/>
+        <geom name="clutter/bookshelf/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.648 0.471 0.299 1" mesh="clutter/bookshelf/0/visual0"/>
+        <geom name="clutter/bookshelf/0/visual1" pos="2.60209e-18 0 -4.44089e-16" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.079 0.078 0.087 1" mesh="clutter/bookshelf/0/visual1"/>
         <geom name="clutter/bookshelf/0/col0" size="0.168 0.0125 0.9269" pos="0 -0.4791 0.9269" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/bookshelf/0/col1" size="0.168 0.0125 0.9269" pos="0 0.4791 0.9269" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/bookshelf/0/col2" size="0.168 0.4866 0.0125" pos="0 0 0.1075" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -441,109 +482,117 @@
     </frame>
     <frame pos="10.3515 1.136 0">
       <body name="obj/refrigerator/0/root">
-        <geom name="obj/refrigerator/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.696 0.703 0.724 1" mesh="obj/refrigerator/0/visual0"/>
-        <geom name="obj/refrigerator/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.552 0.57 0.582 1" mesh="obj/refrigerator/0/visual1"/>
+        <geom name="obj/refrigerator/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.87 0.857 0.836 1" mesh="obj/refrigerator/0/visual0"/>
+        <geom name="obj/refrigerator/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.889 0.886 0.865 1" mesh="obj/refrigerator/0/visual1"/>
         <geom name="obj/refrigerator/0/col0" size="0.3155 0.3729 0.897" pos="-0.016 0 0.897" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
     <frame pos="10.33 2.1075 0">
       <body name="obj/counter/0/root">
-        <geom name="obj/counter/0/visual0" pos="-3.46945e-17 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.553 0.633 0.529 1" mesh="obj/counter/0/visual0"/>
-        <geom name="obj/counter/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.204 0.207 0.215 1" mesh="obj/counter/0/visual1"/>
-        <geom name="obj/counter/0/visual2" pos="-7.77156e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.079 0.081 0.089 1" mesh="obj/counter/0/visual2"/>
+        <geom name="obj/counter/0/visual0" pos="-3.46945e-17 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.584 0.608 0.626 1" mesh="obj/counter/0/visual0"/>
+        <geom name="obj/counter/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.555 0.546 0.539 1" mesh="obj/counter/0/visual1"/>
+        <geom name="obj/counter/0/visual2" pos="-7.77156e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.29 0.286 0.307 1" mesh="obj/counter/0/visual2"/>
         <geom name="obj/counter/0/col0" size="0.31 0.5886 0.4439" pos="0 0 0.4439" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
     <frame pos="10.341 3.0023 0">
       <body name="obj/oven/0/root">
-        <geom name="obj/oven/0/visual0" pos="-3.98986e-17 8.47033e-21 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.855 0.847 0.785 1" mesh="obj/oven/0/visual0"/>
-        <geom name="obj/oven/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.057 0.058 0.067 1" mesh="obj/oven/0/visual1"/>
+        <geom name="obj/oven/0/visual0" pos="-3.98986e-17 8.47033e-21 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.863 0.871 0.856 1" mesh="obj/oven/0/visual0"/>
+        <geom name="obj/oven/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.212 0.21 0.228 1" mesh="obj/oven/0/visual1"/>
         <geom name="obj/oven/0/col0" size="0.31 0.2962 0.4583" pos="-0.011 0 0.4583" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
     <frame pos="10.33 3.7066 0">
       <body name="obj/sink/0/root">
-        <geom name="obj/sink/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.187 0.253 0.378 1" mesh="obj/sink/0/visual0"/>
-        <geom name="obj/sink/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.208 0.207 0.217 1" mesh="obj/sink/0/visual1"/>
-        <geom name="obj/sink/0/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.691 0.549 0.296 1" mesh="obj/sink/0/visual2"/>
+        <geom name="obj/sink/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.291 0.318 0.346 1" mesh="obj/sink/0/visual0"/>
+        <geom name="obj/sink/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.747 0.697 0.634 1" mesh="obj/sink/0/visual1"/>
+        <geom name="obj/sink/0/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.668 0.523 0.284 1" mesh="obj/sink/0/visual2"/>
         <geom name="obj/sink/0/col0" size="0.31 0.3981 0.4569" pos="0 0 0.4569" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/sink/0/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.6816 0.3738 0" quat="0.707107 0 0 0.707107">
+    <frame pos="8.6239 2.8401 0">
       <body name="obj/toilet/0/root">
-        <geom name="obj/toilet/0/visual0" pos="-5.06539e-16 1.11072e-26 -3.10862e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.875 0.892 0.91 1" mesh="obj/toilet/0/visual0"/>
-        <geom name="obj/toilet/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.297 0.335 0.362 1" mesh="obj/toilet/0/visual1"/>
-        <geom name="obj/toilet/0/visual2" pos="3.88578e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.293 0.297 0.315 1" mesh="obj/toilet/0/visual2"/>
+        <geom name="obj/toilet/0/visual0" pos="-5.06539e-16 1.11072e-26 -3.10862e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.977 0.96 0.928 1" mesh="obj/toilet/0/visual0"/>
+        <geom name="obj/toilet/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.889 0.888 0.854 1" mesh="obj/toilet/0/visual1"/>
+        <geom name="obj/toilet/0/visual2" pos="3.88578e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.686 0.531 0.29 1" mesh="obj/toilet/0/visual2"/>
         <geom name="obj/toilet/0/col0" size="0.075 0.2 0.4213" pos="-0.2288 0 0.4213" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/toilet/0/col1" size="0.2288 0.17 0.095" pos="0.075 0 0.335" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.63 1.702 0">
+    <frame pos="9.0549 0.38 0" quat="0.707107 0 0 0.707107">
       <body name="obj/sink/1/root">
-        <geom name="obj/sink/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.202 0.273 0.4 1" mesh="obj/sink/1/visual0"/>
-        <geom name="obj/sink/1/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.2 0.204 0.213 1" mesh="obj/sink/1/visual1"/>
-        <geom name="obj/sink/1/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.697 0.69 0.704 1" mesh="obj/sink/1/visual2"/>
+        <geom name="obj/sink/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.609 0.637 0.652 1" mesh="obj/sink/1/visual0"/>
+        <geom name="obj/sink/1/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.843 0.831 0.782 1" mesh="obj/sink/1/visual1"/>
+        <geom name="obj/sink/1/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.692 0.707 0.718 1" mesh="obj/sink/1/visual2"/>
         <geom name="obj/sink/1/col0" size="0.31 0.3981 0.4569" pos="0 0 0.4569" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/sink/1/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.7637 3.234 0">
-      <body name="clutter/shower/0/root">
-        <geom name="clutter/shower/0/visual0" pos="2.498e-16 2.498e-16 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.912 0.914 0.873 1" mesh="clutter/shower/0/visual0"/>
-        <geom name="clutter/shower/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.779 0.817 0.835 1" mesh="clutter/shower/0/visual1"/>
-        <geom name="clutter/shower/0/visual2" pos="-5.27356e-16 -1.05471e-15 -8.43769e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.72 0.72 0.75 1" mesh="clutter/shower/0/visual2"/>
-        <geom name="clutter/shower/0/col0" size="0.4437 0.4461 0.9892" pos="0 0 0.9892" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="6.9632 3.4379 0">
+    <frame pos="7.5433 0.3738 0" quat="0.707107 0 0 0.707107">
       <body name="obj/toilet/1/root">
-        <geom name="obj/toilet/1/visual0" pos="2.77556e-16 1.13659e-17 -1.16573e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.866 0.894 0.901 1" mesh="obj/toilet/1/visual0"/>
-        <geom name="obj/toilet/1/visual1" pos="-4.23273e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.91 0.926 0.944 1" mesh="obj/toilet/1/visual1"/>
-        <geom name="obj/toilet/1/col0" size="0.2483 0.1839 0.22" pos="0.09 0 0.22" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/toilet/1/col1" size="0.0975 0.205 0.2041" pos="-0.2458 0 0.5841" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/toilet/1/visual0" pos="-5.06539e-16 1.11072e-26 -3.10862e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.886 0.898 0.916 1" mesh="obj/toilet/1/visual0"/>
+        <geom name="obj/toilet/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.197 0.271 0.402 1" mesh="obj/toilet/1/visual1"/>
+        <geom name="obj/toilet/1/visual2" pos="3.88578e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.708 0.72 0.733 1" mesh="obj/toilet/1/visual2"/>
+        <geom name="obj/toilet/1/col0" size="0.075 0.2 0.4213" pos="-0.2288 0 0.4213" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/toilet/1/col1" size="0.2288 0.17 0.095" pos="0.075 0 0.335" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="6.93 0.9186 0">
+    <frame pos="6.93 2.5433 0">
       <body name="obj/sink/2/root">
-        <geom name="obj/sink/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.197 0.264 0.386 1" mesh="obj/sink/2/visual0"/>
-        <geom name="obj/sink/2/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.575 0.565 0.555 1" mesh="obj/sink/2/visual1"/>
-        <geom name="obj/sink/2/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.879 0.875 0.896 1" mesh="obj/sink/2/visual2"/>
+        <geom name="obj/sink/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.79 0.739 0.634 1" mesh="obj/sink/2/visual0"/>
+        <geom name="obj/sink/2/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.678 0.627 0.57 1" mesh="obj/sink/2/visual1"/>
+        <geom name="obj/sink/2/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.851 0.858 0.888 1" mesh="obj/sink/2/visual2"/>
         <geom name="obj/sink/2/col0" size="0.31 0.3981 0.4569" pos="0 0 0.4569" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/sink/2/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="5.686 0.3738 0" quat="0.707107 0 0 0.707107">
+    <frame pos="8.0073 1.6965 0" quat="0 0 0 1">
+      <body name="clutter/cabinet/0/root">
+        <geom name="clutter/cabinet/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.597 0.62 0.618 1" mesh="clutter/cabinet/0/visual0"/>
+        <geom name="clutter/cabinet/0/visual1" pos="-4.16334e-16 -6.38378e-16 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.691 0.69 0.711 1" mesh="clutter/cabinet/0/visual1"/>
+        <geom name="clutter/cabinet/0/col0" size="0.1602 0.2975 0.9028" pos="-0.0125 0 0.9028" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="5.8674 0.3738 0" quat="0.707107 0 0 0.707107">
       <body name="obj/toilet/2/root">
-        <geom name="obj/toilet/2/visual0" pos="-5.06539e-16 1.11072e-26 -3.10862e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.896 0.884 0.859 1" mesh="obj/toilet/2/visual0"/>
-        <geom name="obj/toilet/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.307 0.34 0.378 1" mesh="obj/toilet/2/visual1"/>
-        <geom name="obj/toilet/2/visual2" pos="3.88578e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.293 0.292 0.311 1" mesh="obj/toilet/2/visual2"/>
+        <geom name="obj/toilet/2/visual0" pos="-5.06539e-16 1.11072e-26 -3.10862e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.957 0.952 0.963 1" mesh="obj/toilet/2/visual0"/>
+        <geom name="obj/toilet/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.191 0.255 0.377 1" mesh="obj/toilet/2/visual1"/>
+        <geom name="obj/toilet/2/visual2" pos="3.88578e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.68 0.696 0.698 1" mesh="obj/toilet/2/visual2"/>
         <geom name="obj/toilet/2/col0" size="0.075 0.2 0.4213" pos="-0.2288 0 0.4213" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/toilet/2/col1" size="0.2288 0.17 0.095" pos="0.075 0 0.335" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="5.23 2.8167 0">
+    <frame pos="5.23 3.0368 0">
       <body name="obj/sink/3/root">
-        <geom name="obj/sink/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.977 0.953 0.896 1" mesh="obj/sink/3/visual0"/>
-        <geom name="obj/sink/3/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.374 0.363 0.339 1" mesh="obj/sink/3/visual1"/>
-        <geom name="obj/sink/3/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.08 0.09 1" mesh="obj/sink/3/visual2"/>
+        <geom name="obj/sink/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.59 0.601 0.618 1" mesh="obj/sink/3/visual0"/>
+        <geom name="obj/sink/3/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.616 0.594 0.575 1" mesh="obj/sink/3/visual1"/>
+        <geom name="obj/sink/3/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.078 0.077 0.087 1" mesh="obj/sink/3/visual2"/>
         <geom name="obj/sink/3/col0" size="0.31 0.3981 0.4569" pos="0 0 0.4569" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/sink/3/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="3.132 2.0824 0">
-      <body name="obj/bed/0/root">
-        <geom name="obj/bed/0/visual0" pos="2.83107e-15 0 -2.44249e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.743 0.592 0.411 1" mesh="obj/bed/0/visual0"/>
-        <geom name="obj/bed/0/visual1" pos="2.70617e-16 0 -3.44169e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.818 0.79 0.767 1" mesh="obj/bed/0/visual1"/>
-        <geom name="obj/bed/0/visual2" pos="-1.05471e-15 0 -3.9968e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.565 0.479 0.236 1" mesh="obj/bed/0/visual2"/>
-        <geom name="obj/bed/0/col0" size="0.982 0.8058 0.305" pos="0.03 0 0.305" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/bed/0/col1" size="0.03 0.8058 0.535" pos="-0.982 0 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="5.3637 1.6799 0">
+      <body name="clutter/shower/0/root">
+        <geom name="clutter/shower/0/visual0" pos="2.498e-16 2.498e-16 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.993 0.964 0.94 1" mesh="clutter/shower/0/visual0"/>
+        <geom name="clutter/shower/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.796 0.875 0.839 1" mesh="clutter/shower/0/visual1"/>
+        <geom name="clutter/shower/0/visual2" pos="-5.27356e-16 -1.05471e-15 -8.43769e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.685 0.545 0.298 1" mesh="clutter/shower/0/visual2"/>
+        <geom name="clutter/shower/0/col0" size="0.4437 0.4461 0.9892" pos="0 0 0.9892" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.3138 3.1503 0">
+    <frame pos="3.1003 1.359 0">
+      <body name="obj/bed/0/root">
+        <geom name="obj/bed/0/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.461 0.292 0.179 1" mesh="obj/bed/0/visual0"/>
+        <geom name="obj/bed/0/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.887 0.834 0.763 1" mesh="obj/bed/0/visual1"/>
+        <geom name="obj/bed/0/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.697 0.64 0.541 1" mesh="obj/bed/0/visual2"/>
+        <geom name="obj/bed/0/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/0/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="2.3138 0.6109 0">
       <body name="clutter/side_table/0/root">
-        <geom name="clutter/side_table/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.833 0.717 0.564 1" mesh="clutter/side_table/0/visual0"/>
-        <geom name="clutter/side_table/0/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.803 0.819 0.828 1" mesh="clutter/side_table/0/visual1"/>
+        <geom name="clutter/side_table/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.513 0.348 0.21 1" mesh="clutter/side_table/0/visual0"/>
+        <geom name="clutter/side_table/0/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.295 0.298 0.312 1" mesh="clutter/side_table/0/visual1"/>
         <geom name="clutter/side_table/0/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/0/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/0/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -551,30 +600,10 @@
         <geom name="clutter/side_table/0/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.8435 0.3786 0" quat="0.707107 0 0 0.707107">
-      <body name="clutter/desk/0/root">
-        <geom name="clutter/desk/0/visual0" pos="1.249e-16 5.0307e-17 -1.66533e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.315 0.214 0.136 1" mesh="clutter/desk/0/visual0"/>
-        <geom name="clutter/desk/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.95 0.944 0.928 1" mesh="clutter/desk/0/visual1"/>
-        <geom name="clutter/desk/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.806 0.805 0.823 1" mesh="clutter/desk/0/visual2"/>
-        <geom name="clutter/desk/0/col0" size="0.3086 0.6539 0.015" pos="0 0 0.7495" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/desk/0/col1" size="0.2986 0.21 0.3673" pos="-0.01 0.4439 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/desk/0/col2" size="0.2836 0.015 0.3673" pos="-0.005 -0.6389 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/desk/0/col3" size="0.01 0.6539 0.1923" pos="-0.2786 0 0.5423" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="13.65 8.6997 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/bed/1/root">
-        <geom name="obj/bed/1/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.469 0.285 0.176 1" mesh="obj/bed/1/visual0"/>
-        <geom name="obj/bed/1/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.842 0.869 0.902 1" mesh="obj/bed/1/visual1"/>
-        <geom name="obj/bed/1/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.614 0.547 0.449 1" mesh="obj/bed/1/visual2"/>
-        <geom name="obj/bed/1/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/bed/1/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="12.9019 9.4862 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="2.3138 2.1071 0">
       <body name="clutter/side_table/1/root">
-        <geom name="clutter/side_table/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.535 0.35 0.209 1" mesh="clutter/side_table/1/visual0"/>
-        <geom name="clutter/side_table/1/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.753 0.763 0.789 1" mesh="clutter/side_table/1/visual1"/>
+        <geom name="clutter/side_table/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.864 0.749 0.585 1" mesh="clutter/side_table/1/visual0"/>
+        <geom name="clutter/side_table/1/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.682 0.54 0.291 1" mesh="clutter/side_table/1/visual1"/>
         <geom name="clutter/side_table/1/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/1/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/1/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -582,10 +611,34 @@
         <geom name="clutter/side_table/1/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="14.3981 9.4862 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="2.4187 3.3499 0">
+      <body name="clutter/wardrobe/0/root">
+        <geom name="clutter/wardrobe/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.425 0.26 0.158 1" mesh="clutter/wardrobe/0/visual0"/>
+        <geom name="clutter/wardrobe/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.701 0.542 0.297 1" mesh="clutter/wardrobe/0/visual1"/>
+        <geom name="clutter/wardrobe/0/col0" size="0.2912 0.5148 1.0424" pos="-0.0075 0 1.0424" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="4.4943 0.245 0" quat="0.707107 0 0 0.707107">
+      <body name="clutter/floor_lamp/0/root">
+        <geom name="clutter/floor_lamp/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.876 0.873 0.899 1" mesh="clutter/floor_lamp/0/visual0"/>
+        <geom name="clutter/floor_lamp/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.773 0.788 0.833 1" mesh="clutter/floor_lamp/0/visual1"/>
+        <geom name="clutter/floor_lamp/0/col0" size="0.14 0.015" pos="0 0 0.015" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/floor_lamp/0/col1" size="0.015 0.6224" pos="0 0 0.6524" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="13.65 8.668 0" quat="0.707107 0 0 -0.707107">
+      <body name="obj/bed/1/root">
+        <geom name="obj/bed/1/visual0" pos="2.83107e-15 0 -2.44249e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.458 0.286 0.174 1" mesh="obj/bed/1/visual0"/>
+        <geom name="obj/bed/1/visual1" pos="2.70617e-16 0 -3.44169e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.88 0.884 0.833 1" mesh="obj/bed/1/visual1"/>
+        <geom name="obj/bed/1/visual2" pos="-1.05471e-15 0 -3.9968e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.586 0.496 0.249 1" mesh="obj/bed/1/visual2"/>
+        <geom name="obj/bed/1/col0" size="0.982 0.8058 0.305" pos="0.03 0 0.305" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/1/col1" size="0.03 0.8058 0.535" pos="-0.982 0 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="12.5821 9.4862 0" quat="0.707107 0 0 -0.707107">
       <body name="clutter/side_table/2/root">
-        <geom name="clutter/side_table/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.715 0.574 0.394 1" mesh="clutter/side_table/2/visual0"/>
-        <geom name="clutter/side_table/2/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.715 0.562 0.309 1" mesh="clutter/side_table/2/visual1"/>
+        <geom name="clutter/side_table/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.791 0.638 0.438 1" mesh="clutter/side_table/2/visual0"/>
+        <geom name="clutter/side_table/2/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.302 0.304 0.324 1" mesh="clutter/side_table/2/visual1"/>
         <geom name="clutter/side_table/2/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/2/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/2/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -593,45 +646,10 @@
         <geom name="clutter/side_table/2/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="15.1813 7.5011 0" quat="0 0 0 1">
-      <body name="clutter/wardrobe/0/root">
-        <geom name="clutter/wardrobe/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.797 0.67 0.536 1" mesh="clutter/wardrobe/0/visual0"/>
-        <geom name="clutter/wardrobe/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.682 0.698 0.704 1" mesh="clutter/wardrobe/0/visual1"/>
-        <geom name="clutter/wardrobe/0/col0" size="0.2912 0.5148 1.0424" pos="-0.0075 0 1.0424" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="12.7501 6.3491 0" quat="0.707107 0 0 0.707107">
-      <body name="obj/chair/2/root">
-        <geom name="obj/chair/2/visual0" pos="4.02456e-16 0 -3.16414e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.447 0.471 0.498 1" mesh="obj/chair/2/visual0"/>
-        <geom name="obj/chair/2/visual1" pos="2.01228e-16 0 -4.44089e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.471 0.489 0.522 1" mesh="obj/chair/2/visual1"/>
-        <geom name="obj/chair/2/visual2" pos="7.11874e-18 0 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.781 0.627 0.432 1" mesh="obj/chair/2/visual2"/>
-        <geom name="obj/chair/2/col0" size="0.3791 0.3852 0.225" pos="0 0 0.225" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/2/col1" size="0.08 0.3852 0.1966" pos="-0.2991 0 0.6466" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/2/col2" size="0.2991 0.07 0.085" pos="0.08 -0.3152 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/2/col3" size="0.2991 0.07 0.085" pos="0.08 0.3152 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="15.275 9.475 0" quat="0.707107 0 0 -0.707107">
-      <body name="clutter/floor_lamp/0/root">
-        <geom name="clutter/floor_lamp/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.797 0.802 0.829 1" mesh="clutter/floor_lamp/0/visual0"/>
-        <geom name="clutter/floor_lamp/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.878 0.865 0.834 1" mesh="clutter/floor_lamp/0/visual1"/>
-        <geom name="clutter/floor_lamp/0/col0" size="0.14 0.015" pos="0 0 0.015" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/floor_lamp/0/col1" size="0.015 0.6224" pos="0 0 0.6524" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.8854 8.6997 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/bed/2/root">
-        <geom name="obj/bed/2/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.854 0.731 0.562 1" mesh="obj/bed/2/visual0"/>
-        <geom name="obj/bed/2/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.898 0.891 0.852 1" mesh="obj/bed/2/visual1"/>
-        <geom name="obj/bed/2/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.592 0.491 0.247 1" mesh="obj/bed/2/visual2"/>
-        <geom name="obj/bed/2/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/bed/2/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.1373 9.4862 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="14.7179 9.4862 0" quat="0.707107 0 0 -0.707107">
       <body name="clutter/side_table/3/root">
-        <geom name="clutter/side_table/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.638 0.461 0.293 1" mesh="clutter/side_table/3/visual0"/>
-        <geom name="clutter/side_table/3/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.807 0.805 0.823 1" mesh="clutter/side_table/3/visual1"/>
+        <geom name="clutter/side_table/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.621 0.449 0.29 1" mesh="clutter/side_table/3/visual0"/>
+        <geom name="clutter/side_table/3/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.078 0.078 0.089 1" mesh="clutter/side_table/3/visual1"/>
         <geom name="clutter/side_table/3/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/3/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/3/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -639,68 +657,27 @@
         <geom name="clutter/side_table/3/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.3669 8.8705 0">
-      <body name="clutter/wardrobe/1/root">
-        <geom name="clutter/wardrobe/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.31 0.209 0.13 1" mesh="clutter/wardrobe/1/visual0"/>
-        <geom name="clutter/wardrobe/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.846 0.853 0.836 1" mesh="clutter/wardrobe/1/visual1"/>
-        <geom name="clutter/wardrobe/1/visual2" pos="-7.77156e-16 -4.16334e-17 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.805 0.814 0.83 1" mesh="clutter/wardrobe/1/visual2"/>
-        <geom name="clutter/wardrobe/1/col0" size="0.2894 0.8257 1.0787" pos="-0.0075 0 1.0787" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="12.0038 6.1538 0">
+      <body name="obj/potted_plant/0/root">
+        <geom name="obj/potted_plant/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.171 0.171 0.19 1" mesh="obj/potted_plant/0/visual0"/>
+        <geom name="obj/potted_plant/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.308 0.512 0.227 1" mesh="obj/potted_plant/0/visual1"/>
+        <geom name="obj/potted_plant/0/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/0/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="10.3185 6.2786 0" quat="0.707107 0 0 0.707107">
-      <body name="clutter/desk/1/root">
-        <geom name="clutter/desk/1/visual0" pos="1.249e-16 5.0307e-17 -1.66533e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.314 0.214 0.133 1" mesh="clutter/desk/1/visual0"/>
-        <geom name="clutter/desk/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.645 0.67 0.677 1" mesh="clutter/desk/1/visual1"/>
-        <geom name="clutter/desk/1/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.284 0.285 0.297 1" mesh="clutter/desk/1/visual2"/>
-        <geom name="clutter/desk/1/col0" size="0.3086 0.6539 0.015" pos="0 0 0.7495" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/desk/1/col1" size="0.2986 0.21 0.3673" pos="-0.01 0.4439 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/desk/1/col2" size="0.2836 0.015 0.3673" pos="-0.005 -0.6389 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/desk/1/col3" size="0.01 0.6539 0.1923" pos="-0.2786 0 0.5423" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="9.0503 7.825 0">
+      <body name="obj/bed/2/root">
+        <geom name="obj/bed/2/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.77 0.602 0.423 1" mesh="obj/bed/2/visual0"/>
+        <geom name="obj/bed/2/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.838 0.802 0.729 1" mesh="obj/bed/2/visual1"/>
+        <geom name="obj/bed/2/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.262 0.352 0.511 1" mesh="obj/bed/2/visual2"/>
+        <geom name="obj/bed/2/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/2/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="10.3185 6.7494 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/chair/3/root">
-        <geom name="obj/chair/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.356 0.356 0.378 1" mesh="obj/chair/3/visual0"/>
-        <geom name="obj/chair/3/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.548 0.56 0.569 1" mesh="obj/chair/3/visual1"/>
-        <geom name="obj/chair/3/visual2" pos="-1.38778e-16 0 -6.66134e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.076 0.075 0.085 1" mesh="obj/chair/3/visual2"/>
-        <geom name="obj/chair/3/col0" size="0.2449 0.055" pos="0.0243 0 0.055" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/3/col1" size="0.03 0.1477" pos="0.0243 0 0.2577" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/3/col2" size="0.23 0.24 0.04" pos="0.0243 0 0.4454" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/3/col3" size="0.03 0.22 0.2639" pos="-0.1957 0 0.7493" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/3/col4" size="0.125 0.03 0.115" pos="-0.0007 -0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/3/col5" size="0.125 0.03 0.115" pos="-0.0007 0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="6.793 9.3785 0" quat="0.707107 0 0 -0.707107">
-      <body name="clutter/washing_machine/0/root">
-        <geom name="clutter/washing_machine/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.861 0.854 0.836 1" mesh="clutter/washing_machine/0/visual0"/>
-        <geom name="clutter/washing_machine/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.837 0.842 0.825 1" mesh="clutter/washing_machine/0/visual1"/>
-        <geom name="clutter/washing_machine/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.741 0.815 0.855 1" mesh="clutter/washing_machine/0/visual2"/>
-        <geom name="clutter/washing_machine/0/col0" size="0.2765 0.3047 0.4194" pos="-0.025 0 0.4194" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="6.68 7.1714 0">
-      <body name="obj/sink/4/root">
-        <geom name="obj/sink/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.291 0.326 0.351 1" mesh="obj/sink/4/visual0"/>
-        <geom name="obj/sink/4/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.575 0.566 0.537 1" mesh="obj/sink/4/visual1"/>
-        <geom name="obj/sink/4/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.701 0.702 0.714 1" mesh="obj/sink/4/visual2"/>
-        <geom name="obj/sink/4/col0" size="0.31 0.3981 0.4569" pos="0 0 0.4569" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/sink/4/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="4.35 8.6997 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/bed/3/root">
-        <geom name="obj/bed/3/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.772 0.662 0.515 1" mesh="obj/bed/3/visual0"/>
-        <geom name="obj/bed/3/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.947 0.917 0.891 1" mesh="obj/bed/3/visual1"/>
-        <geom name="obj/bed/3/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.685 0.618 0.522 1" mesh="obj/bed/3/visual2"/>
-        <geom name="obj/bed/3/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/bed/3/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="3.6019 9.4862 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="8.2638 7.0769 0">
       <body name="clutter/side_table/4/root">
-        <geom name="clutter/side_table/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.452 0.283 0.171 1" mesh="clutter/side_table/4/visual0"/>
-        <geom name="clutter/side_table/4/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.075 0.076 0.086 1" mesh="clutter/side_table/4/visual1"/>
+        <geom name="clutter/side_table/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.853 0.715 0.573 1" mesh="clutter/side_table/4/visual0"/>
+        <geom name="clutter/side_table/4/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.708 0.57 0.309 1" mesh="clutter/side_table/4/visual1"/>
         <geom name="clutter/side_table/4/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/4/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/4/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -708,257 +685,424 @@
         <geom name="clutter/side_table/4/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.7687 7.2256 0">
-      <body name="clutter/wardrobe/2/root">
-        <geom name="clutter/wardrobe/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.637 0.463 0.302 1" mesh="clutter/wardrobe/2/visual0"/>
-        <geom name="clutter/wardrobe/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.317 0.314 0.329 1" mesh="clutter/wardrobe/2/visual1"/>
-        <geom name="clutter/wardrobe/2/col0" size="0.2912 0.5148 1.0424" pos="-0.0075 0 1.0424" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="8.2638 8.5731 0">
+      <body name="clutter/side_table/5/root">
+        <geom name="clutter/side_table/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.826 0.7 0.555 1" mesh="clutter/side_table/5/visual0"/>
+        <geom name="clutter/side_table/5/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.722 0.572 0.309 1" mesh="clutter/side_table/5/visual1"/>
+        <geom name="clutter/side_table/5/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/5/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/5/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/5/col3" size="0.1713 0.2121 0.05" pos="-0.0225 0 0.05" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/5/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.6962 8.8595 0">
+    <frame pos="11.3813 8.6725 0" quat="0 0 0 1">
+      <body name="clutter/wardrobe/1/root">
+        <geom name="clutter/wardrobe/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.436 0.268 0.167 1" mesh="clutter/wardrobe/1/visual0"/>
+        <geom name="clutter/wardrobe/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.723 0.723 0.743 1" mesh="clutter/wardrobe/1/visual1"/>
+        <geom name="clutter/wardrobe/1/col0" size="0.2912 0.5148 1.0424" pos="-0.0075 0 1.0424" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="9.6864 9.4538 0" quat="0.707107 0 0 -0.707107">
       <body name="clutter/dresser/0/root">
-        <geom name="clutter/dresser/0/visual0" pos="-2.77556e-17 -1.15805e-23 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.523 0.351 0.211 1" mesh="clutter/dresser/0/visual0"/>
-        <geom name="clutter/dresser/0/visual1" pos="-5.82867e-16 0 -1.27676e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.085 0.085 0.096 1" mesh="clutter/dresser/0/visual1"/>
+        <geom name="clutter/dresser/0/visual0" pos="-2.77556e-17 -1.15805e-23 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.649 0.48 0.31 1" mesh="clutter/dresser/0/visual0"/>
+        <geom name="clutter/dresser/0/visual1" pos="-5.82867e-16 0 -1.27676e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.704 0.553 0.303 1" mesh="clutter/dresser/0/visual1"/>
         <geom name="clutter/dresser/0/col0" size="0.2137 0.5157 0.4409" pos="-0.0125 0 0.4409" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="0.3786 8.147 0">
-      <body name="clutter/desk/2/root">
-        <geom name="clutter/desk/2/visual0" pos="1.249e-16 5.0307e-17 -1.66533e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.467 0.285 0.173 1" mesh="clutter/desk/2/visual0"/>
-        <geom name="clutter/desk/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.192 0.26 0.385 1" mesh="clutter/desk/2/visual1"/>
-        <geom name="clutter/desk/2/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.082 0.084 0.094 1" mesh="clutter/desk/2/visual2"/>
-        <geom name="clutter/desk/2/col0" size="0.3086 0.6539 0.015" pos="0 0 0.7495" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/desk/2/col1" size="0.2986 0.21 0.3673" pos="-0.01 0.4439 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/desk/2/col2" size="0.2836 0.015 0.3673" pos="-0.005 -0.6389 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/desk/2/col3" size="0.01 0.6539 0.1923" pos="-0.2786 0 0.5423" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="10.1942 6.2786 0" quat="0.707107 0 0 0.707107">
+      <body name="clutter/desk/0/root">
+        <geom name="clutter/desk/0/visual0" pos="1.249e-16 5.0307e-17 -1.66533e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.768 0.608 0.429 1" mesh="clutter/desk/0/visual0"/>
+        <geom name="clutter/desk/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.915 0.936 0.896 1" mesh="clutter/desk/0/visual1"/>
+        <geom name="clutter/desk/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.709 0.717 0.745 1" mesh="clutter/desk/0/visual2"/>
+        <geom name="clutter/desk/0/col0" size="0.3086 0.6539 0.015" pos="0 0 0.7495" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/desk/0/col1" size="0.2986 0.21 0.3673" pos="-0.01 0.4439 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/desk/0/col2" size="0.2836 0.015 0.3673" pos="-0.005 -0.6389 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/desk/0/col3" size="0.01 0.6539 0.1923" pos="-0.2786 0 0.5423" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="0.8494 8.147 0" quat="0 0 0 -1">
-      <body name="obj/chair/4/root">
-        <geom name="obj/chair/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.64 0.562 0.466 1" mesh="obj/chair/4/visual0"/>
-        <geom name="obj/chair/4/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.064 0.063 0.074 1" mesh="obj/chair/4/visual1"/>
-        <geom name="obj/chair/4/visual2" pos="-1.38778e-16 0 -6.66134e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.291 0.288 0.312 1" mesh="obj/chair/4/visual2"/>
-        <geom name="obj/chair/4/col0" size="0.2449 0.055" pos="0.0243 0 0.055" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/4/col1" size="0.03 0.1477" pos="0.0243 0 0.2577" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/4/col2" size="0.23 0.24 0.04" pos="0.0243 0 0.4454" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/4/col3" size="0.03 0.22 0.2639" pos="-0.1957 0 0.7493" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/4/col4" size="0.125 0.03 0.115" pos="-0.0007 -0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/4/col5" size="0.125 0.03 0.115" pos="-0.0007 0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="7.2806 9.3785 0" quat="0.707107 0 0 -0.707107">
+      <body name="clutter/washing_machine/0/root">
+        <geom name="clutter/washing_machine/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.846 0.83 0.784 1" mesh="clutter/washing_machine/0/visual0"/>
+        <geom name="clutter/washing_machine/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.214 0.212 0.237 1" mesh="clutter/washing_machine/0/visual1"/>
+        <geom name="clutter/washing_machine/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.797 0.832 0.863 1" mesh="clutter/washing_machine/0/visual2"/>
+        <geom name="clutter/washing_machine/0/col0" size="0.2765 0.3047 0.4194" pos="-0.025 0 0.4194" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="0.275 9.475 0" quat="0.707107 0 0 0.707107">
-      <body name="clutter/floor_lamp/1/root">
-        <geom name="clutter/floor_lamp/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.306 0.311 0.33 1" mesh="clutter/floor_lamp/1/visual0"/>
-        <geom name="clutter/floor_lamp/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.746 0.772 0.793 1" mesh="clutter/floor_lamp/1/visual1"/>
-        <geom name="clutter/floor_lamp/1/col0" size="0.14 0.015" pos="0 0 0.015" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/floor_lamp/1/col1" size="0.015 0.6224" pos="0 0 0.6524" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="4.35 8.6997 0" quat="0.707107 0 0 -0.707107">
+      <body name="obj/bed/3/root">
+        <geom name="obj/bed/3/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.612 0.448 0.289 1" mesh="obj/bed/3/visual0"/>
+        <geom name="obj/bed/3/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.94 0.932 0.891 1" mesh="obj/bed/3/visual1"/>
+        <geom name="obj/bed/3/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.538 0.234 0.196 1" mesh="obj/bed/3/visual2"/>
+        <geom name="obj/bed/3/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/3/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="0.2538 6.1538 0">
-      <body name="obj/potted_plant/0/root">
-        <geom name="obj/potted_plant/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.293 0.43 0.371 1" mesh="obj/potted_plant/0/visual0"/>
-        <geom name="obj/potted_plant/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.208 0.42 0.172 1" mesh="obj/potted_plant/0/visual1"/>
-        <geom name="obj/potted_plant/0/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/0/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="3.6019 9.4862 0" quat="0.707107 0 0 -0.707107">
+      <body name="clutter/side_table/6/root">
+        <geom name="clutter/side_table/6/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.641 0.481 0.302 1" mesh="clutter/side_table/6/visual0"/>
+        <geom name="clutter/side_table/6/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.663 0.53 0.285 1" mesh="clutter/side_table/6/visual1"/>
+        <geom name="clutter/side_table/6/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/6/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/6/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/6/col3" size="0.1713 0.2121 0.05" pos="-0.0225 0 0.05" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/6/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="0.3389 4.9276 0" quat="0.707107 0 0 0.707107">
+    <frame pos="5.0981 9.4862 0" quat="0.707107 0 0 -0.707107">
+      <body name="clutter/side_table/7/root">
+        <geom name="clutter/side_table/7/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.579 0.388 0.23 1" mesh="clutter/side_table/7/visual0"/>
+        <geom name="clutter/side_table/7/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.674 0.528 0.295 1" mesh="clutter/side_table/7/visual1"/>
+        <geom name="clutter/side_table/7/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/7/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/7/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/7/col3" size="0.1713 0.2121 0.05" pos="-0.0225 0 0.05" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/7/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="2.7669 7.2239 0">
+      <body name="clutter/wardrobe/2/root">
+        <geom name="clutter/wardrobe/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.87 0.739 0.582 1" mesh="clutter/wardrobe/2/visual0"/>
+        <geom name="clutter/wardrobe/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.317 0.35 0.383 1" mesh="clutter/wardrobe/2/visual1"/>
+        <geom name="clutter/wardrobe/2/visual2" pos="-7.77156e-16 -4.16334e-17 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.725 0.734 0.756 1" mesh="clutter/wardrobe/2/visual2"/>
+        <geom name="clutter/wardrobe/2/col0" size="0.2894 0.8257 1.0787" pos="-0.0075 0 1.0787" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="6.0038 7.3959 0" quat="0 0 0 1">
+      <body name="clutter/dresser/1/root">
+        <geom name="clutter/dresser/1/visual0" pos="-2.77556e-17 -1.15805e-23 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.431 0.266 0.162 1" mesh="clutter/dresser/1/visual0"/>
+        <geom name="clutter/dresser/1/visual1" pos="-5.82867e-16 0 -1.27676e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.076 0.076 0.085 1" mesh="clutter/dresser/1/visual1"/>
+        <geom name="clutter/dresser/1/col0" size="0.2137 0.5157 0.4409" pos="-0.0125 0 0.4409" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.3786 7.932 0">
+      <body name="clutter/desk/1/root">
+        <geom name="clutter/desk/1/visual0" pos="1.249e-16 5.0307e-17 -1.66533e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.876 0.731 0.576 1" mesh="clutter/desk/1/visual0"/>
+        <geom name="clutter/desk/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.293 0.323 0.353 1" mesh="clutter/desk/1/visual1"/>
+        <geom name="clutter/desk/1/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.796 0.784 0.818 1" mesh="clutter/desk/1/visual2"/>
+        <geom name="clutter/desk/1/col0" size="0.3086 0.6539 0.015" pos="0 0 0.7495" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/desk/1/col1" size="0.2986 0.21 0.3673" pos="-0.01 0.4439 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/desk/1/col2" size="0.2836 0.015 0.3673" pos="-0.005 -0.6389 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/desk/1/col3" size="0.01 0.6539 0.1923" pos="-0.2786 0 0.5423" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.8494 7.932 0" quat="0 0 0 -1">
+      <body name="obj/chair/2/root">
+        <geom name="obj/chair/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.342 0.341 0.363 1" mesh="obj/chair/2/visual0"/>
+        <geom name="obj/chair/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.583 0.595 0.619 1" mesh="obj/chair/2/visual1"/>
+        <geom name="obj/chair/2/visual2" pos="-1.38778e-16 0 -6.66134e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.754 0.767 0.798 1" mesh="obj/chair/2/visual2"/>
+        <geom name="obj/chair/2/col0" size="0.2449 0.055" pos="0.0243 0 0.055" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/2/col1" size="0.03 0.1477" pos="0.0243 0 0.2577" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/2/col2" size="0.23 0.24 0.04" pos="0.0243 0 0.4454" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/2/col3" size="0.03 0.22 0.2639" pos="-0.1957 0 0.7493" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/2/col4" size="0.125 0.03 0.115" pos="-0.0007 -0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/2/col5" size="0.125 0.03 0.115" pos="-0.0007 0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.5452 9.512 0" quat="0.707107 0 0 -0.707107">
+      <body name="clutter/bookshelf/1/root">
+        <geom name="clutter/bookshelf/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.729 0.578 0.398 1" mesh="clutter/bookshelf/1/visual0"/>
+        <geom name="clutter/bookshelf/1/visual1" pos="2.60209e-18 0 -4.44089e-16" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.677 0.698 0.704 1" mesh="clutter/bookshelf/1/visual1"/>
+        <geom name="clutter/bookshelf/1/col0" size="0.168 0.0125 0.9269" pos="0 -0.4791 0.9269" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/col1" size="0.168 0.0125 0.9269" pos="0 0.4791 0.9269" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/col2" size="0.168 0.4866 0.0125" pos="0 0 0.1075" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/col3" size="0.168 0.4866 0.0125" pos="0 0 0.5347" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/col4" size="0.168 0.4866 0.0125" pos="0 0 0.9619" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/col5" size="0.168 0.4866 0.0125" pos="0 0 1.3891" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/col6" size="0.168 0.4866 0.0125" pos="0 0 1.8413" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="2.173 9.2046 0" quat="0 0 0 1">
+      <body name="clutter/bookshelf/2/root">
+        <geom name="clutter/bookshelf/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.72 0.584 0.404 1" mesh="clutter/bookshelf/2/visual0"/>
+        <geom name="clutter/bookshelf/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.744 0.68 0.601 1" mesh="clutter/bookshelf/2/visual1"/>
+        <geom name="clutter/bookshelf/2/col0" size="0.157 0.01 0.9437" pos="0 -0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/2/col1" size="0.157 0.01 0.9437" pos="0 0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/2/col2" size="0.006 0.4327 0.9437" pos="-0.151 0 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/2/col3" size="0.157 0.4327 0.035" pos="0 0 0.035" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/2/col4" size="0.157 0.4327 0.01" pos="0 0 1.8774" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/2/col5" size="0.1485 0.4327 0.01" pos="0.0035 0 0.5094" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/2/col6" size="0.1485 0.4327 0.01" pos="0.0035 0 0.9587" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/2/col7" size="0.1485 0.4327 0.01" pos="0.0035 0 1.4081" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.2538 6.1538 0" quat="0.707107 0 0 0.707107">
       <body name="obj/potted_plant/1/root">
-        <geom name="obj/potted_plant/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.21 0.375 0.638 1" mesh="obj/potted_plant/1/visual0"/>
-        <geom name="obj/potted_plant/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.209 0.419 0.286 1" mesh="obj/potted_plant/1/visual1"/>
-        <geom name="obj/potted_plant/1/col0" size="0.1862 0.1853" pos="0.0118 0.0032 0.1853" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/1/col1" size="0.1942 0.2975" pos="0.0118 0.0032 0.6681" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.883 0.902 0.864 1" mesh="obj/potted_plant/1/visual0"/>
+        <geom name="obj/potted_plant/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.199 0.391 0.275 1" mesh="obj/potted_plant/1/visual1"/>
+        <geom name="obj/potted_plant/1/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/1/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="3.1333 5.6024 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/potted_plant/2/root">
-        <geom name="obj/potted_plant/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.183 0.182 0.206 1" mesh="obj/potted_plant/2/visual0"/>
-        <geom name="obj/potted_plant/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.232 0.469 0.189 1" mesh="obj/potted_plant/2/visual1"/>
-        <geom name="obj/potted_plant/2/col0" size="0.1862 0.1853" pos="0.0118 0.0032 0.1853" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/2/col1" size="0.1942 0.2975" pos="0.0118 0.0032 0.6681" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="13.8843 0.4976 0.4156" quat="0.574707 0 0 -0.818359">
+      <body name="obj/clock/0/root">
+        <geom name="obj/clock/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.794 0.677 0.533 1" mesh="obj/clock/0/visual0"/>
+        <geom name="obj/clock/0/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.93 0.917 0.874 1" mesh="obj/clock/0/visual1"/>
+        <geom name="obj/clock/0/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.829 0.827 0.858 1" mesh="obj/clock/0/visual2"/>
+        <geom name="obj/clock/0/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="13.6563 0.7178 0.4156" quat="0.802275 0 0 0.596955">
-      <body name="obj/bottle/0/root">
-        <geom name="obj/bottle/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.147 0.383 0.191 1" mesh="obj/bottle/0/visual0"/>
-        <geom name="obj/bottle/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.952 0.899 0.801 1" mesh="obj/bottle/0/visual1"/>
-        <geom name="obj/bottle/0/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.085 0.084 0.094 1" mesh="obj/bottle/0/visual2"/>
-        <geom name="obj/bottle/0/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="13.9488 1.0406 0.4156" quat="0.323235 0 0 -0.946319">
+      <body name="obj/book/0/root">
+        <geom name="obj/book/0/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.581 0.097 0.097 1" mesh="obj/book/0/visual0"/>
+        <geom name="obj/book/0/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.934 0.905 0.828 1" mesh="obj/book/0/visual1"/>
+        <geom name="obj/book/0/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="15.2892 5.2604 1.8538" quat="0.786577 0 0 -0.617492">
-      <body name="obj/vase/0/root">
-        <geom name="obj/vase/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.201 0.356 0.621 1" mesh="obj/vase/0/visual0"/>
-        <geom name="obj/vase/0/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.17 0.36 0.159 1" mesh="obj/vase/0/visual1"/>
-        <geom name="obj/vase/0/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="15.3866 5.683 0.9744">
+    <frame pos="15.3838 4.9882 0.12" quat="-3.67321e-06 0 0 -1">
       <body name="obj/cup/0/root">
-        <geom name="obj/cup/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.561 0.234 0.192 1" mesh="obj/cup/0/visual0"/>
-        <geom name="obj/cup/0/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.346 0.196 0.099 1" mesh="obj/cup/0/visual1"/>
+        <geom name="obj/cup/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.203 0.359 0.619 1" mesh="obj/cup/0/visual0"/>
+        <geom name="obj/cup/0/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.18 0.101 0.05 1" mesh="obj/cup/0/visual1"/>
         <geom name="obj/cup/0/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="15.3274 5.5226 1.8538" quat="0.989821 0 0 0.142315">
+    <frame pos="15.321 5.2501 0.5472" quat="-3.67321e-06 0 0 -1">
+      <body name="obj/vase/0/root">
+        <geom name="obj/vase/0/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.855 0.818 0.762 1" mesh="obj/vase/0/visual0"/>
+        <geom name="obj/vase/0/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="15.2914 5.6059 1.8538" quat="0.871227 0 0 -0.49088">
+      <body name="obj/book/1/root">
+        <geom name="obj/book/1/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.412 0.122 0.104 1" mesh="obj/book/1/visual0"/>
+        <geom name="obj/book/1/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.146 0.194 0.308 1" mesh="obj/book/1/visual1"/>
+        <geom name="obj/book/1/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.918 0.891 0.813 1" mesh="obj/book/1/visual2"/>
+        <geom name="obj/book/1/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="15.3411 5.1488 0.9744">
+      <body name="obj/book/2/root">
+        <geom name="obj/book/2/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.15 0.352 0.198 1" mesh="obj/book/2/visual0"/>
+        <geom name="obj/book/2/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.146 0.341 0.196 1" mesh="obj/book/2/visual1"/>
+        <geom name="obj/book/2/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.975 0.957 0.861 1" mesh="obj/book/2/visual2"/>
+        <geom name="obj/book/2/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="10.2578 2.455 0.8879" quat="0.996474 0 0 -0.0839013">
+      <body name="obj/cup/1/root">
+        <geom name="obj/cup/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.173 0.174 0.196 1" mesh="obj/cup/1/visual0"/>
+        <geom name="obj/cup/1/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.258 0.142 0.072 1" mesh="obj/cup/1/visual1"/>
+        <geom name="obj/cup/1/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="10.4368 1.6906 0.8879" quat="0.723698 0 0 -0.690116">
+      <body name="obj/bottle/0/root">
+        <geom name="obj/bottle/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.746 0.817 0.827 1" mesh="obj/bottle/0/visual0"/>
+        <geom name="obj/bottle/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.915 0.885 0.87 1" mesh="obj/bottle/0/visual1"/>
+        <geom name="obj/bottle/0/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.081 0.082 0.091 1" mesh="obj/bottle/0/visual2"/>
+        <geom name="obj/bottle/0/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="2.3556 0.6797 0.1" quat="-3.67321e-06 0 0 -1">
+      <body name="obj/cup/2/root">
+        <geom name="obj/cup/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.875 0.842 0.763 1" mesh="obj/cup/2/visual0"/>
+        <geom name="obj/cup/2/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.349 0.202 0.1 1" mesh="obj/cup/2/visual1"/>
+        <geom name="obj/cup/2/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="2.3798 2.1769 0.5462" quat="0.111613 0 0 -0.993752">
       <body name="obj/vase/1/root">
-        <geom name="obj/vase/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.918 0.902 0.888 1" mesh="obj/vase/1/visual0"/>
-        <geom name="obj/vase/1/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.168 0.36 0.159 1" mesh="obj/vase/1/visual1"/>
+        <geom name="obj/vase/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.189 0.185 0.208 1" mesh="obj/vase/1/visual0"/>
+        <geom name="obj/vase/1/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.168 0.362 0.161 1" mesh="obj/vase/1/visual1"/>
         <geom name="obj/vase/1/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="15.2818 5.0371 1.8538" quat="0.974961 0 0 0.222375">
-      <body name="obj/vase/2/root">
-        <geom name="obj/vase/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.298 0.445 0.368 1" mesh="obj/vase/2/visual0"/>
-        <geom name="obj/vase/2/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.305 0.512 0.223 1" mesh="obj/vase/2/visual1"/>
-        <geom name="obj/vase/2/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="2.3193 2.0462 0.1">
+      <body name="obj/cup/3/root">
+        <geom name="obj/cup/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.859 0.88 0.85 1" mesh="obj/cup/3/visual0"/>
+        <geom name="obj/cup/3/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.263 0.146 0.073 1" mesh="obj/cup/3/visual1"/>
+        <geom name="obj/cup/3/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="15.2798 5.6162 0.5472">
-      <body name="obj/potted_plant/3/root">
-        <geom name="obj/potted_plant/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.706 0.387 0.245 1" mesh="obj/potted_plant/3/visual0"/>
-        <geom name="obj/potted_plant/3/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.211 0.422 0.294 1" mesh="obj/potted_plant/3/visual1"/>
-        <geom name="obj/potted_plant/3/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/3/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="15.346 5.2745 0.9744" quat="-3.67321e-06 0 0 -1">
-      <body name="obj/vase/3/root">
-        <geom name="obj/vase/3/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.81 0.766 0.717 1" mesh="obj/vase/3/visual0"/>
-        <geom name="obj/vase/3/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.4724 2.4065 0.8879" quat="0.122141 0 0 -0.992513">
-      <body name="obj/bottle/1/root">
-        <geom name="obj/bottle/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.153 0.251 0.447 1" mesh="obj/bottle/1/visual0"/>
-        <geom name="obj/bottle/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.87 0.829 0.728 1" mesh="obj/bottle/1/visual1"/>
-        <geom name="obj/bottle/1/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.657 0.519 0.283 1" mesh="obj/bottle/1/visual2"/>
-        <geom name="obj/bottle/1/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.2291 2.3576 0.8879" quat="0.463682 0 0 0.886002">
-      <body name="obj/book/0/root">
-        <geom name="obj/book/0/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.712 0.578 0.41 1" mesh="obj/book/0/visual0"/>
-        <geom name="obj/book/0/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.602 0.101 0.1 1" mesh="obj/book/0/visual1"/>
-        <geom name="obj/book/0/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.931 0.921 0.9 1" mesh="obj/book/0/visual2"/>
-        <geom name="obj/book/0/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.4168 2.2416 0.8879" quat="0.652892 0 0 -0.757451">
-      <body name="obj/bottle/2/root">
-        <geom name="obj/bottle/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.153 0.408 0.201 1" mesh="obj/bottle/2/visual0"/>
-        <geom name="obj/bottle/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="1 0.98 0.97 1" mesh="obj/bottle/2/visual1"/>
-        <geom name="obj/bottle/2/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.819 0.84 0.857 1" mesh="obj/bottle/2/visual2"/>
-        <geom name="obj/bottle/2/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="2.7525 0.4 0.7645" quat="0.932652 0 0 -0.360776">
+    <frame pos="12.5942 9.4848 0.5462" quat="0.615442 0 0 0.788182">
       <body name="clutter/table_lamp/0/root">
-        <geom name="clutter/table_lamp/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.205 0.363 0.627 1" mesh="clutter/table_lamp/0/visual0"/>
-        <geom name="clutter/table_lamp/0/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.886 0.834 0.755 1" mesh="clutter/table_lamp/0/visual1"/>
-        <geom name="clutter/table_lamp/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.085 0.085 0.095 1" mesh="clutter/table_lamp/0/visual2"/>
+        <geom name="clutter/table_lamp/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.705 0.387 0.243 1" mesh="clutter/table_lamp/0/visual0"/>
+        <geom name="clutter/table_lamp/0/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.826 0.829 0.861 1" mesh="clutter/table_lamp/0/visual1"/>
+        <geom name="clutter/table_lamp/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.871 0.864 0.889 1" mesh="clutter/table_lamp/0/visual2"/>
         <geom name="clutter/table_lamp/0/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/table_lamp/0/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="3.2267 0.4983 0.7645" quat="0.676829 0 0 0.73614">
-      <body name="obj/vase/4/root">
-        <geom name="obj/vase/4/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.594 0.246 0.195 1" mesh="obj/vase/4/visual0"/>
-        <geom name="obj/vase/4/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="14.754 9.5086 0.5462" quat="0.995391 0 0 -0.0959024">
+      <body name="obj/potted_plant/2/root">
+        <geom name="obj/potted_plant/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.174 0.176 0.194 1" mesh="obj/potted_plant/2/visual0"/>
+        <geom name="obj/potted_plant/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.191 0.374 0.263 1" mesh="obj/potted_plant/2/visual1"/>
+        <geom name="obj/potted_plant/2/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/2/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.4336 0.23 0.7645" quat="0.921857 0 0 -0.387529">
-      <body name="obj/book/1/root">
-        <geom name="obj/book/1/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.572 0.336 0.184 1" mesh="obj/book/1/visual0"/>
-        <geom name="obj/book/1/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.149 0.202 0.32 1" mesh="obj/book/1/visual1"/>
-        <geom name="obj/book/1/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.873 0.841 0.733 1" mesh="obj/book/1/visual2"/>
-        <geom name="obj/book/1/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="8.3049 6.9548 0.5462" quat="0.987794 0 0 0.155763">
+      <body name="obj/bottle/1/root">
+        <geom name="obj/bottle/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.154 0.26 0.467 1" mesh="obj/bottle/1/visual0"/>
+        <geom name="obj/bottle/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.898 0.857 0.784 1" mesh="obj/bottle/1/visual1"/>
+        <geom name="obj/bottle/1/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.708 0.714 0.735 1" mesh="obj/bottle/1/visual2"/>
+        <geom name="obj/bottle/1/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.3076 0.4366 0.7645" quat="0.798348 0 0 0.602197">
-      <body name="obj/cup/1/root">
-        <geom name="obj/cup/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.292 0.446 0.379 1" mesh="obj/cup/1/visual0"/>
-        <geom name="obj/cup/1/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.334 0.195 0.097 1" mesh="obj/cup/1/visual1"/>
-        <geom name="obj/cup/1/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="8.3191 8.5385 0.5462" quat="0.279138 0 0 -0.960251">
+      <body name="obj/vase/2/root">
+        <geom name="obj/vase/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.171 0.17 0.188 1" mesh="obj/vase/2/visual0"/>
+        <geom name="obj/vase/2/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.214 0.436 0.171 1" mesh="obj/vase/2/visual1"/>
+        <geom name="obj/vase/2/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="3.1161 0.2816 0.7645" quat="0.658442 0 0 -0.752632">
-      <body name="obj/potted_plant/4/root">
-        <geom name="obj/potted_plant/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.829 0.785 0.722 1" mesh="obj/potted_plant/4/visual0"/>
-        <geom name="obj/potted_plant/4/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.23 0.462 0.19 1" mesh="obj/potted_plant/4/visual1"/>
-        <geom name="obj/potted_plant/4/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/4/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="3.0413 0.5861 0.7645" quat="0.962289 0 0 0.272028">
-      <body name="obj/bottle/3/root">
-        <geom name="obj/bottle/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.148 0.4 0.197 1" mesh="obj/bottle/3/visual0"/>
-        <geom name="obj/bottle/3/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.972 0.927 0.845 1" mesh="obj/bottle/3/visual1"/>
-        <geom name="obj/bottle/3/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.714 0.552 0.303 1" mesh="obj/bottle/3/visual2"/>
-        <geom name="obj/bottle/3/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.0982 9.4709 0.5462" quat="0.104505 0 0 -0.994524">
-      <body name="obj/book/2/root">
-        <geom name="obj/book/2/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.545 0.323 0.179 1" mesh="obj/book/2/visual0"/>
-        <geom name="obj/book/2/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.918 0.895 0.887 1" mesh="obj/book/2/visual1"/>
-        <geom name="obj/book/2/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.1469 6.3817 0.7645" quat="0.985863 0 0 0.167556">
-      <body name="obj/cup/2/root">
-        <geom name="obj/cup/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.62 0.259 0.209 1" mesh="obj/cup/2/visual0"/>
-        <geom name="obj/cup/2/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.363 0.207 0.105 1" mesh="obj/cup/2/visual1"/>
-        <geom name="obj/cup/2/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.4706 6.189 0.7645" quat="0.0939575 0 0 -0.995576">
-      <body name="obj/clock/0/root">
-        <geom name="obj/clock/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.576 0.385 0.226 1" mesh="obj/clock/0/visual0"/>
-        <geom name="obj/clock/0/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.953 0.922 0.806 1" mesh="obj/clock/0/visual1"/>
-        <geom name="obj/clock/0/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.763 0.761 0.792 1" mesh="obj/clock/0/visual2"/>
-        <geom name="obj/clock/0/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="6.8074 9.355 0.8388" quat="0.501426 0 0 -0.8652">
-      <body name="obj/book/3/root">
-        <geom name="obj/book/3/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.746 0.595 0.429 1" mesh="obj/book/3/visual0"/>
-        <geom name="obj/book/3/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.955 0.939 0.846 1" mesh="obj/book/3/visual1"/>
-        <geom name="obj/book/3/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="2.6977 8.5731 0.8817" quat="0.915539 0 0 0.402229">
+    <frame pos="10.4492 6.2025 0.7645" quat="0.658442 0 0 -0.752632">
       <body name="clutter/table_lamp/1/root">
-        <geom name="clutter/table_lamp/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.962 0.974 0.935 1" mesh="clutter/table_lamp/1/visual0"/>
-        <geom name="clutter/table_lamp/1/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.774 0.807 0.83 1" mesh="clutter/table_lamp/1/visual1"/>
-        <geom name="clutter/table_lamp/1/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.082 0.083 0.091 1" mesh="clutter/table_lamp/1/visual2"/>
+        <geom name="clutter/table_lamp/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.292 0.432 0.373 1" mesh="clutter/table_lamp/1/visual0"/>
+        <geom name="clutter/table_lamp/1/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.939 0.927 0.902 1" mesh="clutter/table_lamp/1/visual1"/>
+        <geom name="clutter/table_lamp/1/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.718 0.566 0.314 1" mesh="clutter/table_lamp/1/visual2"/>
         <geom name="clutter/table_lamp/1/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/table_lamp/1/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.6911 9.0816 0.8817" quat="0.999686 0 0 -0.0250474">
-      <body name="obj/book/4/root">
-        <geom name="obj/book/4/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.069 0.07 1" mesh="obj/book/4/visual0"/>
-        <geom name="obj/book/4/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.637 0.106 0.104 1" mesh="obj/book/4/visual1"/>
-        <geom name="obj/book/4/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.975 0.956 0.862 1" mesh="obj/book/4/visual2"/>
-        <geom name="obj/book/4/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="10.0448 6.3957 0.7645" quat="0.00774625 0 0 0.99997">
+      <body name="obj/vase/3/root">
+        <geom name="obj/vase/3/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.967 0.978 0.952 1" mesh="obj/vase/3/visual0"/>
+        <geom name="obj/vase/3/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="0.3979 8.3491 0.7645" quat="0.88292 0 0 0.469523">
+    <frame pos="10.0598 6.1158 0.7645" quat="0.729606 0 0 -0.683867">
+      <body name="obj/potted_plant/3/root">
+        <geom name="obj/potted_plant/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.675 0.363 0.232 1" mesh="obj/potted_plant/3/visual0"/>
+        <geom name="obj/potted_plant/3/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.29 0.491 0.214 1" mesh="obj/potted_plant/3/visual1"/>
+        <geom name="obj/potted_plant/3/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/3/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="7.2931 9.533 0.8388" quat="0.689028 0 0 -0.724735">
+      <body name="obj/vase/4/root">
+        <geom name="obj/vase/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.314 0.469 0.399 1" mesh="obj/vase/4/visual0"/>
+        <geom name="obj/vase/4/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.309 0.517 0.227 1" mesh="obj/vase/4/visual1"/>
+        <geom name="obj/vase/4/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="3.662 9.5204 0.1" quat="0.707105 0 0 0.707108">
+      <body name="obj/clock/1/root">
+        <geom name="obj/clock/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.792 0.621 0.44 1" mesh="obj/clock/1/visual0"/>
+        <geom name="obj/clock/1/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.921 0.892 0.784 1" mesh="obj/clock/1/visual1"/>
+        <geom name="obj/clock/1/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.668 0.518 0.29 1" mesh="obj/clock/1/visual2"/>
+        <geom name="obj/clock/1/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="5.0856 9.5037 0.5462" quat="0.731484 0 0 0.681858">
       <body name="clutter/table_lamp/2/root">
-        <geom name="clutter/table_lamp/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.955 0.937 0.913 1" mesh="clutter/table_lamp/2/visual0"/>
-        <geom name="clutter/table_lamp/2/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.932 0.889 0.814 1" mesh="clutter/table_lamp/2/visual1"/>
-        <geom name="clutter/table_lamp/2/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.859 0.89 0.891 1" mesh="clutter/table_lamp/2/visual2"/>
+        <geom name="clutter/table_lamp/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.948 0.968 0.933 1" mesh="clutter/table_lamp/2/visual0"/>
+        <geom name="clutter/table_lamp/2/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.831 0.854 0.883 1" mesh="clutter/table_lamp/2/visual1"/>
+        <geom name="clutter/table_lamp/2/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.687 0.717 0.725 1" mesh="clutter/table_lamp/2/visual2"/>
         <geom name="clutter/table_lamp/2/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/table_lamp/2/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="0.3356 7.7806 0.7645" quat="0.537902 0 0 -0.843007">
-      <body name="obj/potted_plant/5/root">
-        <geom name="obj/potted_plant/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.568 0.238 0.189 1" mesh="obj/potted_plant/5/visual0"/>
-        <geom name="obj/potted_plant/5/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.176 0.377 0.166 1" mesh="obj/potted_plant/5/visual1"/>
-        <geom name="obj/potted_plant/5/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/5/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="6.0182 7.2393 0.8817" quat="0.476743 0 0 -0.879042">
+      <body name="obj/book/3/root">
+        <geom name="obj/book/3/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.606 0.099 0.101 1" mesh="obj/book/3/visual0"/>
+        <geom name="obj/book/3/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.156 0.207 0.336 1" mesh="obj/book/3/visual1"/>
+        <geom name="obj/book/3/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.962 0.937 0.848 1" mesh="obj/book/3/visual2"/>
+        <geom name="obj/book/3/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="5.9716 7.5662 0.8817" quat="0.759664 0 0 0.650316">
+      <body name="obj/vase/5/root">
+        <geom name="obj/vase/5/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.704 0.383 0.242 1" mesh="obj/vase/5/visual0"/>
+        <geom name="obj/vase/5/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.5147 8.0923 0.7645" quat="0.727689 0 0 -0.685907">
+      <body name="obj/clock/2/root">
+        <geom name="obj/clock/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.584 0.394 0.233 1" mesh="obj/clock/2/visual0"/>
+        <geom name="obj/clock/2/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.887 0.855 0.751 1" mesh="obj/clock/2/visual1"/>
+        <geom name="obj/clock/2/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.081 0.08 0.092 1" mesh="obj/clock/2/visual2"/>
+        <geom name="obj/clock/2/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.5399 9.5501 1.8538" quat="0.858581 0 0 -0.512677">
+      <body name="obj/clock/3/root">
+        <geom name="obj/clock/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.611 0.446 0.286 1" mesh="obj/clock/3/visual0"/>
+        <geom name="obj/clock/3/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.967 0.931 0.852 1" mesh="obj/clock/3/visual1"/>
+        <geom name="obj/clock/3/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.689 0.544 0.298 1" mesh="obj/clock/3/visual2"/>
+        <geom name="obj/clock/3/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.8067 9.4904 1.4016" quat="0.707105 0 0 0.707108">
+      <body name="obj/book/4/root">
+        <geom name="obj/book/4/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.62 0.104 0.103 1" mesh="obj/book/4/visual0"/>
+        <geom name="obj/book/4/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.292 0.164 0.098 1" mesh="obj/book/4/visual1"/>
+        <geom name="obj/book/4/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.928 0.893 0.79 1" mesh="obj/book/4/visual2"/>
+        <geom name="obj/book/4/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.2859 9.5264 0.9744" quat="0.707105 0 0 0.707108">
+      <body name="obj/book/5/root">
+        <geom name="obj/book/5/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.555 0.33 0.18 1" mesh="obj/book/5/visual0"/>
+        <geom name="obj/book/5/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.082 0.073 0.071 1" mesh="obj/book/5/visual1"/>
+        <geom name="obj/book/5/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="1 1 0.969 1" mesh="obj/book/5/visual2"/>
+        <geom name="obj/book/5/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.4908 9.5253 0.5472" quat="0.707105 0 0 -0.707108">
+      <body name="obj/book/6/root">
+        <geom name="obj/book/6/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.582 0.097 0.097 1" mesh="obj/book/6/visual0"/>
+        <geom name="obj/book/6/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.156 0.367 0.21 1" mesh="obj/book/6/visual1"/>
+        <geom name="obj/book/6/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.886 0.868 0.754 1" mesh="obj/book/6/visual2"/>
+        <geom name="obj/book/6/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.9162 9.5467 1.8538" quat="0.412818 0 0 -0.910813">
+      <body name="obj/cup/4/root">
+        <geom name="obj/cup/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.709 0.378 0.242 1" mesh="obj/cup/4/visual0"/>
+        <geom name="obj/cup/4/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.336 0.192 0.096 1" mesh="obj/cup/4/visual1"/>
+        <geom name="obj/cup/4/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.378 9.5075 0.12" quat="0.707105 0 0 0.707108">
+      <body name="obj/book/7/root">
+        <geom name="obj/book/7/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.411 0.12 0.103 1" mesh="obj/book/7/visual0"/>
+        <geom name="obj/book/7/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.901 0.881 0.781 1" mesh="obj/book/7/visual1"/>
+        <geom name="obj/book/7/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.852 9.5618 0.5472" quat="0.707105 0 0 -0.707108">
+      <body name="obj/book/8/root">
+        <geom name="obj/book/8/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.72 0.584 0.424 1" mesh="obj/book/8/visual0"/>
+        <geom name="obj/book/8/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.886 0.836 0.74 1" mesh="obj/book/8/visual1"/>
+        <geom name="obj/book/8/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.2616 9.507 1.4016" quat="0.707105 0 0 0.707108">
+      <body name="obj/book/9/root">
+        <geom name="obj/book/9/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.152 0.198 0.322 1" mesh="obj/book/9/visual0"/>
+        <geom name="obj/book/9/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.898 0.907 0.862 1" mesh="obj/book/9/visual1"/>
+        <geom name="obj/book/9/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="2.1484 9.0815 0.5194">
+      <body name="obj/book/10/root">
+        <geom name="obj/book/10/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.151 0.353 0.201 1" mesh="obj/book/10/visual0"/>
+        <geom name="obj/book/10/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.281 0.161 0.095 1" mesh="obj/book/10/visual1"/>
+        <geom name="obj/book/10/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.907 0.884 0.798 1" mesh="obj/book/10/visual2"/>
+        <geom name="obj/book/10/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="2.1648 8.9546 1.4181" quat="-3.67321e-06 0 0 -1">
+      <body name="obj/book/11/root">
+        <geom name="obj/book/11/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.384 0.115 0.097 1" mesh="obj/book/11/visual0"/>
+        <geom name="obj/book/11/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.945 0.945 0.913 1" mesh="obj/book/11/visual1"/>
+        <geom name="obj/book/11/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="2.2097 8.9803 1.8874" quat="0.999971 0 0 0.00764993">
+      <body name="obj/clock/4/root">
+        <geom name="obj/clock/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.857 0.739 0.573 1" mesh="obj/clock/4/visual0"/>
+        <geom name="obj/clock/4/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.905 0.875 0.777 1" mesh="obj/clock/4/visual1"/>
+        <geom name="obj/clock/4/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.801 0.823 0.839 1" mesh="obj/clock/4/visual2"/>
+        <geom name="obj/clock/4/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="2.2017 9.2992 0.5194">
+      <body name="obj/book/12/root">
+        <geom name="obj/book/12/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.579 0.096 0.096 1" mesh="obj/book/12/visual0"/>
+        <geom name="obj/book/12/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.925 0.898 0.814 1" mesh="obj/book/12/visual1"/>
+        <geom name="obj/book/12/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
   </worldbody>

@@ -5,7 +5,7 @@
 
   <visual>
     <quality shadowsize="0"/>
-    <headlight ambient="0.4 0.372 0.328" diffuse="0.389 0.389 0.389" specular="0 0 0"/>
+    <headlight ambient="0.341 0.356 0.371" diffuse="0.295 0.295 0.295" specular="0 0 0"/>
   </visual>
 
   <default>
@@ -19,71 +19,51 @@
     <default class="obj/chair/0/main"/>
     <default class="obj/chair/1/main"/>
     <default class="obj/chair/2/main"/>
-    <default class="obj/chair/3/main"/>
-    <default class="clutter/bookshelf/1/main"/>
+    <default class="clutter/floor_lamp/0/main"/>
     <default class="obj/potted_plant/1/main"/>
     <default class="obj/refrigerator/0/main"/>
     <default class="obj/counter/0/main"/>
     <default class="obj/oven/0/main"/>
+    <default class="obj/sink/0/main"/>
     <default class="obj/counter/1/main"/>
-    <default class="obj/potted_plant/2/main"/>
     <default class="obj/bed/0/main"/>
     <default class="clutter/side_table/1/main"/>
-    <default class="clutter/wardrobe/0/main"/>
-    <default class="clutter/dresser/0/main"/>
-    <default class="clutter/floor_lamp/0/main"/>
-    <default class="obj/toilet/0/main"/>
-    <default class="obj/sink/0/main"/>
-    <default class="obj/bed/1/main"/>
     <default class="clutter/side_table/2/main"/>
+    <default class="clutter/wardrobe/0/main"/>
+    <default class="obj/tv/1/main"/>
+    <default class="obj/toilet/0/main"/>
+    <default class="obj/sink/1/main"/>
+    <default class="obj/bed/1/main"/>
     <default class="clutter/side_table/3/main"/>
-    <default class="clutter/bookshelf/2/main"/>
+    <default class="clutter/rug/0/main"/>
+    <default class="clutter/dresser/0/main"/>
+    <default class="obj/potted_plant/2/main"/>
     <default class="obj/bed/2/main"/>
     <default class="clutter/side_table/4/main"/>
-    <default class="clutter/side_table/5/main"/>
-    <default class="clutter/rug/0/main"/>
     <default class="clutter/wardrobe/1/main"/>
     <default class="obj/potted_plant/3/main"/>
     <default class="clutter/shelf/0/main"/>
+    <default class="obj/chair/3/main"/>
     <default class="obj/potted_plant/4/main"/>
-    <default class="obj/vase/0/main"/>
-    <default class="obj/book/0/main"/>
-    <default class="obj/cup/0/main"/>
-    <default class="clutter/table_lamp/0/main"/>
-    <default class="obj/bottle/0/main"/>
-    <default class="obj/vase/1/main"/>
-    <default class="obj/book/1/main"/>
-    <default class="obj/book/2/main"/>
-    <default class="obj/vase/2/main"/>
-    <default class="obj/book/3/main"/>
     <default class="obj/potted_plant/5/main"/>
-    <default class="obj/vase/3/main"/>
-    <default class="obj/book/4/main"/>
+    <default class="clutter/table_lamp/0/main"/>
+    <default class="obj/book/0/main"/>
     <default class="obj/clock/0/main"/>
+    <default class="obj/potted_plant/6/main"/>
+    <default class="obj/bottle/0/main"/>
+    <default class="obj/potted_plant/7/main"/>
+    <default class="obj/potted_plant/8/main"/>
+    <default class="obj/vase/0/main"/>
+    <default class="obj/cup/0/main"/>
     <default class="obj/cup/1/main"/>
     <default class="obj/cup/2/main"/>
-    <default class="obj/bottle/1/main"/>
-    <default class="obj/vase/4/main"/>
-    <default class="obj/clock/1/main"/>
-    <default class="obj/bottle/2/main"/>
-    <default class="obj/bottle/3/main"/>
-    <default class="obj/bottle/4/main"/>
-    <default class="obj/book/5/main"/>
-    <default class="clutter/table_lamp/1/main"/>
     <default class="obj/cup/3/main"/>
-    <default class="obj/vase/5/main"/>
-    <default class="obj/book/6/main"/>
-    <default class="obj/book/7/main"/>
-    <default class="obj/clock/2/main"/>
-    <default class="obj/vase/6/main"/>
-    <default class="obj/vase/7/main"/>
+    <default class="clutter/table_lamp/1/main"/>
     <default class="clutter/table_lamp/2/main"/>
-    <default class="obj/book/8/main"/>
-    <default class="obj/book/9/main"/>
-    <default class="obj/potted_plant/6/main"/>
-    <default class="obj/bottle/5/main"/>
-    <default class="obj/cup/4/main"/>
-    <default class="obj/cup/5/main"/>
+    <default class="obj/book/1/main"/>
+    <default class="obj/book/2/main"/>
+    <default class="obj/book/3/main"/>
+    <default class="obj/vase/1/main"/>
   </default>
 
   <asset>
@@ -139,12 +119,10 @@
     <mesh name="obj/chair/1/visual1" content_type="model/obj" file="meshes/chair_0_visual1.obj"/>
     <mesh name="obj/chair/2/visual0" content_type="model/obj" file="meshes/chair_0_visual0.obj"/>
     <mesh name="obj/chair/2/visual1" content_type="model/obj" file="meshes/chair_0_visual1.obj"/>
-    <mesh name="obj/chair/3/visual0" content_type="model/obj" file="meshes/chair_0_visual0.obj"/>
-    <mesh name="obj/chair/3/visual1" content_type="model/obj" file="meshes/chair_0_visual1.obj"/>
-    <mesh name="clutter/bookshelf/1/visual0" content_type="model/obj" file="meshes/bookshelf_0_visual0.obj"/>
-    <mesh name="clutter/bookshelf/1/visual1" content_type="model/obj" file="meshes/bookshelf_0_visual1.obj"/>
-    <mesh name="obj/potted_plant/1/visual0" content_type="model/obj" file="meshes/potted_plant_0_visual0.obj"/>
-    <mesh name="obj/potted_plant/1/visual1" content_type="model/obj" file="meshes/potted_plant_0_visual1.obj"/>
+    <mesh name="clutter/floor_lamp/0/visual0" content_type="model/obj" file="meshes/floor_lamp_0_visual0.obj"/>
+    <mesh name="clutter/floor_lamp/0/visual1" content_type="model/obj" file="meshes/floor_lamp_0_visual1.obj"/>
+    <mesh name="obj/potted_plant/1/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
+    <mesh name="obj/potted_plant/1/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
     <mesh name="obj/refrigerator/0/visual0" content_type="model/obj" file="meshes/refrigerator_0_visual0.obj"/>
     <mesh name="obj/refrigerator/0/visual1" content_type="model/obj" file="meshes/refrigerator_0_visual1.obj"/>
     <mesh name="obj/counter/0/visual0" content_type="model/obj" file="meshes/counter_0_visual0.obj"/>
@@ -152,145 +130,98 @@
     <mesh name="obj/counter/0/visual2" content_type="model/obj" file="meshes/counter_0_visual2.obj"/>
     <mesh name="obj/oven/0/visual0" content_type="model/obj" file="meshes/oven_0_visual0.obj"/>
     <mesh name="obj/oven/0/visual1" content_type="model/obj" file="meshes/oven_0_visual1.obj"/>
-    <mesh name="obj/counter/1/visual0" content_type="model/obj" file="meshes/counter_0_visual0.obj"/>
-    <mesh name="obj/counter/1/visual1" content_type="model/obj" file="meshes/counter_0_visual1.obj"/>
-    <mesh name="obj/counter/1/visual2" content_type="model/obj" file="meshes/counter_0_visual2.obj"/>
-    <mesh name="obj/potted_plant/2/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
-    <mesh name="obj/potted_plant/2/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
-    <mesh name="obj/bed/0/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
-    <mesh name="obj/bed/0/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
-    <mesh name="obj/bed/0/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
-    <mesh name="clutter/side_table/1/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
-    <mesh name="clutter/side_table/1/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/wardrobe/0/visual0" content_type="model/obj" file="meshes/wardrobe_1_visual0.obj"/>
-    <mesh name="clutter/wardrobe/0/visual1" content_type="model/obj" file="meshes/wardrobe_1_visual1.obj"/>
-    <mesh name="clutter/wardrobe/0/visual2" content_type="model/obj" file="meshes/wardrobe_1_visual2.obj"/>
-    <mesh name="clutter/dresser/0/visual0" content_type="model/obj" file="meshes/dresser_0_visual0.obj"/>
-    <mesh name="clutter/dresser/0/visual1" content_type="model/obj" file="meshes/dresser_0_visual1.obj"/>
-    <mesh name="clutter/floor_lamp/0/visual0" content_type="model/obj" file="meshes/floor_lamp_0_visual0.obj"/>
-    <mesh name="clutter/floor_lamp/0/visual1" content_type="model/obj" file="meshes/floor_lamp_0_visual1.obj"/>
-    <mesh name="obj/toilet/0/visual0" content_type="model/obj" file="meshes/toilet_0_visual0.obj"/>
-    <mesh name="obj/toilet/0/visual1" content_type="model/obj" file="meshes/toilet_0_visual1.obj"/>
     <mesh name="obj/sink/0/visual0" content_type="model/obj" file="meshes/sink_0_visual0.obj"/>
     <mesh name="obj/sink/0/visual1" content_type="model/obj" file="meshes/sink_0_visual1.obj"/>
     <mesh name="obj/sink/0/visual2" content_type="model/obj" file="meshes/sink_0_visual2.obj"/>
-    <mesh name="obj/bed/1/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
-    <mesh name="obj/bed/1/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
-    <mesh name="obj/bed/1/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
+    <mesh name="obj/counter/1/visual0" content_type="model/obj" file="meshes/counter_0_visual0.obj"/>
+    <mesh name="obj/counter/1/visual1" content_type="model/obj" file="meshes/counter_0_visual1.obj"/>
+    <mesh name="obj/counter/1/visual2" content_type="model/obj" file="meshes/counter_0_visual2.obj"/>
+    <mesh name="obj/bed/0/visual0" content_type="model/obj" file="meshes/bed_0_visual0.obj"/>
+    <mesh name="obj/bed/0/visual1" content_type="model/obj" file="meshes/bed_0_visual1.obj"/>
+    <mesh name="obj/bed/0/visual2" content_type="model/obj" file="meshes/bed_0_visual2.obj"/>
+    <mesh name="clutter/side_table/1/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
+    <mesh name="clutter/side_table/1/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
     <mesh name="clutter/side_table/2/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
     <mesh name="clutter/side_table/2/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
+    <mesh name="clutter/wardrobe/0/visual0" content_type="model/obj" file="meshes/wardrobe_0_visual0.obj"/>
+    <mesh name="clutter/wardrobe/0/visual1" content_type="model/obj" file="meshes/wardrobe_0_visual1.obj"/>
+    <mesh name="obj/tv/1/visual0" content_type="model/obj" file="meshes/tv_1_visual0.obj"/>
+    <mesh name="obj/tv/1/visual1" content_type="model/obj" file="meshes/tv_1_visual1.obj"/>
+    <mesh name="obj/tv/1/visual2" content_type="model/obj" file="meshes/tv_1_visual2.obj"/>
+    <mesh name="obj/toilet/0/visual0" content_type="model/obj" file="meshes/toilet_1_visual0.obj"/>
+    <mesh name="obj/toilet/0/visual1" content_type="model/obj" file="meshes/toilet_1_visual1.obj"/>
+    <mesh name="obj/toilet/0/visual2" content_type="model/obj" file="meshes/toilet_1_visual2.obj"/>
+    <mesh name="obj/sink/1/visual0" content_type="model/obj" file="meshes/sink_0_visual0.obj"/>
+    <mesh name="obj/sink/1/visual1" content_type="model/obj" file="meshes/sink_0_visual1.obj"/>
+    <mesh name="obj/sink/1/visual2" content_type="model/obj" file="meshes/sink_0_visual2.obj"/>
+    <mesh name="obj/bed/1/visual0" content_type="model/obj" file="meshes/bed_0_visual0.obj"/>
+    <mesh name="obj/bed/1/visual1" content_type="model/obj" file="meshes/bed_0_visual1.obj"/>
+    <mesh name="obj/bed/1/visual2" content_type="model/obj" file="meshes/bed_0_visual2.obj"/>
     <mesh name="clutter/side_table/3/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
     <mesh name="clutter/side_table/3/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/bookshelf/2/visual0" content_type="model/obj" file="meshes/bookshelf_0_visual0.obj"/>
-    <mesh name="clutter/bookshelf/2/visual1" content_type="model/obj" file="meshes/bookshelf_0_visual1.obj"/>
-    <mesh name="obj/bed/2/visual0" content_type="model/obj" file="meshes/bed_0_visual0.obj"/>
-    <mesh name="obj/bed/2/visual1" content_type="model/obj" file="meshes/bed_0_visual1.obj"/>
-    <mesh name="obj/bed/2/visual2" content_type="model/obj" file="meshes/bed_0_visual2.obj"/>
+    <mesh name="clutter/rug/0/visual0" content_type="model/obj" file="meshes/rug_1_visual0.obj"/>
+    <mesh name="clutter/rug/0/visual1" content_type="model/obj" file="meshes/rug_1_visual1.obj"/>
+    <mesh name="clutter/dresser/0/visual0" content_type="model/obj" file="meshes/dresser_0_visual0.obj"/>
+    <mesh name="clutter/dresser/0/visual1" content_type="model/obj" file="meshes/dresser_0_visual1.obj"/>
+    <mesh name="obj/potted_plant/2/visual0" content_type="model/obj" file="meshes/potted_plant_0_visual0.obj"/>
+    <mesh name="obj/potted_plant/2/visual1" content_type="model/obj" file="meshes/potted_plant_0_visual1.obj"/>
+    <mesh name="obj/bed/2/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
+    <mesh name="obj/bed/2/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
+    <mesh name="obj/bed/2/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
     <mesh name="clutter/side_table/4/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
     <mesh name="clutter/side_table/4/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/side_table/5/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
-    <mesh name="clutter/side_table/5/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/rug/0/visual0" content_type="model/obj" file="meshes/rug_0_visual0.obj"/>
-    <mesh name="clutter/rug/0/visual1" content_type="model/obj" file="meshes/rug_0_visual1.obj"/>
-    <mesh name="clutter/wardrobe/1/visual0" content_type="model/obj" file="meshes/wardrobe_0_visual0.obj"/>
-    <mesh name="clutter/wardrobe/1/visual1" content_type="model/obj" file="meshes/wardrobe_0_visual1.obj"/>
+    <mesh name="clutter/wardrobe/1/visual0" content_type="model/obj" file="meshes/wardrobe_1_visual0.obj"/>
+    <mesh name="clutter/wardrobe/1/visual1" content_type="model/obj" file="meshes/wardrobe_1_visual1.obj"/>
+    <mesh name="clutter/wardrobe/1/visual2" content_type="model/obj" file="meshes/wardrobe_1_visual2.obj"/>
     <mesh name="obj/potted_plant/3/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
     <mesh name="obj/potted_plant/3/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
     <mesh name="clutter/shelf/0/visual0" content_type="model/obj" file="meshes/shelf_0_visual0.obj"/>
     <mesh name="clutter/shelf/0/visual1" content_type="model/obj" file="meshes/shelf_0_visual1.obj"/>
-    <mesh name="obj/potted_plant/4/visual0" content_type="model/obj" file="meshes/potted_plant_0_visual0.obj"/>
-    <mesh name="obj/potted_plant/4/visual1" content_type="model/obj" file="meshes/potted_plant_0_visual1.obj"/>
-    <mesh name="obj/vase/0/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
-    <mesh name="obj/vase/0/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
-    <mesh name="obj/book/0/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
-    <mesh name="obj/book/0/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
-    <mesh name="obj/book/0/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
-    <mesh name="obj/cup/0/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
-    <mesh name="obj/cup/0/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="obj/chair/3/visual0" content_type="model/obj" file="meshes/chair_0_visual0.obj"/>
+    <mesh name="obj/chair/3/visual1" content_type="model/obj" file="meshes/chair_0_visual1.obj"/>
+    <mesh name="obj/potted_plant/4/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
+    <mesh name="obj/potted_plant/4/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
+    <mesh name="obj/potted_plant/5/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
+    <mesh name="obj/potted_plant/5/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
     <mesh name="clutter/table_lamp/0/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
     <mesh name="clutter/table_lamp/0/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
     <mesh name="clutter/table_lamp/0/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
-    <mesh name="obj/bottle/0/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/0/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/0/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="obj/vase/1/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
-    <mesh name="obj/vase/1/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
-    <mesh name="obj/book/1/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
-    <mesh name="obj/book/1/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
-    <mesh name="obj/book/1/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
-    <mesh name="obj/book/2/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
-    <mesh name="obj/book/2/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
-    <mesh name="obj/book/2/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
-    <mesh name="obj/vase/2/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
-    <mesh name="obj/book/3/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
-    <mesh name="obj/book/3/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
-    <mesh name="obj/book/3/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
-    <mesh name="obj/potted_plant/5/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
-    <mesh name="obj/potted_plant/5/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
-    <mesh name="obj/vase/3/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
-    <mesh name="obj/book/4/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
-    <mesh name="obj/book/4/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
-    <mesh name="obj/book/4/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
+    <mesh name="obj/book/0/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/0/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
     <mesh name="obj/clock/0/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
     <mesh name="obj/clock/0/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
     <mesh name="obj/clock/0/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
+    <mesh name="obj/potted_plant/6/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
+    <mesh name="obj/potted_plant/6/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
+    <mesh name="obj/bottle/0/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
+    <mesh name="obj/bottle/0/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
+    <mesh name="obj/bottle/0/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
+    <mesh name="obj/potted_plant/7/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
+    <mesh name="obj/potted_plant/7/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
+    <mesh name="obj/potted_plant/8/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
+    <mesh name="obj/potted_plant/8/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
+    <mesh name="obj/vase/0/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
+    <mesh name="obj/cup/0/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
+    <mesh name="obj/cup/0/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
     <mesh name="obj/cup/1/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
     <mesh name="obj/cup/1/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
     <mesh name="obj/cup/2/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
     <mesh name="obj/cup/2/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
-    <mesh name="obj/bottle/1/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/1/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/1/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="obj/vase/4/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
-    <mesh name="obj/vase/4/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
-    <mesh name="obj/clock/1/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
-    <mesh name="obj/clock/1/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
-    <mesh name="obj/clock/1/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
-    <mesh name="obj/bottle/2/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/2/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/2/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="obj/bottle/3/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/3/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/3/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="obj/bottle/4/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/4/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/4/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="obj/book/5/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
-    <mesh name="obj/book/5/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
+    <mesh name="obj/cup/3/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
+    <mesh name="obj/cup/3/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
     <mesh name="clutter/table_lamp/1/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
     <mesh name="clutter/table_lamp/1/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
     <mesh name="clutter/table_lamp/1/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
-    <mesh name="obj/cup/3/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
-    <mesh name="obj/cup/3/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
-    <mesh name="obj/vase/5/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
-    <mesh name="obj/book/6/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
-    <mesh name="obj/book/6/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
-    <mesh name="obj/book/7/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
-    <mesh name="obj/book/7/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
-    <mesh name="obj/clock/2/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
-    <mesh name="obj/clock/2/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
-    <mesh name="obj/clock/2/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
-    <mesh name="obj/vase/6/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
-    <mesh name="obj/vase/6/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
-    <mesh name="obj/vase/7/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
     <mesh name="clutter/table_lamp/2/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
     <mesh name="clutter/table_lamp/2/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
     <mesh name="clutter/table_lamp/2/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
-    <mesh name="obj/book/8/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
-    <mesh name="obj/book/8/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
-    <mesh name="obj/book/8/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
-    <mesh name="obj/book/9/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
-    <mesh name="obj/book/9/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
-    <mesh name="obj/book/9/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
-    <mesh name="obj/potted_plant/6/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
-    <mesh name="obj/potted_plant/6/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
-    <mesh name="obj/bottle/5/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/5/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/5/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="obj/cup/4/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
-    <mesh name="obj/cup/4/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
-    <mesh name="obj/cup/5/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
-    <mesh name="obj/cup/5/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="obj/book/1/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/1/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
+    <mesh name="obj/book/2/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/2/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
+    <mesh name="obj/book/3/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/3/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
+    <mesh name="obj/vase/1/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
   </asset>
 
   <worldbody>
@@ -346,13 +277,13 @@
     <geom name="struct/room7/floor" size="3.8 0.675 0.005" pos="7.05 5.325 -0.005" type="box" contype="0" conaffinity="0" group="1" material="struct/room7/floor"/>
     <geom name="struct/room7/walls" pos="-3.81917e-14 -2.57572e-14 -6.21725e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.85 0.913 0.846 1" material="struct/room7/walls" mesh="struct/room7/walls"/>
     <geom name="struct/exterior/walls" pos="-4.44089e-14 -4.70735e-14 -1.04361e-14" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.6 0.6 0.62 1" mesh="struct/exterior/walls"/>
-    <light name="struct/light0" castshadow="false" pos="5.425 5.025 4.5" dir="0.282216 0.188144 -0.940721" diffuse="0.376 0.35 0.308" specular="0.05 0.05 0.05" type="directional"/>
-    <light name="struct/light1" castshadow="false" pos="5.425 5.025 4.5" dir="-0.357771 -0.268328 -0.894427" diffuse="0.376 0.35 0.308" specular="0.05 0.05 0.05" type="directional"/>
+    <light name="struct/light0" castshadow="false" pos="5.425 5.025 4.5" dir="0.282216 0.188144 -0.940721" diffuse="0.404 0.422 0.439" specular="0.05 0.05 0.05" type="directional"/>
+    <light name="struct/light1" castshadow="false" pos="5.425 5.025 4.5" dir="-0.357771 -0.268328 -0.894427" diffuse="0.404 0.422 0.439" specular="0.05 0.05 0.05" type="directional"/>
     <frame pos="2.7525 3.3855 0" quat="0 0 0 1">
       <body name="obj/couch/0/root">
-        <geom name="obj/couch/0/visual0" pos="3.05311e-16 0 -2.16493e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.468 0.484 0.519 1" mesh="obj/couch/0/visual0"/>
-        <geom name="obj/couch/0/visual1" pos="-1.94289e-16 0 -3.21965e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.571 0.477 0.242 1" mesh="obj/couch/0/visual1"/>
-        <geom name="obj/couch/0/visual2" pos="4.26205e-18 0 -4.02456e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.084 0.085 0.096 1" mesh="obj/couch/0/visual2"/>
+        <geom name="obj/couch/0/visual0" pos="3.05311e-16 0 -2.16493e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.304 0.424 0.318 1" mesh="obj/couch/0/visual0"/>
+        <geom name="obj/couch/0/visual1" pos="-1.94289e-16 0 -3.21965e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.242 0.328 0.472 1" mesh="obj/couch/0/visual1"/>
+        <geom name="obj/couch/0/visual2" pos="4.26205e-18 0 -4.02456e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.661 0.515 0.283 1" mesh="obj/couch/0/visual2"/>
         <geom name="obj/couch/0/col0" size="0.4275 0.7364 0.265" pos="0 0 0.265" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/couch/0/col1" size="0.09 0.5764 0.1447" pos="-0.3375 0 0.6747" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/couch/0/col2" size="0.4275 0.08 0.055" pos="0 -0.6564 0.585" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -361,8 +292,8 @@
     </frame>
     <frame pos="1.5167 3.3855 0" quat="0 0 0 -1">
       <body name="clutter/coffee_table/0/root">
-        <geom name="clutter/coffee_table/0/visual0" pos="0 0 -1.38778e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.651 0.483 0.308 1" mesh="clutter/coffee_table/0/visual0"/>
-        <geom name="clutter/coffee_table/0/visual1" pos="0 0 -1.02696e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.814 0.82 0.831 1" mesh="clutter/coffee_table/0/visual1"/>
+        <geom name="clutter/coffee_table/0/visual0" pos="0 0 -1.38778e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.745 0.58 0.41 1" mesh="clutter/coffee_table/0/visual0"/>
+        <geom name="clutter/coffee_table/0/visual1" pos="0 0 -1.02696e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.316 0.316 0.333 1" mesh="clutter/coffee_table/0/visual1"/>
         <geom name="clutter/coffee_table/0/col0" size="0.3083 0.5578 0.015" pos="0 0 0.4006" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/coffee_table/0/col1" size="0.2683 0.5178 0.01" pos="0 0 0.11" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/coffee_table/0/col2" size="0.0225 0.0225 0.1928" pos="-0.2558 -0.5053 0.1928" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -373,8 +304,8 @@
     </frame>
     <frame pos="2.9241 2.3432 0" quat="0 0 0 -1">
       <body name="clutter/side_table/0/root">
-        <geom name="clutter/side_table/0/visual0" pos="0 0 -2.77556e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.323 0.216 0.139 1" mesh="clutter/side_table/0/visual0"/>
-        <geom name="clutter/side_table/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.694 0.549 0.299 1" mesh="clutter/side_table/0/visual1"/>
+        <geom name="clutter/side_table/0/visual0" pos="0 0 -2.77556e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.632 0.463 0.299 1" mesh="clutter/side_table/0/visual0"/>
+        <geom name="clutter/side_table/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.743 0.746 0.762 1" mesh="clutter/side_table/0/visual1"/>
         <geom name="clutter/side_table/0/col0" size="0.2559 0.0125" pos="0 0 0.5208" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/0/col1" size="0.02 0.2441" pos="0 0 0.2641" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/0/col2" size="0.18 0.01" pos="0 0 0.01" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -382,9 +313,9 @@
     </frame>
     <frame pos="0.27 3 0">
       <body name="obj/tv/0/root">
-        <geom name="obj/tv/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.292 0.294 0.311 1" mesh="obj/tv/0/visual0"/>
-        <geom name="obj/tv/0/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.858 0.856 0.855 1" mesh="obj/tv/0/visual1"/>
-        <geom name="obj/tv/0/visual2" pos="4.85723e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.07 0.08 0.101 1" mesh="obj/tv/0/visual2"/>
+        <geom name="obj/tv/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.08 0.089 1" mesh="obj/tv/0/visual0"/>
+        <geom name="obj/tv/0/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.827 0.829 0.816 1" mesh="obj/tv/0/visual1"/>
+        <geom name="obj/tv/0/visual2" pos="4.85723e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.099 0.11 0.149 1" mesh="obj/tv/0/visual2"/>
         <geom name="obj/tv/0/col0" size="0.2 0.3 0.015" pos="0 0 0.015" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/tv/0/col1" size="0.03 0.05 0.26" pos="-0.09 0 0.29" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/tv/0/col2" size="0.0515 0.5846 0.3332" pos="-0.0685 0 0.8832" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -392,8 +323,8 @@
     </frame>
     <frame pos="0.8214 5.773 0" quat="0.707107 0 0 -0.707107">
       <body name="clutter/bookshelf/0/root">
-        <geom name="clutter/bookshelf/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.329 0.22 0.137 1" mesh="clutter/bookshelf/0/visual0"/>
-        <geom name="clutter/bookshelf/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.209 0.284 0.423 1" mesh="clutter/bookshelf/0/visual1"/>
+        <geom name="clutter/bookshelf/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.616 0.454 0.292 1" mesh="clutter/bookshelf/0/visual0"/>
+        <geom name="clutter/bookshelf/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.622 0.645 0.656 1" mesh="clutter/bookshelf/0/visual1"/>
         <geom name="clutter/bookshelf/0/col0" size="0.157 0.01 0.9437" pos="0 -0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/bookshelf/0/col1" size="0.157 0.01 0.9437" pos="0 0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/bookshelf/0/col2" size="0.006 0.4327 0.9437" pos="-0.151 0 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -406,25 +337,25 @@
     </frame>
     <frame pos="0.2538 0.2538 0" quat="0 0 0 1">
       <body name="obj/potted_plant/0/root">
-        <geom name="obj/potted_plant/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.666 0.359 0.223 1" mesh="obj/potted_plant/0/visual0"/>
-        <geom name="obj/potted_plant/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.22 0.441 0.177 1" mesh="obj/potted_plant/0/visual1"/>
+        <geom name="obj/potted_plant/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.293 0.439 0.363 1" mesh="obj/potted_plant/0/visual0"/>
+        <geom name="obj/potted_plant/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.165 0.353 0.156 1" mesh="obj/potted_plant/0/visual1"/>
         <geom name="obj/potted_plant/0/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/potted_plant/0/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="4.65 2.843 0" quat="0.707107 0 0 0.707107">
+    <frame pos="4.408 2.9197 0" quat="0.707107 0 0 0.707107">
       <body name="obj/dining_table/0/root">
-        <geom name="obj/dining_table/0/visual0" pos="0 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.62 0.457 0.288 1" mesh="obj/dining_table/0/visual0"/>
-        <geom name="obj/dining_table/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.741 0.748 0.784 1" mesh="obj/dining_table/0/visual1"/>
+        <geom name="obj/dining_table/0/visual0" pos="0 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.575 0.388 0.232 1" mesh="obj/dining_table/0/visual0"/>
+        <geom name="obj/dining_table/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.313 0.319 0.337 1" mesh="obj/dining_table/0/visual1"/>
         <geom name="obj/dining_table/0/col0" size="0.4945 0.0325" pos="0 0 0.727" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/dining_table/0/col1" size="0.06 0.2722" pos="0 0 0.4222" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/dining_table/0/col2" size="0.28 0.075" pos="0 0 0.075" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="4.65 2.0967 0" quat="0.707107 0 0 0.707107">
+    <frame pos="4.408 2.1734 0" quat="0.707107 0 0 0.707107">
       <body name="obj/chair/0/root">
-        <geom name="obj/chair/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.456 0.29 0.173 1" mesh="obj/chair/0/visual0"/>
-        <geom name="obj/chair/0/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.26 0.347 0.501 1" mesh="obj/chair/0/visual1"/>
+        <geom name="obj/chair/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.654 0.47 0.303 1" mesh="obj/chair/0/visual0"/>
+        <geom name="obj/chair/0/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.591 0.49 0.245 1" mesh="obj/chair/0/visual1"/>
         <geom name="obj/chair/0/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/0/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/0/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -433,10 +364,10 @@
         <geom name="obj/chair/0/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="4.65 3.5893 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="4.408 3.666 0" quat="0.707107 0 0 -0.707107">
       <body name="obj/chair/1/root">
-        <geom name="obj/chair/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.617 0.456 0.294 1" mesh="obj/chair/1/visual0"/>
-        <geom name="obj/chair/1/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.261 0.338 0.499 1" mesh="obj/chair/1/visual1"/>
+        <geom name="obj/chair/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.473 0.294 0.177 1" mesh="obj/chair/1/visual0"/>
+        <geom name="obj/chair/1/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.295 0.413 0.317 1" mesh="obj/chair/1/visual1"/>
         <geom name="obj/chair/1/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/1/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/1/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -445,10 +376,10 @@
         <geom name="obj/chair/1/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="5.3963 2.843 0" quat="0 0 0 -1">
+    <frame pos="5.1543 2.9197 0" quat="0 0 0 -1">
       <body name="obj/chair/2/root">
-        <geom name="obj/chair/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.457 0.284 0.169 1" mesh="obj/chair/2/visual0"/>
-        <geom name="obj/chair/2/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.339 0.338 0.36 1" mesh="obj/chair/2/visual1"/>
+        <geom name="obj/chair/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.777 0.669 0.534 1" mesh="obj/chair/2/visual0"/>
+        <geom name="obj/chair/2/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.51 0.228 0.19 1" mesh="obj/chair/2/visual1"/>
         <geom name="obj/chair/2/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/2/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/2/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -457,91 +388,74 @@
         <geom name="obj/chair/2/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="3.9037 2.843 0">
-      <body name="obj/chair/3/root">
-        <geom name="obj/chair/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.336 0.229 0.142 1" mesh="obj/chair/3/visual0"/>
-        <geom name="obj/chair/3/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.672 0.606 0.52 1" mesh="obj/chair/3/visual1"/>
-        <geom name="obj/chair/3/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/3/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/3/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/3/col3" size="0.02 0.02 0.1913" pos="-0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/3/col4" size="0.2218 0.2268 0.0275" pos="0 0 0.4101" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/3/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="5.775 0.275 0" quat="0.707107 0 0 0.707107">
+      <body name="clutter/floor_lamp/0/root">
+        <geom name="clutter/floor_lamp/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.078 0.078 0.088 1" mesh="clutter/floor_lamp/0/visual0"/>
+        <geom name="clutter/floor_lamp/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.875 0.84 0.749 1" mesh="clutter/floor_lamp/0/visual1"/>
+        <geom name="clutter/floor_lamp/0/col0" size="0.14 0.015" pos="0 0 0.015" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/floor_lamp/0/col1" size="0.015 0.6224" pos="0 0 0.6524" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="4.0822 0.227 0" quat="0.707107 0 0 0.707107">
-      <body name="clutter/bookshelf/1/root">
-        <geom name="clutter/bookshelf/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.452 0.275 0.17 1" mesh="clutter/bookshelf/1/visual0"/>
-        <geom name="clutter/bookshelf/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.577 0.663 0.548 1" mesh="clutter/bookshelf/1/visual1"/>
-        <geom name="clutter/bookshelf/1/col0" size="0.157 0.01 0.9437" pos="0 -0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/1/col1" size="0.157 0.01 0.9437" pos="0 0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/1/col2" size="0.006 0.4327 0.9437" pos="-0.151 0 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/1/col3" size="0.157 0.4327 0.035" pos="0 0 0.035" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/1/col4" size="0.157 0.4327 0.01" pos="0 0 1.8774" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/1/col5" size="0.1485 0.4327 0.01" pos="0.0035 0 0.5094" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/1/col6" size="0.1485 0.4327 0.01" pos="0.0035 0 0.9587" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/1/col7" size="0.1485 0.4327 0.01" pos="0.0035 0 1.4081" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="5.7224 0.3388 0">
+    <frame pos="5.7962 4.3962 0" quat="0 0 0 1">
       <body name="obj/potted_plant/1/root">
-        <geom name="obj/potted_plant/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.2 0.341 0.598 1" mesh="obj/potted_plant/1/visual0"/>
-        <geom name="obj/potted_plant/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.28 0.473 0.208 1" mesh="obj/potted_plant/1/visual1"/>
-        <geom name="obj/potted_plant/1/col0" size="0.1862 0.1853" pos="0.0118 0.0032 0.1853" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/1/col1" size="0.1942 0.2975" pos="0.0118 0.0032 0.6681" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.199 0.351 0.604 1" mesh="obj/potted_plant/1/visual0"/>
+        <geom name="obj/potted_plant/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.17 0.354 0.161 1" mesh="obj/potted_plant/1/visual1"/>
+        <geom name="obj/potted_plant/1/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/1/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.4485 0.4435 0" quat="0 0 0 1">
+    <frame pos="8.4485 0.4395 0" quat="0 0 0 1">
       <body name="obj/refrigerator/0/root">
-        <geom name="obj/refrigerator/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.892 0.869 0.822 1" mesh="obj/refrigerator/0/visual0"/>
-        <geom name="obj/refrigerator/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.063 0.063 0.075 1" mesh="obj/refrigerator/0/visual1"/>
+        <geom name="obj/refrigerator/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.925 0.92 0.895 1" mesh="obj/refrigerator/0/visual0"/>
+        <geom name="obj/refrigerator/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.859 0.88 0.862 1" mesh="obj/refrigerator/0/visual1"/>
         <geom name="obj/refrigerator/0/col0" size="0.3155 0.3729 0.897" pos="-0.016 0 0.897" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.47 1.415 0" quat="0 0 0 1">
+    <frame pos="8.47 1.411 0" quat="0 0 0 1">
       <body name="obj/counter/0/root">
-        <geom name="obj/counter/0/visual0" pos="-3.46945e-17 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.599 0.618 0.634 1" mesh="obj/counter/0/visual0"/>
-        <geom name="obj/counter/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.662 0.622 0.569 1" mesh="obj/counter/0/visual1"/>
-        <geom name="obj/counter/0/visual2" pos="-7.77156e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.684 0.685 0.714 1" mesh="obj/counter/0/visual2"/>
+        <geom name="obj/counter/0/visual0" pos="-3.46945e-17 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.194 0.265 0.388 1" mesh="obj/counter/0/visual0"/>
+        <geom name="obj/counter/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.198 0.202 0.211 1" mesh="obj/counter/0/visual1"/>
+        <geom name="obj/counter/0/visual2" pos="-7.77156e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.302 0.299 0.326 1" mesh="obj/counter/0/visual2"/>
         <geom name="obj/counter/0/col0" size="0.31 0.5886 0.4439" pos="0 0 0.4439" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.459 2.3098 0" quat="0 0 0 1">
+    <frame pos="8.459 2.3058 0" quat="0 0 0 1">
       <body name="obj/oven/0/root">
-        <geom name="obj/oven/0/visual0" pos="-3.98986e-17 8.47033e-21 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.82 0.788 0.745 1" mesh="obj/oven/0/visual0"/>
-        <geom name="obj/oven/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.551 0.558 0.574 1" mesh="obj/oven/0/visual1"/>
+        <geom name="obj/oven/0/visual0" pos="-3.98986e-17 8.47033e-21 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.118 0.117 0.126 1" mesh="obj/oven/0/visual0"/>
+        <geom name="obj/oven/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.058 0.058 0.068 1" mesh="obj/oven/0/visual1"/>
         <geom name="obj/oven/0/col0" size="0.31 0.2962 0.4583" pos="-0.011 0 0.4583" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="6.43 3.3147 0">
+    <frame pos="8.47 3.0101 0" quat="0 0 0 1">
+      <body name="obj/sink/0/root">
+        <geom name="obj/sink/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.193 0.264 0.389 1" mesh="obj/sink/0/visual0"/>
+        <geom name="obj/sink/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.599 0.596 0.574 1" mesh="obj/sink/0/visual1"/>
+        <geom name="obj/sink/0/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.294 0.29 0.312 1" mesh="obj/sink/0/visual2"/>
+        <geom name="obj/sink/0/col0" size="0.31 0.3981 0.4569" pos="0 0 0.4569" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/sink/0/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="8.47 4.0068 0" quat="0 0 0 1">
       <body name="obj/counter/1/root">
-        <geom name="obj/counter/1/visual0" pos="-3.46945e-17 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.782 0.725 0.611 1" mesh="obj/counter/1/visual0"/>
-        <geom name="obj/counter/1/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.854 0.861 0.816 1" mesh="obj/counter/1/visual1"/>
-        <geom name="obj/counter/1/visual2" pos="-7.77156e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.288 0.292 0.305 1" mesh="obj/counter/1/visual2"/>
+        <geom name="obj/counter/1/visual0" pos="-3.46945e-17 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.622 0.644 0.648 1" mesh="obj/counter/1/visual0"/>
+        <geom name="obj/counter/1/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.789 0.791 0.756 1" mesh="obj/counter/1/visual1"/>
+        <geom name="obj/counter/1/visual2" pos="-7.77156e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.078 0.079 0.089 1" mesh="obj/counter/1/visual2"/>
         <geom name="obj/counter/1/col0" size="0.31 0.5886 0.4439" pos="0 0 0.4439" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.5962 4.3962 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/potted_plant/2/root">
-        <geom name="obj/potted_plant/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.691 0.378 0.241 1" mesh="obj/potted_plant/2/visual0"/>
-        <geom name="obj/potted_plant/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.213 0.433 0.174 1" mesh="obj/potted_plant/2/visual1"/>
-        <geom name="obj/potted_plant/2/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/2/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="1.0503 8.025 0">
+    <frame pos="1.082 8.025 0">
       <body name="obj/bed/0/root">
-        <geom name="obj/bed/0/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.602 0.438 0.282 1" mesh="obj/bed/0/visual0"/>
-        <geom name="obj/bed/0/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.91 0.899 0.873 1" mesh="obj/bed/0/visual1"/>
-        <geom name="obj/bed/0/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.463 0.489 0.517 1" mesh="obj/bed/0/visual2"/>
-        <geom name="obj/bed/0/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/bed/0/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/0/visual0" pos="2.83107e-15 0 -2.44249e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.574 0.381 0.226 1" mesh="obj/bed/0/visual0"/>
+        <geom name="obj/bed/0/visual1" pos="2.70617e-16 0 -3.44169e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.899 0.902 0.873 1" mesh="obj/bed/0/visual1"/>
+        <geom name="obj/bed/0/visual2" pos="-1.05471e-15 0 -3.9968e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.748 0.679 0.581 1" mesh="obj/bed/0/visual2"/>
+        <geom name="obj/bed/0/col0" size="0.982 0.8058 0.305" pos="0.03 0 0.305" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/0/col1" size="0.03 0.8058 0.535" pos="-0.982 0 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="0.2638 8.7731 0">
+    <frame pos="0.2638 6.9571 0">
       <body name="clutter/side_table/1/root">
-        <geom name="clutter/side_table/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.761 0.608 0.417 1" mesh="clutter/side_table/1/visual0"/>
-        <geom name="clutter/side_table/1/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.785 0.791 0.823 1" mesh="clutter/side_table/1/visual1"/>
+        <geom name="clutter/side_table/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.523 0.353 0.207 1" mesh="clutter/side_table/1/visual0"/>
+        <geom name="clutter/side_table/1/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.818 0.839 0.852 1" mesh="clutter/side_table/1/visual1"/>
         <geom name="clutter/side_table/1/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/1/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/1/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -549,59 +463,10 @@
         <geom name="clutter/side_table/1/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.3136 9.6831 0" quat="0.707107 0 0 -0.707107">
-      <body name="clutter/wardrobe/0/root">
-        <geom name="clutter/wardrobe/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.777 0.676 0.527 1" mesh="clutter/wardrobe/0/visual0"/>
-        <geom name="clutter/wardrobe/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.581 0.651 0.553 1" mesh="clutter/wardrobe/0/visual1"/>
-        <geom name="clutter/wardrobe/0/visual2" pos="-7.77156e-16 -4.16334e-17 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.079 0.089 1" mesh="clutter/wardrobe/0/visual2"/>
-        <geom name="clutter/wardrobe/0/col0" size="0.2894 0.8257 1.0787" pos="-0.0075 0 1.0787" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="2.9038 7.8053 0" quat="0 0 0 1">
-      <body name="clutter/dresser/0/root">
-        <geom name="clutter/dresser/0/visual0" pos="-2.77556e-17 -1.15805e-23 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.346 0.23 0.145 1" mesh="clutter/dresser/0/visual0"/>
-        <geom name="clutter/dresser/0/visual1" pos="-5.82867e-16 0 -1.27676e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.774 0.789 0.817 1" mesh="clutter/dresser/0/visual1"/>
-        <geom name="clutter/dresser/0/col0" size="0.2137 0.5157 0.4409" pos="-0.0125 0 0.4409" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="0.275 9.775 0">
-      <body name="clutter/floor_lamp/0/root">
-        <geom name="clutter/floor_lamp/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.681 0.534 0.294 1" mesh="clutter/floor_lamp/0/visual0"/>
-        <geom name="clutter/floor_lamp/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.91 0.904 0.886 1" mesh="clutter/floor_lamp/0/visual1"/>
-        <geom name="clutter/floor_lamp/0/col0" size="0.14 0.015" pos="0 0 0.015" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/floor_lamp/0/col1" size="0.015 0.6224" pos="0 0 0.6524" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="4.4868 8.241 0" quat="0 0 0 1">
-      <body name="obj/toilet/0/root">
-        <geom name="obj/toilet/0/visual0" pos="2.77556e-16 1.13659e-17 -1.16573e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.995 1 0.966 1" mesh="obj/toilet/0/visual0"/>
-        <geom name="obj/toilet/0/visual1" pos="-4.23273e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.911 0.92 0.906 1" mesh="obj/toilet/0/visual1"/>
-        <geom name="obj/toilet/0/col0" size="0.2483 0.1839 0.22" pos="0.09 0 0.22" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/toilet/0/col1" size="0.0975 0.205 0.2041" pos="-0.2458 0 0.5841" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="3.9913 9.67 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/sink/0/root">
-        <geom name="obj/sink/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.922 0.905 0.892 1" mesh="obj/sink/0/visual0"/>
-        <geom name="obj/sink/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.389 0.367 0.348 1" mesh="obj/sink/0/visual1"/>
-        <geom name="obj/sink/0/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.744 0.749 0.774 1" mesh="obj/sink/0/visual2"/>
-        <geom name="obj/sink/0/col0" size="0.31 0.3981 0.4569" pos="0 0 0.4569" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/sink/0/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="6.3 8.9997 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/bed/1/root">
-        <geom name="obj/bed/1/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.83 0.712 0.546 1" mesh="obj/bed/1/visual0"/>
-        <geom name="obj/bed/1/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.883 0.832 0.767 1" mesh="obj/bed/1/visual1"/>
-        <geom name="obj/bed/1/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.256 0.339 0.488 1" mesh="obj/bed/1/visual2"/>
-        <geom name="obj/bed/1/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/bed/1/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="5.5519 9.7862 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="0.2638 9.0929 0">
       <body name="clutter/side_table/2/root">
-        <geom name="clutter/side_table/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.434 0.268 0.163 1" mesh="clutter/side_table/2/visual0"/>
-        <geom name="clutter/side_table/2/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.313 0.309 0.326 1" mesh="clutter/side_table/2/visual1"/>
+        <geom name="clutter/side_table/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.563 0.375 0.227 1" mesh="clutter/side_table/2/visual0"/>
+        <geom name="clutter/side_table/2/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.313 0.317 0.339 1" mesh="clutter/side_table/2/visual1"/>
         <geom name="clutter/side_table/2/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/2/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/2/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -609,10 +474,54 @@
         <geom name="clutter/side_table/2/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7.0481 9.7862 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="1.843 9.6813 0" quat="0.707107 0 0 -0.707107">
+      <body name="clutter/wardrobe/0/root">
+        <geom name="clutter/wardrobe/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.321 0.217 0.136 1" mesh="clutter/wardrobe/0/visual0"/>
+        <geom name="clutter/wardrobe/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.846 0.85 0.878 1" mesh="clutter/wardrobe/0/visual1"/>
+        <geom name="clutter/wardrobe/0/col0" size="0.2912 0.5148 1.0424" pos="-0.0075 0 1.0424" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="2.93 8.2606 0" quat="0 0 0 1">
+      <body name="obj/tv/1/root">
+        <geom name="obj/tv/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.73 0.746 0.753 1" mesh="obj/tv/1/visual0"/>
+        <geom name="obj/tv/1/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.064 0.063 0.073 1" mesh="obj/tv/1/visual1"/>
+        <geom name="obj/tv/1/visual2" pos="4.85723e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.073 0.084 0.103 1" mesh="obj/tv/1/visual2"/>
+        <geom name="obj/tv/1/col0" size="0.2 0.3 0.015" pos="0 0 0.015" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/tv/1/col1" size="0.03 0.05 0.26" pos="-0.09 0 0.29" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/tv/1/col2" size="0.0515 0.5846 0.3332" pos="-0.0685 0 0.8832" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="4.6411 9.6762 0" quat="0.707107 0 0 -0.707107">
+      <body name="obj/toilet/0/root">
+        <geom name="obj/toilet/0/visual0" pos="-5.06539e-16 1.11072e-26 -3.10862e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.974 0.954 0.962 1" mesh="obj/toilet/0/visual0"/>
+        <geom name="obj/toilet/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.304 0.33 0.361 1" mesh="obj/toilet/0/visual1"/>
+        <geom name="obj/toilet/0/visual2" pos="3.88578e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.705 0.712 0.732 1" mesh="obj/toilet/0/visual2"/>
+        <geom name="obj/toilet/0/col0" size="0.075 0.2 0.4213" pos="-0.2288 0 0.4213" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/toilet/0/col1" size="0.2288 0.17 0.095" pos="0.075 0 0.335" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="4.52 7.2161 0" quat="0 0 0 1">
+      <body name="obj/sink/1/root">
+        <geom name="obj/sink/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.924 0.913 0.907 1" mesh="obj/sink/1/visual0"/>
+        <geom name="obj/sink/1/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.818 0.814 0.766 1" mesh="obj/sink/1/visual1"/>
+        <geom name="obj/sink/1/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.674 0.525 0.286 1" mesh="obj/sink/1/visual2"/>
+        <geom name="obj/sink/1/col0" size="0.31 0.3981 0.4569" pos="0 0 0.4569" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/sink/1/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="6.618 7.8543 0" quat="0 0 0 1">
+      <body name="obj/bed/1/root">
+        <geom name="obj/bed/1/visual0" pos="2.83107e-15 0 -2.44249e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.773 0.611 0.423 1" mesh="obj/bed/1/visual0"/>
+        <geom name="obj/bed/1/visual1" pos="2.70617e-16 0 -3.44169e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.911 0.886 0.876 1" mesh="obj/bed/1/visual1"/>
+        <geom name="obj/bed/1/visual2" pos="-1.05471e-15 0 -3.9968e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.516 0.226 0.191 1" mesh="obj/bed/1/visual2"/>
+        <geom name="obj/bed/1/col0" size="0.982 0.8058 0.305" pos="0.03 0 0.305" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/1/col1" size="0.03 0.8058 0.535" pos="-0.982 0 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="7.4362 8.9222 0" quat="0 0 0 -1">
       <body name="clutter/side_table/3/root">
-        <geom name="clutter/side_table/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.781 0.67 0.518 1" mesh="clutter/side_table/3/visual0"/>
-        <geom name="clutter/side_table/3/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.797 0.808 0.819 1" mesh="clutter/side_table/3/visual1"/>
+        <geom name="clutter/side_table/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.747 0.594 0.413 1" mesh="clutter/side_table/3/visual0"/>
+        <geom name="clutter/side_table/3/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.292 0.294 0.316 1" mesh="clutter/side_table/3/visual1"/>
         <geom name="clutter/side_table/3/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/3/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/3/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -620,33 +529,40 @@
         <geom name="clutter/side_table/3/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7.473 6.5044 0" quat="0 0 0 1">
-      <body name="clutter/bookshelf/2/root">
-        <geom name="clutter/bookshelf/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.618 0.453 0.285 1" mesh="clutter/bookshelf/2/visual0"/>
-        <geom name="clutter/bookshelf/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.848 0.853 0.829 1" mesh="clutter/bookshelf/2/visual1"/>
-        <geom name="clutter/bookshelf/2/col0" size="0.157 0.01 0.9437" pos="0 -0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/2/col1" size="0.157 0.01 0.9437" pos="0 0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/2/col2" size="0.006 0.4327 0.9437" pos="-0.151 0 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/2/col3" size="0.157 0.4327 0.035" pos="0 0 0.035" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/2/col4" size="0.157 0.4327 0.01" pos="0 0 1.8774" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/2/col5" size="0.1485 0.4327 0.01" pos="0.0035 0 0.5094" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/2/col6" size="0.1485 0.4327 0.01" pos="0.0035 0 0.9587" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/2/col7" size="0.1485 0.4327 0.01" pos="0.0035 0 1.4081" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="6.618 7.8543 0" quat="0 0 0 1">
+      <body name="clutter/rug/0/root">
+        <geom name="clutter/rug/0/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.429 0.45 0.481 1" mesh="clutter/rug/0/visual0"/>
+        <geom name="clutter/rug/0/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.304 0.429 0.328 1" mesh="clutter/rug/0/visual1"/>
       </body>
     </frame>
-    <frame pos="9.768 8.025 0" quat="0 0 0 1">
+    <frame pos="6.1951 9.7538 0" quat="0.707107 0 0 -0.707107">
+      <body name="clutter/dresser/0/root">
+        <geom name="clutter/dresser/0/visual0" pos="-2.77556e-17 -1.15805e-23 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.596 0.443 0.287 1" mesh="clutter/dresser/0/visual0"/>
+        <geom name="clutter/dresser/0/visual1" pos="-5.82867e-16 0 -1.27676e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.686 0.704 0.707 1" mesh="clutter/dresser/0/visual1"/>
+        <geom name="clutter/dresser/0/col0" size="0.2137 0.5157 0.4409" pos="-0.0125 0 0.4409" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="7.3724 6.3388 0">
+      <body name="obj/potted_plant/2/root">
+        <geom name="obj/potted_plant/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.193 0.338 0.577 1" mesh="obj/potted_plant/2/visual0"/>
+        <geom name="obj/potted_plant/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.309 0.509 0.226 1" mesh="obj/potted_plant/2/visual1"/>
+        <geom name="obj/potted_plant/2/col0" size="0.1862 0.1853" pos="0.0118 0.0032 0.1853" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/2/col1" size="0.1942 0.2975" pos="0.0118 0.0032 0.6681" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="9.7997 8.3755 0" quat="0 0 0 1">
       <body name="obj/bed/2/root">
-        <geom name="obj/bed/2/visual0" pos="2.83107e-15 0 -2.44249e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.682 0.499 0.317 1" mesh="obj/bed/2/visual0"/>
-        <geom name="obj/bed/2/visual1" pos="2.70617e-16 0 -3.44169e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.96 0.939 0.899 1" mesh="obj/bed/2/visual1"/>
-        <geom name="obj/bed/2/visual2" pos="-1.05471e-15 0 -3.9968e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.53 0.226 0.187 1" mesh="obj/bed/2/visual2"/>
-        <geom name="obj/bed/2/col0" size="0.982 0.8058 0.305" pos="0.03 0 0.305" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/bed/2/col1" size="0.03 0.8058 0.535" pos="-0.982 0 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/2/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.558 0.38 0.223 1" mesh="obj/bed/2/visual0"/>
+        <geom name="obj/bed/2/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.914 0.904 0.888 1" mesh="obj/bed/2/visual1"/>
+        <geom name="obj/bed/2/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.296 0.411 0.313 1" mesh="obj/bed/2/visual2"/>
+        <geom name="obj/bed/2/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/2/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="10.5862 9.0929 0" quat="0 0 0 -1">
+    <frame pos="10.5862 7.6274 0" quat="0 0 0 -1">
       <body name="clutter/side_table/4/root">
-        <geom name="clutter/side_table/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.633 0.458 0.296 1" mesh="clutter/side_table/4/visual0"/>
-        <geom name="clutter/side_table/4/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.084 0.083 0.094 1" mesh="clutter/side_table/4/visual1"/>
+        <geom name="clutter/side_table/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.326 0.22 0.138 1" mesh="clutter/side_table/4/visual0"/>
+        <geom name="clutter/side_table/4/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.077 0.078 0.087 1" mesh="clutter/side_table/4/visual1"/>
         <geom name="clutter/side_table/4/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/4/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/4/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -654,42 +570,26 @@
         <geom name="clutter/side_table/4/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="10.5862 6.9571 0" quat="0 0 0 -1">
-      <body name="clutter/side_table/5/root">
-        <geom name="clutter/side_table/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.561 0.374 0.222 1" mesh="clutter/side_table/5/visual0"/>
-        <geom name="clutter/side_table/5/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.293 0.3 0.317 1" mesh="clutter/side_table/5/visual1"/>
-        <geom name="clutter/side_table/5/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/5/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/5/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/5/col3" size="0.1713 0.2121 0.05" pos="-0.0225 0 0.05" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/5/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="9.768 8.025 0" quat="0 0 0 1">
-      <body name="clutter/rug/0/root">
-        <geom name="clutter/rug/0/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.596 0.5 0.252 1" mesh="clutter/rug/0/visual0"/>
-        <geom name="clutter/rug/0/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.58 0.253 0.212 1" mesh="clutter/rug/0/visual1"/>
-      </body>
-    </frame>
-    <frame pos="8.3837 9.6813 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="9.8549 9.6831 0" quat="0.707107 0 0 -0.707107">
       <body name="clutter/wardrobe/1/root">
-        <geom name="clutter/wardrobe/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.721 0.579 0.402 1" mesh="clutter/wardrobe/1/visual0"/>
-        <geom name="clutter/wardrobe/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.721 0.567 0.309 1" mesh="clutter/wardrobe/1/visual1"/>
-        <geom name="clutter/wardrobe/1/col0" size="0.2912 0.5148 1.0424" pos="-0.0075 0 1.0424" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/wardrobe/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.674 0.485 0.312 1" mesh="clutter/wardrobe/1/visual0"/>
+        <geom name="clutter/wardrobe/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.531 0.602 0.495 1" mesh="clutter/wardrobe/1/visual1"/>
+        <geom name="clutter/wardrobe/1/visual2" pos="-7.77156e-16 -4.16334e-17 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.309 0.305 0.33 1" mesh="clutter/wardrobe/1/visual2"/>
+        <geom name="clutter/wardrobe/1/col0" size="0.2894 0.8257 1.0787" pos="-0.0075 0 1.0787" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7.9238 7.7984 0">
+    <frame pos="7.9538 9.7962 0">
       <body name="obj/potted_plant/3/root">
-        <geom name="obj/potted_plant/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.199 0.344 0.598 1" mesh="obj/potted_plant/3/visual0"/>
-        <geom name="obj/potted_plant/3/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.216 0.449 0.178 1" mesh="obj/potted_plant/3/visual1"/>
+        <geom name="obj/potted_plant/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.316 0.476 0.398 1" mesh="obj/potted_plant/3/visual0"/>
+        <geom name="obj/potted_plant/3/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.18 0.376 0.168 1" mesh="obj/potted_plant/3/visual1"/>
         <geom name="obj/potted_plant/3/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/potted_plant/3/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="10.6262 5.2774 0" quat="0 0 0 1">
+    <frame pos="10.6262 5.3409 0" quat="0 0 0 1">
       <body name="clutter/shelf/0/root">
-        <geom name="clutter/shelf/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.318 0.345 0.371 1" mesh="clutter/shelf/0/visual0"/>
-        <geom name="clutter/shelf/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.716 0.561 0.404 1" mesh="clutter/shelf/0/visual1"/>
+        <geom name="clutter/shelf/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.598 0.631 0.639 1" mesh="clutter/shelf/0/visual0"/>
+        <geom name="clutter/shelf/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.432 0.264 0.162 1" mesh="clutter/shelf/0/visual1"/>
         <geom name="clutter/shelf/0/col0" size="0.1538 0.0125 0.6658" pos="0 -0.4751 0.6658" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/shelf/0/col1" size="0.1538 0.0125 0.6658" pos="0 0.4751 0.6658" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/shelf/0/col2" size="0.1538 0.4876 0.05" pos="0 0 0.05" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -698,298 +598,167 @@
         <geom name="clutter/shelf/0/col5" size="0.1538 0.4626 0.0125" pos="0 0 1.319" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="5.0654 5.7024 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="4.9643 4.9418 0" quat="0.707107 0 0 0.707107">
+      <body name="obj/chair/3/root">
+        <geom name="obj/chair/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.322 0.213 0.135 1" mesh="obj/chair/3/visual0"/>
+        <geom name="obj/chair/3/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.576 0.485 0.243 1" mesh="obj/chair/3/visual1"/>
+        <geom name="obj/chair/3/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/3/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/3/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/3/col3" size="0.02 0.02 0.1913" pos="-0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/3/col4" size="0.2218 0.2268 0.0275" pos="0 0 0.4101" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/3/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="9.4807 4.8738 0" quat="0.707107 0 0 0.707107">
       <body name="obj/potted_plant/4/root">
-        <geom name="obj/potted_plant/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.193 0.329 0.571 1" mesh="obj/potted_plant/4/visual0"/>
-        <geom name="obj/potted_plant/4/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.199 0.4 0.282 1" mesh="obj/potted_plant/4/visual1"/>
-        <geom name="obj/potted_plant/4/col0" size="0.1862 0.1853" pos="0.0118 0.0032 0.1853" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/4/col1" size="0.1942 0.2975" pos="0.0118 0.0032 0.6681" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.921 0.934 0.916 1" mesh="obj/potted_plant/4/visual0"/>
+        <geom name="obj/potted_plant/4/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.208 0.409 0.287 1" mesh="obj/potted_plant/4/visual1"/>
+        <geom name="obj/potted_plant/4/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/4/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="1.5376 3.5025 0.4156" quat="0.75355 0 0 -0.65739">
-      <body name="obj/vase/0/root">
-        <geom name="obj/vase/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.7 0.385 0.239 1" mesh="obj/vase/0/visual0"/>
-        <geom name="obj/vase/0/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.191 0.379 0.272 1" mesh="obj/vase/0/visual1"/>
-        <geom name="obj/vase/0/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="1.6102 3.1364 0.4156" quat="0.365757 0 0 0.93071">
-      <body name="obj/book/0/root">
-        <geom name="obj/book/0/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.321 0.179 0.106 1" mesh="obj/book/0/visual0"/>
-        <geom name="obj/book/0/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.149 0.197 0.319 1" mesh="obj/book/0/visual1"/>
-        <geom name="obj/book/0/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.882 0.837 0.745 1" mesh="obj/book/0/visual2"/>
-        <geom name="obj/book/0/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="1.6773 3.7513 0.4156" quat="0.986138 0 0 -0.165929">
-      <body name="obj/cup/0/root">
-        <geom name="obj/cup/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.746 0.405 0.256 1" mesh="obj/cup/0/visual0"/>
-        <geom name="obj/cup/0/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.362 0.204 0.102 1" mesh="obj/cup/0/visual1"/>
-        <geom name="obj/cup/0/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="2.8971 2.3968 0.5333" quat="0.997719 0 0 -0.0674986">
-      <body name="clutter/table_lamp/0/root">
-        <geom name="clutter/table_lamp/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.846 0.825 0.749 1" mesh="clutter/table_lamp/0/visual0"/>
-        <geom name="clutter/table_lamp/0/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.832 0.8 0.753 1" mesh="clutter/table_lamp/0/visual1"/>
-        <geom name="clutter/table_lamp/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.726 0.74 0.771 1" mesh="clutter/table_lamp/0/visual2"/>
-        <geom name="clutter/table_lamp/0/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/table_lamp/0/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="0.9725 5.7863 0.07" quat="0.707105 0 0 -0.707108">
-      <body name="obj/bottle/0/root">
-        <geom name="obj/bottle/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.704 0.75 0.774 1" mesh="obj/bottle/0/visual0"/>
-        <geom name="obj/bottle/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.954 0.934 0.839 1" mesh="obj/bottle/0/visual1"/>
-        <geom name="obj/bottle/0/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.835 0.856 0.884 1" mesh="obj/bottle/0/visual2"/>
-        <geom name="obj/bottle/0/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="0.5534 5.8159 0.5194" quat="0.707105 0 0 -0.707108">
-      <body name="obj/vase/1/root">
-        <geom name="obj/vase/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.561 0.24 0.189 1" mesh="obj/vase/1/visual0"/>
-        <geom name="obj/vase/1/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.169 0.355 0.155 1" mesh="obj/vase/1/visual1"/>
-        <geom name="obj/vase/1/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="0.6478 5.78 1.8874" quat="0.583958 0 0 0.811784">
-      <body name="obj/book/1/root">
-        <geom name="obj/book/1/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.156 0.209 0.332 1" mesh="obj/book/1/visual0"/>
-        <geom name="obj/book/1/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.079 0.069 0.07 1" mesh="obj/book/1/visual1"/>
-        <geom name="obj/book/1/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.938 0.915 0.813 1" mesh="obj/book/1/visual2"/>
-        <geom name="obj/book/1/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="0.858 5.7833 0.9687" quat="0.707105 0 0 0.707108">
-      <body name="obj/book/2/root">
-        <geom name="obj/book/2/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.385 0.114 0.096 1" mesh="obj/book/2/visual0"/>
-        <geom name="obj/book/2/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.633 0.105 0.105 1" mesh="obj/book/2/visual1"/>
-        <geom name="obj/book/2/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.972 0.962 0.928 1" mesh="obj/book/2/visual2"/>
-        <geom name="obj/book/2/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="4.94 2.5921 0.7595" quat="0.0308914 0 0 -0.999523">
-      <body name="obj/vase/2/root">
-        <geom name="obj/vase/2/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.186 0.184 0.208 1" mesh="obj/vase/2/visual0"/>
-        <geom name="obj/vase/2/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="4.1806 0.2283 0.9687" quat="0.707105 0 0 0.707108">
-      <body name="obj/book/3/root">
-        <geom name="obj/book/3/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.577 0.344 0.191 1" mesh="obj/book/3/visual0"/>
-        <geom name="obj/book/3/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.56 0.338 0.185 1" mesh="obj/book/3/visual1"/>
-        <geom name="obj/book/3/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.895 0.899 0.873 1" mesh="obj/book/3/visual2"/>
-        <geom name="obj/book/3/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="4.2165 0.2441 0.07" quat="0.707105 0 0 -0.707108">
+    <frame pos="1.6016 2.9982 0.4156" quat="0.815618 0 0 0.578591">
       <body name="obj/potted_plant/5/root">
-        <geom name="obj/potted_plant/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.184 0.184 0.208 1" mesh="obj/potted_plant/5/visual0"/>
-        <geom name="obj/potted_plant/5/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.161 0.342 0.152 1" mesh="obj/potted_plant/5/visual1"/>
+        <geom name="obj/potted_plant/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.283 0.429 0.367 1" mesh="obj/potted_plant/5/visual0"/>
+        <geom name="obj/potted_plant/5/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.167 0.344 0.155 1" mesh="obj/potted_plant/5/visual1"/>
         <geom name="obj/potted_plant/5/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/potted_plant/5/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="3.9453 0.1845 0.5194" quat="0.707105 0 0 0.707108">
-      <body name="obj/vase/3/root">
-        <geom name="obj/vase/3/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.696 0.378 0.239 1" mesh="obj/vase/3/visual0"/>
-        <geom name="obj/vase/3/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="2.9494 2.3566 0.5333" quat="0.890911 0 0 -0.454179">
+      <body name="clutter/table_lamp/0/root">
+        <geom name="clutter/table_lamp/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.317 0.475 0.401 1" mesh="clutter/table_lamp/0/visual0"/>
+        <geom name="clutter/table_lamp/0/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.955 0.958 0.914 1" mesh="clutter/table_lamp/0/visual1"/>
+        <geom name="clutter/table_lamp/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.689 0.533 0.291 1" mesh="clutter/table_lamp/0/visual2"/>
+        <geom name="clutter/table_lamp/0/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/table_lamp/0/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="3.9777 0.1994 0.9687" quat="0.707105 0 0 0.707108">
-      <body name="obj/book/4/root">
-        <geom name="obj/book/4/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.077 0.066 0.066 1" mesh="obj/book/4/visual0"/>
-        <geom name="obj/book/4/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.581 0.349 0.189 1" mesh="obj/book/4/visual1"/>
-        <geom name="obj/book/4/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.926 0.875 0.792 1" mesh="obj/book/4/visual2"/>
-        <geom name="obj/book/4/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="0.6604 5.7603 1.4181" quat="0.707105 0 0 -0.707108">
+      <body name="obj/book/0/root">
+        <geom name="obj/book/0/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.155 0.37 0.211 1" mesh="obj/book/0/visual0"/>
+        <geom name="obj/book/0/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.865 0.824 0.738 1" mesh="obj/book/0/visual1"/>
+        <geom name="obj/book/0/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="3.8477 0.2602 1.4181" quat="0.707105 0 0 -0.707108">
+    <frame pos="0.636 5.7279 0.5194" quat="0.707105 0 0 0.707108">
       <body name="obj/clock/0/root">
-        <geom name="obj/clock/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.752 0.59 0.412 1" mesh="obj/clock/0/visual0"/>
-        <geom name="obj/clock/0/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.995 0.959 0.942 1" mesh="obj/clock/0/visual1"/>
-        <geom name="obj/clock/0/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.803 0.799 0.811 1" mesh="obj/clock/0/visual2"/>
+        <geom name="obj/clock/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.542 0.368 0.217 1" mesh="obj/clock/0/visual0"/>
+        <geom name="obj/clock/0/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.846 0.827 0.715 1" mesh="obj/clock/0/visual1"/>
+        <geom name="obj/clock/0/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.295 0.297 0.312 1" mesh="obj/clock/0/visual2"/>
         <geom name="obj/clock/0/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="3.9678 0.162 0.07" quat="0.707105 0 0 0.707108">
-      <body name="obj/cup/1/root">
-        <geom name="obj/cup/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.658 0.363 0.23 1" mesh="obj/cup/1/visual0"/>
-        <geom name="obj/cup/1/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.182 0.101 0.05 1" mesh="obj/cup/1/visual1"/>
-        <geom name="obj/cup/1/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="4.2118 0.202 0.5194" quat="0.707105 0 0 -0.707108">
-      <body name="obj/cup/2/root">
-        <geom name="obj/cup/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.977 0.967 0.934 1" mesh="obj/cup/2/visual0"/>
-        <geom name="obj/cup/2/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.242 0.136 0.068 1" mesh="obj/cup/2/visual1"/>
-        <geom name="obj/cup/2/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="3.7404 0.2207 0.9687" quat="0.707105 0 0 0.707108">
-      <body name="obj/bottle/1/root">
-        <geom name="obj/bottle/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.715 0.772 0.795 1" mesh="obj/bottle/1/visual0"/>
-        <geom name="obj/bottle/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.86 0.813 0.725 1" mesh="obj/bottle/1/visual1"/>
-        <geom name="obj/bottle/1/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.079 0.09 1" mesh="obj/bottle/1/visual2"/>
-        <geom name="obj/bottle/1/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="4.1308 0.1864 1.8874" quat="0.741529 0 0 0.670921">
-      <body name="obj/vase/4/root">
-        <geom name="obj/vase/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.305 0.457 0.377 1" mesh="obj/vase/4/visual0"/>
-        <geom name="obj/vase/4/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.208 0.426 0.291 1" mesh="obj/vase/4/visual1"/>
-        <geom name="obj/vase/4/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="4.19 0.2091 1.4181" quat="0.707105 0 0 -0.707108">
-      <body name="obj/clock/1/root">
-        <geom name="obj/clock/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.846 0.717 0.573 1" mesh="obj/clock/1/visual0"/>
-        <geom name="obj/clock/1/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.947 0.929 0.827 1" mesh="obj/clock/1/visual1"/>
-        <geom name="obj/clock/1/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.285 0.284 0.302 1" mesh="obj/clock/1/visual2"/>
-        <geom name="obj/clock/1/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="8.2974 1.1922 0.8879" quat="0.186105 0 0 -0.98253">
-      <body name="obj/bottle/2/root">
-        <geom name="obj/bottle/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.758 0.811 0.828 1" mesh="obj/bottle/2/visual0"/>
-        <geom name="obj/bottle/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.917 0.889 0.806 1" mesh="obj/bottle/2/visual1"/>
-        <geom name="obj/bottle/2/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.308 0.307 0.324 1" mesh="obj/bottle/2/visual2"/>
-        <geom name="obj/bottle/2/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="6.5307 3.4905 0.8879" quat="0.569787 0 0 0.821793">
-      <body name="obj/bottle/3/root">
-        <geom name="obj/bottle/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.153 0.402 0.203 1" mesh="obj/bottle/3/visual0"/>
-        <geom name="obj/bottle/3/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.99 0.942 0.871 1" mesh="obj/bottle/3/visual1"/>
-        <geom name="obj/bottle/3/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.285 0.287 0.306 1" mesh="obj/bottle/3/visual2"/>
-        <geom name="obj/bottle/3/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="6.4459 3.1286 0.8879" quat="0.442869 0 0 0.896586">
-      <body name="obj/bottle/4/root">
-        <geom name="obj/bottle/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.148 0.252 0.446 1" mesh="obj/bottle/4/visual0"/>
-        <geom name="obj/bottle/4/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.918 0.893 0.863 1" mesh="obj/bottle/4/visual1"/>
-        <geom name="obj/bottle/4/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.079 0.079 0.09 1" mesh="obj/bottle/4/visual2"/>
-        <geom name="obj/bottle/4/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="0.2473 8.7648 0.5462" quat="0.129531 0 0 -0.991575">
-      <body name="obj/book/5/root">
-        <geom name="obj/book/5/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.149 0.351 0.196 1" mesh="obj/book/5/visual0"/>
-        <geom name="obj/book/5/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.899 0.86 0.778 1" mesh="obj/book/5/visual1"/>
-        <geom name="obj/book/5/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="2.9066 7.9192 0.8817" quat="0.520807 0 0 0.853674">
-      <body name="clutter/table_lamp/1/root">
-        <geom name="clutter/table_lamp/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.865 0.84 0.762 1" mesh="clutter/table_lamp/1/visual0"/>
-        <geom name="clutter/table_lamp/1/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.815 0.854 0.874 1" mesh="clutter/table_lamp/1/visual1"/>
-        <geom name="clutter/table_lamp/1/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.72 0.57 0.308 1" mesh="clutter/table_lamp/1/visual2"/>
-        <geom name="clutter/table_lamp/1/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/table_lamp/1/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="2.9394 7.6485 0.8817" quat="0.601595 0 0 0.798801">
-      <body name="obj/cup/3/root">
-        <geom name="obj/cup/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.581 0.238 0.19 1" mesh="obj/cup/3/visual0"/>
-        <geom name="obj/cup/3/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.347 0.201 0.099 1" mesh="obj/cup/3/visual1"/>
-        <geom name="obj/cup/3/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="5.491 9.7539 0.5462" quat="0.895986 0 0 -0.444083">
-      <body name="obj/vase/5/root">
-        <geom name="obj/vase/5/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.951 0.942 0.94 1" mesh="obj/vase/5/visual0"/>
-        <geom name="obj/vase/5/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="7.0345 9.7819 0.5462" quat="0.99294 0 0 -0.11862">
-      <body name="obj/book/6/root">
-        <geom name="obj/book/6/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.152 0.205 0.32 1" mesh="obj/book/6/visual0"/>
-        <geom name="obj/book/6/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.929 0.88 0.779 1" mesh="obj/book/6/visual1"/>
-        <geom name="obj/book/6/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="7.4433 6.4545 0.9687">
-      <body name="obj/book/7/root">
-        <geom name="obj/book/7/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.076 0.067 0.065 1" mesh="obj/book/7/visual0"/>
-        <geom name="obj/book/7/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.957 0.948 0.93 1" mesh="obj/book/7/visual1"/>
-        <geom name="obj/book/7/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="7.4753 6.7083 1.8874" quat="0.19847 0 0 -0.980107">
-      <body name="obj/clock/2/root">
-        <geom name="obj/clock/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.758 0.592 0.411 1" mesh="obj/clock/2/visual0"/>
-        <geom name="obj/clock/2/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.922 0.899 0.811 1" mesh="obj/clock/2/visual1"/>
-        <geom name="obj/clock/2/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.84 0.843 0.859 1" mesh="obj/clock/2/visual2"/>
-        <geom name="obj/clock/2/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="7.493 6.4024 0.5194">
-      <body name="obj/vase/6/root">
-        <geom name="obj/vase/6/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.811 0.793 0.73 1" mesh="obj/vase/6/visual0"/>
-        <geom name="obj/vase/6/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.201 0.409 0.282 1" mesh="obj/vase/6/visual1"/>
-        <geom name="obj/vase/6/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="7.4729 6.1906 0.5194" quat="-3.67321e-06 0 0 -1">
-      <body name="obj/vase/7/root">
-        <geom name="obj/vase/7/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.904 0.917 0.886 1" mesh="obj/vase/7/visual0"/>
-        <geom name="obj/vase/7/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.5867 6.9533 0.5462" quat="0.0832997 0 0 -0.996525">
-      <body name="clutter/table_lamp/2/root">
-        <geom name="clutter/table_lamp/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.901 0.887 0.872 1" mesh="clutter/table_lamp/2/visual0"/>
-        <geom name="clutter/table_lamp/2/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.852 0.821 0.731 1" mesh="clutter/table_lamp/2/visual1"/>
-        <geom name="clutter/table_lamp/2/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.081 0.081 0.093 1" mesh="clutter/table_lamp/2/visual2"/>
-        <geom name="clutter/table_lamp/2/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/table_lamp/2/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.5727 6.917 0.1" quat="-3.67321e-06 0 0 -1">
-      <body name="obj/book/8/root">
-        <geom name="obj/book/8/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.573 0.345 0.187 1" mesh="obj/book/8/visual0"/>
-        <geom name="obj/book/8/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.15 0.197 0.32 1" mesh="obj/book/8/visual1"/>
-        <geom name="obj/book/8/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.869 0.836 0.733 1" mesh="obj/book/8/visual2"/>
-        <geom name="obj/book/8/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.6105 5.3101 0.5022">
-      <body name="obj/book/9/root">
-        <geom name="obj/book/9/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.593 0.098 0.098 1" mesh="obj/book/9/visual0"/>
-        <geom name="obj/book/9/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.155 0.21 0.333 1" mesh="obj/book/9/visual1"/>
-        <geom name="obj/book/9/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.967 0.945 0.852 1" mesh="obj/book/9/visual2"/>
-        <geom name="obj/book/9/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.6429 5.0873 1.3315" quat="0.00184633 0 0 -0.999998">
+    <frame pos="1.0701 5.7557 0.5194" quat="0.707105 0 0 -0.707108">
       <body name="obj/potted_plant/6/root">
-        <geom name="obj/potted_plant/6/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.817 0.796 0.733 1" mesh="obj/potted_plant/6/visual0"/>
-        <geom name="obj/potted_plant/6/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.197 0.398 0.277 1" mesh="obj/potted_plant/6/visual1"/>
+        <geom name="obj/potted_plant/6/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.815 0.791 0.717 1" mesh="obj/potted_plant/6/visual0"/>
+        <geom name="obj/potted_plant/6/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.218 0.453 0.182 1" mesh="obj/potted_plant/6/visual1"/>
         <geom name="obj/potted_plant/6/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/potted_plant/6/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="10.6159 5.6846 0.9043" quat="-3.67321e-06 0 0 -1">
-      <body name="obj/bottle/5/root">
-        <geom name="obj/bottle/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.142 0.238 0.421 1" mesh="obj/bottle/5/visual0"/>
-        <geom name="obj/bottle/5/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.895 0.875 0.764 1" mesh="obj/bottle/5/visual1"/>
-        <geom name="obj/bottle/5/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.741 0.584 0.314 1" mesh="obj/bottle/5/visual2"/>
-        <geom name="obj/bottle/5/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="0.9597 5.7165 1.4181" quat="0.707105 0 0 0.707108">
+      <body name="obj/bottle/0/root">
+        <geom name="obj/bottle/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.399 0.221 0.081 1" mesh="obj/bottle/0/visual0"/>
+        <geom name="obj/bottle/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="1 0.962 0.867 1" mesh="obj/bottle/0/visual1"/>
+        <geom name="obj/bottle/0/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.313 0.307 0.331 1" mesh="obj/bottle/0/visual2"/>
+        <geom name="obj/bottle/0/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="10.6498 5.488 0.5022">
-      <body name="obj/cup/4/root">
-        <geom name="obj/cup/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.19 0.334 0.574 1" mesh="obj/cup/4/visual0"/>
-        <geom name="obj/cup/4/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.182 0.101 0.05 1" mesh="obj/cup/4/visual1"/>
-        <geom name="obj/cup/4/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="0.8608 5.7937 0.9687" quat="0.707105 0 0 -0.707108">
+      <body name="obj/potted_plant/7/root">
+        <geom name="obj/potted_plant/7/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.667 0.36 0.227 1" mesh="obj/potted_plant/7/visual0"/>
+        <geom name="obj/potted_plant/7/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.195 0.383 0.271 1" mesh="obj/potted_plant/7/visual1"/>
+        <geom name="obj/potted_plant/7/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/7/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="10.6263 5.1634 0.9043" quat="-3.67321e-06 0 0 -1">
-      <body name="obj/cup/5/root">
-        <geom name="obj/cup/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.697 0.377 0.235 1" mesh="obj/cup/5/visual0"/>
-        <geom name="obj/cup/5/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.175 0.099 0.049 1" mesh="obj/cup/5/visual1"/>
-        <geom name="obj/cup/5/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="4.3241 2.7104 0.7595" quat="0.912353 0 0 -0.409403">
+      <body name="obj/potted_plant/8/root">
+        <geom name="obj/potted_plant/8/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.837 0.816 0.736 1" mesh="obj/potted_plant/8/visual0"/>
+        <geom name="obj/potted_plant/8/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.168 0.358 0.157 1" mesh="obj/potted_plant/8/visual1"/>
+        <geom name="obj/potted_plant/8/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/8/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="4.4761 3.0355 0.7595" quat="0.999415 0 0 0.0341933">
+      <body name="obj/vase/0/root">
+        <geom name="obj/vase/0/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.819 0.798 0.723 1" mesh="obj/vase/0/visual0"/>
+        <geom name="obj/vase/0/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="4.7596 2.7504 0.7595" quat="0.53148 0 0 -0.847071">
+      <body name="obj/cup/0/root">
+        <geom name="obj/cup/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.847 0.811 0.756 1" mesh="obj/cup/0/visual0"/>
+        <geom name="obj/cup/0/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.24 0.133 0.066 1" mesh="obj/cup/0/visual1"/>
+        <geom name="obj/cup/0/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="8.5957 3.8986 0.8879" quat="0.791033 0 0 0.611773">
+      <body name="obj/cup/1/root">
+        <geom name="obj/cup/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.864 0.818 0.746 1" mesh="obj/cup/1/visual0"/>
+        <geom name="obj/cup/1/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.341 0.198 0.099 1" mesh="obj/cup/1/visual1"/>
+        <geom name="obj/cup/1/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="8.2863 4.0868 0.8879" quat="0.229483 0 0 -0.973313">
+      <body name="obj/cup/2/root">
+        <geom name="obj/cup/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.593 0.245 0.198 1" mesh="obj/cup/2/visual0"/>
+        <geom name="obj/cup/2/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.253 0.144 0.071 1" mesh="obj/cup/2/visual1"/>
+        <geom name="obj/cup/2/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="8.3221 4.4014 0.8879" quat="0.176812 0 0 -0.984245">
+      <body name="obj/cup/3/root">
+        <geom name="obj/cup/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.631 0.265 0.213 1" mesh="obj/cup/3/visual0"/>
+        <geom name="obj/cup/3/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.363 0.205 0.103 1" mesh="obj/cup/3/visual1"/>
+        <geom name="obj/cup/3/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.2642 9.0963 0.5462" quat="0.615205 0 0 0.788367">
+      <body name="clutter/table_lamp/1/root">
+        <geom name="clutter/table_lamp/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.581 0.245 0.193 1" mesh="clutter/table_lamp/1/visual0"/>
+        <geom name="clutter/table_lamp/1/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.907 0.904 0.861 1" mesh="clutter/table_lamp/1/visual1"/>
+        <geom name="clutter/table_lamp/1/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.077 0.078 0.088 1" mesh="clutter/table_lamp/1/visual2"/>
+        <geom name="clutter/table_lamp/1/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/table_lamp/1/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="7.4551 8.9101 0.5462" quat="0.734783 0 0 0.678303">
+      <body name="clutter/table_lamp/2/root">
+        <geom name="clutter/table_lamp/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.619 0.252 0.202 1" mesh="clutter/table_lamp/2/visual0"/>
+        <geom name="clutter/table_lamp/2/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.806 0.839 0.862 1" mesh="clutter/table_lamp/2/visual1"/>
+        <geom name="clutter/table_lamp/2/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.736 0.752 0.768 1" mesh="clutter/table_lamp/2/visual2"/>
+        <geom name="clutter/table_lamp/2/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/table_lamp/2/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="10.6573 5.2247 0.1" quat="-3.67321e-06 0 0 -1">
+      <body name="obj/book/1/root">
+        <geom name="obj/book/1/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.081 0.072 0.071 1" mesh="obj/book/1/visual0"/>
+        <geom name="obj/book/1/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.919 0.884 0.778 1" mesh="obj/book/1/visual1"/>
+        <geom name="obj/book/1/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="10.6382 5.4725 0.5022">
+      <body name="obj/book/2/root">
+        <geom name="obj/book/2/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.417 0.125 0.105 1" mesh="obj/book/2/visual0"/>
+        <geom name="obj/book/2/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.894 0.87 0.768 1" mesh="obj/book/2/visual1"/>
+        <geom name="obj/book/2/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="10.629 5.0169 0.5022" quat="-3.67321e-06 0 0 -1">
+      <body name="obj/book/3/root">
+        <geom name="obj/book/3/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.613 0.104 0.101 1" mesh="obj/book/3/visual0"/>
+        <geom name="obj/book/3/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="1 0.994 0.967 1" mesh="obj/book/3/visual1"/>
+        <geom name="obj/book/3/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="10.5978 5.5208 0.1">
+      <body name="obj/vase/1/root">
+        <geom name="obj/vase/1/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.601 0.25 0.2 1" mesh="obj/vase/1/visual0"/>
+        <geom name="obj/vase/1/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
   </worldbody>

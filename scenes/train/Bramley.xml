@@ -5,7 +5,7 @@
 
   <visual>
     <quality shadowsize="0"/>
-    <headlight ambient="0.292 0.272 0.239" diffuse="0.34 0.34 0.34" specular="0 0 0"/>
+    <headlight ambient="0.386 0.386 0.386" diffuse="0.307 0.307 0.307" specular="0 0 0"/>
   </visual>
 
   <default>
@@ -22,60 +22,58 @@
     <default class="obj/refrigerator/0/main"/>
     <default class="obj/counter/0/main"/>
     <default class="clutter/cabinet/0/main"/>
-    <default class="obj/potted_plant/1/main"/>
     <default class="clutter/desk/0/main"/>
+    <default class="obj/chair/3/main"/>
     <default class="clutter/bookshelf/0/main"/>
-    <default class="clutter/cabinet/1/main"/>
     <default class="clutter/floor_lamp/0/main"/>
     <default class="obj/toilet/0/main"/>
     <default class="obj/sink/0/main"/>
+    <default class="clutter/cabinet/1/main"/>
     <default class="obj/bed/0/main"/>
     <default class="clutter/side_table/1/main"/>
-    <default class="clutter/wardrobe/0/main"/>
-    <default class="clutter/desk/1/main"/>
-    <default class="obj/potted_plant/2/main"/>
-    <default class="obj/bed/1/main"/>
     <default class="clutter/side_table/2/main"/>
-    <default class="clutter/side_table/3/main"/>
-    <default class="clutter/rug/1/main"/>
-    <default class="clutter/wardrobe/1/main"/>
-    <default class="obj/bed/2/main"/>
-    <default class="clutter/side_table/4/main"/>
     <default class="clutter/dresser/0/main"/>
-    <default class="obj/bed/3/main"/>
-    <default class="clutter/side_table/5/main"/>
-    <default class="clutter/side_table/6/main"/>
-    <default class="clutter/rug/2/main"/>
+    <default class="obj/chair/4/main"/>
     <default class="clutter/bookshelf/1/main"/>
-    <default class="obj/chair/3/main"/>
+    <default class="obj/potted_plant/1/main"/>
+    <default class="obj/bed/1/main"/>
+    <default class="clutter/side_table/3/main"/>
+    <default class="clutter/side_table/4/main"/>
+    <default class="clutter/wardrobe/0/main"/>
+    <default class="clutter/floor_lamp/1/main"/>
+    <default class="obj/potted_plant/2/main"/>
+    <default class="obj/bed/2/main"/>
+    <default class="clutter/side_table/5/main"/>
+    <default class="clutter/wardrobe/1/main"/>
+    <default class="clutter/floor_lamp/2/main"/>
+    <default class="obj/bed/3/main"/>
+    <default class="clutter/side_table/6/main"/>
+    <default class="clutter/rug/1/main"/>
+    <default class="clutter/wardrobe/2/main"/>
     <default class="obj/potted_plant/3/main"/>
-    <default class="obj/bottle/0/main"/>
-    <default class="obj/book/0/main"/>
-    <default class="obj/book/1/main"/>
-    <default class="obj/cup/0/main"/>
-    <default class="obj/bottle/1/main"/>
-    <default class="clutter/table_lamp/0/main"/>
     <default class="obj/clock/0/main"/>
-    <default class="obj/book/2/main"/>
     <default class="obj/vase/0/main"/>
-    <default class="obj/vase/1/main"/>
+    <default class="obj/book/0/main"/>
+    <default class="obj/bottle/0/main"/>
+    <default class="obj/potted_plant/4/main"/>
+    <default class="clutter/table_lamp/0/main"/>
+    <default class="obj/book/1/main"/>
+    <default class="obj/book/2/main"/>
     <default class="obj/book/3/main"/>
     <default class="obj/book/4/main"/>
-    <default class="obj/vase/2/main"/>
-    <default class="obj/potted_plant/4/main"/>
     <default class="obj/book/5/main"/>
-    <default class="obj/bottle/2/main"/>
-    <default class="obj/potted_plant/5/main"/>
-    <default class="clutter/table_lamp/1/main"/>
-    <default class="obj/bottle/3/main"/>
-    <default class="clutter/table_lamp/2/main"/>
-    <default class="clutter/table_lamp/3/main"/>
-    <default class="obj/clock/1/main"/>
-    <default class="obj/potted_plant/6/main"/>
     <default class="obj/book/6/main"/>
+    <default class="obj/cup/0/main"/>
+    <default class="clutter/table_lamp/1/main"/>
+    <default class="obj/vase/1/main"/>
     <default class="obj/book/7/main"/>
-    <default class="obj/bottle/4/main"/>
     <default class="obj/book/8/main"/>
+    <default class="obj/book/9/main"/>
+    <default class="obj/potted_plant/5/main"/>
+    <default class="obj/book/10/main"/>
+    <default class="clutter/table_lamp/2/main"/>
+    <default class="obj/book/11/main"/>
+    <default class="obj/potted_plant/6/main"/>
   </default>
 
   <asset>
@@ -142,137 +140,135 @@
     <mesh name="obj/counter/0/visual2" content_type="model/obj" file="meshes/counter_0_visual2.obj"/>
     <mesh name="clutter/cabinet/0/visual0" content_type="model/obj" file="meshes/cabinet_1_visual0.obj"/>
     <mesh name="clutter/cabinet/0/visual1" content_type="model/obj" file="meshes/cabinet_1_visual1.obj"/>
-    <mesh name="obj/potted_plant/1/visual0" content_type="model/obj" file="meshes/potted_plant_0_visual0.obj"/>
-    <mesh name="obj/potted_plant/1/visual1" content_type="model/obj" file="meshes/potted_plant_0_visual1.obj"/>
     <mesh name="clutter/desk/0/visual0" content_type="model/obj" file="meshes/desk_0_visual0.obj"/>
     <mesh name="clutter/desk/0/visual1" content_type="model/obj" file="meshes/desk_0_visual1.obj"/>
     <mesh name="clutter/desk/0/visual2" content_type="model/obj" file="meshes/desk_0_visual2.obj"/>
-    <mesh name="clutter/bookshelf/0/visual0" content_type="model/obj" file="meshes/bookshelf_0_visual0.obj"/>
-    <mesh name="clutter/bookshelf/0/visual1" content_type="model/obj" file="meshes/bookshelf_0_visual1.obj"/>
-    <mesh name="clutter/cabinet/1/visual0" content_type="model/obj" file="meshes/cabinet_0_visual0.obj"/>
-    <mesh name="clutter/cabinet/1/visual1" content_type="model/obj" file="meshes/cabinet_0_visual1.obj"/>
-    <mesh name="clutter/cabinet/1/visual2" content_type="model/obj" file="meshes/cabinet_0_visual2.obj"/>
+    <mesh name="obj/chair/3/visual0" content_type="model/obj" file="meshes/chair_2_visual0.obj"/>
+    <mesh name="obj/chair/3/visual1" content_type="model/obj" file="meshes/chair_2_visual1.obj"/>
+    <mesh name="obj/chair/3/visual2" content_type="model/obj" file="meshes/chair_2_visual2.obj"/>
+    <mesh name="clutter/bookshelf/0/visual0" content_type="model/obj" file="meshes/bookshelf_1_visual0.obj"/>
+    <mesh name="clutter/bookshelf/0/visual1" content_type="model/obj" file="meshes/bookshelf_1_visual1.obj"/>
     <mesh name="clutter/floor_lamp/0/visual0" content_type="model/obj" file="meshes/floor_lamp_0_visual0.obj"/>
     <mesh name="clutter/floor_lamp/0/visual1" content_type="model/obj" file="meshes/floor_lamp_0_visual1.obj"/>
-    <mesh name="obj/toilet/0/visual0" content_type="model/obj" file="meshes/toilet_0_visual0.obj"/>
-    <mesh name="obj/toilet/0/visual1" content_type="model/obj" file="meshes/toilet_0_visual1.obj"/>
+    <mesh name="obj/toilet/0/visual0" content_type="model/obj" file="meshes/toilet_1_visual0.obj"/>
+    <mesh name="obj/toilet/0/visual1" content_type="model/obj" file="meshes/toilet_1_visual1.obj"/>
+    <mesh name="obj/toilet/0/visual2" content_type="model/obj" file="meshes/toilet_1_visual2.obj"/>
     <mesh name="obj/sink/0/visual0" content_type="model/obj" file="meshes/sink_0_visual0.obj"/>
     <mesh name="obj/sink/0/visual1" content_type="model/obj" file="meshes/sink_0_visual1.obj"/>
     <mesh name="obj/sink/0/visual2" content_type="model/obj" file="meshes/sink_0_visual2.obj"/>
-    <mesh name="obj/bed/0/visual0" content_type="model/obj" file="meshes/bed_0_visual0.obj"/>
-    <mesh name="obj/bed/0/visual1" content_type="model/obj" file="meshes/bed_0_visual1.obj"/>
-    <mesh name="obj/bed/0/visual2" content_type="model/obj" file="meshes/bed_0_visual2.obj"/>
+    <mesh name="clutter/cabinet/1/visual0" content_type="model/obj" file="meshes/cabinet_1_visual0.obj"/>
+    <mesh name="clutter/cabinet/1/visual1" content_type="model/obj" file="meshes/cabinet_1_visual1.obj"/>
+    <mesh name="obj/bed/0/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
+    <mesh name="obj/bed/0/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
+    <mesh name="obj/bed/0/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
     <mesh name="clutter/side_table/1/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
     <mesh name="clutter/side_table/1/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/wardrobe/0/visual0" content_type="model/obj" file="meshes/wardrobe_1_visual0.obj"/>
-    <mesh name="clutter/wardrobe/0/visual1" content_type="model/obj" file="meshes/wardrobe_1_visual1.obj"/>
-    <mesh name="clutter/wardrobe/0/visual2" content_type="model/obj" file="meshes/wardrobe_1_visual2.obj"/>
-    <mesh name="clutter/desk/1/visual0" content_type="model/obj" file="meshes/desk_0_visual0.obj"/>
-    <mesh name="clutter/desk/1/visual1" content_type="model/obj" file="meshes/desk_0_visual1.obj"/>
-    <mesh name="clutter/desk/1/visual2" content_type="model/obj" file="meshes/desk_0_visual2.obj"/>
-    <mesh name="obj/potted_plant/2/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
-    <mesh name="obj/potted_plant/2/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
-    <mesh name="obj/bed/1/visual0" content_type="model/obj" file="meshes/bed_0_visual0.obj"/>
-    <mesh name="obj/bed/1/visual1" content_type="model/obj" file="meshes/bed_0_visual1.obj"/>
-    <mesh name="obj/bed/1/visual2" content_type="model/obj" file="meshes/bed_0_visual2.obj"/>
     <mesh name="clutter/side_table/2/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
     <mesh name="clutter/side_table/2/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/side_table/3/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
-    <mesh name="clutter/side_table/3/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/rug/1/visual0" content_type="model/obj" file="meshes/rug_1_visual0.obj"/>
-    <mesh name="clutter/rug/1/visual1" content_type="model/obj" file="meshes/rug_1_visual1.obj"/>
-    <mesh name="clutter/wardrobe/1/visual0" content_type="model/obj" file="meshes/wardrobe_0_visual0.obj"/>
-    <mesh name="clutter/wardrobe/1/visual1" content_type="model/obj" file="meshes/wardrobe_0_visual1.obj"/>
-    <mesh name="obj/bed/2/visual0" content_type="model/obj" file="meshes/bed_0_visual0.obj"/>
-    <mesh name="obj/bed/2/visual1" content_type="model/obj" file="meshes/bed_0_visual1.obj"/>
-    <mesh name="obj/bed/2/visual2" content_type="model/obj" file="meshes/bed_0_visual2.obj"/>
-    <mesh name="clutter/side_table/4/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
-    <mesh name="clutter/side_table/4/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
     <mesh name="clutter/dresser/0/visual0" content_type="model/obj" file="meshes/dresser_0_visual0.obj"/>
     <mesh name="clutter/dresser/0/visual1" content_type="model/obj" file="meshes/dresser_0_visual1.obj"/>
+    <mesh name="obj/chair/4/visual0" content_type="model/obj" file="meshes/chair_1_visual0.obj"/>
+    <mesh name="obj/chair/4/visual1" content_type="model/obj" file="meshes/chair_1_visual1.obj"/>
+    <mesh name="obj/chair/4/visual2" content_type="model/obj" file="meshes/chair_1_visual2.obj"/>
+    <mesh name="clutter/bookshelf/1/visual0" content_type="model/obj" file="meshes/bookshelf_0_visual0.obj"/>
+    <mesh name="clutter/bookshelf/1/visual1" content_type="model/obj" file="meshes/bookshelf_0_visual1.obj"/>
+    <mesh name="obj/potted_plant/1/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
+    <mesh name="obj/potted_plant/1/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
+    <mesh name="obj/bed/1/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
+    <mesh name="obj/bed/1/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
+    <mesh name="obj/bed/1/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
+    <mesh name="clutter/side_table/3/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
+    <mesh name="clutter/side_table/3/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
+    <mesh name="clutter/side_table/4/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
+    <mesh name="clutter/side_table/4/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
+    <mesh name="clutter/wardrobe/0/visual0" content_type="model/obj" file="meshes/wardrobe_0_visual0.obj"/>
+    <mesh name="clutter/wardrobe/0/visual1" content_type="model/obj" file="meshes/wardrobe_0_visual1.obj"/>
+    <mesh name="clutter/floor_lamp/1/visual0" content_type="model/obj" file="meshes/floor_lamp_0_visual0.obj"/>
+    <mesh name="clutter/floor_lamp/1/visual1" content_type="model/obj" file="meshes/floor_lamp_0_visual1.obj"/>
+    <mesh name="obj/potted_plant/2/visual0" content_type="model/obj" file="meshes/potted_plant_0_visual0.obj"/>
+    <mesh name="obj/potted_plant/2/visual1" content_type="model/obj" file="meshes/potted_plant_0_visual1.obj"/>
+    <mesh name="obj/bed/2/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
+    <mesh name="obj/bed/2/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
+    <mesh name="obj/bed/2/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
+    <mesh name="clutter/side_table/5/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
+    <mesh name="clutter/side_table/5/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
+    <mesh name="clutter/wardrobe/1/visual0" content_type="model/obj" file="meshes/wardrobe_0_visual0.obj"/>
+    <mesh name="clutter/wardrobe/1/visual1" content_type="model/obj" file="meshes/wardrobe_0_visual1.obj"/>
+    <mesh name="clutter/floor_lamp/2/visual0" content_type="model/obj" file="meshes/floor_lamp_0_visual0.obj"/>
+    <mesh name="clutter/floor_lamp/2/visual1" content_type="model/obj" file="meshes/floor_lamp_0_visual1.obj"/>
     <mesh name="obj/bed/3/visual0" content_type="model/obj" file="meshes/bed_0_visual0.obj"/>
     <mesh name="obj/bed/3/visual1" content_type="model/obj" file="meshes/bed_0_visual1.obj"/>
     <mesh name="obj/bed/3/visual2" content_type="model/obj" file="meshes/bed_0_visual2.obj"/>
-    <mesh name="clutter/side_table/5/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
-    <mesh name="clutter/side_table/5/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
     <mesh name="clutter/side_table/6/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
     <mesh name="clutter/side_table/6/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/rug/2/visual0" content_type="model/obj" file="meshes/rug_1_visual0.obj"/>
-    <mesh name="clutter/rug/2/visual1" content_type="model/obj" file="meshes/rug_1_visual1.obj"/>
-    <mesh name="clutter/bookshelf/1/visual0" content_type="model/obj" file="meshes/bookshelf_1_visual0.obj"/>
-    <mesh name="clutter/bookshelf/1/visual1" content_type="model/obj" file="meshes/bookshelf_1_visual1.obj"/>
-    <mesh name="obj/chair/3/visual0" content_type="model/obj" file="meshes/chair_0_visual0.obj"/>
-    <mesh name="obj/chair/3/visual1" content_type="model/obj" file="meshes/chair_0_visual1.obj"/>
-    <mesh name="obj/potted_plant/3/visual0" content_type="model/obj" file="meshes/potted_plant_0_visual0.obj"/>
-    <mesh name="obj/potted_plant/3/visual1" content_type="model/obj" file="meshes/potted_plant_0_visual1.obj"/>
-    <mesh name="obj/bottle/0/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/0/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/0/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="obj/book/0/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
-    <mesh name="obj/book/0/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
-    <mesh name="obj/book/1/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
-    <mesh name="obj/book/1/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
-    <mesh name="obj/cup/0/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
-    <mesh name="obj/cup/0/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
-    <mesh name="obj/bottle/1/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/1/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/1/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="clutter/table_lamp/0/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
-    <mesh name="clutter/table_lamp/0/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
-    <mesh name="clutter/table_lamp/0/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
+    <mesh name="clutter/rug/1/visual0" content_type="model/obj" file="meshes/rug_0_visual0.obj"/>
+    <mesh name="clutter/rug/1/visual1" content_type="model/obj" file="meshes/rug_0_visual1.obj"/>
+    <mesh name="clutter/wardrobe/2/visual0" content_type="model/obj" file="meshes/wardrobe_1_visual0.obj"/>
+    <mesh name="clutter/wardrobe/2/visual1" content_type="model/obj" file="meshes/wardrobe_1_visual1.obj"/>
+    <mesh name="clutter/wardrobe/2/visual2" content_type="model/obj" file="meshes/wardrobe_1_visual2.obj"/>
+    <mesh name="obj/potted_plant/3/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
+    <mesh name="obj/potted_plant/3/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
     <mesh name="obj/clock/0/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
     <mesh name="obj/clock/0/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
     <mesh name="obj/clock/0/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
-    <mesh name="obj/book/2/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
-    <mesh name="obj/book/2/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
     <mesh name="obj/vase/0/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
     <mesh name="obj/vase/0/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
-    <mesh name="obj/vase/1/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
-    <mesh name="obj/book/3/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
-    <mesh name="obj/book/3/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
-    <mesh name="obj/book/3/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
-    <mesh name="obj/book/4/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
-    <mesh name="obj/book/4/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
-    <mesh name="obj/vase/2/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
-    <mesh name="obj/vase/2/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
+    <mesh name="obj/book/0/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/0/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/0/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
+    <mesh name="obj/bottle/0/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
+    <mesh name="obj/bottle/0/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
+    <mesh name="obj/bottle/0/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
     <mesh name="obj/potted_plant/4/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
     <mesh name="obj/potted_plant/4/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
+    <mesh name="clutter/table_lamp/0/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
+    <mesh name="clutter/table_lamp/0/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
+    <mesh name="clutter/table_lamp/0/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
+    <mesh name="obj/book/1/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/1/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
+    <mesh name="obj/book/2/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/2/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/2/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
+    <mesh name="obj/book/3/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/3/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
+    <mesh name="obj/book/4/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/4/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/4/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
     <mesh name="obj/book/5/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
     <mesh name="obj/book/5/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
     <mesh name="obj/book/5/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
-    <mesh name="obj/bottle/2/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/2/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/2/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="obj/potted_plant/5/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
-    <mesh name="obj/potted_plant/5/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
-    <mesh name="clutter/table_lamp/1/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
-    <mesh name="clutter/table_lamp/1/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
-    <mesh name="clutter/table_lamp/1/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
-    <mesh name="obj/bottle/3/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/3/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/3/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="clutter/table_lamp/2/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
-    <mesh name="clutter/table_lamp/2/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
-    <mesh name="clutter/table_lamp/2/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
-    <mesh name="clutter/table_lamp/3/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
-    <mesh name="clutter/table_lamp/3/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
-    <mesh name="clutter/table_lamp/3/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
-    <mesh name="obj/clock/1/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
-    <mesh name="obj/clock/1/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
-    <mesh name="obj/clock/1/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
-    <mesh name="obj/potted_plant/6/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
-    <mesh name="obj/potted_plant/6/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
     <mesh name="obj/book/6/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
     <mesh name="obj/book/6/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
     <mesh name="obj/book/6/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
+    <mesh name="obj/cup/0/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
+    <mesh name="obj/cup/0/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="clutter/table_lamp/1/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
+    <mesh name="clutter/table_lamp/1/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
+    <mesh name="clutter/table_lamp/1/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
+    <mesh name="obj/vase/1/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
+    <mesh name="obj/vase/1/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
     <mesh name="obj/book/7/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
     <mesh name="obj/book/7/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
     <mesh name="obj/book/7/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
-    <mesh name="obj/bottle/4/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/4/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/4/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="obj/book/8/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
-    <mesh name="obj/book/8/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
+    <mesh name="obj/book/8/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/8/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/8/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
+    <mesh name="obj/book/9/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/9/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/9/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
+    <mesh name="obj/potted_plant/5/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
+    <mesh name="obj/potted_plant/5/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
+    <mesh name="obj/book/10/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/10/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/10/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
+    <mesh name="clutter/table_lamp/2/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
+    <mesh name="clutter/table_lamp/2/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
+    <mesh name="clutter/table_lamp/2/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
+    <mesh name="obj/book/11/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/11/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/11/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
+    <mesh name="obj/potted_plant/6/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
+    <mesh name="obj/potted_plant/6/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
   </asset>
 
   <worldbody>
@@ -334,13 +330,13 @@
     <geom name="struct/room8/floor" size="0.625 4.1 0.005" pos="5.225 7.45 -0.005" type="box" contype="0" conaffinity="0" group="1" material="struct/room8/floor"/>
     <geom name="struct/room8/walls" pos="-1.42109e-14 -2.13163e-14 -3.55271e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.943 0.943 0.876 1" material="struct/room8/walls" mesh="struct/room8/walls"/>
     <geom name="struct/exterior/walls" pos="-3.37508e-14 -3.37508e-14 -7.99361e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.6 0.6 0.62 1" mesh="struct/exterior/walls"/>
-    <light name="struct/light0" castshadow="false" pos="5.225 5.775 4.5" dir="0.282216 0.188144 -0.940721" diffuse="0.41 0.381 0.336" specular="0.05 0.05 0.05" type="directional"/>
-    <light name="struct/light1" castshadow="false" pos="5.225 5.775 4.5" dir="-0.357771 -0.268328 -0.894427" diffuse="0.41 0.381 0.336" specular="0.05 0.05 0.05" type="directional"/>
+    <light name="struct/light0" castshadow="false" pos="5.225 5.775 4.5" dir="0.282216 0.188144 -0.940721" diffuse="0.537 0.537 0.537" specular="0.05 0.05 0.05" type="directional"/>
+    <light name="struct/light1" castshadow="false" pos="5.225 5.775 4.5" dir="-0.357771 -0.268328 -0.894427" diffuse="0.537 0.537 0.537" specular="0.05 0.05 0.05" type="directional"/>
     <frame pos="0.4975 0.9772 0">
       <body name="obj/couch/0/root">
-        <geom name="obj/couch/0/visual0" pos="3.05311e-16 0 -2.16493e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.553 0.244 0.201 1" mesh="obj/couch/0/visual0"/>
-        <geom name="obj/couch/0/visual1" pos="-1.94289e-16 0 -3.21965e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.696 0.63 0.534 1" mesh="obj/couch/0/visual1"/>
-        <geom name="obj/couch/0/visual2" pos="4.26205e-18 0 -4.02456e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.28 0.284 0.299 1" mesh="obj/couch/0/visual2"/>
+        <geom name="obj/couch/0/visual0" pos="3.05311e-16 0 -2.16493e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.298 0.418 0.315 1" mesh="obj/couch/0/visual0"/>
+        <geom name="obj/couch/0/visual1" pos="-1.94289e-16 0 -3.21965e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.245 0.322 0.468 1" mesh="obj/couch/0/visual1"/>
+        <geom name="obj/couch/0/visual2" pos="4.26205e-18 0 -4.02456e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.076 0.077 0.087 1" mesh="obj/couch/0/visual2"/>
         <geom name="obj/couch/0/col0" size="0.4275 0.7364 0.265" pos="0 0 0.265" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/couch/0/col1" size="0.09 0.5764 0.1447" pos="-0.3375 0 0.6747" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/couch/0/col2" size="0.4275 0.08 0.055" pos="0 -0.6564 0.585" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -349,8 +345,8 @@
     </frame>
     <frame pos="1.7333 0.9772 0">
       <body name="clutter/coffee_table/0/root">
-        <geom name="clutter/coffee_table/0/visual0" pos="0 0 -1.38778e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.864 0.742 0.586 1" mesh="clutter/coffee_table/0/visual0"/>
-        <geom name="clutter/coffee_table/0/visual1" pos="0 0 -1.02696e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.704 0.731 0.735 1" mesh="clutter/coffee_table/0/visual1"/>
+        <geom name="clutter/coffee_table/0/visual0" pos="0 0 -1.38778e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.516 0.347 0.211 1" mesh="clutter/coffee_table/0/visual0"/>
+        <geom name="clutter/coffee_table/0/visual1" pos="0 0 -1.02696e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.291 0.293 0.307 1" mesh="clutter/coffee_table/0/visual1"/>
         <geom name="clutter/coffee_table/0/col0" size="0.3083 0.5578 0.015" pos="0 0 0.4006" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/coffee_table/0/col1" size="0.2683 0.5178 0.01" pos="0 0 0.11" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/coffee_table/0/col2" size="0.0225 0.0225 0.1928" pos="-0.2558 -0.5053 0.1928" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -361,14 +357,14 @@
     </frame>
     <frame pos="3.894 1.9741 0" quat="0.707107 0 0 0.707107">
       <body name="clutter/rug/0/root">
-        <geom name="clutter/rug/0/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.678 0.629 0.529 1" mesh="clutter/rug/0/visual0"/>
-        <geom name="clutter/rug/0/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.69 0.633 0.537 1" mesh="clutter/rug/0/visual1"/>
+        <geom name="clutter/rug/0/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.435 0.458 0.489 1" mesh="clutter/rug/0/visual0"/>
+        <geom name="clutter/rug/0/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.293 0.412 0.317 1" mesh="clutter/rug/0/visual1"/>
       </body>
     </frame>
     <frame pos="0.2638 1.9757 0">
       <body name="clutter/side_table/0/root">
-        <geom name="clutter/side_table/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.862 0.73 0.578 1" mesh="clutter/side_table/0/visual0"/>
-        <geom name="clutter/side_table/0/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.082 0.082 0.092 1" mesh="clutter/side_table/0/visual1"/>
+        <geom name="clutter/side_table/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.469 0.291 0.178 1" mesh="clutter/side_table/0/visual0"/>
+        <geom name="clutter/side_table/0/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.683 0.537 0.296 1" mesh="clutter/side_table/0/visual1"/>
         <geom name="clutter/side_table/0/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/0/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/0/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -378,9 +374,9 @@
     </frame>
     <frame pos="4.4776 0.27 0" quat="0.707107 0 0 0.707107">
       <body name="obj/tv/0/root">
-        <geom name="obj/tv/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.084 0.083 0.093 1" mesh="obj/tv/0/visual0"/>
-        <geom name="obj/tv/0/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.842 0.835 0.825 1" mesh="obj/tv/0/visual1"/>
-        <geom name="obj/tv/0/visual2" pos="4.85723e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.098 0.109 0.149 1" mesh="obj/tv/0/visual2"/>
+        <geom name="obj/tv/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.859 0.859 0.875 1" mesh="obj/tv/0/visual0"/>
+        <geom name="obj/tv/0/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.058 0.057 0.066 1" mesh="obj/tv/0/visual1"/>
+        <geom name="obj/tv/0/visual2" pos="4.85723e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.07 0.081 0.101 1" mesh="obj/tv/0/visual2"/>
         <geom name="obj/tv/0/col0" size="0.2 0.3 0.015" pos="0 0 0.015" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/tv/0/col1" size="0.03 0.05 0.26" pos="-0.09 0 0.29" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/tv/0/col2" size="0.0515 0.5846 0.3332" pos="-0.0685 0 0.8832" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -388,9 +384,9 @@
     </frame>
     <frame pos="2.3706 2.9009 0" quat="0.707107 0 0 -0.707107">
       <body name="obj/chair/0/root">
-        <geom name="obj/chair/0/visual0" pos="4.02456e-16 0 -3.16414e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.241 0.314 0.46 1" mesh="obj/chair/0/visual0"/>
-        <geom name="obj/chair/0/visual1" pos="2.01228e-16 0 -4.44089e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.279 0.369 0.529 1" mesh="obj/chair/0/visual1"/>
-        <geom name="obj/chair/0/visual2" pos="7.11874e-18 0 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.427 0.266 0.161 1" mesh="obj/chair/0/visual2"/>
+        <geom name="obj/chair/0/visual0" pos="4.02456e-16 0 -3.16414e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.514 0.225 0.188 1" mesh="obj/chair/0/visual0"/>
+        <geom name="obj/chair/0/visual1" pos="2.01228e-16 0 -4.44089e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.624 0.272 0.23 1" mesh="obj/chair/0/visual1"/>
+        <geom name="obj/chair/0/visual2" pos="7.11874e-18 0 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.546 0.365 0.217 1" mesh="obj/chair/0/visual2"/>
         <geom name="obj/chair/0/col0" size="0.3791 0.3852 0.225" pos="0 0 0.225" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/0/col1" size="0.08 0.3852 0.1966" pos="-0.2991 0 0.6466" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/0/col2" size="0.2991 0.07 0.085" pos="0.08 -0.3152 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -399,7 +395,7 @@
     </frame>
     <frame pos="4.1362 1.9566 0">
       <body name="obj/dining_table/0/root">
-        <geom name="obj/dining_table/0/visual0" pos="0 0 -3.10862e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.679 0.496 0.316 1" mesh="obj/dining_table/0/visual0"/>
+        <geom name="obj/dining_table/0/visual0" pos="0 0 -3.10862e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.334 0.226 0.144 1" mesh="obj/dining_table/0/visual0"/>
         <geom name="obj/dining_table/0/col0" size="0.4399 0.6821 0.0575" pos="0 0 0.6732" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/dining_table/0/col1" size="0.03 0.03 0.3078" pos="-0.3699 -0.6121 0.3078" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/dining_table/0/col2" size="0.03 0.03 0.3078" pos="-0.3699 0.6121 0.3078" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -409,8 +405,8 @@
     </frame>
     <frame pos="3.4445 1.6156 0">
       <body name="obj/chair/1/root">
-        <geom name="obj/chair/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.339 0.221 0.141 1" mesh="obj/chair/1/visual0"/>
-        <geom name="obj/chair/1/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.259 0.342 0.495 1" mesh="obj/chair/1/visual1"/>
+        <geom name="obj/chair/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.574 0.385 0.233 1" mesh="obj/chair/1/visual0"/>
+        <geom name="obj/chair/1/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.34 0.333 0.36 1" mesh="obj/chair/1/visual1"/>
         <geom name="obj/chair/1/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/1/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/1/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -421,8 +417,8 @@
     </frame>
     <frame pos="4.8279 2.2976 0" quat="0 0 0 -1">
       <body name="obj/chair/2/root">
-        <geom name="obj/chair/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.328 0.216 0.138 1" mesh="obj/chair/2/visual0"/>
-        <geom name="obj/chair/2/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.632 0.527 0.264 1" mesh="obj/chair/2/visual1"/>
+        <geom name="obj/chair/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.683 0.493 0.317 1" mesh="obj/chair/2/visual0"/>
+        <geom name="obj/chair/2/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.599 0.496 0.249 1" mesh="obj/chair/2/visual1"/>
         <geom name="obj/chair/2/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/2/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/2/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -433,113 +429,117 @@
     </frame>
     <frame pos="0.3389 3.0224 0" quat="0.707107 0 0 0.707107">
       <body name="obj/potted_plant/0/root">
-        <geom name="obj/potted_plant/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.861 0.825 0.767 1" mesh="obj/potted_plant/0/visual0"/>
-        <geom name="obj/potted_plant/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.201 0.404 0.278 1" mesh="obj/potted_plant/0/visual1"/>
+        <geom name="obj/potted_plant/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.2 0.346 0.599 1" mesh="obj/potted_plant/0/visual0"/>
+        <geom name="obj/potted_plant/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.202 0.406 0.278 1" mesh="obj/potted_plant/0/visual1"/>
         <geom name="obj/potted_plant/0/col0" size="0.1862 0.1853" pos="0.0118 0.0032 0.1853" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/potted_plant/0/col1" size="0.1942 0.2975" pos="0.0118 0.0032 0.6681" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
     <frame pos="4.1985 4.4721 0" quat="0 0 0 1">
       <body name="obj/refrigerator/0/root">
-        <geom name="obj/refrigerator/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.873 0.864 0.801 1" mesh="obj/refrigerator/0/visual0"/>
-        <geom name="obj/refrigerator/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.06 0.059 0.07 1" mesh="obj/refrigerator/0/visual1"/>
+        <geom name="obj/refrigerator/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.815 0.797 0.739 1" mesh="obj/refrigerator/0/visual0"/>
+        <geom name="obj/refrigerator/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.064 0.064 0.073 1" mesh="obj/refrigerator/0/visual1"/>
         <geom name="obj/refrigerator/0/col0" size="0.3155 0.3729 0.897" pos="-0.016 0 0.897" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
     <frame pos="2.6201 5.37 0" quat="0.707107 0 0 -0.707107">
       <body name="obj/counter/0/root">
-        <geom name="obj/counter/0/visual0" pos="-3.46945e-17 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.904 0.909 0.898 1" mesh="obj/counter/0/visual0"/>
-        <geom name="obj/counter/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.195 0.193 0.207 1" mesh="obj/counter/0/visual1"/>
-        <geom name="obj/counter/0/visual2" pos="-7.77156e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.817 0.839 0.843 1" mesh="obj/counter/0/visual2"/>
+        <geom name="obj/counter/0/visual0" pos="-3.46945e-17 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.772 0.715 0.625 1" mesh="obj/counter/0/visual0"/>
+        <geom name="obj/counter/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.406 0.392 0.364 1" mesh="obj/counter/0/visual1"/>
+        <geom name="obj/counter/0/visual2" pos="-7.77156e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.685 0.694 0.723 1" mesh="obj/counter/0/visual2"/>
         <geom name="obj/counter/0/col0" size="0.31 0.5886 0.4439" pos="0 0 0.4439" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
     <frame pos="3.5162 5.5073 0" quat="0.707107 0 0 -0.707107">
       <body name="clutter/cabinet/0/root">
-        <geom name="clutter/cabinet/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.64 0.665 0.684 1" mesh="clutter/cabinet/0/visual0"/>
-        <geom name="clutter/cabinet/0/visual1" pos="-4.16334e-16 -6.38378e-16 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.666 0.521 0.284 1" mesh="clutter/cabinet/0/visual1"/>
+        <geom name="clutter/cabinet/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.205 0.273 0.404 1" mesh="clutter/cabinet/0/visual0"/>
+        <geom name="clutter/cabinet/0/visual1" pos="-4.16334e-16 -6.38378e-16 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.747 0.773 0.792 1" mesh="clutter/cabinet/0/visual1"/>
         <geom name="clutter/cabinet/0/col0" size="0.1602 0.2975 0.9028" pos="-0.0125 0 0.9028" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="0.3276 5.4112 0">
-      <body name="obj/potted_plant/1/root">
-        <geom name="obj/potted_plant/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.201 0.353 0.603 1" mesh="obj/potted_plant/1/visual0"/>
-        <geom name="obj/potted_plant/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.205 0.407 0.28 1" mesh="obj/potted_plant/1/visual1"/>
-        <geom name="obj/potted_plant/1/col0" size="0.1862 0.1853" pos="0.0118 0.0032 0.1853" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/1/col1" size="0.1942 0.2975" pos="0.0118 0.0032 0.6681" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="3.6767 7.7714 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="1.7965 7.7714 0" quat="0.707107 0 0 -0.707107">
       <body name="clutter/desk/0/root">
-        <geom name="clutter/desk/0/visual0" pos="1.249e-16 5.0307e-17 -1.66533e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.585 0.389 0.232 1" mesh="clutter/desk/0/visual0"/>
-        <geom name="clutter/desk/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.207 0.283 0.42 1" mesh="clutter/desk/0/visual1"/>
-        <geom name="clutter/desk/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.083 0.083 0.093 1" mesh="clutter/desk/0/visual2"/>
+        <geom name="clutter/desk/0/visual0" pos="1.249e-16 5.0307e-17 -1.66533e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.476 0.291 0.176 1" mesh="clutter/desk/0/visual0"/>
+        <geom name="clutter/desk/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.87 0.849 0.814 1" mesh="clutter/desk/0/visual1"/>
+        <geom name="clutter/desk/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.794 0.817 0.816 1" mesh="clutter/desk/0/visual2"/>
         <geom name="clutter/desk/0/col0" size="0.3086 0.6539 0.015" pos="0 0 0.7495" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/desk/0/col1" size="0.2986 0.21 0.3673" pos="-0.01 0.4439 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/desk/0/col2" size="0.2836 0.015 0.3673" pos="-0.005 -0.6389 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/desk/0/col3" size="0.01 0.6539 0.1923" pos="-0.2786 0 0.5423" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="0.227 6.7143 0">
+    <frame pos="1.7965 7.3006 0" quat="0.707107 0 0 0.707107">
+      <body name="obj/chair/3/root">
+        <geom name="obj/chair/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.456 0.49 0.52 1" mesh="obj/chair/3/visual0"/>
+        <geom name="obj/chair/3/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.842 0.845 0.834 1" mesh="obj/chair/3/visual1"/>
+        <geom name="obj/chair/3/visual2" pos="-1.38778e-16 0 -6.66134e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.821 0.825 0.836 1" mesh="obj/chair/3/visual2"/>
+        <geom name="obj/chair/3/col0" size="0.2449 0.055" pos="0.0243 0 0.055" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/3/col1" size="0.03 0.1477" pos="0.0243 0 0.2577" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/3/col2" size="0.23 0.24 0.04" pos="0.0243 0 0.4454" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/3/col3" size="0.03 0.22 0.2639" pos="-0.1957 0 0.7493" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/3/col4" size="0.125 0.03 0.115" pos="-0.0007 -0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/3/col5" size="0.125 0.03 0.115" pos="-0.0007 0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.238 7.5703 0">
       <body name="clutter/bookshelf/0/root">
-        <geom name="clutter/bookshelf/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.572 0.388 0.228 1" mesh="clutter/bookshelf/0/visual0"/>
-        <geom name="clutter/bookshelf/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.818 0.758 0.64 1" mesh="clutter/bookshelf/0/visual1"/>
-        <geom name="clutter/bookshelf/0/col0" size="0.157 0.01 0.9437" pos="0 -0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/0/col1" size="0.157 0.01 0.9437" pos="0 0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/0/col2" size="0.006 0.4327 0.9437" pos="-0.151 0 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/0/col3" size="0.157 0.4327 0.035" pos="0 0 0.035" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/0/col4" size="0.157 0.4327 0.01" pos="0 0 1.8774" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/0/col5" size="0.1485 0.4327 0.01" pos="0.0035 0 0.5094" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/0/col6" size="0.1485 0.4327 0.01" pos="0.0035 0 0.9587" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/0/col7" size="0.1485 0.4327 0.01" pos="0.0035 0 1.4081" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.526 0.35 0.209 1" mesh="clutter/bookshelf/0/visual0"/>
+        <geom name="clutter/bookshelf/0/visual1" pos="2.60209e-18 0 -4.44089e-16" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.083 0.085 0.094 1" mesh="clutter/bookshelf/0/visual1"/>
+        <geom name="clutter/bookshelf/0/col0" size="0.168 0.0125 0.9269" pos="0 -0.4791 0.9269" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/col1" size="0.168 0.0125 0.9269" pos="0 0.4791 0.9269" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/col2" size="0.168 0.4866 0.0125" pos="0 0 0.1075" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/col3" size="0.168 0.4866 0.0125" pos="0 0 0.5347" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/col4" size="0.168 0.4866 0.0125" pos="0 0 0.9619" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/col5" size="0.168 0.4866 0.0125" pos="0 0 1.3891" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/0/col6" size="0.168 0.4866 0.0125" pos="0 0 1.8413" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="1.062 7.8532 0" quat="0.707107 0 0 -0.707107">
-      <body name="clutter/cabinet/1/root">
-        <geom name="clutter/cabinet/1/visual0" pos="4.51028e-17 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.54 0.363 0.216 1" mesh="clutter/cabinet/1/visual0"/>
-        <geom name="clutter/cabinet/1/visual1" pos="-5.27356e-16 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.835 0.842 0.82 1" mesh="clutter/cabinet/1/visual1"/>
-        <geom name="clutter/cabinet/1/visual2" pos="-1.59595e-16 4.3944e-25 -6.10623e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.301 0.302 0.329 1" mesh="clutter/cabinet/1/visual2"/>
-        <geom name="clutter/cabinet/1/col0" size="0.2193 0.837 0.3458" pos="-0.0075 0 0.3458" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="1.355 5.995 0" quat="0.707107 0 0 0.707107">
+    <frame pos="0.275 6.025 0" quat="0 0 0 1">
       <body name="clutter/floor_lamp/0/root">
-        <geom name="clutter/floor_lamp/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.797 0.806 0.834 1" mesh="clutter/floor_lamp/0/visual0"/>
-        <geom name="clutter/floor_lamp/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.866 0.86 0.837 1" mesh="clutter/floor_lamp/0/visual1"/>
+        <geom name="clutter/floor_lamp/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.311 0.314 0.338 1" mesh="clutter/floor_lamp/0/visual0"/>
+        <geom name="clutter/floor_lamp/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.895 0.874 0.847 1" mesh="clutter/floor_lamp/0/visual1"/>
         <geom name="clutter/floor_lamp/0/col0" size="0.14 0.015" pos="0 0 0.015" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/floor_lamp/0/col1" size="0.015 0.6224" pos="0 0 0.6524" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="0.9373 9.4368 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="0.3738 9.3448 0">
       <body name="obj/toilet/0/root">
-        <geom name="obj/toilet/0/visual0" pos="2.77556e-16 1.13659e-17 -1.16573e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.933 0.901 0.88 1" mesh="obj/toilet/0/visual0"/>
-        <geom name="obj/toilet/0/visual1" pos="-4.23273e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.936 0.935 0.891 1" mesh="obj/toilet/0/visual1"/>
-        <geom name="obj/toilet/0/col0" size="0.2483 0.1839 0.22" pos="0.09 0 0.22" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/toilet/0/col1" size="0.0975 0.205 0.2041" pos="-0.2458 0 0.5841" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/toilet/0/visual0" pos="-5.06539e-16 1.11072e-26 -3.10862e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.937 0.912 0.89 1" mesh="obj/toilet/0/visual0"/>
+        <geom name="obj/toilet/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.201 0.269 0.404 1" mesh="obj/toilet/0/visual1"/>
+        <geom name="obj/toilet/0/visual2" pos="3.88578e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.685 0.695 0.694 1" mesh="obj/toilet/0/visual2"/>
+        <geom name="obj/toilet/0/col0" size="0.075 0.2 0.4213" pos="-0.2288 0 0.4213" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/toilet/0/col1" size="0.2288 0.17 0.095" pos="0.075 0 0.335" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.4172 9.47 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="2.1948 9.47 0" quat="0.707107 0 0 -0.707107">
       <body name="obj/sink/0/root">
-        <geom name="obj/sink/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.933 0.923 0.913 1" mesh="obj/sink/0/visual0"/>
-        <geom name="obj/sink/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.596 0.591 0.559 1" mesh="obj/sink/0/visual1"/>
-        <geom name="obj/sink/0/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.316 0.309 0.329 1" mesh="obj/sink/0/visual2"/>
+        <geom name="obj/sink/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.595 0.602 0.619 1" mesh="obj/sink/0/visual0"/>
+        <geom name="obj/sink/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.554 0.544 0.522 1" mesh="obj/sink/0/visual1"/>
+        <geom name="obj/sink/0/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.084 0.083 0.093 1" mesh="obj/sink/0/visual2"/>
         <geom name="obj/sink/0/col0" size="0.31 0.3981 0.4569" pos="0 0 0.4569" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/sink/0/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="9.368 1.0162 0" quat="0 0 0 1">
-      <body name="obj/bed/0/root">
-        <geom name="obj/bed/0/visual0" pos="2.83107e-15 0 -2.44249e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.572 0.388 0.229 1" mesh="obj/bed/0/visual0"/>
-        <geom name="obj/bed/0/visual1" pos="2.70617e-16 0 -3.44169e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.83 0.86 0.903 1" mesh="obj/bed/0/visual1"/>
-        <geom name="obj/bed/0/visual2" pos="-1.05471e-15 0 -3.9968e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.461 0.482 0.524 1" mesh="obj/bed/0/visual2"/>
-        <geom name="obj/bed/0/col0" size="0.982 0.8058 0.305" pos="0.03 0 0.305" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/bed/0/col1" size="0.03 0.8058 0.535" pos="-0.982 0 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="3.2689 8.3927 0" quat="0.707107 0 0 0.707107">
+      <body name="clutter/cabinet/1/root">
+        <geom name="clutter/cabinet/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.756 0.692 0.603 1" mesh="clutter/cabinet/1/visual0"/>
+        <geom name="clutter/cabinet/1/visual1" pos="-4.16334e-16 -6.38378e-16 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.314 0.316 0.341 1" mesh="clutter/cabinet/1/visual1"/>
+        <geom name="clutter/cabinet/1/col0" size="0.1602 0.2975 0.9028" pos="-0.0125 0 0.9028" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="10.1862 2.0841 0" quat="0 0 0 -1">
+    <frame pos="8.15 1.0503 0" quat="0.707107 0 0 0.707107">
+      <body name="obj/bed/0/root">
+        <geom name="obj/bed/0/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.532 0.358 0.215 1" mesh="obj/bed/0/visual0"/>
+        <geom name="obj/bed/0/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.908 0.871 0.789 1" mesh="obj/bed/0/visual1"/>
+        <geom name="obj/bed/0/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.317 0.449 0.339 1" mesh="obj/bed/0/visual2"/>
+        <geom name="obj/bed/0/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/0/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="8.8981 0.2638 0" quat="0.707107 0 0 0.707107">
       <body name="clutter/side_table/1/root">
-        <geom name="clutter/side_table/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.338 0.228 0.141 1" mesh="clutter/side_table/1/visual0"/>
-        <geom name="clutter/side_table/1/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.665 0.517 0.283 1" mesh="clutter/side_table/1/visual1"/>
+        <geom name="clutter/side_table/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.796 0.636 0.438 1" mesh="clutter/side_table/1/visual0"/>
+        <geom name="clutter/side_table/1/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.738 0.573 0.311 1" mesh="clutter/side_table/1/visual1"/>
         <geom name="clutter/side_table/1/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/1/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/1/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -547,46 +547,10 @@
         <geom name="clutter/side_table/1/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7.784 2.7831 0" quat="0.707107 0 0 -0.707107">
-      <body name="clutter/wardrobe/0/root">
-        <geom name="clutter/wardrobe/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.634 0.47 0.302 1" mesh="clutter/wardrobe/0/visual0"/>
-        <geom name="clutter/wardrobe/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.309 0.345 0.372 1" mesh="clutter/wardrobe/0/visual1"/>
-        <geom name="clutter/wardrobe/0/visual2" pos="-7.77156e-16 -4.16334e-17 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.739 0.58 0.31 1" mesh="clutter/wardrobe/0/visual2"/>
-        <geom name="clutter/wardrobe/0/col0" size="0.2894 0.8257 1.0787" pos="-0.0075 0 1.0787" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="6.5726 0.3786 0" quat="0.707107 0 0 0.707107">
-      <body name="clutter/desk/1/root">
-        <geom name="clutter/desk/1/visual0" pos="1.249e-16 5.0307e-17 -1.66533e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.574 0.376 0.229 1" mesh="clutter/desk/1/visual0"/>
-        <geom name="clutter/desk/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.555 0.627 0.525 1" mesh="clutter/desk/1/visual1"/>
-        <geom name="clutter/desk/1/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.744 0.755 0.771 1" mesh="clutter/desk/1/visual2"/>
-        <geom name="clutter/desk/1/col0" size="0.3086 0.6539 0.015" pos="0 0 0.7495" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/desk/1/col1" size="0.2986 0.21 0.3673" pos="-0.01 0.4439 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/desk/1/col2" size="0.2836 0.015 0.3673" pos="-0.005 -0.6389 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/desk/1/col3" size="0.01 0.6539 0.1923" pos="-0.2786 0 0.5423" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="6.1038 2.8962 0" quat="0 0 0 1">
-      <body name="obj/potted_plant/2/root">
-        <geom name="obj/potted_plant/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.884 0.892 0.863 1" mesh="obj/potted_plant/2/visual0"/>
-        <geom name="obj/potted_plant/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.227 0.47 0.188 1" mesh="obj/potted_plant/2/visual1"/>
-        <geom name="obj/potted_plant/2/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/2/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="9.368 4.55 0" quat="0 0 0 1">
-      <body name="obj/bed/1/root">
-        <geom name="obj/bed/1/visual0" pos="2.83107e-15 0 -2.44249e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.576 0.38 0.226 1" mesh="obj/bed/1/visual0"/>
-        <geom name="obj/bed/1/visual1" pos="2.70617e-16 0 -3.44169e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.878 0.832 0.753 1" mesh="obj/bed/1/visual1"/>
-        <geom name="obj/bed/1/visual2" pos="-1.05471e-15 0 -3.9968e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.581 0.474 0.239 1" mesh="obj/bed/1/visual2"/>
-        <geom name="obj/bed/1/col0" size="0.982 0.8058 0.305" pos="0.03 0 0.305" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/bed/1/col1" size="0.03 0.8058 0.535" pos="-0.982 0 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.1862 5.6179 0" quat="0 0 0 -1">
+    <frame pos="7.4019 0.2638 0" quat="0.707107 0 0 0.707107">
       <body name="clutter/side_table/2/root">
-        <geom name="clutter/side_table/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.62 0.452 0.29 1" mesh="clutter/side_table/2/visual0"/>
-        <geom name="clutter/side_table/2/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.319 0.317 0.342 1" mesh="clutter/side_table/2/visual1"/>
+        <geom name="clutter/side_table/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.77 0.609 0.435 1" mesh="clutter/side_table/2/visual0"/>
+        <geom name="clutter/side_table/2/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.708 0.722 0.734 1" mesh="clutter/side_table/2/visual1"/>
         <geom name="clutter/side_table/2/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/2/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/2/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -594,10 +558,59 @@
         <geom name="clutter/side_table/2/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="10.1862 3.4821 0" quat="0 0 0 -1">
+    <frame pos="10.1538 2.507 0" quat="0 0 0 1">
+      <body name="clutter/dresser/0/root">
+        <geom name="clutter/dresser/0/visual0" pos="-2.77556e-17 -1.15805e-23 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.663 0.488 0.311 1" mesh="clutter/dresser/0/visual0"/>
+        <geom name="clutter/dresser/0/visual1" pos="-5.82867e-16 0 -1.27676e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.833 0.826 0.848 1" mesh="clutter/dresser/0/visual1"/>
+        <geom name="clutter/dresser/0/col0" size="0.2137 0.5157 0.4409" pos="-0.0125 0 0.4409" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="10.0009 0.6983 0" quat="0 0 0 1">
+      <body name="obj/chair/4/root">
+        <geom name="obj/chair/4/visual0" pos="4.02456e-16 0 -3.16414e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.619 0.556 0.458 1" mesh="obj/chair/4/visual0"/>
+        <geom name="obj/chair/4/visual1" pos="2.01228e-16 0 -4.44089e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.712 0.637 0.518 1" mesh="obj/chair/4/visual1"/>
+        <geom name="obj/chair/4/visual2" pos="7.11874e-18 0 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.708 0.563 0.4 1" mesh="obj/chair/4/visual2"/>
+        <geom name="obj/chair/4/col0" size="0.3791 0.3852 0.225" pos="0 0 0.225" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/4/col1" size="0.08 0.3852 0.1966" pos="-0.2991 0 0.6466" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/4/col2" size="0.2991 0.07 0.085" pos="0.08 -0.3152 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/chair/4/col3" size="0.2991 0.07 0.085" pos="0.08 0.3152 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="9.0189 2.923 0" quat="0.707107 0 0 -0.707107">
+      <body name="clutter/bookshelf/1/root">
+        <geom name="clutter/bookshelf/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.34 0.226 0.143 1" mesh="clutter/bookshelf/1/visual0"/>
+        <geom name="clutter/bookshelf/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.206 0.277 0.407 1" mesh="clutter/bookshelf/1/visual1"/>
+        <geom name="clutter/bookshelf/1/col0" size="0.157 0.01 0.9437" pos="0 -0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/col1" size="0.157 0.01 0.9437" pos="0 0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/col2" size="0.006 0.4327 0.9437" pos="-0.151 0 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/col3" size="0.157 0.4327 0.035" pos="0 0 0.035" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/col4" size="0.157 0.4327 0.01" pos="0 0 1.8774" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/col5" size="0.1485 0.4327 0.01" pos="0.0035 0 0.5094" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/col6" size="0.1485 0.4327 0.01" pos="0.0035 0 0.9587" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/col7" size="0.1485 0.4327 0.01" pos="0.0035 0 1.4081" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="6.1038 2.8962 0" quat="0 0 0 1">
+      <body name="obj/potted_plant/1/root">
+        <geom name="obj/potted_plant/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.799 0.777 0.699 1" mesh="obj/potted_plant/1/visual0"/>
+        <geom name="obj/potted_plant/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.172 0.368 0.164 1" mesh="obj/potted_plant/1/visual1"/>
+        <geom name="obj/potted_plant/1/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/1/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="8.15 4.8997 0" quat="0.707107 0 0 -0.707107">
+      <body name="obj/bed/1/root">
+        <geom name="obj/bed/1/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.348 0.233 0.146 1" mesh="obj/bed/1/visual0"/>
+        <geom name="obj/bed/1/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.865 0.823 0.759 1" mesh="obj/bed/1/visual1"/>
+        <geom name="obj/bed/1/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.574 0.247 0.208 1" mesh="obj/bed/1/visual2"/>
+        <geom name="obj/bed/1/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/1/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="7.4019 5.6862 0" quat="0.707107 0 0 -0.707107">
       <body name="clutter/side_table/3/root">
-        <geom name="clutter/side_table/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.617 0.457 0.292 1" mesh="clutter/side_table/3/visual0"/>
-        <geom name="clutter/side_table/3/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.076 0.075 0.084 1" mesh="clutter/side_table/3/visual1"/>
+        <geom name="clutter/side_table/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.861 0.734 0.586 1" mesh="clutter/side_table/3/visual0"/>
+        <geom name="clutter/side_table/3/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.716 0.569 0.306 1" mesh="clutter/side_table/3/visual1"/>
         <geom name="clutter/side_table/3/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/3/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/3/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -605,32 +618,10 @@
         <geom name="clutter/side_table/3/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="9.368 4.55 0" quat="0 0 0 1">
-      <body name="clutter/rug/1/root">
-        <geom name="clutter/rug/1/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.613 0.537 0.447 1" mesh="clutter/rug/1/visual0"/>
-        <geom name="clutter/rug/1/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.715 0.649 0.571 1" mesh="clutter/rug/1/visual1"/>
-      </body>
-    </frame>
-    <frame pos="7.2896 5.5813 0" quat="0.707107 0 0 -0.707107">
-      <body name="clutter/wardrobe/1/root">
-        <geom name="clutter/wardrobe/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.651 0.478 0.302 1" mesh="clutter/wardrobe/1/visual0"/>
-        <geom name="clutter/wardrobe/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.747 0.759 0.766 1" mesh="clutter/wardrobe/1/visual1"/>
-        <geom name="clutter/wardrobe/1/col0" size="0.2912 0.5148 1.0424" pos="-0.0075 0 1.0424" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="9.368 7.35 0" quat="0 0 0 1">
-      <body name="obj/bed/2/root">
-        <geom name="obj/bed/2/visual0" pos="2.83107e-15 0 -2.44249e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.471 0.291 0.176 1" mesh="obj/bed/2/visual0"/>
-        <geom name="obj/bed/2/visual1" pos="2.70617e-16 0 -3.44169e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.991 0.987 0.951 1" mesh="obj/bed/2/visual1"/>
-        <geom name="obj/bed/2/visual2" pos="-1.05471e-15 0 -3.9968e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.255 0.34 0.502 1" mesh="obj/bed/2/visual2"/>
-        <geom name="obj/bed/2/col0" size="0.982 0.8058 0.305" pos="0.03 0 0.305" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/bed/2/col1" size="0.03 0.8058 0.535" pos="-0.982 0 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.1862 8.4179 0" quat="0 0 0 -1">
+    <frame pos="8.8981 5.6862 0" quat="0.707107 0 0 -0.707107">
       <body name="clutter/side_table/4/root">
-        <geom name="clutter/side_table/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.724 0.584 0.41 1" mesh="clutter/side_table/4/visual0"/>
-        <geom name="clutter/side_table/4/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.722 0.735 0.748 1" mesh="clutter/side_table/4/visual1"/>
+        <geom name="clutter/side_table/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.656 0.485 0.313 1" mesh="clutter/side_table/4/visual0"/>
+        <geom name="clutter/side_table/4/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.822 0.838 0.853 1" mesh="clutter/side_table/4/visual1"/>
         <geom name="clutter/side_table/4/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/4/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/4/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -638,26 +629,42 @@
         <geom name="clutter/side_table/4/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7.3198 8.4538 0" quat="0.707107 0 0 -0.707107">
-      <body name="clutter/dresser/0/root">
-        <geom name="clutter/dresser/0/visual0" pos="-2.77556e-17 -1.15805e-23 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.824 0.71 0.558 1" mesh="clutter/dresser/0/visual0"/>
-        <geom name="clutter/dresser/0/visual1" pos="-5.82867e-16 0 -1.27676e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.865 0.859 0.892 1" mesh="clutter/dresser/0/visual1"/>
-        <geom name="clutter/dresser/0/col0" size="0.2137 0.5157 0.4409" pos="-0.0125 0 0.4409" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="10.0813 4.1901 0" quat="0 0 0 1">
+      <body name="clutter/wardrobe/0/root">
+        <geom name="clutter/wardrobe/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.77 0.618 0.426 1" mesh="clutter/wardrobe/0/visual0"/>
+        <geom name="clutter/wardrobe/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.316 0.312 0.34 1" mesh="clutter/wardrobe/0/visual1"/>
+        <geom name="clutter/wardrobe/0/col0" size="0.2912 0.5148 1.0424" pos="-0.0075 0 1.0424" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.15 10.468 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/bed/3/root">
-        <geom name="obj/bed/3/visual0" pos="2.83107e-15 0 -2.44249e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.825 0.724 0.555 1" mesh="obj/bed/3/visual0"/>
-        <geom name="obj/bed/3/visual1" pos="2.70617e-16 0 -3.44169e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.947 0.927 0.898 1" mesh="obj/bed/3/visual1"/>
-        <geom name="obj/bed/3/visual2" pos="-1.05471e-15 0 -3.9968e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.616 0.513 0.254 1" mesh="obj/bed/3/visual2"/>
-        <geom name="obj/bed/3/col0" size="0.982 0.8058 0.305" pos="0.03 0 0.305" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/bed/3/col1" size="0.03 0.8058 0.535" pos="-0.982 0 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="10.175 5.675 0" quat="0.707107 0 0 0.707107">
+      <body name="clutter/floor_lamp/1/root">
+        <geom name="clutter/floor_lamp/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.297 0.293 0.314 1" mesh="clutter/floor_lamp/1/visual0"/>
+        <geom name="clutter/floor_lamp/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.824 0.786 0.72 1" mesh="clutter/floor_lamp/1/visual1"/>
+        <geom name="clutter/floor_lamp/1/col0" size="0.14 0.015" pos="0 0 0.015" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/floor_lamp/1/col1" size="0.015 0.6224" pos="0 0 0.6524" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7.0821 11.2862 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="6.1776 5.6112 0" quat="0 0 0 1">
+      <body name="obj/potted_plant/2/root">
+        <geom name="obj/potted_plant/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.791 0.772 0.701 1" mesh="obj/potted_plant/2/visual0"/>
+        <geom name="obj/potted_plant/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.21 0.423 0.17 1" mesh="obj/potted_plant/2/visual1"/>
+        <geom name="obj/potted_plant/2/col0" size="0.1862 0.1853" pos="0.0118 0.0032 0.1853" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/2/col1" size="0.1942 0.2975" pos="0.0118 0.0032 0.6681" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="9.8445 7.6997 0" quat="0.707107 0 0 -0.707107">
+      <body name="obj/bed/2/root">
+        <geom name="obj/bed/2/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.769 0.596 0.424 1" mesh="obj/bed/2/visual0"/>
+        <geom name="obj/bed/2/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.915 0.885 0.858 1" mesh="obj/bed/2/visual1"/>
+        <geom name="obj/bed/2/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.45 0.47 0.502 1" mesh="obj/bed/2/visual2"/>
+        <geom name="obj/bed/2/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/2/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="9.0964 8.4862 0" quat="0.707107 0 0 -0.707107">
       <body name="clutter/side_table/5/root">
-        <geom name="clutter/side_table/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.785 0.685 0.543 1" mesh="clutter/side_table/5/visual0"/>
-        <geom name="clutter/side_table/5/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.661 0.517 0.282 1" mesh="clutter/side_table/5/visual1"/>
+        <geom name="clutter/side_table/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.46 0.282 0.174 1" mesh="clutter/side_table/5/visual0"/>
+        <geom name="clutter/side_table/5/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.733 0.566 0.317 1" mesh="clutter/side_table/5/visual1"/>
         <geom name="clutter/side_table/5/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/5/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/5/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -665,10 +672,34 @@
         <geom name="clutter/side_table/5/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="9.2179 11.2862 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="7.836 8.3813 0" quat="0.707107 0 0 -0.707107">
+      <body name="clutter/wardrobe/1/root">
+        <geom name="clutter/wardrobe/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.441 0.277 0.169 1" mesh="clutter/wardrobe/1/visual0"/>
+        <geom name="clutter/wardrobe/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.079 0.079 0.089 1" mesh="clutter/wardrobe/1/visual1"/>
+        <geom name="clutter/wardrobe/1/col0" size="0.2912 0.5148 1.0424" pos="-0.0075 0 1.0424" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="6.125 8.475 0" quat="0.707107 0 0 0.707107">
+      <body name="clutter/floor_lamp/2/root">
+        <geom name="clutter/floor_lamp/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.834 0.853 0.874 1" mesh="clutter/floor_lamp/2/visual0"/>
+        <geom name="clutter/floor_lamp/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.781 0.79 0.838 1" mesh="clutter/floor_lamp/2/visual1"/>
+        <geom name="clutter/floor_lamp/2/col0" size="0.14 0.015" pos="0 0 0.015" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/floor_lamp/2/col1" size="0.015 0.6224" pos="0 0 0.6524" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="9.368 10.15 0" quat="0 0 0 1">
+      <body name="obj/bed/3/root">
+        <geom name="obj/bed/3/visual0" pos="2.83107e-15 0 -2.44249e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.775 0.611 0.432 1" mesh="obj/bed/3/visual0"/>
+        <geom name="obj/bed/3/visual1" pos="2.70617e-16 0 -3.44169e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.799 0.821 0.837 1" mesh="obj/bed/3/visual1"/>
+        <geom name="obj/bed/3/visual2" pos="-1.05471e-15 0 -3.9968e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.339 0.339 0.363 1" mesh="obj/bed/3/visual2"/>
+        <geom name="obj/bed/3/col0" size="0.982 0.8058 0.305" pos="0.03 0 0.305" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/3/col1" size="0.03 0.8058 0.535" pos="-0.982 0 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="10.1862 11.2179 0" quat="0 0 0 -1">
       <body name="clutter/side_table/6/root">
-        <geom name="clutter/side_table/6/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.767 0.592 0.415 1" mesh="clutter/side_table/6/visual0"/>
-        <geom name="clutter/side_table/6/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.299 0.299 0.317 1" mesh="clutter/side_table/6/visual1"/>
+        <geom name="clutter/side_table/6/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.517 0.357 0.208 1" mesh="clutter/side_table/6/visual0"/>
+        <geom name="clutter/side_table/6/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.692 0.704 0.711 1" mesh="clutter/side_table/6/visual1"/>
         <geom name="clutter/side_table/6/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/6/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/6/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -676,253 +707,208 @@
         <geom name="clutter/side_table/6/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.15 10.468 0" quat="0.707107 0 0 -0.707107">
-      <body name="clutter/rug/2/root">
-        <geom name="clutter/rug/2/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.439 0.461 0.489 1" mesh="clutter/rug/2/visual0"/>
-        <geom name="clutter/rug/2/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.35 0.351 0.369 1" mesh="clutter/rug/2/visual1"/>
+    <frame pos="9.368 10.15 0" quat="0 0 0 1">
+      <body name="clutter/rug/1/root">
+        <geom name="clutter/rug/1/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.236 0.313 0.456 1" mesh="clutter/rug/1/visual0"/>
+        <geom name="clutter/rug/1/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.666 0.603 0.517 1" mesh="clutter/rug/1/visual1"/>
       </body>
     </frame>
-    <frame pos="10.212 9.9077 0" quat="0 0 0 1">
-      <body name="clutter/bookshelf/1/root">
-        <geom name="clutter/bookshelf/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.332 0.216 0.138 1" mesh="clutter/bookshelf/1/visual0"/>
-        <geom name="clutter/bookshelf/1/visual1" pos="2.60209e-18 0 -4.44089e-16" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.082 0.082 0.093 1" mesh="clutter/bookshelf/1/visual1"/>
-        <geom name="clutter/bookshelf/1/col0" size="0.168 0.0125 0.9269" pos="0 -0.4791 0.9269" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/1/col1" size="0.168 0.0125 0.9269" pos="0 0.4791 0.9269" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/1/col2" size="0.168 0.4866 0.0125" pos="0 0 0.1075" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/1/col3" size="0.168 0.4866 0.0125" pos="0 0 0.5347" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/1/col4" size="0.168 0.4866 0.0125" pos="0 0 0.9619" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/1/col5" size="0.168 0.4866 0.0125" pos="0 0 1.3891" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/1/col6" size="0.168 0.4866 0.0125" pos="0 0 1.8413" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="6.734 11.1831 0" quat="0.707107 0 0 -0.707107">
+      <body name="clutter/wardrobe/2/root">
+        <geom name="clutter/wardrobe/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.837 0.706 0.565 1" mesh="clutter/wardrobe/2/visual0"/>
+        <geom name="clutter/wardrobe/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.917 0.898 0.831 1" mesh="clutter/wardrobe/2/visual1"/>
+        <geom name="clutter/wardrobe/2/visual2" pos="-7.77156e-16 -4.16334e-17 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.082 0.081 0.094 1" mesh="clutter/wardrobe/2/visual2"/>
+        <geom name="clutter/wardrobe/2/col0" size="0.2894 0.8257 1.0787" pos="-0.0075 0 1.0787" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="5.0039 11.2582 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/chair/3/root">
-        <geom name="obj/chair/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.344 0.227 0.146 1" mesh="obj/chair/3/visual0"/>
-        <geom name="obj/chair/3/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.264 0.339 0.505 1" mesh="obj/chair/3/visual1"/>
-        <geom name="obj/chair/3/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/3/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/3/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/3/col3" size="0.02 0.02 0.1913" pos="-0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/3/col4" size="0.2218 0.2268 0.0275" pos="0 0 0.4101" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/3/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="4.8976 5.661 0">
+    <frame pos="1.6997 0.5916 0.4156" quat="0.706716 0 0 -0.707497">
       <body name="obj/potted_plant/3/root">
-        <geom name="obj/potted_plant/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.875 0.869 0.854 1" mesh="obj/potted_plant/3/visual0"/>
-        <geom name="obj/potted_plant/3/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.307 0.516 0.224 1" mesh="obj/potted_plant/3/visual1"/>
-        <geom name="obj/potted_plant/3/col0" size="0.1862 0.1853" pos="0.0118 0.0032 0.1853" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/3/col1" size="0.1942 0.2975" pos="0.0118 0.0032 0.6681" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.788 0.782 0.698 1" mesh="obj/potted_plant/3/visual0"/>
+        <geom name="obj/potted_plant/3/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.195 0.389 0.28 1" mesh="obj/potted_plant/3/visual1"/>
+        <geom name="obj/potted_plant/3/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/3/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="1.5186 0.7786 0.4156" quat="0.888675 0 0 -0.458539">
-      <body name="obj/bottle/0/root">
-        <geom name="obj/bottle/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.774 0.827 0.844 1" mesh="obj/bottle/0/visual0"/>
-        <geom name="obj/bottle/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.92 0.881 0.767 1" mesh="obj/bottle/0/visual1"/>
-        <geom name="obj/bottle/0/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.079 0.081 0.091 1" mesh="obj/bottle/0/visual2"/>
-        <geom name="obj/bottle/0/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="1.8657 1.0507 0.4156" quat="0.989636 0 0 0.143602">
-      <body name="obj/book/0/root">
-        <geom name="obj/book/0/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.606 0.101 0.1 1" mesh="obj/book/0/visual0"/>
-        <geom name="obj/book/0/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.916 0.86 0.781 1" mesh="obj/book/0/visual1"/>
-        <geom name="obj/book/0/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="0.3277 1.9258 0.1" quat="-3.67321e-06 0 0 -1">
-      <body name="obj/book/1/root">
-        <geom name="obj/book/1/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.14 0.33 0.186 1" mesh="obj/book/1/visual0"/>
-        <geom name="obj/book/1/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.956 0.938 0.846 1" mesh="obj/book/1/visual1"/>
-        <geom name="obj/book/1/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="0.1588 1.9764 0.1">
-      <body name="obj/cup/0/root">
-        <geom name="obj/cup/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.585 0.248 0.198 1" mesh="obj/cup/0/visual0"/>
-        <geom name="obj/cup/0/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.172 0.097 0.048 1" mesh="obj/cup/0/visual1"/>
-        <geom name="obj/cup/0/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="3.8417 1.3904 0.7307" quat="0.320774 0 0 0.947156">
-      <body name="obj/bottle/1/root">
-        <geom name="obj/bottle/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.723 0.751 0.785 1" mesh="obj/bottle/1/visual0"/>
-        <geom name="obj/bottle/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.968 0.959 0.924 1" mesh="obj/bottle/1/visual1"/>
-        <geom name="obj/bottle/1/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.294 0.297 0.321 1" mesh="obj/bottle/1/visual2"/>
-        <geom name="obj/bottle/1/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="4.1123 7.8086 0.7645" quat="0.206989 0 0 -0.978343">
-      <body name="clutter/table_lamp/0/root">
-        <geom name="clutter/table_lamp/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.607 0.248 0.199 1" mesh="clutter/table_lamp/0/visual0"/>
-        <geom name="clutter/table_lamp/0/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.909 0.916 0.883 1" mesh="clutter/table_lamp/0/visual1"/>
-        <geom name="clutter/table_lamp/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.666 0.517 0.287 1" mesh="clutter/table_lamp/0/visual2"/>
-        <geom name="clutter/table_lamp/0/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/table_lamp/0/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="3.7167 7.7548 0.7645" quat="0.600996 0 0 0.799252">
+    <frame pos="1.8182 0.8707 0.4156" quat="0.418775 0 0 0.90809">
       <body name="obj/clock/0/root">
-        <geom name="obj/clock/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.433 0.266 0.164 1" mesh="obj/clock/0/visual0"/>
-        <geom name="obj/clock/0/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.91 0.917 0.882 1" mesh="obj/clock/0/visual1"/>
-        <geom name="obj/clock/0/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.079 0.079 0.088 1" mesh="obj/clock/0/visual2"/>
+        <geom name="obj/clock/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.558 0.374 0.218 1" mesh="obj/clock/0/visual0"/>
+        <geom name="obj/clock/0/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.919 0.88 0.796 1" mesh="obj/clock/0/visual1"/>
+        <geom name="obj/clock/0/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.718 0.566 0.311 1" mesh="obj/clock/0/visual2"/>
         <geom name="obj/clock/0/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="0.2314 6.5668 0.07" quat="-3.67321e-06 0 0 -1">
-      <body name="obj/book/2/root">
-        <geom name="obj/book/2/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.289 0.162 0.094 1" mesh="obj/book/2/visual0"/>
-        <geom name="obj/book/2/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.924 0.907 0.878 1" mesh="obj/book/2/visual1"/>
-        <geom name="obj/book/2/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="0.2529 6.6708 1.8874" quat="0.54211 0 0 -0.840307">
+    <frame pos="4.2192 1.4302 0.7307" quat="0.452794 0 0 0.891615">
       <body name="obj/vase/0/root">
-        <geom name="obj/vase/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.723 0.392 0.249 1" mesh="obj/vase/0/visual0"/>
-        <geom name="obj/vase/0/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.167 0.355 0.159 1" mesh="obj/vase/0/visual1"/>
+        <geom name="obj/vase/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.653 0.358 0.226 1" mesh="obj/vase/0/visual0"/>
+        <geom name="obj/vase/0/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.224 0.458 0.181 1" mesh="obj/vase/0/visual1"/>
         <geom name="obj/vase/0/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="0.2221 6.8493 0.07">
-      <body name="obj/vase/1/root">
-        <geom name="obj/vase/1/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.858 0.825 0.768 1" mesh="obj/vase/1/visual0"/>
-        <geom name="obj/vase/1/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="4.2757 2.2294 0.7307" quat="0.964751 0 0 -0.263164">
+      <body name="obj/book/0/root">
+        <geom name="obj/book/0/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.083 0.072 0.074 1" mesh="obj/book/0/visual0"/>
+        <geom name="obj/book/0/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.152 0.363 0.209 1" mesh="obj/book/0/visual1"/>
+        <geom name="obj/book/0/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.869 0.814 0.726 1" mesh="obj/book/0/visual2"/>
+        <geom name="obj/book/0/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="1.7444 7.7583 0.6916" quat="0.721486 0 0 -0.692429">
-      <body name="obj/book/3/root">
-        <geom name="obj/book/3/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.404 0.119 0.1 1" mesh="obj/book/3/visual0"/>
-        <geom name="obj/book/3/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.298 0.171 0.101 1" mesh="obj/book/3/visual1"/>
-        <geom name="obj/book/3/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.988 0.966 0.957 1" mesh="obj/book/3/visual2"/>
-        <geom name="obj/book/3/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="4.2054 1.7064 0.7307" quat="0.279138 0 0 0.960251">
+      <body name="obj/bottle/0/root">
+        <geom name="obj/bottle/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.407 0.225 0.082 1" mesh="obj/bottle/0/visual0"/>
+        <geom name="obj/bottle/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.991 0.973 0.939 1" mesh="obj/bottle/0/visual1"/>
+        <geom name="obj/bottle/0/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.317 0.319 0.336 1" mesh="obj/bottle/0/visual2"/>
+        <geom name="obj/bottle/0/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="1.063 7.8735 0.6916" quat="0.573274 0 0 -0.819364">
-      <body name="obj/book/4/root">
-        <geom name="obj/book/4/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.149 0.343 0.194 1" mesh="obj/book/4/visual0"/>
-        <geom name="obj/book/4/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.998 0.972 0.957 1" mesh="obj/book/4/visual1"/>
-        <geom name="obj/book/4/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="1.4611 7.9043 0.6916" quat="0.780019 0 0 0.625756">
-      <body name="obj/vase/2/root">
-        <geom name="obj/vase/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.841 0.802 0.747 1" mesh="obj/vase/2/visual0"/>
-        <geom name="obj/vase/2/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.178 0.376 0.17 1" mesh="obj/vase/2/visual1"/>
-        <geom name="obj/vase/2/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="6.7504 0.4983 0.7645" quat="0.357273 0 0 -0.934">
+    <frame pos="3.0324 5.4723 0.8879" quat="0.0818546 0 0 -0.996644">
       <body name="obj/potted_plant/4/root">
-        <geom name="obj/potted_plant/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.171 0.172 0.189 1" mesh="obj/potted_plant/4/visual0"/>
-        <geom name="obj/potted_plant/4/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.166 0.351 0.154 1" mesh="obj/potted_plant/4/visual1"/>
+        <geom name="obj/potted_plant/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.314 0.471 0.397 1" mesh="obj/potted_plant/4/visual0"/>
+        <geom name="obj/potted_plant/4/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.192 0.388 0.272 1" mesh="obj/potted_plant/4/visual1"/>
         <geom name="obj/potted_plant/4/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/potted_plant/4/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7.0464 0.2588 0.7645" quat="0.997933 0 0 -0.0642557">
+    <frame pos="2.1081 7.7818 0.7645" quat="0.996113 0 0 -0.0880857">
+      <body name="clutter/table_lamp/0/root">
+        <geom name="clutter/table_lamp/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.175 0.176 0.193 1" mesh="clutter/table_lamp/0/visual0"/>
+        <geom name="clutter/table_lamp/0/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.896 0.883 0.853 1" mesh="clutter/table_lamp/0/visual1"/>
+        <geom name="clutter/table_lamp/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.28 0.284 0.306 1" mesh="clutter/table_lamp/0/visual2"/>
+        <geom name="clutter/table_lamp/0/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/table_lamp/0/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="1.6494 7.6287 0.7645" quat="0.99435 0 0 0.10615">
+      <body name="obj/book/1/root">
+        <geom name="obj/book/1/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.562 0.33 0.179 1" mesh="obj/book/1/visual0"/>
+        <geom name="obj/book/1/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.878 0.847 0.734 1" mesh="obj/book/1/visual1"/>
+        <geom name="obj/book/1/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.2369 7.6289 1.8538" quat="0.214516 0 0 0.97672">
+      <body name="obj/book/2/root">
+        <geom name="obj/book/2/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.692 0.562 0.407 1" mesh="obj/book/2/visual0"/>
+        <geom name="obj/book/2/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.38 0.114 0.095 1" mesh="obj/book/2/visual1"/>
+        <geom name="obj/book/2/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.857 0.815 0.714 1" mesh="obj/book/2/visual2"/>
+        <geom name="obj/book/2/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.2126 7.2864 0.5472">
+      <body name="obj/book/3/root">
+        <geom name="obj/book/3/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.078 0.07 0.07 1" mesh="obj/book/3/visual0"/>
+        <geom name="obj/book/3/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.968 0.982 0.941 1" mesh="obj/book/3/visual1"/>
+        <geom name="obj/book/3/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.2486 7.8611 1.4016">
+      <body name="obj/book/4/root">
+        <geom name="obj/book/4/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.692 0.559 0.413 1" mesh="obj/book/4/visual0"/>
+        <geom name="obj/book/4/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.156 0.211 0.33 1" mesh="obj/book/4/visual1"/>
+        <geom name="obj/book/4/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.962 0.933 0.902 1" mesh="obj/book/4/visual2"/>
+        <geom name="obj/book/4/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.2589 7.4788 0.9744">
       <body name="obj/book/5/root">
-        <geom name="obj/book/5/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.082 0.072 0.07 1" mesh="obj/book/5/visual0"/>
-        <geom name="obj/book/5/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.314 0.178 0.106 1" mesh="obj/book/5/visual1"/>
-        <geom name="obj/book/5/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.88 0.842 0.75 1" mesh="obj/book/5/visual2"/>
+        <geom name="obj/book/5/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.155 0.205 0.326 1" mesh="obj/book/5/visual0"/>
+        <geom name="obj/book/5/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.545 0.327 0.18 1" mesh="obj/book/5/visual1"/>
+        <geom name="obj/book/5/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.958 0.915 0.803 1" mesh="obj/book/5/visual2"/>
         <geom name="obj/book/5/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="6.1055 0.2035 0.7645" quat="0.979657 0 0 -0.200678">
-      <body name="obj/bottle/2/root">
-        <geom name="obj/bottle/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.774 0.816 0.84 1" mesh="obj/bottle/2/visual0"/>
-        <geom name="obj/bottle/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.994 0.989 0.951 1" mesh="obj/bottle/2/visual1"/>
-        <geom name="obj/bottle/2/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.713 0.725 0.733 1" mesh="obj/bottle/2/visual2"/>
-        <geom name="obj/bottle/2/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="0.2684 7.3044 0.12">
+      <body name="obj/book/6/root">
+        <geom name="obj/book/6/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.677 0.54 0.397 1" mesh="obj/book/6/visual0"/>
+        <geom name="obj/book/6/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.313 0.18 0.106 1" mesh="obj/book/6/visual1"/>
+        <geom name="obj/book/6/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.923 0.907 0.81 1" mesh="obj/book/6/visual2"/>
+        <geom name="obj/book/6/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="10.1683 8.3791 0.5462" quat="0.980096 0 0 0.198522">
-      <body name="obj/potted_plant/5/root">
-        <geom name="obj/potted_plant/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.285 0.425 0.369 1" mesh="obj/potted_plant/5/visual0"/>
-        <geom name="obj/potted_plant/5/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.304 0.504 0.22 1" mesh="obj/potted_plant/5/visual1"/>
-        <geom name="obj/potted_plant/5/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/5/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="8.8345 0.3372 0.1" quat="0.707105 0 0 0.707108">
+      <body name="obj/cup/0/root">
+        <geom name="obj/cup/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.743 0.399 0.25 1" mesh="obj/cup/0/visual0"/>
+        <geom name="obj/cup/0/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.188 0.103 0.051 1" mesh="obj/cup/0/visual1"/>
+        <geom name="obj/cup/0/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7.0659 8.4825 0.8817" quat="0.624621 0 0 -0.780928">
+    <frame pos="10.1608 2.7822 0.8817" quat="0.889384 0 0 0.457161">
       <body name="clutter/table_lamp/1/root">
-        <geom name="clutter/table_lamp/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.291 0.443 0.373 1" mesh="clutter/table_lamp/1/visual0"/>
-        <geom name="clutter/table_lamp/1/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.987 0.953 0.939 1" mesh="clutter/table_lamp/1/visual1"/>
-        <geom name="clutter/table_lamp/1/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.317 0.314 0.333 1" mesh="clutter/table_lamp/1/visual2"/>
+        <geom name="clutter/table_lamp/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.175 0.176 0.198 1" mesh="clutter/table_lamp/1/visual0"/>
+        <geom name="clutter/table_lamp/1/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.822 0.8 0.769 1" mesh="clutter/table_lamp/1/visual1"/>
+        <geom name="clutter/table_lamp/1/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.309 0.307 0.331 1" mesh="clutter/table_lamp/1/visual2"/>
         <geom name="clutter/table_lamp/1/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/table_lamp/1/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7.6697 8.5337 0.8817" quat="0.923841 0 0 0.382777">
-      <body name="obj/bottle/3/root">
-        <geom name="obj/bottle/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.393 0.217 0.079 1" mesh="obj/bottle/3/visual0"/>
-        <geom name="obj/bottle/3/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.953 0.957 0.92 1" mesh="obj/bottle/3/visual1"/>
-        <geom name="obj/bottle/3/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.818 0.822 0.836 1" mesh="obj/bottle/3/visual2"/>
-        <geom name="obj/bottle/3/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="9.238 2.9009 1.4181" quat="0.707105 0 0 0.707108">
+      <body name="obj/vase/1/root">
+        <geom name="obj/vase/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.954 0.945 0.932 1" mesh="obj/vase/1/visual0"/>
+        <geom name="obj/vase/1/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.285 0.482 0.215 1" mesh="obj/vase/1/visual1"/>
+        <geom name="obj/vase/1/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7.1156 11.2855 0.5462" quat="0.999536 0 0 -0.0304453">
+    <frame pos="8.799 2.898 0.9687" quat="0.707105 0 0 -0.707108">
+      <body name="obj/book/7/root">
+        <geom name="obj/book/7/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.516 0.309 0.172 1" mesh="obj/book/7/visual0"/>
+        <geom name="obj/book/7/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.394 0.119 0.098 1" mesh="obj/book/7/visual1"/>
+        <geom name="obj/book/7/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.921 0.891 0.804 1" mesh="obj/book/7/visual2"/>
+        <geom name="obj/book/7/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="8.9276 2.9346 0.07" quat="0.707105 0 0 -0.707108">
+      <body name="obj/book/8/root">
+        <geom name="obj/book/8/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.145 0.33 0.19 1" mesh="obj/book/8/visual0"/>
+        <geom name="obj/book/8/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.141 0.335 0.192 1" mesh="obj/book/8/visual1"/>
+        <geom name="obj/book/8/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.958 0.965 0.926 1" mesh="obj/book/8/visual2"/>
+        <geom name="obj/book/8/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="9.127 2.8997 0.9687" quat="0.707105 0 0 -0.707108">
+      <body name="obj/book/9/root">
+        <geom name="obj/book/9/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.298 0.171 0.1 1" mesh="obj/book/9/visual0"/>
+        <geom name="obj/book/9/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.416 0.125 0.103 1" mesh="obj/book/9/visual1"/>
+        <geom name="obj/book/9/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.918 0.88 0.774 1" mesh="obj/book/9/visual2"/>
+        <geom name="obj/book/9/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="8.9473 2.9246 1.8874" quat="0.649743 0 0 0.760154">
+      <body name="obj/potted_plant/5/root">
+        <geom name="obj/potted_plant/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.908 0.92 0.899 1" mesh="obj/potted_plant/5/visual0"/>
+        <geom name="obj/potted_plant/5/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.286 0.467 0.204 1" mesh="obj/potted_plant/5/visual1"/>
+        <geom name="obj/potted_plant/5/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/5/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="8.9068 2.9408 1.4181" quat="0.707105 0 0 -0.707108">
+      <body name="obj/book/10/root">
+        <geom name="obj/book/10/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.294 0.17 0.099 1" mesh="obj/book/10/visual0"/>
+        <geom name="obj/book/10/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.57 0.342 0.184 1" mesh="obj/book/10/visual1"/>
+        <geom name="obj/book/10/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.962 0.901 0.803 1" mesh="obj/book/10/visual2"/>
+        <geom name="obj/book/10/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="7.4122 5.6898 0.5462" quat="0.774134 0 0 -0.633021">
       <body name="clutter/table_lamp/2/root">
-        <geom name="clutter/table_lamp/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.186 0.189 0.207 1" mesh="clutter/table_lamp/2/visual0"/>
-        <geom name="clutter/table_lamp/2/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.899 0.892 0.864 1" mesh="clutter/table_lamp/2/visual1"/>
-        <geom name="clutter/table_lamp/2/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.83 0.828 0.861 1" mesh="clutter/table_lamp/2/visual2"/>
+        <geom name="clutter/table_lamp/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.641 0.263 0.209 1" mesh="clutter/table_lamp/2/visual0"/>
+        <geom name="clutter/table_lamp/2/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.883 0.868 0.849 1" mesh="clutter/table_lamp/2/visual1"/>
+        <geom name="clutter/table_lamp/2/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.315 0.312 0.334 1" mesh="clutter/table_lamp/2/visual2"/>
         <geom name="clutter/table_lamp/2/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/table_lamp/2/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="9.2307 11.2858 0.5462" quat="0.997991 0 0 0.0633575">
-      <body name="clutter/table_lamp/3/root">
-        <geom name="clutter/table_lamp/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.196 0.347 0.582 1" mesh="clutter/table_lamp/3/visual0"/>
-        <geom name="clutter/table_lamp/3/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.882 0.858 0.778 1" mesh="clutter/table_lamp/3/visual1"/>
-        <geom name="clutter/table_lamp/3/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.87 0.876 0.896 1" mesh="clutter/table_lamp/3/visual2"/>
-        <geom name="clutter/table_lamp/3/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/table_lamp/3/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="7.3909 5.6708 0.1" quat="0.707105 0 0 0.707108">
+      <body name="obj/book/11/root">
+        <geom name="obj/book/11/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.3 0.168 0.1 1" mesh="obj/book/11/visual0"/>
+        <geom name="obj/book/11/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.533 0.321 0.175 1" mesh="obj/book/11/visual1"/>
+        <geom name="obj/book/11/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="1 0.975 0.957 1" mesh="obj/book/11/visual2"/>
+        <geom name="obj/book/11/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="10.2898 9.7088 1.4016" quat="-3.67321e-06 0 0 -1">
-      <body name="obj/clock/1/root">
-        <geom name="obj/clock/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.458 0.287 0.172 1" mesh="obj/clock/1/visual0"/>
-        <geom name="obj/clock/1/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="1 0.99 0.958 1" mesh="obj/clock/1/visual1"/>
-        <geom name="obj/clock/1/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.734 0.585 0.315 1" mesh="obj/clock/1/visual2"/>
-        <geom name="obj/clock/1/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.2005 10.167 0.12">
+    <frame pos="9.0858 8.4652 0.5462" quat="0.581276 0 0 0.813706">
       <body name="obj/potted_plant/6/root">
-        <geom name="obj/potted_plant/6/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.696 0.377 0.232 1" mesh="obj/potted_plant/6/visual0"/>
-        <geom name="obj/potted_plant/6/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.309 0.518 0.225 1" mesh="obj/potted_plant/6/visual1"/>
+        <geom name="obj/potted_plant/6/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.821 0.791 0.712 1" mesh="obj/potted_plant/6/visual0"/>
+        <geom name="obj/potted_plant/6/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.167 0.346 0.155 1" mesh="obj/potted_plant/6/visual1"/>
         <geom name="obj/potted_plant/6/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/potted_plant/6/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.1891 10.221 0.9744" quat="-3.67321e-06 0 0 -1">
-      <body name="obj/book/6/root">
-        <geom name="obj/book/6/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.285 0.163 0.095 1" mesh="obj/book/6/visual0"/>
-        <geom name="obj/book/6/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.146 0.341 0.199 1" mesh="obj/book/6/visual1"/>
-        <geom name="obj/book/6/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.9 0.866 0.761 1" mesh="obj/book/6/visual2"/>
-        <geom name="obj/book/6/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.2271 9.8828 0.9744">
-      <body name="obj/book/7/root">
-        <geom name="obj/book/7/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.157 0.371 0.209 1" mesh="obj/book/7/visual0"/>
-        <geom name="obj/book/7/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.079 0.07 0.07 1" mesh="obj/book/7/visual1"/>
-        <geom name="obj/book/7/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.927 0.899 0.887 1" mesh="obj/book/7/visual2"/>
-        <geom name="obj/book/7/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.2099 10.0087 0.5472" quat="-3.67321e-06 0 0 -1">
-      <body name="obj/bottle/4/root">
-        <geom name="obj/bottle/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.741 0.789 0.799 1" mesh="obj/bottle/4/visual0"/>
-        <geom name="obj/bottle/4/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.918 0.875 0.802 1" mesh="obj/bottle/4/visual1"/>
-        <geom name="obj/bottle/4/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.289 0.282 0.306 1" mesh="obj/bottle/4/visual2"/>
-        <geom name="obj/bottle/4/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.2096 9.6407 1.8538" quat="0.996385 0 0 -0.0849475">
-      <body name="obj/book/8/root">
-        <geom name="obj/book/8/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.314 0.179 0.106 1" mesh="obj/book/8/visual0"/>
-        <geom name="obj/book/8/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="1 1 0.968 1" mesh="obj/book/8/visual1"/>
-        <geom name="obj/book/8/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
   </worldbody>

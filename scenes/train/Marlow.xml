@@ -5,7 +5,7 @@
 
   <visual>
     <quality shadowsize="0"/>
-    <headlight ambient="0.314 0.314 0.314" diffuse="0.371 0.371 0.371" specular="0 0 0"/>
+    <headlight ambient="0.309 0.3 0.285" diffuse="0.342 0.342 0.342" specular="0 0 0"/>
   </visual>
 
   <default>
@@ -22,91 +22,75 @@
     <default class="obj/chair/1/main"/>
     <default class="obj/chair/2/main"/>
     <default class="obj/chair/3/main"/>
-    <default class="clutter/cabinet/0/main"/>
     <default class="clutter/floor_lamp/0/main"/>
     <default class="clutter/desk/0/main"/>
     <default class="obj/chair/4/main"/>
     <default class="clutter/bookshelf/1/main"/>
+    <default class="clutter/bookshelf/2/main"/>
+    <default class="obj/potted_plant/2/main"/>
     <default class="obj/bed/0/main"/>
     <default class="clutter/side_table/0/main"/>
-    <default class="clutter/side_table/1/main"/>
-    <default class="clutter/bookshelf/2/main"/>
-    <default class="clutter/floor_lamp/1/main"/>
+    <default class="clutter/rug/0/main"/>
+    <default class="clutter/wardrobe/0/main"/>
     <default class="obj/toilet/0/main"/>
     <default class="obj/sink/0/main"/>
-    <default class="clutter/cabinet/1/main"/>
-    <default class="obj/bed/1/main"/>
-    <default class="clutter/side_table/2/main"/>
-    <default class="clutter/side_table/3/main"/>
-    <default class="clutter/wardrobe/0/main"/>
-    <default class="obj/tv/1/main"/>
-    <default class="clutter/floor_lamp/2/main"/>
-    <default class="obj/bed/2/main"/>
-    <default class="clutter/side_table/4/main"/>
-    <default class="clutter/side_table/5/main"/>
-    <default class="clutter/rug/0/main"/>
-    <default class="clutter/wardrobe/1/main"/>
-    <default class="clutter/bookshelf/3/main"/>
-    <default class="obj/potted_plant/2/main"/>
-    <default class="obj/bed/3/main"/>
-    <default class="clutter/side_table/6/main"/>
-    <default class="clutter/rug/1/main"/>
-    <default class="clutter/desk/1/main"/>
-    <default class="obj/chair/5/main"/>
+    <default class="clutter/cabinet/0/main"/>
     <default class="obj/potted_plant/3/main"/>
-    <default class="obj/chair/6/main"/>
+    <default class="obj/bed/1/main"/>
+    <default class="clutter/side_table/1/main"/>
+    <default class="clutter/side_table/2/main"/>
+    <default class="clutter/rug/1/main"/>
+    <default class="clutter/wardrobe/1/main"/>
+    <default class="clutter/dresser/0/main"/>
     <default class="obj/potted_plant/4/main"/>
-    <default class="obj/clock/0/main"/>
+    <default class="obj/bed/2/main"/>
+    <default class="clutter/side_table/3/main"/>
+    <default class="clutter/dresser/1/main"/>
     <default class="obj/potted_plant/5/main"/>
-    <default class="obj/bottle/0/main"/>
-    <default class="obj/vase/0/main"/>
-    <default class="obj/vase/1/main"/>
+    <default class="obj/bed/3/main"/>
+    <default class="clutter/dresser/2/main"/>
+    <default class="clutter/bookshelf/3/main"/>
     <default class="obj/potted_plant/6/main"/>
-    <default class="obj/cup/0/main"/>
+    <default class="obj/clock/0/main"/>
     <default class="obj/book/0/main"/>
+    <default class="obj/bottle/0/main"/>
     <default class="obj/book/1/main"/>
-    <default class="obj/bottle/1/main"/>
-    <default class="obj/clock/1/main"/>
     <default class="obj/book/2/main"/>
-    <default class="clutter/table_lamp/0/main"/>
     <default class="obj/book/3/main"/>
-    <default class="obj/cup/1/main"/>
     <default class="obj/book/4/main"/>
     <default class="obj/book/5/main"/>
+    <default class="obj/vase/0/main"/>
+    <default class="obj/cup/0/main"/>
+    <default class="obj/vase/1/main"/>
+    <default class="obj/bottle/1/main"/>
+    <default class="obj/cup/1/main"/>
+    <default class="clutter/table_lamp/0/main"/>
+    <default class="obj/cup/2/main"/>
     <default class="obj/book/6/main"/>
     <default class="obj/book/7/main"/>
-    <default class="obj/clock/2/main"/>
-    <default class="obj/bottle/2/main"/>
+    <default class="obj/clock/1/main"/>
     <default class="obj/book/8/main"/>
     <default class="obj/book/9/main"/>
-    <default class="obj/vase/2/main"/>
     <default class="obj/book/10/main"/>
-    <default class="obj/vase/3/main"/>
-    <default class="obj/cup/2/main"/>
-    <default class="obj/vase/4/main"/>
     <default class="obj/cup/3/main"/>
-    <default class="obj/potted_plant/7/main"/>
-    <default class="obj/cup/4/main"/>
     <default class="obj/book/11/main"/>
-    <default class="obj/vase/5/main"/>
-    <default class="obj/vase/6/main"/>
-    <default class="obj/bottle/3/main"/>
-    <default class="obj/potted_plant/8/main"/>
+    <default class="obj/cup/4/main"/>
     <default class="obj/book/12/main"/>
-    <default class="obj/potted_plant/9/main"/>
     <default class="obj/cup/5/main"/>
-    <default class="obj/book/13/main"/>
-    <default class="obj/book/14/main"/>
-    <default class="obj/clock/3/main"/>
-    <default class="obj/bottle/4/main"/>
-    <default class="obj/bottle/5/main"/>
-    <default class="obj/book/15/main"/>
-    <default class="obj/potted_plant/10/main"/>
-    <default class="obj/bottle/6/main"/>
     <default class="obj/cup/6/main"/>
     <default class="clutter/table_lamp/1/main"/>
     <default class="obj/cup/7/main"/>
+    <default class="obj/bottle/2/main"/>
+    <default class="obj/vase/2/main"/>
+    <default class="obj/book/13/main"/>
+    <default class="clutter/table_lamp/2/main"/>
     <default class="obj/cup/8/main"/>
+    <default class="obj/potted_plant/7/main"/>
+    <default class="obj/clock/2/main"/>
+    <default class="obj/cup/9/main"/>
+    <default class="obj/clock/3/main"/>
+    <default class="obj/potted_plant/8/main"/>
+    <default class="obj/potted_plant/9/main"/>
   </default>
 
   <asset>
@@ -174,9 +158,6 @@
     <mesh name="obj/chair/2/visual1" content_type="model/obj" file="meshes/chair_0_visual1.obj"/>
     <mesh name="obj/chair/3/visual0" content_type="model/obj" file="meshes/chair_0_visual0.obj"/>
     <mesh name="obj/chair/3/visual1" content_type="model/obj" file="meshes/chair_0_visual1.obj"/>
-    <mesh name="clutter/cabinet/0/visual0" content_type="model/obj" file="meshes/cabinet_0_visual0.obj"/>
-    <mesh name="clutter/cabinet/0/visual1" content_type="model/obj" file="meshes/cabinet_0_visual1.obj"/>
-    <mesh name="clutter/cabinet/0/visual2" content_type="model/obj" file="meshes/cabinet_0_visual2.obj"/>
     <mesh name="clutter/floor_lamp/0/visual0" content_type="model/obj" file="meshes/floor_lamp_0_visual0.obj"/>
     <mesh name="clutter/floor_lamp/0/visual1" content_type="model/obj" file="meshes/floor_lamp_0_visual1.obj"/>
     <mesh name="clutter/desk/0/visual0" content_type="model/obj" file="meshes/desk_0_visual0.obj"/>
@@ -185,187 +166,127 @@
     <mesh name="obj/chair/4/visual0" content_type="model/obj" file="meshes/chair_2_visual0.obj"/>
     <mesh name="obj/chair/4/visual1" content_type="model/obj" file="meshes/chair_2_visual1.obj"/>
     <mesh name="obj/chair/4/visual2" content_type="model/obj" file="meshes/chair_2_visual2.obj"/>
-    <mesh name="clutter/bookshelf/1/visual0" content_type="model/obj" file="meshes/bookshelf_1_visual0.obj"/>
-    <mesh name="clutter/bookshelf/1/visual1" content_type="model/obj" file="meshes/bookshelf_1_visual1.obj"/>
-    <mesh name="obj/bed/0/visual0" content_type="model/obj" file="meshes/bed_0_visual0.obj"/>
-    <mesh name="obj/bed/0/visual1" content_type="model/obj" file="meshes/bed_0_visual1.obj"/>
-    <mesh name="obj/bed/0/visual2" content_type="model/obj" file="meshes/bed_0_visual2.obj"/>
-    <mesh name="clutter/side_table/0/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
-    <mesh name="clutter/side_table/0/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/side_table/1/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
-    <mesh name="clutter/side_table/1/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
+    <mesh name="clutter/bookshelf/1/visual0" content_type="model/obj" file="meshes/bookshelf_0_visual0.obj"/>
+    <mesh name="clutter/bookshelf/1/visual1" content_type="model/obj" file="meshes/bookshelf_0_visual1.obj"/>
     <mesh name="clutter/bookshelf/2/visual0" content_type="model/obj" file="meshes/bookshelf_0_visual0.obj"/>
     <mesh name="clutter/bookshelf/2/visual1" content_type="model/obj" file="meshes/bookshelf_0_visual1.obj"/>
-    <mesh name="clutter/floor_lamp/1/visual0" content_type="model/obj" file="meshes/floor_lamp_0_visual0.obj"/>
-    <mesh name="clutter/floor_lamp/1/visual1" content_type="model/obj" file="meshes/floor_lamp_0_visual1.obj"/>
-    <mesh name="obj/toilet/0/visual0" content_type="model/obj" file="meshes/toilet_1_visual0.obj"/>
-    <mesh name="obj/toilet/0/visual1" content_type="model/obj" file="meshes/toilet_1_visual1.obj"/>
-    <mesh name="obj/toilet/0/visual2" content_type="model/obj" file="meshes/toilet_1_visual2.obj"/>
-    <mesh name="obj/sink/0/visual0" content_type="model/obj" file="meshes/sink_0_visual0.obj"/>
-    <mesh name="obj/sink/0/visual1" content_type="model/obj" file="meshes/sink_0_visual1.obj"/>
-    <mesh name="obj/sink/0/visual2" content_type="model/obj" file="meshes/sink_0_visual2.obj"/>
-    <mesh name="clutter/cabinet/1/visual0" content_type="model/obj" file="meshes/cabinet_1_visual0.obj"/>
-    <mesh name="clutter/cabinet/1/visual1" content_type="model/obj" file="meshes/cabinet_1_visual1.obj"/>
-    <mesh name="obj/bed/1/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
-    <mesh name="obj/bed/1/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
-    <mesh name="obj/bed/1/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
-    <mesh name="clutter/side_table/2/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
-    <mesh name="clutter/side_table/2/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/side_table/3/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
-    <mesh name="clutter/side_table/3/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
+    <mesh name="obj/potted_plant/2/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
+    <mesh name="obj/potted_plant/2/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
+    <mesh name="obj/bed/0/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
+    <mesh name="obj/bed/0/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
+    <mesh name="obj/bed/0/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
+    <mesh name="clutter/side_table/0/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
+    <mesh name="clutter/side_table/0/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
+    <mesh name="clutter/rug/0/visual0" content_type="model/obj" file="meshes/rug_1_visual0.obj"/>
+    <mesh name="clutter/rug/0/visual1" content_type="model/obj" file="meshes/rug_1_visual1.obj"/>
     <mesh name="clutter/wardrobe/0/visual0" content_type="model/obj" file="meshes/wardrobe_1_visual0.obj"/>
     <mesh name="clutter/wardrobe/0/visual1" content_type="model/obj" file="meshes/wardrobe_1_visual1.obj"/>
     <mesh name="clutter/wardrobe/0/visual2" content_type="model/obj" file="meshes/wardrobe_1_visual2.obj"/>
-    <mesh name="obj/tv/1/visual0" content_type="model/obj" file="meshes/tv_1_visual0.obj"/>
-    <mesh name="obj/tv/1/visual1" content_type="model/obj" file="meshes/tv_1_visual1.obj"/>
-    <mesh name="obj/tv/1/visual2" content_type="model/obj" file="meshes/tv_1_visual2.obj"/>
-    <mesh name="clutter/floor_lamp/2/visual0" content_type="model/obj" file="meshes/floor_lamp_0_visual0.obj"/>
-    <mesh name="clutter/floor_lamp/2/visual1" content_type="model/obj" file="meshes/floor_lamp_0_visual1.obj"/>
-    <mesh name="obj/bed/2/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
-    <mesh name="obj/bed/2/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
-    <mesh name="obj/bed/2/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
-    <mesh name="clutter/side_table/4/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
-    <mesh name="clutter/side_table/4/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/side_table/5/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
-    <mesh name="clutter/side_table/5/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/rug/0/visual0" content_type="model/obj" file="meshes/rug_0_visual0.obj"/>
-    <mesh name="clutter/rug/0/visual1" content_type="model/obj" file="meshes/rug_0_visual1.obj"/>
+    <mesh name="obj/toilet/0/visual0" content_type="model/obj" file="meshes/toilet_0_visual0.obj"/>
+    <mesh name="obj/toilet/0/visual1" content_type="model/obj" file="meshes/toilet_0_visual1.obj"/>
+    <mesh name="obj/sink/0/visual0" content_type="model/obj" file="meshes/sink_0_visual0.obj"/>
+    <mesh name="obj/sink/0/visual1" content_type="model/obj" file="meshes/sink_0_visual1.obj"/>
+    <mesh name="obj/sink/0/visual2" content_type="model/obj" file="meshes/sink_0_visual2.obj"/>
+    <mesh name="clutter/cabinet/0/visual0" content_type="model/obj" file="meshes/cabinet_1_visual0.obj"/>
+    <mesh name="clutter/cabinet/0/visual1" content_type="model/obj" file="meshes/cabinet_1_visual1.obj"/>
+    <mesh name="obj/potted_plant/3/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
+    <mesh name="obj/potted_plant/3/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
+    <mesh name="obj/bed/1/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
+    <mesh name="obj/bed/1/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
+    <mesh name="obj/bed/1/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
+    <mesh name="clutter/side_table/1/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
+    <mesh name="clutter/side_table/1/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
+    <mesh name="clutter/side_table/2/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
+    <mesh name="clutter/side_table/2/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
+    <mesh name="clutter/rug/1/visual0" content_type="model/obj" file="meshes/rug_0_visual0.obj"/>
+    <mesh name="clutter/rug/1/visual1" content_type="model/obj" file="meshes/rug_0_visual1.obj"/>
     <mesh name="clutter/wardrobe/1/visual0" content_type="model/obj" file="meshes/wardrobe_1_visual0.obj"/>
     <mesh name="clutter/wardrobe/1/visual1" content_type="model/obj" file="meshes/wardrobe_1_visual1.obj"/>
     <mesh name="clutter/wardrobe/1/visual2" content_type="model/obj" file="meshes/wardrobe_1_visual2.obj"/>
-    <mesh name="clutter/bookshelf/3/visual0" content_type="model/obj" file="meshes/bookshelf_1_visual0.obj"/>
-    <mesh name="clutter/bookshelf/3/visual1" content_type="model/obj" file="meshes/bookshelf_1_visual1.obj"/>
-    <mesh name="obj/potted_plant/2/visual0" content_type="model/obj" file="meshes/potted_plant_0_visual0.obj"/>
-    <mesh name="obj/potted_plant/2/visual1" content_type="model/obj" file="meshes/potted_plant_0_visual1.obj"/>
-    <mesh name="obj/bed/3/visual0" content_type="model/obj" file="meshes/bed_0_visual0.obj"/>
-    <mesh name="obj/bed/3/visual1" content_type="model/obj" file="meshes/bed_0_visual1.obj"/>
-    <mesh name="obj/bed/3/visual2" content_type="model/obj" file="meshes/bed_0_visual2.obj"/>
-    <mesh name="clutter/side_table/6/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
-    <mesh name="clutter/side_table/6/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
-    <mesh name="clutter/rug/1/visual0" content_type="model/obj" file="meshes/rug_0_visual0.obj"/>
-    <mesh name="clutter/rug/1/visual1" content_type="model/obj" file="meshes/rug_0_visual1.obj"/>
-    <mesh name="clutter/desk/1/visual0" content_type="model/obj" file="meshes/desk_0_visual0.obj"/>
-    <mesh name="clutter/desk/1/visual1" content_type="model/obj" file="meshes/desk_0_visual1.obj"/>
-    <mesh name="clutter/desk/1/visual2" content_type="model/obj" file="meshes/desk_0_visual2.obj"/>
-    <mesh name="obj/chair/5/visual0" content_type="model/obj" file="meshes/chair_0_visual0.obj"/>
-    <mesh name="obj/chair/5/visual1" content_type="model/obj" file="meshes/chair_0_visual1.obj"/>
-    <mesh name="obj/potted_plant/3/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
-    <mesh name="obj/potted_plant/3/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
-    <mesh name="obj/chair/6/visual0" content_type="model/obj" file="meshes/chair_0_visual0.obj"/>
-    <mesh name="obj/chair/6/visual1" content_type="model/obj" file="meshes/chair_0_visual1.obj"/>
+    <mesh name="clutter/dresser/0/visual0" content_type="model/obj" file="meshes/dresser_0_visual0.obj"/>
+    <mesh name="clutter/dresser/0/visual1" content_type="model/obj" file="meshes/dresser_0_visual1.obj"/>
     <mesh name="obj/potted_plant/4/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
     <mesh name="obj/potted_plant/4/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
+    <mesh name="obj/bed/2/visual0" content_type="model/obj" file="meshes/bed_0_visual0.obj"/>
+    <mesh name="obj/bed/2/visual1" content_type="model/obj" file="meshes/bed_0_visual1.obj"/>
+    <mesh name="obj/bed/2/visual2" content_type="model/obj" file="meshes/bed_0_visual2.obj"/>
+    <mesh name="clutter/side_table/3/visual0" content_type="model/obj" file="meshes/side_table_0_visual0.obj"/>
+    <mesh name="clutter/side_table/3/visual1" content_type="model/obj" file="meshes/side_table_0_visual1.obj"/>
+    <mesh name="clutter/dresser/1/visual0" content_type="model/obj" file="meshes/dresser_0_visual0.obj"/>
+    <mesh name="clutter/dresser/1/visual1" content_type="model/obj" file="meshes/dresser_0_visual1.obj"/>
+    <mesh name="obj/potted_plant/5/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
+    <mesh name="obj/potted_plant/5/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
+    <mesh name="obj/bed/3/visual0" content_type="model/obj" file="meshes/bed_1_visual0.obj"/>
+    <mesh name="obj/bed/3/visual1" content_type="model/obj" file="meshes/bed_1_visual1.obj"/>
+    <mesh name="obj/bed/3/visual2" content_type="model/obj" file="meshes/bed_1_visual2.obj"/>
+    <mesh name="clutter/dresser/2/visual0" content_type="model/obj" file="meshes/dresser_0_visual0.obj"/>
+    <mesh name="clutter/dresser/2/visual1" content_type="model/obj" file="meshes/dresser_0_visual1.obj"/>
+    <mesh name="clutter/bookshelf/3/visual0" content_type="model/obj" file="meshes/bookshelf_1_visual0.obj"/>
+    <mesh name="clutter/bookshelf/3/visual1" content_type="model/obj" file="meshes/bookshelf_1_visual1.obj"/>
+    <mesh name="obj/potted_plant/6/visual0" content_type="model/obj" file="meshes/potted_plant_1_visual0.obj"/>
+    <mesh name="obj/potted_plant/6/visual1" content_type="model/obj" file="meshes/potted_plant_1_visual1.obj"/>
     <mesh name="obj/clock/0/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
     <mesh name="obj/clock/0/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
     <mesh name="obj/clock/0/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
-    <mesh name="obj/potted_plant/5/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
-    <mesh name="obj/potted_plant/5/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
+    <mesh name="obj/book/0/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/0/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
     <mesh name="obj/bottle/0/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
     <mesh name="obj/bottle/0/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
     <mesh name="obj/bottle/0/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="obj/vase/0/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
-    <mesh name="obj/vase/0/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
-    <mesh name="obj/vase/1/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
-    <mesh name="obj/vase/1/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
-    <mesh name="obj/potted_plant/6/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
-    <mesh name="obj/potted_plant/6/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
-    <mesh name="obj/cup/0/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
-    <mesh name="obj/cup/0/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
-    <mesh name="obj/book/0/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
-    <mesh name="obj/book/0/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
-    <mesh name="obj/book/0/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
-    <mesh name="obj/book/1/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
-    <mesh name="obj/book/1/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
-    <mesh name="obj/book/1/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
-    <mesh name="obj/bottle/1/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/1/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/1/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="obj/clock/1/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
-    <mesh name="obj/clock/1/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
-    <mesh name="obj/clock/1/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
-    <mesh name="obj/book/2/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
-    <mesh name="obj/book/2/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
-    <mesh name="clutter/table_lamp/0/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
-    <mesh name="clutter/table_lamp/0/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
-    <mesh name="clutter/table_lamp/0/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
+    <mesh name="obj/book/1/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/1/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
+    <mesh name="obj/book/2/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/2/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/2/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
     <mesh name="obj/book/3/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
     <mesh name="obj/book/3/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
-    <mesh name="obj/cup/1/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
-    <mesh name="obj/cup/1/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
     <mesh name="obj/book/4/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
     <mesh name="obj/book/4/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
     <mesh name="obj/book/4/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
     <mesh name="obj/book/5/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
     <mesh name="obj/book/5/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
-    <mesh name="obj/book/6/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
-    <mesh name="obj/book/6/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
-    <mesh name="obj/book/6/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
+    <mesh name="obj/vase/0/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
+    <mesh name="obj/vase/0/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
+    <mesh name="obj/cup/0/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
+    <mesh name="obj/cup/0/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="obj/vase/1/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
+    <mesh name="obj/vase/1/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
+    <mesh name="obj/bottle/1/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
+    <mesh name="obj/bottle/1/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
+    <mesh name="obj/bottle/1/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
+    <mesh name="obj/cup/1/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
+    <mesh name="obj/cup/1/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="clutter/table_lamp/0/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
+    <mesh name="clutter/table_lamp/0/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
+    <mesh name="clutter/table_lamp/0/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
+    <mesh name="obj/cup/2/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
+    <mesh name="obj/cup/2/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="obj/book/6/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/6/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
     <mesh name="obj/book/7/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
     <mesh name="obj/book/7/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
     <mesh name="obj/book/7/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
-    <mesh name="obj/clock/2/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
-    <mesh name="obj/clock/2/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
-    <mesh name="obj/clock/2/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
-    <mesh name="obj/bottle/2/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/2/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/2/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
+    <mesh name="obj/clock/1/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
+    <mesh name="obj/clock/1/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
+    <mesh name="obj/clock/1/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
     <mesh name="obj/book/8/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
     <mesh name="obj/book/8/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
-    <mesh name="obj/book/9/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
-    <mesh name="obj/book/9/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
-    <mesh name="obj/vase/2/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
-    <mesh name="obj/vase/2/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
+    <mesh name="obj/book/9/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
+    <mesh name="obj/book/9/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
+    <mesh name="obj/book/9/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
     <mesh name="obj/book/10/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
     <mesh name="obj/book/10/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
-    <mesh name="obj/vase/3/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
-    <mesh name="obj/cup/2/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
-    <mesh name="obj/cup/2/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
-    <mesh name="obj/vase/4/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
     <mesh name="obj/cup/3/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
     <mesh name="obj/cup/3/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
-    <mesh name="obj/potted_plant/7/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
-    <mesh name="obj/potted_plant/7/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
-    <mesh name="obj/cup/4/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
-    <mesh name="obj/cup/4/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
     <mesh name="obj/book/11/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
     <mesh name="obj/book/11/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
     <mesh name="obj/book/11/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
-    <mesh name="obj/vase/5/visual0" content_type="model/obj" file="meshes/vase_1_visual0.obj"/>
-    <mesh name="obj/vase/5/visual1" content_type="model/obj" file="meshes/vase_1_visual1.obj"/>
-    <mesh name="obj/vase/6/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
-    <mesh name="obj/bottle/3/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/3/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/3/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="obj/potted_plant/8/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
-    <mesh name="obj/potted_plant/8/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
-    <mesh name="obj/book/12/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
-    <mesh name="obj/book/12/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
-    <mesh name="obj/book/12/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
-    <mesh name="obj/potted_plant/9/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
-    <mesh name="obj/potted_plant/9/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
+    <mesh name="obj/cup/4/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
+    <mesh name="obj/cup/4/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="obj/book/12/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/12/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
     <mesh name="obj/cup/5/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
     <mesh name="obj/cup/5/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
-    <mesh name="obj/book/13/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
-    <mesh name="obj/book/13/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
-    <mesh name="obj/book/14/visual0" content_type="model/obj" file="meshes/book_1_visual0.obj"/>
-    <mesh name="obj/book/14/visual1" content_type="model/obj" file="meshes/book_1_visual1.obj"/>
-    <mesh name="obj/book/14/visual2" content_type="model/obj" file="meshes/book_1_visual2.obj"/>
-    <mesh name="obj/clock/3/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
-    <mesh name="obj/clock/3/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
-    <mesh name="obj/clock/3/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
-    <mesh name="obj/bottle/4/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/4/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/4/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="obj/bottle/5/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/5/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/5/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
-    <mesh name="obj/book/15/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
-    <mesh name="obj/book/15/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
-    <mesh name="obj/potted_plant/10/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
-    <mesh name="obj/potted_plant/10/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
-    <mesh name="obj/bottle/6/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
-    <mesh name="obj/bottle/6/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
-    <mesh name="obj/bottle/6/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
     <mesh name="obj/cup/6/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
     <mesh name="obj/cup/6/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
     <mesh name="clutter/table_lamp/1/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
@@ -373,8 +294,31 @@
     <mesh name="clutter/table_lamp/1/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
     <mesh name="obj/cup/7/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
     <mesh name="obj/cup/7/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="obj/bottle/2/visual0" content_type="model/obj" file="meshes/bottle_0_visual0.obj"/>
+    <mesh name="obj/bottle/2/visual1" content_type="model/obj" file="meshes/bottle_0_visual1.obj"/>
+    <mesh name="obj/bottle/2/visual2" content_type="model/obj" file="meshes/bottle_0_visual2.obj"/>
+    <mesh name="obj/vase/2/visual0" content_type="model/obj" file="meshes/vase_0_visual0.obj"/>
+    <mesh name="obj/book/13/visual0" content_type="model/obj" file="meshes/book_0_visual0.obj"/>
+    <mesh name="obj/book/13/visual1" content_type="model/obj" file="meshes/book_0_visual1.obj"/>
+    <mesh name="clutter/table_lamp/2/visual0" content_type="model/obj" file="meshes/table_lamp_0_visual0.obj"/>
+    <mesh name="clutter/table_lamp/2/visual1" content_type="model/obj" file="meshes/table_lamp_0_visual1.obj"/>
+    <mesh name="clutter/table_lamp/2/visual2" content_type="model/obj" file="meshes/table_lamp_0_visual2.obj"/>
     <mesh name="obj/cup/8/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
     <mesh name="obj/cup/8/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="obj/potted_plant/7/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
+    <mesh name="obj/potted_plant/7/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
+    <mesh name="obj/clock/2/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
+    <mesh name="obj/clock/2/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
+    <mesh name="obj/clock/2/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
+    <mesh name="obj/cup/9/visual0" content_type="model/obj" file="meshes/cup_0_visual0.obj"/>
+    <mesh name="obj/cup/9/visual1" content_type="model/obj" file="meshes/cup_0_visual1.obj"/>
+    <mesh name="obj/clock/3/visual0" content_type="model/obj" file="meshes/clock_0_visual0.obj"/>
+    <mesh name="obj/clock/3/visual1" content_type="model/obj" file="meshes/clock_0_visual1.obj"/>
+    <mesh name="obj/clock/3/visual2" content_type="model/obj" file="meshes/clock_0_visual2.obj"/>
+    <mesh name="obj/potted_plant/8/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
+    <mesh name="obj/potted_plant/8/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
+    <mesh name="obj/potted_plant/9/visual0" content_type="model/obj" file="meshes/potted_plant_2_visual0.obj"/>
+    <mesh name="obj/potted_plant/9/visual1" content_type="model/obj" file="meshes/potted_plant_2_visual1.obj"/>
   </asset>
 
   <worldbody>
@@ -446,13 +390,13 @@
     <geom name="struct/room9/floor" size="5.2 0.6 0.005" pos="9.65 5.2 -0.005" type="box" contype="0" conaffinity="0" group="1" material="struct/room9/floor"/>
     <geom name="struct/room9/walls" pos="-5.68434e-14 -2.84217e-14 -6.88338e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.93 0.786 0.706 1" material="struct/room9/walls" mesh="struct/room9/walls"/>
     <geom name="struct/exterior/walls" pos="-6.12843e-14 -4.61853e-14 -1.06581e-14" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.6 0.6 0.62 1" mesh="struct/exterior/walls"/>
-    <light name="struct/light0" castshadow="false" pos="7.425 5.35 4.5" dir="0.282216 0.188144 -0.940721" diffuse="0.511 0.511 0.511" specular="0.05 0.05 0.05" type="directional"/>
-    <light name="struct/light1" castshadow="false" pos="7.425 5.35 4.5" dir="-0.357771 -0.268328 -0.894427" diffuse="0.511 0.511 0.511" specular="0.05 0.05 0.05" type="directional"/>
+    <light name="struct/light0" castshadow="false" pos="7.425 5.35 4.5" dir="0.282216 0.188144 -0.940721" diffuse="0.534 0.518 0.492" specular="0.05 0.05 0.05" type="directional"/>
+    <light name="struct/light1" castshadow="false" pos="7.425 5.35 4.5" dir="-0.357771 -0.268328 -0.894427" diffuse="0.534 0.518 0.492" specular="0.05 0.05 0.05" type="directional"/>
     <frame pos="0.4975 7.1659 0">
       <body name="obj/couch/0/root">
-        <geom name="obj/couch/0/visual0" pos="3.05311e-16 0 -2.16493e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.607 0.512 0.25 1" mesh="obj/couch/0/visual0"/>
-        <geom name="obj/couch/0/visual1" pos="-1.94289e-16 0 -3.21965e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.625 0.542 0.441 1" mesh="obj/couch/0/visual1"/>
-        <geom name="obj/couch/0/visual2" pos="4.26205e-18 0 -4.02456e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.075 0.077 0.085 1" mesh="obj/couch/0/visual2"/>
+        <geom name="obj/couch/0/visual0" pos="3.05311e-16 0 -2.16493e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.33 0.335 0.348 1" mesh="obj/couch/0/visual0"/>
+        <geom name="obj/couch/0/visual1" pos="-1.94289e-16 0 -3.21965e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.641 0.529 0.266 1" mesh="obj/couch/0/visual1"/>
+        <geom name="obj/couch/0/visual2" pos="4.26205e-18 0 -4.02456e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.078 0.079 0.089 1" mesh="obj/couch/0/visual2"/>
         <geom name="obj/couch/0/col0" size="0.4275 0.7364 0.265" pos="0 0 0.265" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/couch/0/col1" size="0.09 0.5764 0.1447" pos="-0.3375 0 0.6747" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/couch/0/col2" size="0.4275 0.08 0.055" pos="0 -0.6564 0.585" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -461,8 +405,8 @@
     </frame>
     <frame pos="1.7333 7.1659 0">
       <body name="clutter/coffee_table/0/root">
-        <geom name="clutter/coffee_table/0/visual0" pos="0 0 -1.38778e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.809 0.64 0.443 1" mesh="clutter/coffee_table/0/visual0"/>
-        <geom name="clutter/coffee_table/0/visual1" pos="0 0 -1.02696e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.082 0.08 0.089 1" mesh="clutter/coffee_table/0/visual1"/>
+        <geom name="clutter/coffee_table/0/visual0" pos="0 0 -1.38778e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.326 0.214 0.137 1" mesh="clutter/coffee_table/0/visual0"/>
+        <geom name="clutter/coffee_table/0/visual1" pos="0 0 -1.02696e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.725 0.742 0.761 1" mesh="clutter/coffee_table/0/visual1"/>
         <geom name="clutter/coffee_table/0/col0" size="0.3083 0.5578 0.015" pos="0 0 0.4006" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/coffee_table/0/col1" size="0.2683 0.5178 0.01" pos="0 0 0.11" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/coffee_table/0/col2" size="0.0225 0.0225 0.1928" pos="-0.2558 -0.5053 0.1928" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -473,17 +417,17 @@
     </frame>
     <frame pos="4.1637 8.6662 0" quat="0 0 0 1">
       <body name="obj/tv/0/root">
-        <geom name="obj/tv/0/visual0" pos="-1.14492e-16 0 -1.38778e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.637 0.465 0.297 1" mesh="obj/tv/0/visual0"/>
-        <geom name="obj/tv/0/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.892 0.887 0.881 1" mesh="obj/tv/0/visual1"/>
-        <geom name="obj/tv/0/visual2" pos="6.59195e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.104 0.113 0.155 1" mesh="obj/tv/0/visual2"/>
+        <geom name="obj/tv/0/visual0" pos="-1.14492e-16 0 -1.38778e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.332 0.223 0.14 1" mesh="obj/tv/0/visual0"/>
+        <geom name="obj/tv/0/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.211 0.216 0.235 1" mesh="obj/tv/0/visual1"/>
+        <geom name="obj/tv/0/visual2" pos="6.59195e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.099 0.11 0.15 1" mesh="obj/tv/0/visual2"/>
         <geom name="obj/tv/0/col0" size="0.2103 0.651 0.2341" pos="-0.006 0 0.2341" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/tv/0/col1" size="0.0465 0.5762 0.3642" pos="-0.0695 0 0.8324" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
     <frame pos="1.2188 10.473 0" quat="0.707107 0 0 -0.707107">
       <body name="clutter/bookshelf/0/root">
-        <geom name="clutter/bookshelf/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.434 0.273 0.167 1" mesh="clutter/bookshelf/0/visual0"/>
-        <geom name="clutter/bookshelf/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.86 0.84 0.843 1" mesh="clutter/bookshelf/0/visual1"/>
+        <geom name="clutter/bookshelf/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.78 0.617 0.435 1" mesh="clutter/bookshelf/0/visual0"/>
+        <geom name="clutter/bookshelf/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.882 0.882 0.866 1" mesh="clutter/bookshelf/0/visual1"/>
         <geom name="clutter/bookshelf/0/col0" size="0.157 0.01 0.9437" pos="0 -0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/bookshelf/0/col1" size="0.157 0.01 0.9437" pos="0 0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/bookshelf/0/col2" size="0.006 0.4327 0.9437" pos="-0.151 0 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -496,8 +440,8 @@
     </frame>
     <frame pos="3.4143 10.4762 0" quat="0.707107 0 0 -0.707107">
       <body name="clutter/shelf/0/root">
-        <geom name="clutter/shelf/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.205 0.277 0.412 1" mesh="clutter/shelf/0/visual0"/>
-        <geom name="clutter/shelf/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.64 0.477 0.307 1" mesh="clutter/shelf/0/visual1"/>
+        <geom name="clutter/shelf/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.545 0.604 0.509 1" mesh="clutter/shelf/0/visual0"/>
+        <geom name="clutter/shelf/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.827 0.716 0.56 1" mesh="clutter/shelf/0/visual1"/>
         <geom name="clutter/shelf/0/col0" size="0.1538 0.0125 0.6658" pos="0 -0.4751 0.6658" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/shelf/0/col1" size="0.1538 0.0125 0.6658" pos="0 0.4751 0.6658" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/shelf/0/col2" size="0.1538 0.4876 0.05" pos="0 0 0.05" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -508,30 +452,30 @@
     </frame>
     <frame pos="0.3389 4.9276 0" quat="0.707107 0 0 0.707107">
       <body name="obj/potted_plant/0/root">
-        <geom name="obj/potted_plant/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.298 0.441 0.377 1" mesh="obj/potted_plant/0/visual0"/>
-        <geom name="obj/potted_plant/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.169 0.359 0.158 1" mesh="obj/potted_plant/0/visual1"/>
+        <geom name="obj/potted_plant/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.186 0.188 0.206 1" mesh="obj/potted_plant/0/visual0"/>
+        <geom name="obj/potted_plant/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.218 0.444 0.178 1" mesh="obj/potted_plant/0/visual1"/>
         <geom name="obj/potted_plant/0/col0" size="0.1862 0.1853" pos="0.0118 0.0032 0.1853" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/potted_plant/0/col1" size="0.1942 0.2975" pos="0.0118 0.0032 0.6681" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
     <frame pos="0.2976 9.425 0">
       <body name="obj/potted_plant/1/root">
-        <geom name="obj/potted_plant/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.56 0.235 0.187 1" mesh="obj/potted_plant/1/visual0"/>
-        <geom name="obj/potted_plant/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.216 0.432 0.177 1" mesh="obj/potted_plant/1/visual1"/>
+        <geom name="obj/potted_plant/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.174 0.177 0.193 1" mesh="obj/potted_plant/1/visual0"/>
+        <geom name="obj/potted_plant/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.218 0.447 0.177 1" mesh="obj/potted_plant/1/visual1"/>
         <geom name="obj/potted_plant/1/col0" size="0.1862 0.1853" pos="0.0118 0.0032 0.1853" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/potted_plant/1/col1" size="0.1942 0.2975" pos="0.0118 0.0032 0.6681" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
     <frame pos="5.7589 10.2985 0" quat="0.707107 0 0 -0.707107">
       <body name="obj/refrigerator/0/root">
-        <geom name="obj/refrigerator/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.728 0.753 0.769 1" mesh="obj/refrigerator/0/visual0"/>
-        <geom name="obj/refrigerator/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.551 0.56 0.58 1" mesh="obj/refrigerator/0/visual1"/>
+        <geom name="obj/refrigerator/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.919 0.916 0.895 1" mesh="obj/refrigerator/0/visual0"/>
+        <geom name="obj/refrigerator/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.058 0.058 0.067 1" mesh="obj/refrigerator/0/visual1"/>
         <geom name="obj/refrigerator/0/col0" size="0.3155 0.3729 0.897" pos="-0.016 0 0.897" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.3117 8.0028 0" quat="0.707107 0 0 0.707107">
+    <frame pos="8.3294 8.1723 0" quat="0.707107 0 0 0.707107">
       <body name="obj/dining_table/0/root">
-        <geom name="obj/dining_table/0/visual0" pos="0 0 -3.10862e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.435 0.269 0.165 1" mesh="obj/dining_table/0/visual0"/>
+        <geom name="obj/dining_table/0/visual0" pos="0 0 -3.10862e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.768 0.601 0.426 1" mesh="obj/dining_table/0/visual0"/>
         <geom name="obj/dining_table/0/col0" size="0.4399 0.6821 0.0575" pos="0 0 0.6732" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/dining_table/0/col1" size="0.03 0.03 0.3078" pos="-0.3699 -0.6121 0.3078" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/dining_table/0/col2" size="0.03 0.03 0.3078" pos="-0.3699 0.6121 0.3078" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -539,10 +483,10 @@
         <geom name="obj/dining_table/0/col4" size="0.03 0.03 0.3078" pos="0.3699 0.6121 0.3078" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.6527 7.3111 0" quat="0.707107 0 0 0.707107">
+    <frame pos="8.6704 7.4806 0" quat="0.707107 0 0 0.707107">
       <body name="obj/chair/0/root">
-        <geom name="obj/chair/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.794 0.673 0.525 1" mesh="obj/chair/0/visual0"/>
-        <geom name="obj/chair/0/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.438 0.456 0.488 1" mesh="obj/chair/0/visual1"/>
+        <geom name="obj/chair/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.6 0.447 0.283 1" mesh="obj/chair/0/visual0"/>
+        <geom name="obj/chair/0/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.692 0.645 0.554 1" mesh="obj/chair/0/visual1"/>
         <geom name="obj/chair/0/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/0/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/0/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -551,10 +495,10 @@
         <geom name="obj/chair/0/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7.9707 8.6945 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="7.9884 8.864 0" quat="0.707107 0 0 -0.707107">
       <body name="obj/chair/1/root">
-        <geom name="obj/chair/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.55 0.373 0.224 1" mesh="obj/chair/1/visual0"/>
-        <geom name="obj/chair/1/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.252 0.334 0.482 1" mesh="obj/chair/1/visual1"/>
+        <geom name="obj/chair/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.349 0.229 0.148 1" mesh="obj/chair/1/visual0"/>
+        <geom name="obj/chair/1/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.306 0.429 0.325 1" mesh="obj/chair/1/visual1"/>
         <geom name="obj/chair/1/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/1/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/1/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -563,10 +507,10 @@
         <geom name="obj/chair/1/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7.9706 7.3111 0" quat="0.707107 0 0 0.707107">
+    <frame pos="7.9883 7.4806 0" quat="0.707107 0 0 0.707107">
       <body name="obj/chair/2/root">
-        <geom name="obj/chair/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.777 0.627 0.435 1" mesh="obj/chair/2/visual0"/>
-        <geom name="obj/chair/2/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.361 0.358 0.377 1" mesh="obj/chair/2/visual1"/>
+        <geom name="obj/chair/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.571 0.386 0.228 1" mesh="obj/chair/2/visual0"/>
+        <geom name="obj/chair/2/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.451 0.478 0.496 1" mesh="obj/chair/2/visual1"/>
         <geom name="obj/chair/2/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/2/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/2/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -575,10 +519,10 @@
         <geom name="obj/chair/2/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.6528 8.6945 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="8.6705 8.864 0" quat="0.707107 0 0 -0.707107">
       <body name="obj/chair/3/root">
-        <geom name="obj/chair/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.832 0.71 0.568 1" mesh="obj/chair/3/visual0"/>
-        <geom name="obj/chair/3/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.247 0.33 0.475 1" mesh="obj/chair/3/visual1"/>
+        <geom name="obj/chair/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.767 0.61 0.419 1" mesh="obj/chair/3/visual0"/>
+        <geom name="obj/chair/3/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.555 0.242 0.199 1" mesh="obj/chair/3/visual1"/>
         <geom name="obj/chair/3/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/3/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/3/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -587,38 +531,30 @@
         <geom name="obj/chair/3/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.5811 10.4032 0" quat="0.707107 0 0 -0.707107">
-      <body name="clutter/cabinet/0/root">
-        <geom name="clutter/cabinet/0/visual0" pos="4.51028e-17 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.748 0.601 0.419 1" mesh="clutter/cabinet/0/visual0"/>
-        <geom name="clutter/cabinet/0/visual1" pos="-5.27356e-16 0 -1.05471e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.524 0.603 0.501 1" mesh="clutter/cabinet/0/visual1"/>
-        <geom name="clutter/cabinet/0/visual2" pos="-1.59595e-16 4.3944e-25 -6.10623e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.755 0.772 0.788 1" mesh="clutter/cabinet/0/visual2"/>
-        <geom name="clutter/cabinet/0/col0" size="0.2193 0.837 0.3458" pos="-0.0075 0 0.3458" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="9.425 6.075 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="7.175 10.425 0">
       <body name="clutter/floor_lamp/0/root">
-        <geom name="clutter/floor_lamp/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.313 0.314 0.332 1" mesh="clutter/floor_lamp/0/visual0"/>
-        <geom name="clutter/floor_lamp/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.823 0.852 0.875 1" mesh="clutter/floor_lamp/0/visual1"/>
+        <geom name="clutter/floor_lamp/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.316 0.313 0.335 1" mesh="clutter/floor_lamp/0/visual0"/>
+        <geom name="clutter/floor_lamp/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.901 0.875 0.853 1" mesh="clutter/floor_lamp/0/visual1"/>
         <geom name="clutter/floor_lamp/0/col0" size="0.14 0.015" pos="0 0 0.015" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/floor_lamp/0/col1" size="0.015 0.6224" pos="0 0 0.6524" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="12.8286 8.4047 0">
+    <frame pos="13.3614 10.3214 0" quat="0.707107 0 0 -0.707107">
       <body name="clutter/desk/0/root">
-        <geom name="clutter/desk/0/visual0" pos="1.249e-16 5.0307e-17 -1.66533e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.515 0.353 0.204 1" mesh="clutter/desk/0/visual0"/>
-        <geom name="clutter/desk/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.621 0.636 0.657 1" mesh="clutter/desk/0/visual1"/>
-        <geom name="clutter/desk/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.075 0.075 0.086 1" mesh="clutter/desk/0/visual2"/>
+        <geom name="clutter/desk/0/visual0" pos="1.249e-16 5.0307e-17 -1.66533e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.318 0.212 0.136 1" mesh="clutter/desk/0/visual0"/>
+        <geom name="clutter/desk/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.204 0.277 0.404 1" mesh="clutter/desk/0/visual1"/>
+        <geom name="clutter/desk/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.753 0.778 0.797 1" mesh="clutter/desk/0/visual2"/>
         <geom name="clutter/desk/0/col0" size="0.3086 0.6539 0.015" pos="0 0 0.7495" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/desk/0/col1" size="0.2986 0.21 0.3673" pos="-0.01 0.4439 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/desk/0/col2" size="0.2836 0.015 0.3673" pos="-0.005 -0.6389 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/desk/0/col3" size="0.01 0.6539 0.1923" pos="-0.2786 0 0.5423" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="13.2994 8.4047 0" quat="0 0 0 -1">
+    <frame pos="13.3614 9.8506 0" quat="0.707107 0 0 0.707107">
       <body name="obj/chair/4/root">
-        <geom name="obj/chair/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.638 0.56 0.452 1" mesh="obj/chair/4/visual0"/>
-        <geom name="obj/chair/4/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.831 0.839 0.832 1" mesh="obj/chair/4/visual1"/>
-        <geom name="obj/chair/4/visual2" pos="-1.38778e-16 0 -6.66134e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.299 0.296 0.321 1" mesh="obj/chair/4/visual2"/>
+        <geom name="obj/chair/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.452 0.469 0.499 1" mesh="obj/chair/4/visual0"/>
+        <geom name="obj/chair/4/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.21 0.205 0.227 1" mesh="obj/chair/4/visual1"/>
+        <geom name="obj/chair/4/visual2" pos="-1.38778e-16 0 -6.66134e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.083 0.081 0.091 1" mesh="obj/chair/4/visual2"/>
         <geom name="obj/chair/4/col0" size="0.2449 0.055" pos="0.0243 0 0.055" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/4/col1" size="0.03 0.1477" pos="0.0243 0 0.2577" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/chair/4/col2" size="0.23 0.24 0.04" pos="0.0243 0 0.4454" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -627,54 +563,24 @@
         <geom name="obj/chair/4/col5" size="0.125 0.03 0.115" pos="-0.0007 0.23 0.6004" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="13.3036 10.462 0" quat="0.707107 0 0 -0.707107">
+    <frame pos="14.623 8.9652 0" quat="0 0 0 1">
       <body name="clutter/bookshelf/1/root">
-        <geom name="clutter/bookshelf/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.788 0.61 0.436 1" mesh="clutter/bookshelf/1/visual0"/>
-        <geom name="clutter/bookshelf/1/visual1" pos="2.60209e-18 0 -4.44089e-16" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.077 0.077 0.086 1" mesh="clutter/bookshelf/1/visual1"/>
-        <geom name="clutter/bookshelf/1/col0" size="0.168 0.0125 0.9269" pos="0 -0.4791 0.9269" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/1/col1" size="0.168 0.0125 0.9269" pos="0 0.4791 0.9269" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/1/col2" size="0.168 0.4866 0.0125" pos="0 0 0.1075" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/1/col3" size="0.168 0.4866 0.0125" pos="0 0 0.5347" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/1/col4" size="0.168 0.4866 0.0125" pos="0 0 0.9619" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/1/col5" size="0.168 0.4866 0.0125" pos="0 0 1.3891" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/bookshelf/1/col6" size="0.168 0.4866 0.0125" pos="0 0 1.8413" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.544 0.366 0.213 1" mesh="clutter/bookshelf/1/visual0"/>
+        <geom name="clutter/bookshelf/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.954 0.919 0.868 1" mesh="clutter/bookshelf/1/visual1"/>
+        <geom name="clutter/bookshelf/1/col0" size="0.157 0.01 0.9437" pos="0 -0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/col1" size="0.157 0.01 0.9437" pos="0 0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/col2" size="0.006 0.4327 0.9437" pos="-0.151 0 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/col3" size="0.157 0.4327 0.035" pos="0 0 0.035" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/col4" size="0.157 0.4327 0.01" pos="0 0 1.8774" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/col5" size="0.1485 0.4327 0.01" pos="0.0035 0 0.5094" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/col6" size="0.1485 0.4327 0.01" pos="0.0035 0 0.9587" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/bookshelf/1/col7" size="0.1485 0.4327 0.01" pos="0.0035 0 1.4081" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="1.082 1.6745 0">
-      <body name="obj/bed/0/root">
-        <geom name="obj/bed/0/visual0" pos="2.83107e-15 0 -2.44249e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.433 0.268 0.161 1" mesh="obj/bed/0/visual0"/>
-        <geom name="obj/bed/0/visual1" pos="2.70617e-16 0 -3.44169e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.939 0.93 0.894 1" mesh="obj/bed/0/visual1"/>
-        <geom name="obj/bed/0/visual2" pos="-1.05471e-15 0 -3.9968e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.346 0.346 0.361 1" mesh="obj/bed/0/visual2"/>
-        <geom name="obj/bed/0/col0" size="0.982 0.8058 0.305" pos="0.03 0 0.305" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/bed/0/col1" size="0.03 0.8058 0.535" pos="-0.982 0 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="0.2638 0.6066 0">
-      <body name="clutter/side_table/0/root">
-        <geom name="clutter/side_table/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.648 0.472 0.305 1" mesh="clutter/side_table/0/visual0"/>
-        <geom name="clutter/side_table/0/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.835 0.827 0.852 1" mesh="clutter/side_table/0/visual1"/>
-        <geom name="clutter/side_table/0/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/0/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/0/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/0/col3" size="0.1713 0.2121 0.05" pos="-0.0225 0 0.05" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/0/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="0.2638 2.7424 0">
-      <body name="clutter/side_table/1/root">
-        <geom name="clutter/side_table/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.752 0.601 0.415 1" mesh="clutter/side_table/1/visual0"/>
-        <geom name="clutter/side_table/1/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.714 0.718 0.726 1" mesh="clutter/side_table/1/visual1"/>
-        <geom name="clutter/side_table/1/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/1/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/1/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/1/col3" size="0.1713 0.2121 0.05" pos="-0.0225 0 0.05" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/1/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="1.9981 0.227 0" quat="0.707107 0 0 0.707107">
+    <frame pos="14.623 6.3328 0" quat="0 0 0 1">
       <body name="clutter/bookshelf/2/root">
-        <geom name="clutter/bookshelf/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.621 0.465 0.294 1" mesh="clutter/bookshelf/2/visual0"/>
-        <geom name="clutter/bookshelf/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.923 0.933 0.904 1" mesh="clutter/bookshelf/2/visual1"/>
+        <geom name="clutter/bookshelf/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.468 0.289 0.177 1" mesh="clutter/bookshelf/2/visual0"/>
+        <geom name="clutter/bookshelf/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.88 0.872 0.876 1" mesh="clutter/bookshelf/2/visual1"/>
         <geom name="clutter/bookshelf/2/col0" size="0.157 0.01 0.9437" pos="0 -0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/bookshelf/2/col1" size="0.157 0.01 0.9437" pos="0 0.4227 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/bookshelf/2/col2" size="0.006 0.4327 0.9437" pos="-0.151 0 0.9437" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -685,52 +591,104 @@
         <geom name="clutter/bookshelf/2/col7" size="0.1485 0.4327 0.01" pos="0.0035 0 1.4081" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.555 3.1931 0" quat="0 0 0 1">
-      <body name="clutter/floor_lamp/1/root">
-        <geom name="clutter/floor_lamp/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.704 0.718 0.737 1" mesh="clutter/floor_lamp/1/visual0"/>
-        <geom name="clutter/floor_lamp/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.883 0.841 0.774 1" mesh="clutter/floor_lamp/1/visual1"/>
-        <geom name="clutter/floor_lamp/1/col0" size="0.14 0.015" pos="0 0 0.015" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/floor_lamp/1/col1" size="0.015 0.6224" pos="0 0 0.6524" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="12.6738 8.5529 0">
+      <body name="obj/potted_plant/2/root">
+        <geom name="obj/potted_plant/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.307 0.455 0.388 1" mesh="obj/potted_plant/2/visual0"/>
+        <geom name="obj/potted_plant/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.308 0.506 0.222 1" mesh="obj/potted_plant/2/visual1"/>
+        <geom name="obj/potted_plant/2/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/2/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="4.1262 1.2328 0" quat="0 0 0 1">
+    <frame pos="1.0503 2.3 0">
+      <body name="obj/bed/0/root">
+        <geom name="obj/bed/0/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.771 0.607 0.431 1" mesh="obj/bed/0/visual0"/>
+        <geom name="obj/bed/0/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.858 0.838 0.813 1" mesh="obj/bed/0/visual1"/>
+        <geom name="obj/bed/0/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.364 0.359 0.385 1" mesh="obj/bed/0/visual2"/>
+        <geom name="obj/bed/0/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/0/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.2638 3.0481 0">
+      <body name="clutter/side_table/0/root">
+        <geom name="clutter/side_table/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.445 0.279 0.169 1" mesh="clutter/side_table/0/visual0"/>
+        <geom name="clutter/side_table/0/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.691 0.534 0.294 1" mesh="clutter/side_table/0/visual1"/>
+        <geom name="clutter/side_table/0/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/0/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/0/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/0/col3" size="0.1713 0.2121 0.05" pos="-0.0225 0 0.05" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/0/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="1.0503 2.3 0">
+      <body name="clutter/rug/0/root">
+        <geom name="clutter/rug/0/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.243 0.312 0.464 1" mesh="clutter/rug/0/visual0"/>
+        <geom name="clutter/rug/0/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.644 0.568 0.459 1" mesh="clutter/rug/0/visual1"/>
+      </body>
+    </frame>
+    <frame pos="1.3476 0.3669 0" quat="0.707107 0 0 0.707107">
+      <body name="clutter/wardrobe/0/root">
+        <geom name="clutter/wardrobe/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.43 0.266 0.163 1" mesh="clutter/wardrobe/0/visual0"/>
+        <geom name="clutter/wardrobe/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.211 0.281 0.419 1" mesh="clutter/wardrobe/0/visual1"/>
+        <geom name="clutter/wardrobe/0/visual2" pos="-7.77156e-16 -4.16334e-17 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.703 0.54 0.295 1" mesh="clutter/wardrobe/0/visual2"/>
+        <geom name="clutter/wardrobe/0/col0" size="0.2894 0.8257 1.0787" pos="-0.0075 0 1.0787" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="4.0868 2.1394 0" quat="0 0 0 1">
       <body name="obj/toilet/0/root">
-        <geom name="obj/toilet/0/visual0" pos="-5.06539e-16 1.11072e-26 -3.10862e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.891 0.883 0.893 1" mesh="obj/toilet/0/visual0"/>
-        <geom name="obj/toilet/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.945 0.944 0.93 1" mesh="obj/toilet/0/visual1"/>
-        <geom name="obj/toilet/0/visual2" pos="3.88578e-16 0 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.866 0.863 0.883 1" mesh="obj/toilet/0/visual2"/>
-        <geom name="obj/toilet/0/col0" size="0.075 0.2 0.4213" pos="-0.2288 0 0.4213" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/toilet/0/col1" size="0.2288 0.17 0.095" pos="0.075 0 0.335" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/toilet/0/visual0" pos="2.77556e-16 1.13659e-17 -1.16573e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.936 0.971 0.957 1" mesh="obj/toilet/0/visual0"/>
+        <geom name="obj/toilet/0/visual1" pos="-4.23273e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.986 0.989 1 1" mesh="obj/toilet/0/visual1"/>
+        <geom name="obj/toilet/0/col0" size="0.2483 0.1839 0.22" pos="0.09 0 0.22" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/toilet/0/col1" size="0.0975 0.205 0.2041" pos="-0.2458 0 0.5841" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="4.12 2.721 0" quat="0 0 0 1">
+    <frame pos="3.4917 0.38 0" quat="0.707107 0 0 0.707107">
       <body name="obj/sink/0/root">
-        <geom name="obj/sink/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.285 0.319 0.345 1" mesh="obj/sink/0/visual0"/>
-        <geom name="obj/sink/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.191 0.193 0.201 1" mesh="obj/sink/0/visual1"/>
-        <geom name="obj/sink/0/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.761 0.767 0.799 1" mesh="obj/sink/0/visual2"/>
+        <geom name="obj/sink/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.549 0.613 0.522 1" mesh="obj/sink/0/visual0"/>
+        <geom name="obj/sink/0/visual1" pos="0 0 -4.66294e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.67 0.641 0.577 1" mesh="obj/sink/0/visual1"/>
+        <geom name="obj/sink/0/visual2" pos="1.09288e-16 -8.23994e-18 -7.32747e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.288 0.289 0.305 1" mesh="obj/sink/0/visual2"/>
         <geom name="obj/sink/0/col0" size="0.31 0.3981 0.4569" pos="0 0 0.4569" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/sink/0/col1" size="0.03 0.12" pos="-0.25 0 1.0337" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="3.0427 1.9091 0">
-      <body name="clutter/cabinet/1/root">
-        <geom name="clutter/cabinet/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.195 0.259 0.39 1" mesh="clutter/cabinet/1/visual0"/>
-        <geom name="clutter/cabinet/1/visual1" pos="-4.16334e-16 -6.38378e-16 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.29 0.287 0.311 1" mesh="clutter/cabinet/1/visual1"/>
-        <geom name="clutter/cabinet/1/col0" size="0.1602 0.2975 0.9028" pos="-0.0125 0 0.9028" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="3.0427 3.5431 0">
+      <body name="clutter/cabinet/0/root">
+        <geom name="clutter/cabinet/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.285 0.315 0.345 1" mesh="clutter/cabinet/0/visual0"/>
+        <geom name="clutter/cabinet/0/visual1" pos="-4.16334e-16 -6.38378e-16 -1.88738e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.305 0.306 0.318 1" mesh="clutter/cabinet/0/visual1"/>
+        <geom name="clutter/cabinet/0/col0" size="0.1602 0.2975 0.9028" pos="-0.0125 0 0.9028" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="6.025 1.0503 0" quat="0.707107 0 0 0.707107">
+    <frame pos="4.2762 3.0828 0" quat="0 0 0 1">
+      <body name="obj/potted_plant/3/root">
+        <geom name="obj/potted_plant/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.926 0.948 0.914 1" mesh="obj/potted_plant/3/visual0"/>
+        <geom name="obj/potted_plant/3/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.16 0.34 0.154 1" mesh="obj/potted_plant/3/visual1"/>
+        <geom name="obj/potted_plant/3/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/3/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="6.4997 2.3 0" quat="0 0 0 1">
       <body name="obj/bed/1/root">
-        <geom name="obj/bed/1/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.681 0.498 0.315 1" mesh="obj/bed/1/visual0"/>
-        <geom name="obj/bed/1/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.961 0.957 0.927 1" mesh="obj/bed/1/visual1"/>
-        <geom name="obj/bed/1/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.647 0.572 0.476 1" mesh="obj/bed/1/visual2"/>
+        <geom name="obj/bed/1/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.318 0.208 0.134 1" mesh="obj/bed/1/visual0"/>
+        <geom name="obj/bed/1/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.948 0.92 0.905 1" mesh="obj/bed/1/visual1"/>
+        <geom name="obj/bed/1/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.337 0.334 0.358 1" mesh="obj/bed/1/visual2"/>
         <geom name="obj/bed/1/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="obj/bed/1/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="6.7731 0.2638 0" quat="0.707107 0 0 0.707107">
+    <frame pos="7.2862 3.0481 0" quat="0 0 0 -1">
+      <body name="clutter/side_table/1/root">
+        <geom name="clutter/side_table/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.678 0.498 0.311 1" mesh="clutter/side_table/1/visual0"/>
+        <geom name="clutter/side_table/1/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.783 0.799 0.802 1" mesh="clutter/side_table/1/visual1"/>
+        <geom name="clutter/side_table/1/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/1/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/1/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/1/col3" size="0.1713 0.2121 0.05" pos="-0.0225 0 0.05" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/side_table/1/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="7.2862 1.5519 0" quat="0 0 0 -1">
       <body name="clutter/side_table/2/root">
-        <geom name="clutter/side_table/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.325 0.219 0.14 1" mesh="clutter/side_table/2/visual0"/>
-        <geom name="clutter/side_table/2/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.715 0.559 0.309 1" mesh="clutter/side_table/2/visual1"/>
+        <geom name="clutter/side_table/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.454 0.286 0.172 1" mesh="clutter/side_table/2/visual0"/>
+        <geom name="clutter/side_table/2/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.654 0.51 0.284 1" mesh="clutter/side_table/2/visual1"/>
         <geom name="clutter/side_table/2/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/2/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/2/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -738,10 +696,48 @@
         <geom name="clutter/side_table/2/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="5.2769 0.2638 0" quat="0.707107 0 0 0.707107">
+    <frame pos="6.4997 2.3 0" quat="0 0 0 1">
+      <body name="clutter/rug/1/root">
+        <geom name="clutter/rug/1/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.355 0.357 0.372 1" mesh="clutter/rug/1/visual0"/>
+        <geom name="clutter/rug/1/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.608 0.512 0.253 1" mesh="clutter/rug/1/visual1"/>
+      </body>
+    </frame>
+    <frame pos="6.2205 0.3669 0" quat="0.707107 0 0 0.707107">
+      <body name="clutter/wardrobe/1/root">
+        <geom name="clutter/wardrobe/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.472 0.3 0.18 1" mesh="clutter/wardrobe/1/visual0"/>
+        <geom name="clutter/wardrobe/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.763 0.702 0.617 1" mesh="clutter/wardrobe/1/visual1"/>
+        <geom name="clutter/wardrobe/1/visual2" pos="-7.77156e-16 -4.16334e-17 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.817 0.844 0.853 1" mesh="clutter/wardrobe/1/visual2"/>
+        <geom name="clutter/wardrobe/1/col0" size="0.2894 0.8257 1.0787" pos="-0.0075 0 1.0787" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="6.5269 4.3038 0" quat="0.707107 0 0 -0.707107">
+      <body name="clutter/dresser/0/root">
+        <geom name="clutter/dresser/0/visual0" pos="-2.77556e-17 -1.15805e-23 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.821 0.699 0.549 1" mesh="clutter/dresser/0/visual0"/>
+        <geom name="clutter/dresser/0/visual1" pos="-5.82867e-16 0 -1.27676e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.725 0.562 0.306 1" mesh="clutter/dresser/0/visual1"/>
+        <geom name="clutter/dresser/0/col0" size="0.2137 0.5157 0.4409" pos="-0.0125 0 0.4409" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="4.7538 0.2538 0">
+      <body name="obj/potted_plant/4/root">
+        <geom name="obj/potted_plant/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.684 0.369 0.235 1" mesh="obj/potted_plant/4/visual0"/>
+        <geom name="obj/potted_plant/4/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.286 0.466 0.207 1" mesh="obj/potted_plant/4/visual1"/>
+        <geom name="obj/potted_plant/4/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/4/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="9.0935 1.082 0" quat="0.707107 0 0 0.707107">
+      <body name="obj/bed/2/root">
+        <geom name="obj/bed/2/visual0" pos="2.83107e-15 0 -2.44249e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.536 0.358 0.212 1" mesh="obj/bed/2/visual0"/>
+        <geom name="obj/bed/2/visual1" pos="2.70617e-16 0 -3.44169e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.885 0.851 0.822 1" mesh="obj/bed/2/visual1"/>
+        <geom name="obj/bed/2/visual2" pos="-1.05471e-15 0 -3.9968e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.562 0.246 0.208 1" mesh="obj/bed/2/visual2"/>
+        <geom name="obj/bed/2/col0" size="0.982 0.8058 0.305" pos="0.03 0 0.305" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/2/col1" size="0.03 0.8058 0.535" pos="-0.982 0 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="8.0256 0.2638 0" quat="0.707107 0 0 0.707107">
       <body name="clutter/side_table/3/root">
-        <geom name="clutter/side_table/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.326 0.22 0.14 1" mesh="clutter/side_table/3/visual0"/>
-        <geom name="clutter/side_table/3/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.078 0.079 0.09 1" mesh="clutter/side_table/3/visual1"/>
+        <geom name="clutter/side_table/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.808 0.689 0.53 1" mesh="clutter/side_table/3/visual0"/>
+        <geom name="clutter/side_table/3/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.081 0.081 0.091 1" mesh="clutter/side_table/3/visual1"/>
         <geom name="clutter/side_table/3/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/3/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/side_table/3/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -749,81 +745,41 @@
         <geom name="clutter/side_table/3/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7.1831 3.5087 0" quat="0 0 0 1">
-      <body name="clutter/wardrobe/0/root">
-        <geom name="clutter/wardrobe/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.665 0.492 0.316 1" mesh="clutter/wardrobe/0/visual0"/>
-        <geom name="clutter/wardrobe/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.77 0.712 0.613 1" mesh="clutter/wardrobe/0/visual1"/>
-        <geom name="clutter/wardrobe/0/visual2" pos="-7.77156e-16 -4.16334e-17 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.708 0.568 0.307 1" mesh="clutter/wardrobe/0/visual2"/>
-        <geom name="clutter/wardrobe/0/col0" size="0.2894 0.8257 1.0787" pos="-0.0075 0 1.0787" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="10.0538 3.1482 0" quat="0 0 0 1">
+      <body name="clutter/dresser/1/root">
+        <geom name="clutter/dresser/1/visual0" pos="-2.77556e-17 -1.15805e-23 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.435 0.271 0.166 1" mesh="clutter/dresser/1/visual0"/>
+        <geom name="clutter/dresser/1/visual1" pos="-5.82867e-16 0 -1.27676e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.673 0.519 0.291 1" mesh="clutter/dresser/1/visual1"/>
+        <geom name="clutter/dresser/1/col0" size="0.2137 0.5157 0.4409" pos="-0.0125 0 0.4409" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7.28 1.4972 0" quat="0 0 0 1">
-      <body name="obj/tv/1/root">
-        <geom name="obj/tv/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.079 0.08 0.09 1" mesh="obj/tv/1/visual0"/>
-        <geom name="obj/tv/1/visual1" pos="1.04083e-16 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.551 0.556 0.572 1" mesh="obj/tv/1/visual1"/>
-        <geom name="obj/tv/1/visual2" pos="4.85723e-17 0 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.105 0.114 0.156 1" mesh="obj/tv/1/visual2"/>
-        <geom name="obj/tv/1/col0" size="0.2 0.3 0.015" pos="0 0 0.015" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/tv/1/col1" size="0.03 0.05 0.26" pos="-0.09 0 0.29" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/tv/1/col2" size="0.0515 0.5846 0.3332" pos="-0.0685 0 0.8832" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="10.0962 4.3462 0">
+      <body name="obj/potted_plant/5/root">
+        <geom name="obj/potted_plant/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.697 0.376 0.237 1" mesh="obj/potted_plant/5/visual0"/>
+        <geom name="obj/potted_plant/5/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.182 0.38 0.169 1" mesh="obj/potted_plant/5/visual1"/>
+        <geom name="obj/potted_plant/5/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/5/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="6.2209 4.355 0" quat="0.707107 0 0 -0.707107">
-      <body name="clutter/floor_lamp/2/root">
-        <geom name="clutter/floor_lamp/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.763 0.773 0.781 1" mesh="clutter/floor_lamp/2/visual0"/>
-        <geom name="clutter/floor_lamp/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.888 0.869 0.826 1" mesh="clutter/floor_lamp/2/visual1"/>
-        <geom name="clutter/floor_lamp/2/col0" size="0.14 0.015" pos="0 0 0.015" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/floor_lamp/2/col1" size="0.015 0.6224" pos="0 0 0.6524" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="11.4003 1.3747 0">
+      <body name="obj/bed/3/root">
+        <geom name="obj/bed/3/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.333 0.222 0.142 1" mesh="obj/bed/3/visual0"/>
+        <geom name="obj/bed/3/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.884 0.86 0.809 1" mesh="obj/bed/3/visual1"/>
+        <geom name="obj/bed/3/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.301 0.421 0.318 1" mesh="obj/bed/3/visual2"/>
+        <geom name="obj/bed/3/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/bed/3/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.687 1.0503 0" quat="0.707107 0 0 0.707107">
-      <body name="obj/bed/2/root">
-        <geom name="obj/bed/2/visual0" pos="-1.70003e-16 0 -3.33067e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.79 0.629 0.43 1" mesh="obj/bed/2/visual0"/>
-        <geom name="obj/bed/2/visual1" pos="3.747e-16 0 -3.38618e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.926 0.902 0.886 1" mesh="obj/bed/2/visual1"/>
-        <geom name="obj/bed/2/visual2" pos="-2.77556e-15 0 -3.88578e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.624 0.514 0.263 1" mesh="obj/bed/2/visual2"/>
-        <geom name="obj/bed/2/col0" size="0.9553 0.486 0.31" pos="0.025 0 0.31" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/bed/2/col1" size="0.025 0.486 0.463" pos="-0.9553 0 0.463" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="12.8538 3.831 0" quat="0 0 0 1">
+      <body name="clutter/dresser/2/root">
+        <geom name="clutter/dresser/2/visual0" pos="-2.77556e-17 -1.15805e-23 -1.22125e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.804 0.69 0.539 1" mesh="clutter/dresser/2/visual0"/>
+        <geom name="clutter/dresser/2/visual1" pos="-5.82867e-16 0 -1.27676e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.823 0.843 0.854 1" mesh="clutter/dresser/2/visual1"/>
+        <geom name="clutter/dresser/2/col0" size="0.2137 0.5157 0.4409" pos="-0.0125 0 0.4409" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="9.4351 0.2638 0" quat="0.707107 0 0 0.707107">
-      <body name="clutter/side_table/4/root">
-        <geom name="clutter/side_table/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.744 0.583 0.408 1" mesh="clutter/side_table/4/visual0"/>
-        <geom name="clutter/side_table/4/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.299 0.3 0.318 1" mesh="clutter/side_table/4/visual1"/>
-        <geom name="clutter/side_table/4/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/4/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/4/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/4/col3" size="0.1713 0.2121 0.05" pos="-0.0225 0 0.05" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/4/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="7.9389 0.2638 0" quat="0.707107 0 0 0.707107">
-      <body name="clutter/side_table/5/root">
-        <geom name="clutter/side_table/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.849 0.73 0.56 1" mesh="clutter/side_table/5/visual0"/>
-        <geom name="clutter/side_table/5/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.733 0.572 0.316 1" mesh="clutter/side_table/5/visual1"/>
-        <geom name="clutter/side_table/5/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/5/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/5/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/5/col3" size="0.1713 0.2121 0.05" pos="-0.0225 0 0.05" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/5/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="8.9312 1.534 0" quat="0.707107 0 0 0.707107">
-      <body name="clutter/rug/0/root">
-        <geom name="clutter/rug/0/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.298 0.416 0.316 1" mesh="clutter/rug/0/visual0"/>
-        <geom name="clutter/rug/0/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.427 0.447 0.483 1" mesh="clutter/rug/0/visual1"/>
-      </body>
-    </frame>
-    <frame pos="9.9831 2.0409 0" quat="0 0 0 1">
-      <body name="clutter/wardrobe/1/root">
-        <geom name="clutter/wardrobe/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.723 0.567 0.401 1" mesh="clutter/wardrobe/1/visual0"/>
-        <geom name="clutter/wardrobe/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.916 0.888 0.838 1" mesh="clutter/wardrobe/1/visual1"/>
-        <geom name="clutter/wardrobe/1/visual2" pos="-7.77156e-16 -4.16334e-17 -2.33147e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.704 0.56 0.308 1" mesh="clutter/wardrobe/1/visual2"/>
-        <geom name="clutter/wardrobe/1/col0" size="0.2894 0.8257 1.0787" pos="-0.0075 0 1.0787" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.112 3.8352 0" quat="0 0 0 1">
+    <frame pos="12.4743 0.238 0" quat="0.707107 0 0 0.707107">
       <body name="clutter/bookshelf/3/root">
-        <geom name="clutter/bookshelf/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.445 0.273 0.169 1" mesh="clutter/bookshelf/3/visual0"/>
-        <geom name="clutter/bookshelf/3/visual1" pos="2.60209e-18 0 -4.44089e-16" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.283 0.28 0.304 1" mesh="clutter/bookshelf/3/visual1"/>
+        <geom name="clutter/bookshelf/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.531 0.355 0.213 1" mesh="clutter/bookshelf/3/visual0"/>
+        <geom name="clutter/bookshelf/3/visual1" pos="2.60209e-18 0 -4.44089e-16" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.284 0.29 0.307 1" mesh="clutter/bookshelf/3/visual1"/>
         <geom name="clutter/bookshelf/3/col0" size="0.168 0.0125 0.9269" pos="0 -0.4791 0.9269" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/bookshelf/3/col1" size="0.168 0.0125 0.9269" pos="0 0.4791 0.9269" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/bookshelf/3/col2" size="0.168 0.4866 0.0125" pos="0 0 0.1075" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
@@ -833,472 +789,312 @@
         <geom name="clutter/bookshelf/3/col6" size="0.168 0.4866 0.0125" pos="0 0 1.8413" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.3041 4.3024 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/potted_plant/2/root">
-        <geom name="obj/potted_plant/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.737 0.405 0.253 1" mesh="obj/potted_plant/2/visual0"/>
-        <geom name="obj/potted_plant/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.229 0.464 0.185 1" mesh="obj/potted_plant/2/visual1"/>
-        <geom name="obj/potted_plant/2/col0" size="0.1862 0.1853" pos="0.0118 0.0032 0.1853" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/2/col1" size="0.1942 0.2975" pos="0.0118 0.0032 0.6681" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="14.5962 4.8538 0">
+      <body name="obj/potted_plant/6/root">
+        <geom name="obj/potted_plant/6/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.919 0.909 0.885 1" mesh="obj/potted_plant/6/visual0"/>
+        <geom name="obj/potted_plant/6/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.23 0.47 0.189 1" mesh="obj/potted_plant/6/visual1"/>
+        <geom name="obj/potted_plant/6/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/6/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="12.068 2.3 0" quat="0 0 0 1">
-      <body name="obj/bed/3/root">
-        <geom name="obj/bed/3/visual0" pos="2.83107e-15 0 -2.44249e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.442 0.273 0.162 1" mesh="obj/bed/3/visual0"/>
-        <geom name="obj/bed/3/visual1" pos="2.70617e-16 0 -3.44169e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.879 0.84 0.761 1" mesh="obj/bed/3/visual1"/>
-        <geom name="obj/bed/3/visual2" pos="-1.05471e-15 0 -3.9968e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.24 0.318 0.463 1" mesh="obj/bed/3/visual2"/>
-        <geom name="obj/bed/3/col0" size="0.982 0.8058 0.305" pos="0.03 0 0.305" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/bed/3/col1" size="0.03 0.8058 0.535" pos="-0.982 0 0.535" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="12.8862 1.2321 0" quat="0 0 0 -1">
-      <body name="clutter/side_table/6/root">
-        <geom name="clutter/side_table/6/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.798 0.688 0.532 1" mesh="clutter/side_table/6/visual0"/>
-        <geom name="clutter/side_table/6/visual1" pos="-1.44329e-15 0 -3.60822e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.687 0.7 0.722 1" mesh="clutter/side_table/6/visual1"/>
-        <geom name="clutter/side_table/6/col0" size="0.1713 0.01 0.2631" pos="-0.0225 -0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/6/col1" size="0.1713 0.01 0.2631" pos="-0.0225 0.2021 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/6/col2" size="0.005 0.2121 0.2631" pos="-0.1888 0 0.2631" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/6/col3" size="0.1713 0.2121 0.05" pos="-0.0225 0 0.05" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/side_table/6/col4" size="0.1813 0.2121 0.085" pos="-0.0125 0 0.4612" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="12.068 2.3 0" quat="0 0 0 1">
-      <body name="clutter/rug/1/root">
-        <geom name="clutter/rug/1/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.58 0.484 0.241 1" mesh="clutter/rug/1/visual0"/>
-        <geom name="clutter/rug/1/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.345 0.344 0.363 1" mesh="clutter/rug/1/visual1"/>
-      </body>
-    </frame>
-    <frame pos="11.4857 0.3786 0" quat="0.707107 0 0 0.707107">
-      <body name="clutter/desk/1/root">
-        <geom name="clutter/desk/1/visual0" pos="1.249e-16 5.0307e-17 -1.66533e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.442 0.27 0.165 1" mesh="clutter/desk/1/visual0"/>
-        <geom name="clutter/desk/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.77 0.704 0.606 1" mesh="clutter/desk/1/visual1"/>
-        <geom name="clutter/desk/1/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.311 0.306 0.33 1" mesh="clutter/desk/1/visual2"/>
-        <geom name="clutter/desk/1/col0" size="0.3086 0.6539 0.015" pos="0 0 0.7495" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/desk/1/col1" size="0.2986 0.21 0.3673" pos="-0.01 0.4439 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/desk/1/col2" size="0.2836 0.015 0.3673" pos="-0.005 -0.6389 0.3673" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="clutter/desk/1/col3" size="0.01 0.6539 0.1923" pos="-0.2786 0 0.5423" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="11.4857 0.789 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/chair/5/root">
-        <geom name="obj/chair/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.429 0.269 0.164 1" mesh="obj/chair/5/visual0"/>
-        <geom name="obj/chair/5/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.554 0.238 0.2 1" mesh="obj/chair/5/visual1"/>
-        <geom name="obj/chair/5/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/5/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/5/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/5/col3" size="0.02 0.02 0.1913" pos="-0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/5/col4" size="0.2218 0.2268 0.0275" pos="0 0 0.4101" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/5/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="12.8962 4.3462 0" quat="0 0 0 1">
-      <body name="obj/potted_plant/3/root">
-        <geom name="obj/potted_plant/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.302 0.457 0.382 1" mesh="obj/potted_plant/3/visual0"/>
-        <geom name="obj/potted_plant/3/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.177 0.368 0.164 1" mesh="obj/potted_plant/3/visual1"/>
-        <geom name="obj/potted_plant/3/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/3/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="14.5582 5.0745 0" quat="0 0 0 1">
-      <body name="obj/chair/6/root">
-        <geom name="obj/chair/6/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.777 0.615 0.433 1" mesh="obj/chair/6/visual0"/>
-        <geom name="obj/chair/6/visual1" pos="-7.97973e-17 0 -2.27596e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.535 0.236 0.195 1" mesh="obj/chair/6/visual1"/>
-        <geom name="obj/chair/6/col0" size="0.02 0.02 0.1913" pos="0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/6/col1" size="0.02 0.02 0.1913" pos="0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/6/col2" size="0.02 0.02 0.1913" pos="-0.2018 -0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/6/col3" size="0.02 0.02 0.1913" pos="-0.2018 0.2068 0.1913" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/6/col4" size="0.2218 0.2268 0.0275" pos="0 0 0.4101" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/chair/6/col5" size="0.02 0.2268 0.2181" pos="-0.2018 0 0.6557" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="12.5514 5.5762 0" quat="0.707107 0 0 -0.707107">
-      <body name="obj/potted_plant/4/root">
-        <geom name="obj/potted_plant/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.186 0.182 0.207 1" mesh="obj/potted_plant/4/visual0"/>
-        <geom name="obj/potted_plant/4/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.23 0.468 0.191 1" mesh="obj/potted_plant/4/visual1"/>
-        <geom name="obj/potted_plant/4/col0" size="0.1538 0.1538 0.2071" pos="0 0 0.2071" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/4/col1" size="0.08 0.08 0.4042" pos="0 0 0.8183" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="1.8149 7.4301 0.4156" quat="0.0187952 0 0 -0.999823">
+    <frame pos="1.8886 6.8445 0.4156" quat="0.998213 0 0 0.0597644">
       <body name="obj/clock/0/root">
-        <geom name="obj/clock/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.614 0.46 0.287 1" mesh="obj/clock/0/visual0"/>
-        <geom name="obj/clock/0/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="1 0.989 0.955 1" mesh="obj/clock/0/visual1"/>
-        <geom name="obj/clock/0/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.843 0.866 0.884 1" mesh="obj/clock/0/visual2"/>
+        <geom name="obj/clock/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.846 0.728 0.56 1" mesh="obj/clock/0/visual0"/>
+        <geom name="obj/clock/0/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.861 0.817 0.733 1" mesh="obj/clock/0/visual1"/>
+        <geom name="obj/clock/0/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.818 0.826 0.868 1" mesh="obj/clock/0/visual2"/>
         <geom name="obj/clock/0/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="1.4452 10.4966 0.5194" quat="0.707105 0 0 -0.707108">
-      <body name="obj/potted_plant/5/root">
-        <geom name="obj/potted_plant/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.189 0.19 0.214 1" mesh="obj/potted_plant/5/visual0"/>
-        <geom name="obj/potted_plant/5/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.202 0.403 0.279 1" mesh="obj/potted_plant/5/visual1"/>
-        <geom name="obj/potted_plant/5/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/5/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="1.1097 10.4721 1.8874" quat="0.780488 0 0 0.625171">
+      <body name="obj/book/0/root">
+        <geom name="obj/book/0/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.084 0.074 0.073 1" mesh="obj/book/0/visual0"/>
+        <geom name="obj/book/0/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.906 0.875 0.79 1" mesh="obj/book/0/visual1"/>
+        <geom name="obj/book/0/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="1.5635 10.3977 1.8874" quat="0.660847 0 0 0.750521">
+    <frame pos="1.3743 10.4003 0.07" quat="0.707105 0 0 -0.707108">
       <body name="obj/bottle/0/root">
-        <geom name="obj/bottle/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.747 0.798 0.827 1" mesh="obj/bottle/0/visual0"/>
-        <geom name="obj/bottle/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.868 0.824 0.738 1" mesh="obj/bottle/0/visual1"/>
-        <geom name="obj/bottle/0/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.313 0.314 0.334 1" mesh="obj/bottle/0/visual2"/>
+        <geom name="obj/bottle/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.155 0.41 0.206 1" mesh="obj/bottle/0/visual0"/>
+        <geom name="obj/bottle/0/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.975 0.95 0.921 1" mesh="obj/bottle/0/visual1"/>
+        <geom name="obj/bottle/0/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.859 0.884 0.888 1" mesh="obj/bottle/0/visual2"/>
         <geom name="obj/bottle/0/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="1.2156 10.4258 1.4181" quat="0.707105 0 0 0.707108">
+    <frame pos="1.4569 10.48 0.5194" quat="0.707105 0 0 0.707108">
+      <body name="obj/book/1/root">
+        <geom name="obj/book/1/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.756 0.618 0.448 1" mesh="obj/book/1/visual0"/>
+        <geom name="obj/book/1/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.85 0.826 0.713 1" mesh="obj/book/1/visual1"/>
+        <geom name="obj/book/1/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="1.2222 10.4624 0.9687" quat="0.707105 0 0 0.707108">
+      <body name="obj/book/2/root">
+        <geom name="obj/book/2/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.156 0.36 0.21 1" mesh="obj/book/2/visual0"/>
+        <geom name="obj/book/2/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.153 0.352 0.206 1" mesh="obj/book/2/visual1"/>
+        <geom name="obj/book/2/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.865 0.835 0.727 1" mesh="obj/book/2/visual2"/>
+        <geom name="obj/book/2/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="1.3492 10.4889 1.4181" quat="0.707105 0 0 -0.707108">
+      <body name="obj/book/3/root">
+        <geom name="obj/book/3/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.58 0.346 0.19 1" mesh="obj/book/3/visual0"/>
+        <geom name="obj/book/3/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.999 0.971 0.857 1" mesh="obj/book/3/visual1"/>
+        <geom name="obj/book/3/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="0.9244 10.4766 0.07" quat="0.707105 0 0 0.707108">
+      <body name="obj/book/4/root">
+        <geom name="obj/book/4/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.757 0.604 0.432 1" mesh="obj/book/4/visual0"/>
+        <geom name="obj/book/4/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.148 0.35 0.198 1" mesh="obj/book/4/visual1"/>
+        <geom name="obj/book/4/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.933 0.915 0.882 1" mesh="obj/book/4/visual2"/>
+        <geom name="obj/book/4/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="3.1398 10.4867 0.1" quat="0.707105 0 0 0.707108">
+      <body name="obj/book/5/root">
+        <geom name="obj/book/5/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.299 0.166 0.1 1" mesh="obj/book/5/visual0"/>
+        <geom name="obj/book/5/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.932 0.897 0.796 1" mesh="obj/book/5/visual1"/>
+        <geom name="obj/book/5/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="3.2455 10.4629 1.3315" quat="0.579036 0 0 0.815302">
       <body name="obj/vase/0/root">
-        <geom name="obj/vase/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.293 0.441 0.373 1" mesh="obj/vase/0/visual0"/>
-        <geom name="obj/vase/0/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.312 0.516 0.229 1" mesh="obj/vase/0/visual1"/>
+        <geom name="obj/vase/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.298 0.448 0.379 1" mesh="obj/vase/0/visual0"/>
+        <geom name="obj/vase/0/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.227 0.46 0.187 1" mesh="obj/vase/0/visual1"/>
         <geom name="obj/vase/0/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="1.3483 10.5 0.9687" quat="0.707105 0 0 -0.707108">
-      <body name="obj/vase/1/root">
-        <geom name="obj/vase/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.183 0.187 0.207 1" mesh="obj/vase/1/visual0"/>
-        <geom name="obj/vase/1/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.293 0.481 0.209 1" mesh="obj/vase/1/visual1"/>
-        <geom name="obj/vase/1/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="1.2186 10.4886 0.5194" quat="0.707105 0 0 -0.707108">
-      <body name="obj/potted_plant/6/root">
-        <geom name="obj/potted_plant/6/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.195 0.337 0.581 1" mesh="obj/potted_plant/6/visual0"/>
-        <geom name="obj/potted_plant/6/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.222 0.46 0.183 1" mesh="obj/potted_plant/6/visual1"/>
-        <geom name="obj/potted_plant/6/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/6/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="1.0926 10.4247 0.9687" quat="0.707105 0 0 -0.707108">
+    <frame pos="3.1893 10.4569 0.5022" quat="0.707105 0 0 -0.707108">
       <body name="obj/cup/0/root">
-        <geom name="obj/cup/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.207 0.366 0.627 1" mesh="obj/cup/0/visual0"/>
-        <geom name="obj/cup/0/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.261 0.148 0.074 1" mesh="obj/cup/0/visual1"/>
+        <geom name="obj/cup/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.619 0.265 0.207 1" mesh="obj/cup/0/visual0"/>
+        <geom name="obj/cup/0/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.239 0.133 0.066 1" mesh="obj/cup/0/visual1"/>
         <geom name="obj/cup/0/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="3.2293 10.4963 1.3315" quat="0.991182 0 0 -0.132509">
-      <body name="obj/book/0/root">
-        <geom name="obj/book/0/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.157 0.36 0.208 1" mesh="obj/book/0/visual0"/>
-        <geom name="obj/book/0/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.154 0.209 0.328 1" mesh="obj/book/0/visual1"/>
-        <geom name="obj/book/0/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="1 0.99 0.975 1" mesh="obj/book/0/visual2"/>
-        <geom name="obj/book/0/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="3.6388 10.4846 1.3315" quat="0.96859 0 0 -0.248663">
+      <body name="obj/vase/1/root">
+        <geom name="obj/vase/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.207 0.362 0.606 1" mesh="obj/vase/1/visual0"/>
+        <geom name="obj/vase/1/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.178 0.377 0.171 1" mesh="obj/vase/1/visual1"/>
+        <geom name="obj/vase/1/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="3.5663 10.4943 0.5022" quat="0.707105 0 0 0.707108">
-      <body name="obj/book/1/root">
-        <geom name="obj/book/1/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.759 0.607 0.437 1" mesh="obj/book/1/visual0"/>
-        <geom name="obj/book/1/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.698 0.57 0.416 1" mesh="obj/book/1/visual1"/>
-        <geom name="obj/book/1/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.968 0.928 0.847 1" mesh="obj/book/1/visual2"/>
-        <geom name="obj/book/1/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="3.768 10.4216 0.9043" quat="0.707105 0 0 -0.707108">
+    <frame pos="3.4972 10.4466 0.5022" quat="0.707105 0 0 -0.707108">
       <body name="obj/bottle/1/root">
-        <geom name="obj/bottle/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.418 0.232 0.083 1" mesh="obj/bottle/1/visual0"/>
-        <geom name="obj/bottle/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.848 0.826 0.729 1" mesh="obj/bottle/1/visual1"/>
-        <geom name="obj/bottle/1/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.283 0.288 0.308 1" mesh="obj/bottle/1/visual2"/>
+        <geom name="obj/bottle/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.16 0.427 0.208 1" mesh="obj/bottle/1/visual0"/>
+        <geom name="obj/bottle/1/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.88 0.863 0.745 1" mesh="obj/bottle/1/visual1"/>
+        <geom name="obj/bottle/1/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.712 0.555 0.301 1" mesh="obj/bottle/1/visual2"/>
         <geom name="obj/bottle/1/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.609 8.2315 0.7307" quat="0.506436 0 0 0.862278">
-      <body name="obj/clock/1/root">
-        <geom name="obj/clock/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.789 0.689 0.529 1" mesh="obj/clock/1/visual0"/>
-        <geom name="obj/clock/1/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.913 0.93 0.881 1" mesh="obj/clock/1/visual1"/>
-        <geom name="obj/clock/1/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.293 0.295 0.315 1" mesh="obj/clock/1/visual2"/>
-        <geom name="obj/clock/1/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="7.7683 8.3649 0.7307" quat="0.99527 0 0 0.0971465">
+      <body name="obj/cup/1/root">
+        <geom name="obj/cup/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.88 0.858 0.782 1" mesh="obj/cup/1/visual0"/>
+        <geom name="obj/cup/1/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.17 0.096 0.048 1" mesh="obj/cup/1/visual1"/>
+        <geom name="obj/cup/1/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="8.3386 7.7666 0.7307" quat="0.223834 0 0 0.974627">
-      <body name="obj/book/2/root">
-        <geom name="obj/book/2/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.081 0.071 0.071 1" mesh="obj/book/2/visual0"/>
-        <geom name="obj/book/2/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="1 0.997 0.985 1" mesh="obj/book/2/visual1"/>
-        <geom name="obj/book/2/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="12.8463 8.6776 0.7645" quat="0.962167 0 0 0.272461">
+    <frame pos="13.57 10.3935 0.7645" quat="0.892743 0 0 -0.450567">
       <body name="clutter/table_lamp/0/root">
-        <geom name="clutter/table_lamp/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.194 0.341 0.578 1" mesh="clutter/table_lamp/0/visual0"/>
-        <geom name="clutter/table_lamp/0/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.896 0.873 0.831 1" mesh="clutter/table_lamp/0/visual1"/>
-        <geom name="clutter/table_lamp/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.308 0.313 0.329 1" mesh="clutter/table_lamp/0/visual2"/>
+        <geom name="clutter/table_lamp/0/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.966 0.952 0.935 1" mesh="clutter/table_lamp/0/visual0"/>
+        <geom name="clutter/table_lamp/0/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.9 0.891 0.878 1" mesh="clutter/table_lamp/0/visual1"/>
+        <geom name="clutter/table_lamp/0/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.711 0.725 0.755 1" mesh="clutter/table_lamp/0/visual2"/>
         <geom name="clutter/table_lamp/0/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/table_lamp/0/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="12.8192 8.0798 0.7645" quat="0.379352 0 0 -0.925252">
-      <body name="obj/book/3/root">
-        <geom name="obj/book/3/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.143 0.194 0.311 1" mesh="obj/book/3/visual0"/>
-        <geom name="obj/book/3/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.883 0.849 0.74 1" mesh="obj/book/3/visual1"/>
-        <geom name="obj/book/3/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="13.5082 10.4448 0.9744" quat="0.707105 0 0 0.707108">
-      <body name="obj/cup/1/root">
-        <geom name="obj/cup/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.192 0.331 0.584 1" mesh="obj/cup/1/visual0"/>
-        <geom name="obj/cup/1/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.346 0.201 0.101 1" mesh="obj/cup/1/visual1"/>
-        <geom name="obj/cup/1/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="13.0055 10.4863 0.9744" quat="0.707105 0 0 0.707108">
-      <body name="obj/book/4/root">
-        <geom name="obj/book/4/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.317 0.176 0.106 1" mesh="obj/book/4/visual0"/>
-        <geom name="obj/book/4/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.306 0.174 0.104 1" mesh="obj/book/4/visual1"/>
-        <geom name="obj/book/4/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.956 0.937 0.907 1" mesh="obj/book/4/visual2"/>
-        <geom name="obj/book/4/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="13.1469 10.4756 1.4016" quat="0.707105 0 0 -0.707108">
-      <body name="obj/book/5/root">
-        <geom name="obj/book/5/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.288 0.161 0.095 1" mesh="obj/book/5/visual0"/>
-        <geom name="obj/book/5/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.915 0.877 0.774 1" mesh="obj/book/5/visual1"/>
-        <geom name="obj/book/5/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="13.2081 10.4925 0.12" quat="0.707105 0 0 -0.707108">
-      <body name="obj/book/6/root">
-        <geom name="obj/book/6/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.151 0.358 0.199 1" mesh="obj/book/6/visual0"/>
-        <geom name="obj/book/6/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.079 0.069 0.07 1" mesh="obj/book/6/visual1"/>
-        <geom name="obj/book/6/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.932 0.925 0.881 1" mesh="obj/book/6/visual2"/>
-        <geom name="obj/book/6/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="13.4193 10.4766 1.8538" quat="0.650047 0 0 -0.759894">
-      <body name="obj/book/7/root">
-        <geom name="obj/book/7/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.418 0.125 0.104 1" mesh="obj/book/7/visual0"/>
-        <geom name="obj/book/7/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.077 0.068 0.067 1" mesh="obj/book/7/visual1"/>
-        <geom name="obj/book/7/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.925 0.897 0.874 1" mesh="obj/book/7/visual2"/>
-        <geom name="obj/book/7/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="13.5733 10.472 0.12" quat="0.707105 0 0 0.707108">
-      <body name="obj/clock/2/root">
-        <geom name="obj/clock/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.532 0.356 0.216 1" mesh="obj/clock/2/visual0"/>
-        <geom name="obj/clock/2/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.975 0.947 0.907 1" mesh="obj/clock/2/visual1"/>
-        <geom name="obj/clock/2/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.077 0.078 0.086 1" mesh="obj/clock/2/visual2"/>
-        <geom name="obj/clock/2/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="0.324 0.6278 0.5462" quat="0.432079 0 0 -0.901836">
-      <body name="obj/bottle/2/root">
-        <geom name="obj/bottle/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.149 0.393 0.195 1" mesh="obj/bottle/2/visual0"/>
-        <geom name="obj/bottle/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.925 0.897 0.798 1" mesh="obj/bottle/2/visual1"/>
-        <geom name="obj/bottle/2/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.744 0.589 0.314 1" mesh="obj/bottle/2/visual2"/>
-        <geom name="obj/bottle/2/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="0.2832 0.6196 0.1">
-      <body name="obj/book/8/root">
-        <geom name="obj/book/8/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.574 0.347 0.187 1" mesh="obj/book/8/visual0"/>
-        <geom name="obj/book/8/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.984 0.973 0.953 1" mesh="obj/book/8/visual1"/>
-        <geom name="obj/book/8/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="0.2157 2.6981 0.1">
-      <body name="obj/book/9/root">
-        <geom name="obj/book/9/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.638 0.106 0.105 1" mesh="obj/book/9/visual0"/>
-        <geom name="obj/book/9/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.888 0.852 0.747 1" mesh="obj/book/9/visual1"/>
-        <geom name="obj/book/9/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="0.3338 2.8129 0.5462" quat="0.796144 0 0 -0.605107">
-      <body name="obj/vase/2/root">
-        <geom name="obj/vase/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.197 0.349 0.596 1" mesh="obj/vase/2/visual0"/>
-        <geom name="obj/vase/2/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.288 0.48 0.207 1" mesh="obj/vase/2/visual1"/>
-        <geom name="obj/vase/2/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="2.0075 0.2003 0.07" quat="0.707105 0 0 0.707108">
-      <body name="obj/book/10/root">
-        <geom name="obj/book/10/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.707 0.576 0.423 1" mesh="obj/book/10/visual0"/>
-        <geom name="obj/book/10/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.998 0.967 0.937 1" mesh="obj/book/10/visual1"/>
-        <geom name="obj/book/10/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="2.3122 0.1967 0.9687" quat="0.707105 0 0 0.707108">
-      <body name="obj/vase/3/root">
-        <geom name="obj/vase/3/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.711 0.382 0.239 1" mesh="obj/vase/3/visual0"/>
-        <geom name="obj/vase/3/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="1.8187 0.2563 1.8874" quat="0.998485 0 0 0.0550222">
+    <frame pos="13.0967 10.4381 0.7645" quat="0.477622 0 0 0.878565">
       <body name="obj/cup/2/root">
-        <geom name="obj/cup/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.205 0.359 0.619 1" mesh="obj/cup/2/visual0"/>
-        <geom name="obj/cup/2/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.337 0.19 0.097 1" mesh="obj/cup/2/visual1"/>
+        <geom name="obj/cup/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.173 0.17 0.193 1" mesh="obj/cup/2/visual0"/>
+        <geom name="obj/cup/2/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.348 0.2 0.1 1" mesh="obj/cup/2/visual1"/>
         <geom name="obj/cup/2/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.2672 0.2546 0.07" quat="0.707105 0 0 0.707108">
-      <body name="obj/vase/4/root">
-        <geom name="obj/vase/4/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.889 0.893 0.878 1" mesh="obj/vase/4/visual0"/>
-        <geom name="obj/vase/4/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="14.6199 9.1529 0.07" quat="-3.67321e-06 0 0 -1">
+      <body name="obj/book/6/root">
+        <geom name="obj/book/6/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.146 0.342 0.194 1" mesh="obj/book/6/visual0"/>
+        <geom name="obj/book/6/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.949 0.935 0.907 1" mesh="obj/book/6/visual1"/>
+        <geom name="obj/book/6/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.1284 0.2323 0.5194" quat="0.707105 0 0 0.707108">
+    <frame pos="14.6197 9.2569 1.8874" quat="0.12849 0 0 -0.991711">
+      <body name="obj/book/7/root">
+        <geom name="obj/book/7/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.289 0.161 0.094 1" mesh="obj/book/7/visual0"/>
+        <geom name="obj/book/7/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.614 0.103 0.103 1" mesh="obj/book/7/visual1"/>
+        <geom name="obj/book/7/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.923 0.902 0.888 1" mesh="obj/book/7/visual2"/>
+        <geom name="obj/book/7/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="14.6712 8.9418 0.5194" quat="-3.67321e-06 0 0 -1">
+      <body name="obj/clock/1/root">
+        <geom name="obj/clock/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.673 0.496 0.318 1" mesh="obj/clock/1/visual0"/>
+        <geom name="obj/clock/1/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.898 0.879 0.796 1" mesh="obj/clock/1/visual1"/>
+        <geom name="obj/clock/1/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.723 0.563 0.315 1" mesh="obj/clock/1/visual2"/>
+        <geom name="obj/clock/1/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="14.6532 8.8953 0.07" quat="-3.67321e-06 0 0 -1">
+      <body name="obj/book/8/root">
+        <geom name="obj/book/8/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.146 0.194 0.31 1" mesh="obj/book/8/visual0"/>
+        <geom name="obj/book/8/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.892 0.875 0.798 1" mesh="obj/book/8/visual1"/>
+        <geom name="obj/book/8/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="14.5958 6.2897 0.07" quat="-3.67321e-06 0 0 -1">
+      <body name="obj/book/9/root">
+        <geom name="obj/book/9/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.562 0.34 0.186 1" mesh="obj/book/9/visual0"/>
+        <geom name="obj/book/9/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.141 0.331 0.189 1" mesh="obj/book/9/visual1"/>
+        <geom name="obj/book/9/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.902 0.875 0.792 1" mesh="obj/book/9/visual2"/>
+        <geom name="obj/book/9/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="14.6451 6.3664 0.9687">
+      <body name="obj/book/10/root">
+        <geom name="obj/book/10/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.082 0.072 0.072 1" mesh="obj/book/10/visual0"/>
+        <geom name="obj/book/10/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.961 0.93 0.834 1" mesh="obj/book/10/visual1"/>
+        <geom name="obj/book/10/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="14.5906 6.0467 0.5194" quat="-3.67321e-06 0 0 -1">
       <body name="obj/cup/3/root">
-        <geom name="obj/cup/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.197 0.349 0.586 1" mesh="obj/cup/3/visual0"/>
-        <geom name="obj/cup/3/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.358 0.204 0.105 1" mesh="obj/cup/3/visual1"/>
+        <geom name="obj/cup/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.869 0.875 0.864 1" mesh="obj/cup/3/visual0"/>
+        <geom name="obj/cup/3/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.188 0.103 0.052 1" mesh="obj/cup/3/visual1"/>
         <geom name="obj/cup/3/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="1.709 0.209 0.9687" quat="0.707105 0 0 0.707108">
-      <body name="obj/potted_plant/7/root">
-        <geom name="obj/potted_plant/7/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.83 0.807 0.754 1" mesh="obj/potted_plant/7/visual0"/>
-        <geom name="obj/potted_plant/7/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.206 0.416 0.291 1" mesh="obj/potted_plant/7/visual1"/>
-        <geom name="obj/potted_plant/7/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/7/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="1.9415 0.1887 1.4181" quat="0.707105 0 0 -0.707108">
-      <body name="obj/cup/4/root">
-        <geom name="obj/cup/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.923 0.943 0.905 1" mesh="obj/cup/4/visual0"/>
-        <geom name="obj/cup/4/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.188 0.104 0.053 1" mesh="obj/cup/4/visual1"/>
-        <geom name="obj/cup/4/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="1.6925 0.2153 0.07" quat="0.707105 0 0 -0.707108">
+    <frame pos="14.6262 6.3761 1.8874" quat="0.409537 0 0 0.912294">
       <body name="obj/book/11/root">
-        <geom name="obj/book/11/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.743 0.589 0.434 1" mesh="obj/book/11/visual0"/>
-        <geom name="obj/book/11/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.572 0.343 0.188 1" mesh="obj/book/11/visual1"/>
-        <geom name="obj/book/11/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.896 0.851 0.772 1" mesh="obj/book/11/visual2"/>
+        <geom name="obj/book/11/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.144 0.191 0.302 1" mesh="obj/book/11/visual0"/>
+        <geom name="obj/book/11/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.529 0.316 0.169 1" mesh="obj/book/11/visual1"/>
+        <geom name="obj/book/11/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.844 0.821 0.721 1" mesh="obj/book/11/visual2"/>
         <geom name="obj/book/11/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.015 0.2108 1.8874" quat="0.682879 0 0 0.730532">
-      <body name="obj/vase/5/root">
-        <geom name="obj/vase/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.688 0.37 0.238 1" mesh="obj/vase/5/visual0"/>
-        <geom name="obj/vase/5/visual1" pos="1.30104e-18 -2.1684e-19 -2.77556e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.221 0.444 0.178 1" mesh="obj/vase/5/visual1"/>
-        <geom name="obj/vase/5/col0" size="0.0598 0.1108" pos="-0.0054 -0.0057 0.1108" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+    <frame pos="14.5569 6.3904 1.4181">
+      <body name="obj/cup/4/root">
+        <geom name="obj/cup/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.306 0.449 0.382 1" mesh="obj/cup/4/visual0"/>
+        <geom name="obj/cup/4/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.184 0.104 0.05 1" mesh="obj/cup/4/visual1"/>
+        <geom name="obj/cup/4/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="2.3131 0.2132 1.4181" quat="0.707105 0 0 -0.707108">
-      <body name="obj/vase/6/root">
-        <geom name="obj/vase/6/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.833 0.819 0.73 1" mesh="obj/vase/6/visual0"/>
-        <geom name="obj/vase/6/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="1.644 0.1552 1.4181" quat="0.707105 0 0 0.707108">
-      <body name="obj/bottle/3/root">
-        <geom name="obj/bottle/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.145 0.382 0.189 1" mesh="obj/bottle/3/visual0"/>
-        <geom name="obj/bottle/3/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.87 0.839 0.736 1" mesh="obj/bottle/3/visual1"/>
-        <geom name="obj/bottle/3/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.083 0.084 0.094 1" mesh="obj/bottle/3/visual2"/>
-        <geom name="obj/bottle/3/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="5.3133 0.2958 0.5462" quat="0.823581 0 0 -0.567198">
-      <body name="obj/potted_plant/8/root">
-        <geom name="obj/potted_plant/8/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.632 0.259 0.206 1" mesh="obj/potted_plant/8/visual0"/>
-        <geom name="obj/potted_plant/8/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.212 0.432 0.171 1" mesh="obj/potted_plant/8/visual1"/>
-        <geom name="obj/potted_plant/8/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/8/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="7.8628 0.224 0.1" quat="0.707105 0 0 0.707108">
+    <frame pos="14.6361 6.1104 1.4181" quat="-3.67321e-06 0 0 -1">
       <body name="obj/book/12/root">
-        <geom name="obj/book/12/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.156 0.367 0.208 1" mesh="obj/book/12/visual0"/>
-        <geom name="obj/book/12/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.752 0.6 0.441 1" mesh="obj/book/12/visual1"/>
-        <geom name="obj/book/12/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.921 0.883 0.791 1" mesh="obj/book/12/visual2"/>
-        <geom name="obj/book/12/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/book/12/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.408 0.123 0.105 1" mesh="obj/book/12/visual0"/>
+        <geom name="obj/book/12/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.971 0.948 0.855 1" mesh="obj/book/12/visual1"/>
+        <geom name="obj/book/12/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="7.943 0.268 0.5462" quat="0.983817 0 0 -0.179177">
-      <body name="obj/potted_plant/9/root">
-        <geom name="obj/potted_plant/9/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.193 0.335 0.575 1" mesh="obj/potted_plant/9/visual0"/>
-        <geom name="obj/potted_plant/9/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.233 0.48 0.188 1" mesh="obj/potted_plant/9/visual1"/>
-        <geom name="obj/potted_plant/9/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/9/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="8.0273 0.2691 0.1" quat="0.707105 0 0 0.707108">
+    <frame pos="14.5649 6.4036 0.5194">
       <body name="obj/cup/5/root">
-        <geom name="obj/cup/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.306 0.452 0.387 1" mesh="obj/cup/5/visual0"/>
-        <geom name="obj/cup/5/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.336 0.193 0.099 1" mesh="obj/cup/5/visual1"/>
+        <geom name="obj/cup/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.714 0.391 0.241 1" mesh="obj/cup/5/visual0"/>
+        <geom name="obj/cup/5/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.344 0.197 0.098 1" mesh="obj/cup/5/visual1"/>
         <geom name="obj/cup/5/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="10.073 4.1222 0.9744" quat="-3.67321e-06 0 0 -1">
-      <body name="obj/book/13/root">
-        <geom name="obj/book/13/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.376 0.114 0.096 1" mesh="obj/book/13/visual0"/>
-        <geom name="obj/book/13/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.909 0.91 0.862 1" mesh="obj/book/13/visual1"/>
-        <geom name="obj/book/13/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.1242 3.9804 1.8538" quat="0.965367 0 0 0.260896">
-      <body name="obj/book/14/root">
-        <geom name="obj/book/14/visual0" pos="-6.59195e-17 6.245e-17 -3.33067e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.405 0.119 0.099 1" mesh="obj/book/14/visual0"/>
-        <geom name="obj/book/14/visual1" pos="-4.51028e-17 -3.46945e-17 -3.05311e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.386 0.119 0.098 1" mesh="obj/book/14/visual1"/>
-        <geom name="obj/book/14/visual2" pos="-1.99493e-17 2.81893e-18 -3.46945e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.986 0.969 0.964 1" mesh="obj/book/14/visual2"/>
-        <geom name="obj/book/14/col0" size="0.0769 0.0692 0.1062" pos="0.012 0 0.1062" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.1591 3.8131 0.5472">
-      <body name="obj/clock/3/root">
-        <geom name="obj/clock/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.64 0.468 0.295 1" mesh="obj/clock/3/visual0"/>
-        <geom name="obj/clock/3/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.99 0.989 0.943 1" mesh="obj/clock/3/visual1"/>
-        <geom name="obj/clock/3/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.739 0.736 0.774 1" mesh="obj/clock/3/visual2"/>
-        <geom name="obj/clock/3/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.0693 3.6259 1.4016">
-      <body name="obj/bottle/4/root">
-        <geom name="obj/bottle/4/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.156 0.423 0.207 1" mesh="obj/bottle/4/visual0"/>
-        <geom name="obj/bottle/4/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.888 0.877 0.781 1" mesh="obj/bottle/4/visual1"/>
-        <geom name="obj/bottle/4/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.283 0.285 0.306 1" mesh="obj/bottle/4/visual2"/>
-        <geom name="obj/bottle/4/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.1642 4.189 1.4016" quat="-3.67321e-06 0 0 -1">
-      <body name="obj/bottle/5/root">
-        <geom name="obj/bottle/5/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.146 0.238 0.431 1" mesh="obj/bottle/5/visual0"/>
-        <geom name="obj/bottle/5/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.924 0.928 0.892 1" mesh="obj/bottle/5/visual1"/>
-        <geom name="obj/bottle/5/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.709 0.732 0.751 1" mesh="obj/bottle/5/visual2"/>
-        <geom name="obj/bottle/5/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.0901 3.5609 0.12" quat="-3.67321e-06 0 0 -1">
-      <body name="obj/book/15/root">
-        <geom name="obj/book/15/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.594 0.099 0.098 1" mesh="obj/book/15/visual0"/>
-        <geom name="obj/book/15/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.897 0.899 0.857 1" mesh="obj/book/15/visual1"/>
-        <geom name="obj/book/15/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.1395 3.982 1.4016" quat="-3.67321e-06 0 0 -1">
-      <body name="obj/potted_plant/10/root">
-        <geom name="obj/potted_plant/10/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.709 0.386 0.243 1" mesh="obj/potted_plant/10/visual0"/>
-        <geom name="obj/potted_plant/10/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.16 0.34 0.151 1" mesh="obj/potted_plant/10/visual1"/>
-        <geom name="obj/potted_plant/10/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-        <geom name="obj/potted_plant/10/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.1206 3.5218 1.4016">
-      <body name="obj/bottle/6/root">
-        <geom name="obj/bottle/6/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.142 0.384 0.191 1" mesh="obj/bottle/6/visual0"/>
-        <geom name="obj/bottle/6/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.961 0.956 0.931 1" mesh="obj/bottle/6/visual1"/>
-        <geom name="obj/bottle/6/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.689 0.54 0.293 1" mesh="obj/bottle/6/visual2"/>
-        <geom name="obj/bottle/6/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
-      </body>
-    </frame>
-    <frame pos="10.1881 3.9358 0.12" quat="-3.67321e-06 0 0 -1">
+    <frame pos="14.6243 6.0216 0.9687">
       <body name="obj/cup/6/root">
-        <geom name="obj/cup/6/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.562 0.238 0.191 1" mesh="obj/cup/6/visual0"/>
-        <geom name="obj/cup/6/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.252 0.142 0.072 1" mesh="obj/cup/6/visual1"/>
+        <geom name="obj/cup/6/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.841 0.807 0.73 1" mesh="obj/cup/6/visual0"/>
+        <geom name="obj/cup/6/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.249 0.139 0.07 1" mesh="obj/cup/6/visual1"/>
         <geom name="obj/cup/6/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="11.6552 0.3314 0.7645" quat="0.832163 0 0 0.554532">
+    <frame pos="0.2539 3.0666 0.5462" quat="0.720897 0 0 -0.693042">
       <body name="clutter/table_lamp/1/root">
-        <geom name="clutter/table_lamp/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.589 0.247 0.2 1" mesh="clutter/table_lamp/1/visual0"/>
-        <geom name="clutter/table_lamp/1/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.927 0.905 0.888 1" mesh="clutter/table_lamp/1/visual1"/>
-        <geom name="clutter/table_lamp/1/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.824 0.831 0.832 1" mesh="clutter/table_lamp/1/visual2"/>
+        <geom name="clutter/table_lamp/1/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.878 0.87 0.866 1" mesh="clutter/table_lamp/1/visual0"/>
+        <geom name="clutter/table_lamp/1/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.87 0.86 0.801 1" mesh="clutter/table_lamp/1/visual1"/>
+        <geom name="clutter/table_lamp/1/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.081 0.079 0.088 1" mesh="clutter/table_lamp/1/visual2"/>
         <geom name="clutter/table_lamp/1/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
         <geom name="clutter/table_lamp/1/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="11.9612 0.3892 0.7645" quat="0.09341 0 0 -0.995628">
+    <frame pos="7.2572 2.9451 0.5462" quat="0.812365 0 0 0.583149">
       <body name="obj/cup/7/root">
-        <geom name="obj/cup/7/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.833 0.794 0.718 1" mesh="obj/cup/7/visual0"/>
-        <geom name="obj/cup/7/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.357 0.202 0.101 1" mesh="obj/cup/7/visual1"/>
+        <geom name="obj/cup/7/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.865 0.887 0.85 1" mesh="obj/cup/7/visual0"/>
+        <geom name="obj/cup/7/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.373 0.213 0.105 1" mesh="obj/cup/7/visual1"/>
         <geom name="obj/cup/7/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
-    <frame pos="11.0209 0.3374 0.7645" quat="0.276112 0 0 0.961126">
+    <frame pos="7.2505 1.471 0.5462" quat="0.0720339 0 0 0.997402">
+      <body name="obj/bottle/2/root">
+        <geom name="obj/bottle/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.153 0.25 0.447 1" mesh="obj/bottle/2/visual0"/>
+        <geom name="obj/bottle/2/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.955 0.94 0.912 1" mesh="obj/bottle/2/visual1"/>
+        <geom name="obj/bottle/2/visual2" pos="0 0 -1.60982e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.081 0.081 0.091 1" mesh="obj/bottle/2/visual2"/>
+        <geom name="obj/bottle/2/col0" size="0.0349 0.1554" pos="0 0 0.1554" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="6.6227 4.2367 0.8817" quat="0.751377 0 0 0.659873">
+      <body name="obj/vase/2/root">
+        <geom name="obj/vase/2/visual0" pos="0 0 -3.60822e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.209 0.359 0.622 1" mesh="obj/vase/2/visual0"/>
+        <geom name="obj/vase/2/col0" size="0.045 0.1459" pos="0 0 0.1459" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="6.8505 4.3218 0.8817" quat="0.998583 0 0 -0.0532248">
+      <body name="obj/book/13/root">
+        <geom name="obj/book/13/visual0" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.578 0.097 0.098 1" mesh="obj/book/13/visual0"/>
+        <geom name="obj/book/13/visual1" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.898 0.85 0.786 1" mesh="obj/book/13/visual1"/>
+        <geom name="obj/book/13/col0" size="0.0776 0.1092 0.0192" pos="0 0 0.0192" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="10.0719 2.8973 0.8817" quat="0.641419 0 0 0.767191">
+      <body name="clutter/table_lamp/2/root">
+        <geom name="clutter/table_lamp/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.942 0.943 0.926 1" mesh="clutter/table_lamp/2/visual0"/>
+        <geom name="clutter/table_lamp/2/visual1" pos="0 0 -1.77636e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.86 0.852 0.818 1" mesh="clutter/table_lamp/2/visual1"/>
+        <geom name="clutter/table_lamp/2/visual2" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.079 0.078 0.089 1" mesh="clutter/table_lamp/2/visual2"/>
+        <geom name="clutter/table_lamp/2/col0" size="0.075 0.11" pos="0 0 0.11" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="clutter/table_lamp/2/col1" size="0.1 0.09" pos="0 0 0.3412" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="12.4187 0.3186 1.4016" quat="0.707105 0 0 -0.707108">
       <body name="obj/cup/8/root">
-        <geom name="obj/cup/8/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.206 0.367 0.618 1" mesh="obj/cup/8/visual0"/>
-        <geom name="obj/cup/8/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.346 0.199 0.099 1" mesh="obj/cup/8/visual1"/>
+        <geom name="obj/cup/8/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.596 0.249 0.197 1" mesh="obj/cup/8/visual0"/>
+        <geom name="obj/cup/8/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.233 0.132 0.066 1" mesh="obj/cup/8/visual1"/>
         <geom name="obj/cup/8/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="12.2469 0.2536 0.12" quat="0.707105 0 0 0.707108">
+      <body name="obj/potted_plant/7/root">
+        <geom name="obj/potted_plant/7/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.196 0.336 0.591 1" mesh="obj/potted_plant/7/visual0"/>
+        <geom name="obj/potted_plant/7/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.223 0.464 0.185 1" mesh="obj/potted_plant/7/visual1"/>
+        <geom name="obj/potted_plant/7/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/7/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="12.3872 0.2626 1.8538" quat="0.467841 0 0 0.883813">
+      <body name="obj/clock/2/root">
+        <geom name="obj/clock/2/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.821 0.7 0.55 1" mesh="obj/clock/2/visual0"/>
+        <geom name="obj/clock/2/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.869 0.825 0.737 1" mesh="obj/clock/2/visual1"/>
+        <geom name="obj/clock/2/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.291 0.289 0.306 1" mesh="obj/clock/2/visual2"/>
+        <geom name="obj/clock/2/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="12.6133 0.301 0.12" quat="0.707105 0 0 0.707108">
+      <body name="obj/cup/9/root">
+        <geom name="obj/cup/9/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.195 0.34 0.586 1" mesh="obj/cup/9/visual0"/>
+        <geom name="obj/cup/9/visual1" pos="0 9.71445e-17 -5.27356e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.25 0.141 0.071 1" mesh="obj/cup/9/visual1"/>
+        <geom name="obj/cup/9/col0" size="0.0413 0.0499" pos="0 -0.0182 0.0499" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="12.1721 0.1736 0.9744" quat="0.707105 0 0 0.707108">
+      <body name="obj/clock/3/root">
+        <geom name="obj/clock/3/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.333 0.223 0.141 1" mesh="obj/clock/3/visual0"/>
+        <geom name="obj/clock/3/visual1" pos="-5.89806e-17 0 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.981 0.992 0.954 1" mesh="obj/clock/3/visual1"/>
+        <geom name="obj/clock/3/visual2" pos="-7.28584e-17 -8.23994e-18 -3.88578e-16" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.083 0.082 0.092 1" mesh="obj/clock/3/visual2"/>
+        <geom name="obj/clock/3/col0" size="0.03 0.1 0.1268" pos="-0.005 0 0.1268" type="box" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="12.4232 0.2697 0.9744" quat="0.707105 0 0 -0.707108">
+      <body name="obj/potted_plant/8/root">
+        <geom name="obj/potted_plant/8/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.183 0.182 0.206 1" mesh="obj/potted_plant/8/visual0"/>
+        <geom name="obj/potted_plant/8/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.217 0.45 0.178 1" mesh="obj/potted_plant/8/visual1"/>
+        <geom name="obj/potted_plant/8/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/8/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+      </body>
+    </frame>
+    <frame pos="12.5518 0.2621 0.5472" quat="0.707105 0 0 -0.707108">
+      <body name="obj/potted_plant/9/root">
+        <geom name="obj/potted_plant/9/visual0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.59 0.25 0.2 1" mesh="obj/potted_plant/9/visual0"/>
+        <geom name="obj/potted_plant/9/visual1" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.286 0.486 0.212 1" mesh="obj/potted_plant/9/visual1"/>
+        <geom name="obj/potted_plant/9/col0" size="0.0703 0.0667" pos="-0.0013 -0.0008 0.0667" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
+        <geom name="obj/potted_plant/9/col1" size="0.055 0.1153" pos="-0.0013 -0.0008 0.2486" type="cylinder" group="3" rgba="0.9 0.3 0.3 0.4"/>
       </body>
     </frame>
   </worldbody>
