@@ -198,8 +198,11 @@ def test_rows_summary_tables(base_eval):
     config = json.loads((out / "config.json").read_text())
     assert config["max_steps"] == STEPS and config["split"] == "test" and config["format_version"] == 1
     md = (out / "tables.md").read_text()
-    for title in ("Table II", "Table III", "Table IV", "Table I", "paper, Gibson"):
+    for title in ("Table II", "Table III", "Table IV", "Table I", "paper, Gibson", "Per scene"):
         assert title in md
+    per_scene = md.split("## Per scene")[1].split("##")[0]
+    assert "| Method | k | Alderbrook | Cedarvale |" in per_scene  # 2 episodes per scene and k
+    assert per_scene.count("(2) |") >= 4
 
 
 def test_pair_rows_follow_a_found_order(tmp_path):

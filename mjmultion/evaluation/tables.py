@@ -148,6 +148,29 @@ def table_truncated(results: Sequence[EpisodeResult], k: int, run_limit: int) ->
     return _table(header, rows)
 
 
+# ---- per scene ------------------------------------------------------------------------------------
+def table_per_scene(results: Sequence[EpisodeResult]) -> list[str]:
+    """Success / G-SPL (%) of every agent and k in each scene (where an agent fails, and how far it walks)."""
+    scenes = list(dict.fromkeys(r.scene for r in results))
+    by: dict = {}
+    for r in results:
+        by.setdefault((r.agent, r.k, r.scene), []).append(r)
+    groups = _group(results)
+    rows = []
+    for agent in _agents_in_order(results):
+        for k in sorted(k for a, k in groups if a == agent):
+            cells = [agent, f"{k}-ON"]
+            for scene in scenes:
+                rs = by.get((agent, k, scene))
+                if not rs:
+                    cells.append(DASH)
+                    continue
+                s = summarize(rs)
+                cells.append(f"{_f(s['success'], 0)} / {_f(s['g_spl'], 0)} ({s['episodes']})")
+            rows.append(cells)
+    return _table(["Method", "k", *scenes], rows)
+
+
 # ---- Table I ----------------------------------------------------------------------------------------
 def paired_table(results: Sequence[EpisodeResult], paired_agent: str, k: int) -> tuple[list[str], int, int]:
     """Per scene: mean timesteps / path length of A and B@A over the episodes both completed.
@@ -222,6 +245,9 @@ def tables_markdown(results: Sequence[EpisodeResult], run_limits: Mapping[int, i
         lines += table_truncated(results, k, run_limits[k]) + [""]
     if not shown:
         lines += ["No 2-ON or 3-ON runs: Tables III / IV need them.", ""]
+
+    lines += ["## Per scene: success / G-SPL (%) (episodes)", ""]
+    lines += table_per_scene(results) + [""]
 
     lines += ["## Table I: paired episodes (sequence-agnostic A vs B pre-sequenced by A's found order)", ""]
     paired = [a for a in _agents_in_order(results) if PAIR_SEP in a]
