@@ -112,7 +112,7 @@ class OracleSource:
     """
 
     name = "oracle"
-    GOAL_RADIUS = 2  # cells around the chosen cell (the map grid and the scene grid need not align)
+    GOAL_RADIUS = 5  # cells around the chosen cell: one forward step, so that a step cannot jump over the goal
 
     def reset(self, info: EpisodeInfo) -> None:
         self.info = info
