@@ -6,4 +6,4 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source tools/setup.sh
 # frontier is the best agent that does not read the ground truth, until a trained SAM policy ships
-.venv/bin/python tools/rollout.py --agent frontier --scene Alderbrook --k 3 --episode 0 --out out/demo "$@"
+.venv/bin/python tools/rollout.py --agent frontier --scene Birchwood --k 3 --episode 0 --out out/demo "$@"
