@@ -222,7 +222,7 @@ def layout(types: list[str], rng: np.random.Generator) -> list[tuple[str, tuple]
             end_pub = end_pri = x1
     rooms: list[tuple[str, tuple]] = [("living_room", (0.0, 0.0 if full else y_cor, w_living, top))]
     rooms += [(t, (x0, y_pub, x1, top)) for t, x0, x1 in pub]
-    rooms += [(t, (x0, y_pri, x1, y_cor if corridor else y_pub)) for t, x0, x1 in pri]
+    rooms += [(t, (x0, y_pri, x1, y_cor)) for t, x0, x1 in pri]  # y_cor == y_pub without a corridor
     if corridor:
         x_end = max(end_pub, end_pri)
         if x_end - w_living < 1.0:
