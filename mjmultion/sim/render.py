@@ -286,12 +286,12 @@ class Renderer:
         cam = self._camera(camera)
         self._gl_context.make_current()
         scene = self._scene
-        hidden = self._cull(data, camera) if self.cull else None
+        out = self._cull(data, camera) if self.cull else None
         try:
             mujoco.mjv_updateScene(self._model, data, self._option, None, cam, _CATMASK, scene)
         finally:
-            if hidden is not None:
-                self._model.geom_group[hidden] = self._cull_groups[self._hidden_mask]
+            if out is not None:  # give the culled geoms their groups back
+                self._model.geom_group[self._cull_ids[out]] = self._cull_groups[out]
         self._fix_frustum()
 
         seg = "labels" in want or "instances" in want
@@ -357,8 +357,8 @@ class Renderer:
     def _cull(self, data: mujoco.MjData, camera) -> np.ndarray:
         """Move the geoms whose bounding sphere lies outside the view frustum to HIDDEN_GROUP.
 
-        Returns the geom ids moved (the caller restores their groups). Only the side planes cull:
-        RGB shows far walls, whatever the depth range.
+        Returns which of the cullable geoms (`_cull_ids`) were moved; the caller restores their groups.
+        Only the side planes cull: RGB shows far walls, whatever the depth range.
         """
         eye, right, up, fwd = self._eye(data, camera)
         v = data.geom_xpos[self._cull_ids] - eye
@@ -366,10 +366,8 @@ class Renderer:
         r = self._cull_rbound
         a, b = math.radians(self._hfov) / 2, math.radians(self._fovy) / 2
         out = (d < -r) | (d * math.sin(a) - x * math.cos(a) < -r) | (d * math.sin(b) - y * math.cos(b) < -r)
-        self._hidden_mask = out
-        hidden = self._cull_ids[out]
-        self._model.geom_group[hidden] = HIDDEN_GROUP
-        return hidden
+        self._model.geom_group[self._cull_ids[out]] = HIDDEN_GROUP
+        return out
 
     def _fix_frustum(self) -> None:
         """This renderer's projection on the scene cameras, whatever camera mjv_updateScene used."""
