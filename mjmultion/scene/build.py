@@ -45,6 +45,7 @@ TINTS = {"wood": [(0.86, 0.68, 0.48), (0.62, 0.44, 0.30), (0.74, 0.52, 0.36), (0
 PAINTS = [(0.93, 0.90, 0.82), (0.82, 0.88, 0.92), (0.90, 0.84, 0.84), (0.85, 0.91, 0.84), (0.95, 0.93, 0.88),
           (0.88, 0.85, 0.93), (0.93, 0.88, 0.78), (0.80, 0.84, 0.86), (0.97, 0.97, 0.96), (0.74, 0.80, 0.74),
           (0.92, 0.80, 0.70), (0.70, 0.76, 0.84)]
+WALL_TEXTURE_SIZE = 1.0  # metres of wall per texture repeat, for untextured walls
 LIGHT_TINTS = [(1.0, 0.93, 0.82), (1.0, 0.97, 0.92), (1.0, 1.0, 1.0), (0.92, 0.96, 1.0)]  # warm to cool
 
 
@@ -70,14 +71,15 @@ def room_colours(plan: FloorPlan, rng: np.random.Generator) -> list[dict]:
         family = str(rng.choice(list(families), p=np.array(list(families.values())) / sum(families.values())))
         tex = textures[family][int(rng.integers(len(textures[family])))]
         tint = TINTS[family][int(rng.integers(len(TINTS[family])))]
-        wall = {"paint": _jitter(PAINTS[int(paints[i % len(paints)])], rng, 0.02)}
+        wall, wall_tex = _jitter(PAINTS[int(paints[i % len(paints)])], rng, 0.02), None
         if room.type == "bathroom" and rng.random() < 0.5 and "tiles" in textures:
             wall_tex = textures["tiles"][int(rng.integers(len(textures["tiles"])))]
-            wall = {"paint": _jitter(TINTS["tiles"][int(rng.integers(3))], rng, 0.02), "texture": wall_tex.name}
+            wall = _jitter(TINTS["tiles"][int(rng.integers(3))], rng, 0.02)
         elif "plaster" in textures:
-            wall["texture"] = textures["plaster"][int(rng.integers(len(textures["plaster"])))].name
-        out.append({"floor": _jitter(tint, rng), "floor_texture": tex.name, "floor_family": family,
-                    "wall": wall["paint"], "wall_texture": wall.get("texture")})
+            wall_tex = textures["plaster"][int(rng.integers(len(textures["plaster"])))]
+        out.append({"floor": _jitter(tint, rng), "floor_texture": tex.name, "floor_repeat": tex.repeat,
+                    "floor_family": family, "wall": wall, "wall_texture": wall_tex and wall_tex.name,
+                    "wall_repeat": wall_tex.repeat if wall_tex else WALL_TEXTURE_SIZE})
     return out
 
 
@@ -121,9 +123,6 @@ def _slab(wall: WallSegment, a: float, b: float, side: int, z0: float, z1: float
     if wall.axis == "x":
         return _box(((a + b) / 2, wall.line + off, (z0 + z1) / 2), (b - a + 2 * ext, t, z1 - z0))
     return _box((wall.line + off, (a + b) / 2, (z0 + z1) / 2), (t, b - a + 2 * ext, z1 - z0))
-
-
-WALL_TEXTURE_SIZE = 1.0  # metres of wall per texture repeat
 
 
 def _add_mesh_geom(spec, body, name: str, mesh: trimesh.Trimesh, rgba, material: str | None = None,
@@ -195,21 +194,20 @@ def build_spec(name: str, plan: FloorPlan, placements: list[Placement], colours:
                     skins[room].append(_slab(wall, door.start + WALL_THICKNESS / 2,
                                              door.end - WALL_THICKNESS / 2, side, DOOR_HEIGHT, WALL_HEIGHT))
     textures: set[str] = set()
-    repeats = {t.name: t.repeat for t in load_textures().values()}
     for room, colour in zip(plan.rooms, colours):
         x0, y0, x1, y1 = room.rect
         floor_mat = _material(spec, f"struct/{room.name}/floor", colour["floor_texture"], colour["floor"],
-                              repeats[colour["floor_texture"]], textures)
+                              colour["floor_repeat"], textures)
         world.add_geom(name=f"struct/{room.name}/floor", type=g.mjGEOM_BOX,
                        pos=[(x0 + x1) / 2, (y0 + y1) / 2, -0.005], size=[(x1 - x0) / 2, (y1 - y0) / 2, 0.005],
                        material=floor_mat, group=VISUAL_GROUP, contype=0, conaffinity=0)
         if skins[room.index]:
             wall_mat = None
-            if colour.get("wall_texture"):
+            if colour["wall_texture"]:
                 wall_mat = _material(spec, f"struct/{room.name}/walls", colour["wall_texture"], colour["wall"],
                                      1.0, textures)
             _add_mesh_geom(spec, world, f"struct/{room.name}/walls", trimesh.util.concatenate(skins[room.index]),
-                           colour["wall"], wall_mat, repeats.get(colour.get("wall_texture"), WALL_TEXTURE_SIZE))
+                           colour["wall"], wall_mat, colour["wall_repeat"])
     if skins[-1]:
         _add_mesh_geom(spec, world, "struct/exterior/walls", trimesh.util.concatenate(skins[-1]), EXTERIOR_RGB)
 
