@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -11,7 +13,7 @@ from mjmultion.agents import AGENTS, make_agent
 from mjmultion.agents.base import LTG_INTERVAL
 from mjmultion.agents.baselines import FrontierSource
 from mjmultion.agents.modular import ModularNavigator
-from mjmultion.evaluation.runner import run_episode
+from mjmultion.evaluation.runner import run_episode, start_episode
 
 SCENE = "Birchwood"
 
@@ -22,15 +24,15 @@ class RecordingSource(FrontierSource):
     name = "recording"
 
     def __init__(self):
-        super().__init__(np.random.default_rng(0))
+        super().__init__()
         self.requests, self.finished = [], []
 
-    def reset(self, info):
-        super().reset(info)
+    def reset(self, info, rng, truth=None):
+        super().reset(info, rng, truth)
         self.requests.clear()
 
     def choose(self, request):
-        self.requests.append((request.step, request.reward_since_last, request.remaining))
+        self.requests.append(request)
         return super().choose(request)
 
     def finish(self, request):
@@ -72,30 +74,65 @@ def test_goal_source_is_asked_every_25_steps_with_the_reward_since_its_last_goal
     source = RecordingSource()
     agent = ModularNavigator(source, confirm=False)
     rewards = []
-    ts = env.reset()
-    from mjmultion.evaluation.runner import episode_info
-
-    agent.reset(episode_info(env), ts)
+    ts, _ = start_episode(env, agent)
     while not ts.last():
         ts = env.step(agent.act(ts))
         rewards.append(ts.reward)
     agent.finish(ts)
-    steps = [s for s, _, _ in source.requests]
-    assert steps[0] == 0 and all(b - a <= LTG_INTERVAL for a, b in zip(steps, steps[1:]))
+    requests = source.requests + source.finished
+    steps = [r.step for r in requests]
+    assert steps[0] == 0 and requests[0].steps == 0 and requests[0].reward == 0.0
+    assert all(0 < b - a <= LTG_INTERVAL for a, b in zip(steps, steps[1:]))
     assert any(b - a == LTG_INTERVAL for a, b in zip(steps, steps[1:]))
+    assert [r.steps for r in requests[1:]] == [b - a for a, b in zip(steps, steps[1:])]
     # the rewards handed over add up to the environment's rewards, none lost, none twice
-    handed = sum(r for _, r, _ in source.requests) + source.finished[0].reward_since_last
-    assert handed == pytest.approx(sum(rewards))
-    assert source.finished[0].done
+    assert sum(r.reward for r in requests) == pytest.approx(sum(rewards))
+    # the step limit ended it: a truncation (bootstrap), not a termination
+    last = source.finished[0]
+    assert last.truncated and not last.terminated and last.last and last.step == 120
+    assert not any(r.last for r in source.requests)
+
+
+def test_a_goal_request_is_a_frozen_snapshot():
+    env = mjmultion.load(SCENE, k=2, episode=0, max_steps=60)
+    source = RecordingSource()
+    agent = ModularNavigator(source)
+    ts, _ = start_episode(env, agent)
+    while not ts.last():
+        ts = env.step(agent.act(ts))
+    first = source.requests[0]
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        first.reward = 1.0
+    # the map moved on while the snapshot did not
+    assert first.map.explored().sum() < agent.semantic_map.explored().sum()
+    assert not np.shares_memory(first.map.channels, agent.semantic_map.map)
+    assert first.map.channels.dtype == np.uint8
+    assert np.array_equal(first.targets, catalog.multi_hot(first.remaining))
+
+
+def test_an_episode_that_finds_everything_ends_terminated():
+    env = mjmultion.load(SCENE, k=2, episode=0)
+    source = RecordingSource()
+    result, _ = run_episode(env, ModularNavigator(source))
+    assert result.success
+    last = source.finished[0]
+    assert last.terminated and not last.truncated and last.remaining == ()
+    assert not last.targets.any()
+
+
+def test_the_oracle_is_handed_its_ground_truth_and_refuses_to_run_without_it():
+    env = mjmultion.load(SCENE, k=2, episode=0)
+    agent = make_agent("oracle")
+    assert agent.privileged and not make_agent("frontier").privileged
+    ts = env.reset()
+    with pytest.raises(ValueError, match="ground truth"):
+        agent.reset(env.task.episode_info(), ts)
 
 
 def test_confirm_heads_for_a_mapped_target_instance():
     env = mjmultion.load(SCENE, k=2, episode=1)
     agent = make_agent("frontier")
-    ts = env.reset()
-    from mjmultion.evaluation.runner import episode_info
-
-    agent.reset(episode_info(env), ts)
+    ts, _ = start_episode(env, agent)
     for _ in range(80):
         if ts.last():
             break

@@ -440,7 +440,7 @@ def bench_planning(scene: str | None, quick: bool = False, large: bool = False) 
 def bench_agent(scene: str | None, quick: bool = False, large: bool = False) -> dict:
     """One step of the modular navigator (environment + mapper + planner) in one process."""
     from mjmultion.agents import make_agent
-    from mjmultion.evaluation.runner import episode_info
+    from mjmultion.evaluation.runner import start_episode
 
     path = resolve_scene(scene)
     if path is None:
@@ -449,8 +449,7 @@ def bench_agent(scene: str | None, quick: bool = False, large: bool = False) -> 
     for episode in range(1 if quick else 3):
         env = mjmultion.load(Path(path).stem, k=3, episode=episode, max_steps=150 if quick else 400)
         agent = make_agent("frontier", seed=episode)
-        ts = env.reset()
-        agent.reset(episode_info(env), ts)
+        ts, _ = start_episode(env, agent)
         while not ts.last():
             t = time.perf_counter()
             ts = env.step(agent.act(ts))

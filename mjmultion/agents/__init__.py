@@ -33,10 +33,10 @@ def make_agent(name: str, seed: int | None = 0, **kwargs):
     if name == "random":
         return RandomAgent(rng)
     if name == "frontier":
-        return ModularNavigator(FrontierSource(rng), **kwargs)
+        return ModularNavigator(FrontierSource(), rng=rng, **kwargs)
     if name == "oracle":
         # its goals are the success regions themselves: no SemExp dilation, drive in until found;
         # its obstacles are the exact non-navigable cells: no dilation either
         kwargs.setdefault("planner_config", PlannerConfig(goal_dilation=0, stop_cells=0, obstacle_dilation=0))
-        return ModularNavigator(OracleSource(), confirm=False, **kwargs)
+        return ModularNavigator(OracleSource(), confirm=False, rng=rng, **kwargs)
     raise AssertionError(name)  # pragma: no cover - every name in AGENTS is built above

@@ -5,10 +5,9 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-from mjmultion.agents.base import EpisodeInfo, GoalRequest
+from mjmultion.agents.base import EpisodeInfo, GoalRequest, GroundTruth, SourceBase
 from mjmultion.geometry import GridSpec
-from mjmultion.scene.scene import load_scene
-from mjmultion.task.geodesics import Geodesics, scene_geodesics
+from mjmultion.task.geodesics import Geodesics
 
 
 class RandomAgent:
@@ -19,22 +18,35 @@ class RandomAgent:
     """
 
     name = "random"
+    privileged = False
 
     def __init__(self, rng: np.random.Generator):
         self._rng = rng
 
-    def reset(self, info: EpisodeInfo, timestep) -> None:
+    def reset(self, info: EpisodeInfo, timestep, truth: GroundTruth | None = None) -> None:
         pass
 
     def act(self, timestep) -> int:
         return int(self._rng.integers(1, 4))
+
+    def finish(self, timestep) -> None:
+        pass
 
 
 def _disk(radius: int) -> np.ndarray:
     return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * radius + 1, 2 * radius + 1))
 
 
-class FrontierSource:
+def frontier_cells(request: GoalRequest) -> tuple[np.ndarray, np.ndarray]:
+    """(frontier, free): explored free cells (away from mapped obstacles) next to unexplored space."""
+    m = request.map
+    explored, obstacles = m.explored(), m.obstacles()
+    free = explored & ~cv2.dilate(obstacles.astype(np.uint8), _disk(2)).astype(bool)
+    unknown = cv2.dilate((~explored).astype(np.uint8), _disk(1)).astype(bool)
+    return free & unknown, free
+
+
+class FrontierSource(SourceBase):
     """Classical nearest-frontier exploration (Yamauchi 1997): the goal is the nearest frontier.
 
     A frontier cell is explored, free (away from mapped obstacles) and next to unexplored space.
@@ -48,18 +60,13 @@ class FrontierSource:
     MIN_CELLS = 10  # half a metre of frontier
     DEAD_RADIUS = 1.0  # m
 
-    def __init__(self, rng: np.random.Generator):
-        self._rng = rng
-
-    def reset(self, info: EpisodeInfo) -> None:
+    def reset(self, info: EpisodeInfo, rng: np.random.Generator, truth: GroundTruth | None = None) -> None:
+        super().reset(info, rng)
         self._dead = None
 
     def choose(self, request: GoalRequest) -> np.ndarray:
-        m = request.semantic_map
-        explored, obstacles = m.explored(), m.obstacles()
-        free = explored & ~cv2.dilate(obstacles.astype(np.uint8), _disk(2)).astype(bool)
-        unknown = cv2.dilate((~explored).astype(np.uint8), _disk(1)).astype(bool)
-        frontier = free & unknown
+        m = request.map
+        frontier, free = frontier_cells(request)
         row, col = (int(v) for v in m.grid.to_cell(request.pose[0], request.pose[1]))
         rr, cc = np.ogrid[:frontier.shape[0], :frontier.shape[1]]
         dist = np.sqrt((rr - row) ** 2 + (cc - col) ** 2) * m.grid.res
@@ -82,11 +89,11 @@ class FrontierSource:
         if not len(cells):
             cells = np.argwhere(free) if free.any() else np.argwhere(np.ones_like(free))
         goal = np.zeros_like(free)
-        goal[tuple(cells[int(self._rng.integers(len(cells)))])] = True
+        goal[tuple(cells[int(self.rng.integers(len(cells)))])] = True
         return goal
 
 
-class GroundTruth:
+class TruthOnMap:
     """Ground truth of the scene resampled onto the navigator's map grid (for the oracle)."""
 
     def __init__(self, geo: Geodesics, grid: GridSpec):
@@ -100,7 +107,7 @@ class GroundTruth:
         return mask[self._r, self._c] & self.valid
 
 
-class OracleSource:
+class OracleSource(SourceBase):
     """An upper bound: the ground-truth map and the optimal chain of g.
 
     It follows the episode's optimal class order (`Episode.g_order`) and, at each stage, heads
@@ -112,13 +119,16 @@ class OracleSource:
     """
 
     name = "oracle"
+    privileged = True
     GOAL_RADIUS = 5  # cells around the chosen cell: one forward step, so that a step cannot jump over the goal
 
-    def reset(self, info: EpisodeInfo) -> None:
-        self.info = info
-        self.geo = scene_geodesics(load_scene(info.scene))
+    def reset(self, info: EpisodeInfo, rng: np.random.Generator, truth: GroundTruth | None = None) -> None:
+        if truth is None:
+            raise ValueError("the oracle needs the episode's ground truth (task.ground_truth())")
+        super().reset(info, rng)
+        self.geo = truth.geodesics
         self.graph = self.geo.graph()
-        self.order = [c for c in (info.g_order or info.targets)]
+        self.order = [c for c in (truth.g_order or info.targets)]
         regions = [self.geo.class_region(c) for c in self.order]
         # cost_to_go[j](x): shortest length from x through the classes after j, in order
         cost = [None] * len(self.order)
@@ -128,9 +138,9 @@ class OracleSource:
         self.regions, self.cost_to_go, self.truth, self._blocked = regions, cost, None, None
 
     def choose(self, request: GoalRequest) -> np.ndarray:
-        grid = request.semantic_map.grid
+        grid = request.map.grid
         if self.truth is None:
-            self.truth = GroundTruth(self.geo, grid)
+            self.truth = TruthOnMap(self.geo, grid)
         j = next(i for i, c in enumerate(self.order) if c in request.remaining)
         here = self.graph.distance_field(self.geo.cell(request.pose[0], request.pose[1]))
         total = np.where(self.regions[j], here + self.cost_to_go[j], np.inf)
@@ -139,7 +149,7 @@ class OracleSource:
         cv2.circle(goal, (int(col), int(row)), self.GOAL_RADIUS, 1, -1)
         return self.truth.on_map(goal.astype(bool) & self.regions[j])
 
-    def obstacles(self) -> np.ndarray:
+    def planning_obstacles(self) -> np.ndarray:
         """Where the robot's centre may not be: the complement of the exact navigable grid
         (plan with no further dilation)."""
         if self._blocked is None:  # the same every step of the episode

@@ -1,12 +1,19 @@
 """The modular navigator: semantic map + long-term-goal source + FMM local policy (the paper's Fig. 2).
 
-Every step the frame goes into the map. Every LTG_INTERVAL (25) steps the goal source
-picks a long-term goal; as soon as an instance of a remaining target class is on the
-map, the navigator heads to the nearest such instance instead (the paper's "confirm"
-behaviour; for a pre-sequenced PSM episode only the current class of the sequence
-counts). A confirm goal that was reached without the class being found (a mislabelled
-or unreachable blob) is suppressed for the rest of the episode. The local policy turns
-the goal into an action.
+Every step the frame goes into the map. Every LTG_INTERVAL (25) steps, or as soon as the last
+goal was reached, the goal source picks a long-term goal from a `GoalRequest`; as soon as an
+instance of a remaining target class is on the map, the navigator heads to the nearest such
+instance instead (the paper's "confirm" behaviour; for a pre-sequenced PSM episode only the
+current class of the sequence counts) and asks for no goal until that class is found or the
+instance turns out wrong. The steps of such a confirm stretch, and their reward, belong to the
+decision that led there: the next request reports them. A confirm goal that was reached without
+the class being found (a mislabelled or unreachable blob) is suppressed for the rest of the
+episode. The local policy turns the goal into an action.
+
+One step is `observe` (map the frame; a `GoalRequest` when a decision is due), `set_goal` and
+`plan` (the action). `act` chains them with the goal source; `agents.decision.DecisionEnv`
+calls the same three with a learner's decision in between, so that training and evaluation run
+the same code.
 """
 
 from __future__ import annotations
@@ -15,7 +22,7 @@ import cv2
 import numpy as np
 
 from mjmultion import catalog
-from mjmultion.agents.base import LTG_INTERVAL, EpisodeInfo, GoalRequest, GoalSource
+from mjmultion.agents.base import LTG_INTERVAL, EpisodeInfo, GoalRequest, GoalSource, GroundTruth, MapSnapshot
 from mjmultion.mapping import MapConfig, SemanticMap
 from mjmultion.planning import FMMPlanner, PlannerConfig
 
@@ -34,34 +41,45 @@ def remaining_classes(timestep, info: EpisodeInfo) -> list[str]:
 
 
 class ModularNavigator:
+    """An `Agent`: mapper + goal source + local policy. ``rng`` is handed to the source at each reset."""
+
     def __init__(self, source: GoalSource, name: str | None = None, map_config: MapConfig | None = None,
                  planner_config: PlannerConfig | None = None, ltg_interval: int = LTG_INTERVAL,
-                 confirm: bool = True):
+                 confirm: bool = True, rng: np.random.Generator | None = None):
         self.source, self.name = source, name or source.name
+        self.privileged = source.privileged
         self.semantic_map = SemanticMap(map_config or MapConfig())
         self.planner = FMMPlanner(planner_config or PlannerConfig())
         self.ltg_interval, self.confirm = ltg_interval, confirm
+        self.rng = rng if rng is not None else np.random.default_rng(0)
         self.goal_mask: np.ndarray | None = None  # the current goal on the map (for pictures)
         self.goal_kind = ""
 
     # ---- episode ----------------------------------------------------------------------------
-    def reset(self, info: EpisodeInfo, timestep) -> None:
+    def reset(self, info: EpisodeInfo, timestep, truth: GroundTruth | None = None) -> None:
+        if self.privileged and truth is None:
+            raise ValueError(f"the {self.name} agent needs the episode's ground truth (truth=task.ground_truth())")
         obs = timestep.observation
         self.info = info
         self.semantic_map.reset(obs["pose"])
         self.planner.reset(self.semantic_map.grid)
-        self.source.reset(info)
+        self.source.reset(info, self.rng, truth if self.privileged else None)
         self._suppressed = np.zeros(self.semantic_map.grid.shape, dtype=bool)
         self.goal_mask, self.goal_kind, self._goal_step, self._confirm_class = None, "", 0, None
-        self._step, self._reward, self._last_action, self._stalls = 0, 0.0, None, 0
+        self._step, self._reward, self._request_step, self._last_action, self._stalls = 0, 0.0, 0, None, 0
         self.semantic_map.update(obs["rgb"], obs["depth"], obs["labels"], obs["pose"])
-        self._first = True  # act() is first called on the reset timestep, already mapped
+        self._first = True  # the reset timestep is already mapped
 
-    def _request(self, timestep, remaining, done: bool = False) -> GoalRequest:
-        found = tuple(catalog.class_name(i + 1) for i in np.flatnonzero(timestep.observation["found"] > 0.5))
-        req = GoalRequest(self.semantic_map, np.asarray(timestep.observation["pose"], dtype=np.float64),
-                          tuple(remaining), found, self._step, self._reward, done)
-        self._reward = 0.0
+    def request(self, timestep, terminated: bool = False, truncated: bool = False) -> GoalRequest:
+        """A frozen snapshot for the goal source; it carries (and clears) the reward since the last one."""
+        obs = timestep.observation
+        remaining = remaining_classes(timestep, self.info)
+        found = tuple(catalog.class_name(i + 1) for i in np.flatnonzero(obs["found"] > 0.5))
+        snapshot = MapSnapshot(self.semantic_map.map.astype(np.uint8), self.semantic_map.grid)
+        req = GoalRequest(snapshot, np.array(obs["pose"], dtype=np.float64), tuple(remaining), found,
+                          catalog.multi_hot(remaining), self._step, self._step - self._request_step,
+                          self._reward, terminated, truncated)
+        self._reward, self._request_step = 0.0, self._step
         return req
 
     def _confirm_goal(self, remaining, pose) -> tuple[np.ndarray, str] | None:
@@ -80,24 +98,39 @@ class ModularNavigator:
                 best = (d[k], comp == comp[tuple(cells[k])], cls)
         return None if best is None else (best[1], best[2])
 
-    def act(self, timestep) -> int:
+    # ---- one step: observe, (set_goal), plan ---------------------------------------------------
+    def observe(self, timestep) -> GoalRequest | None:
+        """Map the frame; head for a mapped target if there is one; else a request when a goal is due."""
         obs = timestep.observation
-        pose = obs["pose"]
         if self._first:
             self._first = False
         else:
             self._reward += float(timestep.reward or 0.0)
-            self.semantic_map.update(obs["rgb"], obs["depth"], obs["labels"], pose)
+            self.semantic_map.update(obs["rgb"], obs["depth"], obs["labels"], obs["pose"])
         remaining = remaining_classes(timestep, self.info)
         if self.goal_kind == "confirm" and self._confirm_class not in remaining:
             self.goal_mask, self.goal_kind = None, ""  # that class was found
-        confirm = self._confirm_goal(remaining, pose) if self.confirm else None
+        confirm = self._confirm_goal(remaining, obs["pose"]) if self.confirm else None
         if confirm is not None:
             self.goal_mask, self._confirm_class = confirm
             self.goal_kind = "confirm"
-        elif self.goal_kind != "ltg" or self._step - self._goal_step >= self.ltg_interval:
-            self.goal_mask = self.source.choose(self._request(timestep, remaining))
-            self.goal_kind, self._goal_step = "ltg", self._step
+            return None
+        if self.goal_kind != "ltg" or self._step - self._goal_step >= self.ltg_interval:
+            return self.request(timestep)
+        return None
+
+    def set_goal(self, mask: np.ndarray) -> None:
+        """The long-term goal: a bool mask on the map grid."""
+        mask = np.asarray(mask)
+        if mask.shape != self.semantic_map.grid.shape or mask.dtype != bool:
+            raise ValueError(f"a goal must be a bool mask of shape {self.semantic_map.grid.shape}, "
+                             f"got {mask.dtype} {mask.shape}")
+        self.goal_mask, self.goal_kind, self._goal_step = mask, "ltg", self._step
+
+    def plan(self, timestep) -> int:
+        """The local policy's action towards the current goal."""
+        obs = timestep.observation
+        pose = obs["pose"]
         if self._last_action == 1 and np.hypot(*obs["displacement"][:2]) < STALL_DISTANCE:
             self._stalls += 1
         elif self._last_action == 1:
@@ -109,9 +142,9 @@ class ModularNavigator:
             self._step += 1
             return 2
         stop = self.info.found_mode == "stop" and self.goal_kind == "confirm"
-        known = getattr(self.source, "obstacles", None)  # a source with its own (ground-truth) map
-        result = self.planner.act(known() if known else self.semantic_map.obstacles(), pose, self.goal_mask,
-                                  explored=None if known else self.semantic_map.explored(),
+        known = self.source.planning_obstacles()  # a source with its own (ground-truth) map
+        result = self.planner.act(self.semantic_map.obstacles() if known is None else known, pose, self.goal_mask,
+                                  explored=self.semantic_map.explored() if known is None else None,
                                   last_action=self._last_action, last_displacement=obs["displacement"],
                                   stop_at_goal=stop)
         if result.reached and not stop:
@@ -123,9 +156,16 @@ class ModularNavigator:
         self._step += 1
         return int(result.action)
 
-    def finish(self, timestep) -> None:
-        """Hand the goal source the reward of the last stretch (learners store it)."""
+    def act(self, timestep) -> int:
+        request = self.observe(timestep)
+        if request is not None:
+            self.set_goal(self.source.choose(request))
+        return self.plan(timestep)
+
+    def finish(self, timestep) -> GoalRequest:
+        """The episode's last request (the reward of the last stretch, how it ended), handed to the source."""
         self._reward += float(timestep.reward or 0.0)
-        finish = getattr(self.source, "finish", None)
-        if finish is not None:
-            finish(self._request(timestep, remaining_classes(timestep, self.info), done=True))
+        terminated = timestep.last() and timestep.discount == 0.0
+        request = self.request(timestep, terminated=terminated, truncated=timestep.last() and not terminated)
+        self.source.finish(request)
+        return request

@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from mjmultion.agents.base import Agent, EpisodeInfo
+from mjmultion.agents.base import Agent
 from mjmultion.task.metrics import EpisodeResult
 from mjmultion.task.multion import MultiONEnvironment
 from mjmultion.task.shortest import ordered_path_length
@@ -22,13 +22,13 @@ class Trajectory:
     found: list = field(default_factory=list)  # (step, class, [x, y]) in the order found
 
 
-def episode_info(env: MultiONEnvironment) -> EpisodeInfo:
-    task = env.task
-    s = task.state
-    psm = task.options.reward == "psm"
-    return EpisodeInfo(scene=task.scene.ref, k=task.k, targets=tuple(s.episode.targets), max_steps=task.max_steps,
-                       found_mode=task.options.found_mode, sequence=tuple(s.sequence) if psm else None,
-                       episode_id=s.episode.episode_id, g_order=tuple(s.episode.g_order))
+def start_episode(env: MultiONEnvironment, agent: Agent):
+    """Reset the environment and the agent (the ground truth only to a privileged agent);
+    returns (timestep, EpisodeInfo)."""
+    ts = env.reset()
+    info = env.task.episode_info()
+    agent.reset(info, ts, env.task.ground_truth() if agent.privileged else None)
+    return ts, info
 
 
 def ordered_length(env: MultiONEnvironment, order) -> float:
@@ -42,9 +42,7 @@ def run_episode(env: MultiONEnvironment, agent: Agent,
                 on_step: Callable[[object, Agent, Trajectory], None] | None = None) -> tuple[EpisodeResult, Trajectory]:
     """Reset, act until the episode ends, and score it. on_step(timestep, agent, trajectory) is called
     after the reset and after every action (rollouts record frames with it)."""
-    ts = env.reset()
-    info = episode_info(env)
-    agent.reset(info, ts)
+    ts, info = start_episode(env, agent)
     traj = Trajectory()
     seen: set[str] = set()
 
@@ -64,9 +62,7 @@ def run_episode(env: MultiONEnvironment, agent: Agent,
         traj.actions.append(int(action))
         ts = env.step(action)
         record(ts)
-    finish = getattr(agent, "finish", None)
-    if finish is not None:
-        finish(ts)
+    agent.finish(ts)
     stats = env.episode_stats()
     d_ordered = ordered_length(env, info.sequence) if info.sequence else None
     result = EpisodeResult.make(agent.name, info.k, info.scene, info.episode_id, info.targets, stats["found_steps"],

@@ -9,6 +9,8 @@ per cell, points are counted in height bands (floor at z = 0):
 - obstacles (channel 0): points with z in ``obstacle_band`` (25 cm to camera height + 1 cm), 1 point;
 - explored (channel 1): any valid point, floor included, 1 point;
 - class c (channel 4 + c - 1): points in the obstacle band labelled c, ``category_threshold`` points (5).
+  Unlike SemExp, which stores min(count / 5, 1) and detects a goal at any value above 0, a class
+  cell here is binary: 1 once one frame puts 5 points in it (README, "Semantic map").
 
 A cell of a frame is 1 where its count reaches the threshold, and frames are fused into the map
 by channel-wise max, so a value never decreases. Points are kept within SemExp's egocentric

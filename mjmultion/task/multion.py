@@ -250,6 +250,23 @@ class MultiONTask(base.Task):
             "displacement": np.asarray(s.displacement, dtype=np.float32),
         }
 
+    # ---- what agents are told -----------------------------------------------------------------
+    def episode_info(self):
+        """The current episode's `agents.base.EpisodeInfo`: what any agent may know."""
+        from mjmultion.agents.base import EpisodeInfo
+
+        s = self.state
+        psm = self.options.reward == "psm"
+        return EpisodeInfo(scene=self.scene.ref, k=self.k, targets=tuple(s.episode.targets), max_steps=self.max_steps,
+                           found_mode=self.options.found_mode, sequence=tuple(s.sequence) if psm else None,
+                           episode_id=s.episode.episode_id)
+
+    def ground_truth(self):
+        """The current episode's privileged `agents.base.GroundTruth` (only for the oracle)."""
+        from mjmultion.agents.base import GroundTruth
+
+        return GroundTruth(self.geo, tuple(self.state.episode.g_order))
+
     # ---- bookkeeping for metrics -------------------------------------------------------------
     def episode_stats(self) -> dict:
         s = self.state
