@@ -1,13 +1,29 @@
 #!/usr/bin/env bash
 # Shared set-up for tools/demo.sh and tools/test.sh: a .venv at the repo root with
-# torch 2.13.0 (CPU wheel, installed first so nothing pulls a CUDA build), the
-# package with its dev extra, and the system GL libraries for offscreen rendering.
+# torch 2.13.0 (installed first, so that the package's own dependencies never pick the build),
+# the package with its dev extra, and the system GL libraries for offscreen rendering.
+# TORCH_INDEX_URL, when set, is the only index torch is installed from (e.g. the CPU build:
+# TORCH_INDEX_URL=https://download.pytorch.org/whl/cpu); unset, pip's configured index is used.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 GL_PACKAGES="libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri libosmesa6"
+BROWSER_PACKAGE="chromium-headless-shell"
 
 have_lib() { ldconfig -p 2>/dev/null | grep -q "$1"; }
+
+# tools/test.sh calls this: the report's rendering test opens report.html in headless Chromium.
+ensure_browser() {
+  if command -v chromium-headless-shell >/dev/null || command -v chromium >/dev/null; then return 0; fi
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+    echo "setup: installing $BROWSER_PACKAGE for the report's browser test"
+    { DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$BROWSER_PACKAGE" >/dev/null 2>&1 ||
+      { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$BROWSER_PACKAGE" >/dev/null; }; } ||
+      echo "setup: could not install $BROWSER_PACKAGE: the browser test will be skipped" >&2
+  else
+    echo "setup: no headless Chromium (e.g. sudo apt-get install $BROWSER_PACKAGE): the browser test will be skipped" >&2
+  fi
+}
 if ! { have_lib 'libEGL.so.1' && have_lib 'libEGL_mesa.so.0'; } && ! have_lib 'libOSMesa.so'; then
   if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
     echo "setup: installing the GL libraries for offscreen rendering: $GL_PACKAGES"
@@ -28,13 +44,16 @@ fi
 stamp=.venv/.mjmultion-installed
 want="$(sha256sum pyproject.toml | cut -d' ' -f1)"
 if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
-  echo "setup: installing torch 2.13.0 (CPU) and mjmultion[dev] into .venv (log: .venv/pip.log)"
+  torch_index=()
+  if [ -n "${TORCH_INDEX_URL:-}" ]; then torch_index=(--index-url "$TORCH_INDEX_URL"); fi
+  echo "setup: installing torch 2.13.0${TORCH_INDEX_URL:+ from $TORCH_INDEX_URL} and mjmultion[dev] into .venv" \
+       "(log: .venv/pip.log)"
   {
     .venv/bin/python -m pip install --upgrade pip &&
-    .venv/bin/python -m pip install torch==2.13.0 &&
+    .venv/bin/python -m pip install ${torch_index[@]+"${torch_index[@]}"} torch==2.13.0 &&
     .venv/bin/python -m pip install -e ".[dev]"
   } > .venv/pip.log 2>&1 || { tail -n 30 .venv/pip.log >&2; echo "setup: pip failed (see .venv/pip.log)" >&2; exit 1; }
-  .venv/bin/python -c 'import torch, mujoco, dm_control, skfmm, trimesh, cv2' \
+  .venv/bin/python -c 'import torch, mujoco, dm_control, skfmm, trimesh, cv2, av, tqdm' \
     || { echo "setup: the install did not complete (see .venv/pip.log)" >&2; exit 1; }
   echo "$want" > "$stamp"
 fi

@@ -4,5 +4,6 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source tools/setup.sh
+ensure_browser
 .venv/bin/python -m ruff check mjmultion tools tests
 .venv/bin/python -m pytest -q "$@"
