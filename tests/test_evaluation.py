@@ -9,16 +9,13 @@ import subprocess
 import sys
 from pathlib import Path
 
-import cv2
 import numpy as np
 import pytest
 
 from mjmultion import catalog
-from mjmultion.evaluation import plots
-from mjmultion.evaluation.evaluate import episode_seed, evaluate, parse_pair
-from mjmultion.evaluation.rollout import VideoWriter, rollout
+from mjmultion.evaluation.evaluate import evaluate, parse_pair
+from mjmultion.evaluation.rollout import rollout
 from mjmultion.evaluation.store import COLUMNS, EvaluationError, pair_sequence, read_rows
-from mjmultion.geometry import GridSpec
 from mjmultion.scene.scene import load_scene
 from mjmultion.task.geodesics import scene_geodesics
 
@@ -95,28 +92,6 @@ def _rowset(rows):
 
 
 # ---- rollout ------------------------------------------------------------------------------------
-def test_rollout_random_writes_video_figure_metrics(tmp_path):
-    out = tmp_path / "ro"
-    rep = rollout("random", "Alderbrook", 2, episode=1, seed=3, out=out, max_steps=20)
-    assert rep["result"].timesteps == 20 and rep["frames"] == 21
-    cap = cv2.VideoCapture(str(out / "rollout.mp4"))
-    n, shape = 0, None
-    while True:
-        ok, frame = cap.read()
-        if not ok:
-            break
-        n, shape = n + 1, frame.shape
-    cap.release()
-    assert n == 21
-    assert (shape[1], shape[0]) == rep["frame_size"]
-    fig = cv2.imread(str(out / "trajectory.png"))
-    assert fig is not None and fig.shape[1] >= 900
-    doc = json.loads((out / "metrics.json").read_text())
-    assert doc["result"]["timesteps"] == 20 and doc["result"]["agent"] == "random"
-    assert len(doc["trajectory"]["poses"]) == 21 and len(doc["trajectory"]["actions"]) == 20
-    assert doc["args"]["episode"] == 1 and doc["agent_seed"] == episode_seed(3, "random", 2, "Alderbrook", 1)
-
-
 def test_rollout_marks_finds_in_order(tmp_path):
     rep = rollout("greedy", "Cedarvale", 2, episode=0, out=tmp_path, video=False, max_steps=40,
                   agent_factories={"greedy": greedy_factory})
@@ -125,47 +100,6 @@ def test_rollout_marks_finds_in_order(tmp_path):
     doc = json.loads((tmp_path / "metrics.json").read_text())
     assert [f["class"] for f in doc["trajectory"]["found"]] == ["tv", "couch"]
     assert not (tmp_path / "rollout.mp4").exists() and (tmp_path / "trajectory.png").is_file()
-
-
-def test_video_writer_failure_is_clear(tmp_path):
-    bad = tmp_path / "no" / "such" / "dir" / "v.mp4"
-    with pytest.raises(RuntimeError, match="cannot open video writer.*v.mp4.*mp4v"):
-        VideoWriter(bad, (64, 48))
-    with pytest.raises(RuntimeError, match="ZZZZ"):
-        VideoWriter(tmp_path / "v.mp4", (64, 48), codec="ZZZZ")
-
-
-class _FakeMap:
-    def __init__(self):
-        self.grid = GridSpec(0.0, 0.0, 80, 80, 0.05)
-        self.map = np.zeros((20, 80, 80), dtype=np.float32)
-        self.map[1, 20:60, 20:60] = 1  # explored
-        self.map[0, 20:60, 20] = 1  # a wall
-        self.map[4, 40:44, 40:44] = 1  # a chair
-        self.map[3, 30, 30:40] = 1  # past locations
-
-
-class _MapAgent:
-    def __init__(self):
-        self.semantic_map = _FakeMap()
-        self.goal_mask = np.zeros((80, 80), dtype=bool)
-        self.goal_mask[50:53, 50:53] = True
-
-
-def test_frame_with_semantic_map():
-    scene = load_scene("Alderbrook", "test")
-    comp = plots.FrameComposer(scene, 80, 60, 600, ("chair", "bed"))
-    obs = {"rgb": np.zeros((60, 80, 3), np.uint8), "depth": np.full((60, 80), 2.0, np.float32),
-           "labels": np.zeros((60, 80), np.uint8)}
-    poses = [[1.5, 1.5, 0.0], [1.75, 1.5, 0.3]]
-    frame = comp.frame(obs, _MapAgent(), poses, [1], [])
-    assert (frame.shape[1], frame.shape[0]) == comp.frame_size
-    panel = frame[:comp.ph, 3 * comp.pw:]
-    assert (panel == plots.GOAL_COLOR).all(axis=2).any()  # the goal in red
-    assert (panel == catalog.class_by_name("chair").color).all(axis=2).any()
-    assert (panel == plots.OBSTACLE_COLOR).all(axis=2).any()
-    frame = comp.frame(obs, object(), poses, [1], [])  # no map: the ground-truth picture
-    assert (frame.shape[1], frame.shape[0]) == comp.frame_size
 
 
 # ---- evaluate -----------------------------------------------------------------------------------

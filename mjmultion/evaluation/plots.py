@@ -1,15 +1,15 @@
-"""Pictures of episodes: per-step video frames and the top-down trajectory figure (the paper's Fig. 1 / 3).
+"""Pictures of apartments and episodes: shared drawing helpers, legends, the top-down trajectory figure.
 
-Everything here works in RGB uint8 arrays; only the writers convert to BGR.
+Everything here works in RGB uint8 arrays; only `write_png` converts to BGR. The video frames
+of a rollout are composed in `mjmultion.evaluation.frames` from these pieces.
 
-- `video_frame`: RGB | depth (colour-mapped, no reading black) | labels (catalogue palette) | map,
-  with a status line underneath. The map is the agent's semantic map when it has one
-  (`agent.semantic_map`, SemExp's colours: unexplored white, explored light grey, obstacles dark
-  grey, classes in their colours, path blue, current goal `agent.goal_mask` red, cropped to the
-  explored area), otherwise the scene's ground-truth top-down picture with the path so far.
-- `trajectory_figure`: the path over the apartment picture, start marked, each target found
-  numbered in the order found at the pose where it was found, the target instances highlighted,
-  a legend of the target classes and a caption with the episode's metrics.
+Colours: objects are drawn in their catalogue class colours (`catalog.palette`); what an episode
+adds (path, current goal, start, robot) uses black, white and a lime green that lie far from every
+class colour (tests/test_video.py checks the distance), so a goal is never mistaken for a chair.
+
+- `trajectory_figure`: the paper's Fig. 1 / 3 style picture: the path over the apartment picture,
+  start marked, each target found numbered in the order found at the pose where it was found, the
+  target instances outlined in full colour, other objects faded, and a legend saying all of it.
 """
 
 from __future__ import annotations
@@ -22,21 +22,24 @@ import numpy as np
 
 from mjmultion import catalog
 from mjmultion.geometry import footprint_corners
+from mjmultion.scene.navgrid import CLUTTER_COLOR, RUG_COLOR
 from mjmultion.scene.scene import Scene
 
-DEPTH_FAR = 5.0  # metres: the renderer's (SemExp's) far depth limit
-PATH_COLOR = (30, 90, 220)
-GOAL_COLOR = (230, 0, 0)
-START_COLOR = (20, 170, 20)
+DEPTH_MIN, DEPTH_FAR = 0.5, 5.0  # metres: the renderer's (SemExp's) valid depth range
+PATH_COLOR = (0, 0, 0)  # black (with a white halo where it crosses dark walls)
+GOAL_COLOR = (0, 255, 0)  # lime: the current goal; no class colour is near it
+START_COLOR = (255, 255, 255)  # white triangle, black outline
+ROBOT_COLOR = (255, 255, 255)  # white disk, black outline and heading arrow
 EXPLORED_COLOR = (225, 225, 225)
-OBSTACLE_COLOR = (110, 110, 110)
+OBSTACLE_COLOR = (120, 120, 120)
 UNEXPLORED_COLOR = (255, 255, 255)
 TEXT_COLOR = (20, 20, 20)
 FONT = cv2.FONT_HERSHEY_SIMPLEX
 ACTION_NAMES = {0: "stop", 1: "forward", 2: "left", 3: "right"}
+FADE = 0.55  # how far non-target objects fade towards white in the trajectory figure
 
 
-# ---- helpers -----------------------------------------------------------------------------------
+# ---- colour maps ----------------------------------------------------------------------------------
 def colour_depth(depth: np.ndarray, far: float = DEPTH_FAR) -> np.ndarray:
     """Depth (metres, 0 = no reading) as RGB: near bright, far dark (viridis), no reading black."""
     depth = np.asarray(depth, dtype=np.float32)
@@ -51,6 +54,7 @@ def colour_labels(labels: np.ndarray) -> np.ndarray:
     return catalog.palette()[np.clip(np.asarray(labels), 0, catalog.NUM_CLASSES)]
 
 
+# ---- placing and drawing ------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class Fit:
     """Where a source picture lands in a panel: panel = src * scale + offset (per axis, x = column)."""
@@ -63,14 +67,15 @@ class Fit:
         return int(round(col * self.scale + self.ox)), int(round(row * self.scale + self.oy))
 
 
-def fit_into(src: np.ndarray, width: int, height: int, background=UNEXPLORED_COLOR) -> tuple[np.ndarray, Fit]:
+def fit_into(src: np.ndarray, width: int, height: int, background=UNEXPLORED_COLOR,
+             nearest: bool = False) -> tuple[np.ndarray, Fit]:
     """Scale src (keeping its aspect) to fit a width x height panel, centred on a background."""
     h, w = src.shape[:2]
     scale = min(width / w, height / h)
     nw, nh = max(1, int(round(w * scale))), max(1, int(round(h * scale)))
-    interp = cv2.INTER_NEAREST if scale >= 1 else cv2.INTER_AREA
+    interp = cv2.INTER_NEAREST if (nearest or scale >= 1) else cv2.INTER_AREA
     small = cv2.resize(src, (nw, nh), interpolation=interp)
-    panel = np.empty((height, width, 3), dtype=np.uint8)
+    panel = np.empty((height, width) + src.shape[2:], dtype=src.dtype)
     panel[:] = background
     ox, oy = (width - nw) // 2, (height - nh) // 2
     panel[oy:oy + nh, ox:ox + nw] = small
@@ -86,15 +91,109 @@ def put_text(img: np.ndarray, text: str, org: tuple[int, int], scale: float = 0.
     cv2.putText(img, text, org, FONT, scale, color, thickness, cv2.LINE_AA)
 
 
-def draw_pose_arrow(img: np.ndarray, tip_from: tuple[int, int], yaw_screen: float, length: float,
-                    color=PATH_COLOR) -> None:
-    """A robot marker: a filled disk and a heading arrow (yaw_screen in screen coordinates, y down)."""
-    x, y = tip_from
+def text_width(text: str, scale: float = 0.4, thickness: int = 1) -> int:
+    return cv2.getTextSize(text, FONT, scale, thickness)[0][0]
+
+
+def draw_robot(img: np.ndarray, centre: tuple[int, int], yaw_screen: float, length: float) -> None:
+    """The robot: a white disk with a black rim and a black heading arrow (yaw_screen: screen angle, y down)."""
+    x, y = centre
+    r = max(3, int(round(length / 2.5)))
     end = (int(round(x + length * math.cos(yaw_screen))), int(round(y + length * math.sin(yaw_screen))))
-    cv2.arrowedLine(img, (x, y), end, (0, 0, 0), 3, cv2.LINE_AA, tipLength=0.45)
-    cv2.arrowedLine(img, (x, y), end, color, 1, cv2.LINE_AA, tipLength=0.45)
-    cv2.circle(img, (x, y), max(2, int(length / 3)), color, -1, cv2.LINE_AA)
-    cv2.circle(img, (x, y), max(2, int(length / 3)), (0, 0, 0), 1, cv2.LINE_AA)
+    cv2.arrowedLine(img, (x, y), end, (255, 255, 255), 4, cv2.LINE_AA, tipLength=0.45)
+    cv2.arrowedLine(img, (x, y), end, (0, 0, 0), 2, cv2.LINE_AA, tipLength=0.45)
+    cv2.circle(img, (x, y), r, ROBOT_COLOR, -1, cv2.LINE_AA)
+    cv2.circle(img, (x, y), r, (0, 0, 0), 1, cv2.LINE_AA)
+
+
+def draw_start(img: np.ndarray, centre: tuple[int, int], r: int) -> None:
+    """The start: a white triangle with a black outline."""
+    sx, sy = centre
+    tri = np.array([[sx, sy - r], [sx - r, sy + r], [sx + r, sy + r]], dtype=np.int32)
+    cv2.fillPoly(img, [tri], START_COLOR, cv2.LINE_AA)
+    cv2.polylines(img, [tri], True, (0, 0, 0), 1, cv2.LINE_AA)
+
+
+def draw_path(img: np.ndarray, pts: np.ndarray, width: int = 1) -> None:
+    """The path so far: black, on a white halo (readable over dark walls)."""
+    if len(pts) > 1:
+        cv2.polylines(img, [pts], False, (255, 255, 255), width + 2, cv2.LINE_AA)
+        cv2.polylines(img, [pts], False, PATH_COLOR, width, cv2.LINE_AA)
+
+
+# ---- legends ------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class LegendEntry:
+    kind: str  # "box", "line", "start", "robot", "goal", "circle"
+    color: tuple
+    text: str
+    bold: bool = False
+
+
+def class_entries(classes, targets=()) -> list[LegendEntry]:
+    """One box per class (catalogue order), targets in bold."""
+    ordered = sorted(set(classes), key=catalog.class_id)
+    return [LegendEntry("box", catalog.class_by_name(c).color, c, c in targets) for c in ordered]
+
+
+def _swatch(img: np.ndarray, e: LegendEntry, x0: int, yy: int) -> None:
+    if e.kind == "box":
+        cv2.rectangle(img, (x0, yy - 10), (x0 + 13, yy + 2), e.color, -1)
+        cv2.rectangle(img, (x0, yy - 10), (x0 + 13, yy + 2), (0, 0, 0), 1)
+    elif e.kind == "line":
+        cv2.line(img, (x0, yy - 4), (x0 + 14, yy - 4), (255, 255, 255), 4, cv2.LINE_AA)
+        cv2.line(img, (x0, yy - 4), (x0 + 14, yy - 4), e.color, 2, cv2.LINE_AA)
+    elif e.kind == "start":
+        draw_start(img, (x0 + 7, yy - 4), 6)
+    elif e.kind == "robot":
+        draw_robot(img, (x0 + 4, yy - 4), 0.0, 11)
+    elif e.kind == "goal":
+        cv2.rectangle(img, (x0, yy - 10), (x0 + 13, yy + 2), e.color, -1)
+        cv2.rectangle(img, (x0, yy - 10), (x0 + 13, yy + 2), (0, 0, 0), 1)
+        cv2.circle(img, (x0 + 7, yy - 4), 9, (0, 0, 0), 1, cv2.LINE_AA)
+    else:  # circle
+        cv2.circle(img, (x0 + 7, yy - 4), 7, e.color, -1, cv2.LINE_AA)
+        cv2.circle(img, (x0 + 7, yy - 4), 7, (0, 0, 0), 1, cv2.LINE_AA)
+
+
+def column_width(entries, scale: float = 0.4, at_least: int = 0) -> int:
+    """A legend column wide enough for its longest entry."""
+    return max([at_least] + [30 + text_width(e.text, scale, 2 if e.bold else 1) for e in entries])
+
+
+def legend_size(entries, width: int, col_w: int, row_h: int = 18) -> tuple[int, int]:
+    """(columns, height) of a legend laid out in columns of col_w pixels within width."""
+    ncol = max(1, min(len(entries), width // col_w))
+    return ncol, row_h * math.ceil(len(entries) / ncol)
+
+
+def draw_legend(img: np.ndarray, entries, x: int, y: int, width: int, col_w: int, row_h: int = 18,
+                scale: float = 0.4) -> int:
+    """Legend entries in columns of col_w pixels from (x, y) (top left); returns the height used."""
+    ncol, height = legend_size(entries, width, col_w, row_h)
+    for i, e in enumerate(entries):
+        x0, yy = x + (i % ncol) * col_w, y + (i // ncol) * row_h + 13
+        _swatch(img, e, x0, yy)
+        put_text(img, e.text, (x0 + 19, yy), scale, TEXT_COLOR, 2 if e.bold else 1)
+    return height
+
+
+def depth_colour_bar(width: int, height: int = 46, far: float = DEPTH_FAR, near: float = DEPTH_MIN) -> np.ndarray:
+    """A colour bar of `colour_depth` from 0 to far metres, ticked, with "black: no reading"."""
+    img = np.full((height, width, 3), 255, dtype=np.uint8)
+    x0, x1, top, bar_h = 8, width - 12, 4, 12
+    metres = np.linspace(0.0, far, x1 - x0, dtype=np.float32)
+    shown = np.where(metres < near, 0.0, metres)  # nearer than the valid range: no reading
+    img[top:top + bar_h, x0:x1] = colour_depth(np.repeat(shown[None], bar_h, axis=0), far)
+    cv2.rectangle(img, (x0 - 1, top - 1), (x1, top + bar_h), (0, 0, 0), 1)
+    for m in range(0, int(far) + 1):
+        tx = x0 + int(round(m / far * (x1 - x0 - 1)))
+        cv2.line(img, (tx, top + bar_h), (tx, top + bar_h + 3), (0, 0, 0), 1)
+        label = f"{m}"
+        put_text(img, label, (tx - text_width(label, 0.35) // 2, top + bar_h + 14), 0.35)
+    put_text(img, f"depth (m); black: no reading (under {near:g} m, over {far:g} m, or nothing)",
+             (x0, height - 4), 0.35)
+    return img
 
 
 # ---- the scene's ground-truth picture ----------------------------------------------------------------
@@ -123,154 +222,18 @@ class ScenePicture:
         return 1.0 / abs(self.a[0, 0])
 
 
-def _screen_yaw(yaw: float) -> float:
+def screen_yaw(yaw: float) -> float:
     return -float(yaw)  # north up: y grows upward in the world, downward on screen
 
 
-def _path_points(fit: Fit, pix: np.ndarray) -> np.ndarray:
-    return np.array([fit.point(c, r) for c, r in pix], dtype=np.int32).reshape(-1, 1, 2)
-
-
-class GroundTruthPanel:
-    """Video panel for agents without a map: the scene picture with the path so far and the robot."""
-
-    def __init__(self, scene: Scene, width: int, height: int, picture: ScenePicture | None = None):
-        self.picture = picture or ScenePicture(scene)
-        self.base, self.fit = fit_into(self.picture.rgb, width, height)
-
-    def draw(self, poses: list) -> np.ndarray:
-        img = self.base.copy()
-        pts = np.asarray(poses, dtype=np.float64).reshape(-1, 3)
-        if len(pts):
-            scr = _path_points(self.fit, self.picture.pixels(pts[:, :2]))
-            cv2.circle(img, tuple(int(v) for v in scr[0, 0]), 3, START_COLOR, -1, cv2.LINE_AA)
-            if len(scr) > 1:
-                cv2.polylines(img, [scr], False, PATH_COLOR, 1, cv2.LINE_AA)
-            arrow = max(6.0, 0.35 / self.picture.metres_per_pixel * self.fit.scale)
-            draw_pose_arrow(img, tuple(int(v) for v in scr[-1, 0]), _screen_yaw(pts[-1, 2]), arrow)
-        return img
-
-
-# ---- the agent's semantic map -------------------------------------------------------------------------
-def semantic_map_rgb(smap, goal_mask: np.ndarray | None = None) -> np.ndarray:
-    """SemExp-style colouring of a (4 + 16, M, M) map, rows = y (not flipped)."""
-    m = np.asarray(smap.map)
-    img = np.empty(m.shape[1:] + (3,), dtype=np.uint8)
-    img[:] = UNEXPLORED_COLOR
-    img[m[1] > 0] = EXPLORED_COLOR
-    img[m[0] > 0] = OBSTACLE_COLOR
-    for c in catalog.CLASSES:
-        ch = 3 + c.id
-        if ch < m.shape[0]:
-            img[m[ch] > 0] = c.color
-    if m.shape[0] > 3:
-        img[m[3] > 0] = PATH_COLOR
-    if goal_mask is not None:
-        g = np.asarray(goal_mask, dtype=bool)
-        if g.shape == img.shape[:2]:
-            img[g] = GOAL_COLOR
-    return img
-
-
-def explored_box(smap, margin: int = 12, min_size: int = 40) -> tuple[int, int, int, int]:
-    """(r0, r1, c0, c1) of the explored / seen / visited area plus a margin (the whole map when empty)."""
-    m = np.asarray(smap.map)
-    seen = (m[0] > 0) | (m[1] > 0)
-    if m.shape[0] > 3:
-        seen |= m[3] > 0
-    rows, cols = m.shape[1:]
-    if not seen.any():
-        return 0, rows, 0, cols
-    rr, cc = np.nonzero(seen.any(axis=1))[0], np.nonzero(seen.any(axis=0))[0]
-    r0, r1, c0, c1 = rr[0] - margin, rr[-1] + 1 + margin, cc[0] - margin, cc[-1] + 1 + margin
-    for lo, hi in ((0, 1), (2, 3)):
-        box = [r0, r1, c0, c1]
-        if box[hi] - box[lo] < min_size:
-            mid = (box[hi] + box[lo]) // 2
-            box[lo], box[hi] = mid - min_size // 2, mid + min_size // 2
-        r0, r1, c0, c1 = box
-    return max(0, r0), min(rows, r1), max(0, c0), min(cols, c1)
-
-
-class SemanticMapPanel:
-    """Video panel for mapping agents: the agent's map, path and goal, cropped to the explored area."""
-
-    def __init__(self, width: int, height: int):
-        self.width, self.height = width, height
-
-    def draw(self, smap, poses: list, goal_mask: np.ndarray | None = None) -> np.ndarray:
-        if smap is None or getattr(smap, "grid", None) is None:
-            img = np.empty((self.height, self.width, 3), dtype=np.uint8)
-            img[:] = UNEXPLORED_COLOR
-            return img
-        rgb = semantic_map_rgb(smap, goal_mask)
-        r0, r1, c0, c1 = explored_box(smap)
-        crop = rgb[r0:r1, c0:c1][::-1]  # north up
-        panel, fit = fit_into(crop, self.width, self.height)
-        pts = np.asarray(poses, dtype=np.float64).reshape(-1, 3)
-        if len(pts):
-            grid = smap.grid
-            cols = (pts[:, 0] - grid.x0) / grid.res - 0.5 - c0
-            rows = (r1 - 1) - ((pts[:, 1] - grid.y0) / grid.res - 0.5)  # row in the flipped crop
-            scr = np.array([fit.point(c, r) for c, r in zip(cols, rows)], dtype=np.int32).reshape(-1, 1, 2)
-            if len(scr) > 1:
-                cv2.polylines(panel, [scr], False, PATH_COLOR, 1, cv2.LINE_AA)
-            arrow = max(6.0, 0.35 / grid.res * fit.scale)
-            draw_pose_arrow(panel, tuple(int(v) for v in scr[-1, 0]), _screen_yaw(pts[-1, 2]), arrow)
-        return panel
-
-
-# ---- the whole frame ---------------------------------------------------------------------------------
-class FrameComposer:
-    """Builds the video frames of one episode; every frame has the same size (`frame_size`)."""
-
-    def __init__(self, scene: Scene, width: int, height: int, max_steps: int, targets, min_height: int = 240):
-        self.s = max(1, math.ceil(min_height / height))
-        self.pw, self.ph = width * self.s, height * self.s
-        self.status_h = 22
-        self.max_steps, self.targets = max_steps, tuple(targets)
-        picture = ScenePicture(scene)
-        aspect = picture.rgb.shape[1] / picture.rgb.shape[0]  # the map panel follows the apartment's shape
-        self.mw = int(round(self.ph * min(max(aspect, 4 / 3), 2.2))) // 2 * 2
-        self.gt_panel = GroundTruthPanel(scene, self.mw, self.ph, picture)
-        self.map_panel = SemanticMapPanel(self.mw, self.ph)
-
-    @property
-    def frame_size(self) -> tuple[int, int]:
-        """(width, height) of every frame."""
-        w = 3 * self.pw + self.mw
-        return w + w % 2, self.ph + self.status_h + (self.ph + self.status_h) % 2
-
-    def _up(self, img: np.ndarray) -> np.ndarray:
-        if self.s == 1:
-            return img
-        return cv2.resize(img, (self.pw, self.ph), interpolation=cv2.INTER_NEAREST)
-
-    def frame(self, obs: dict, agent, poses: list, actions: list, found: list) -> np.ndarray:
-        smap = getattr(agent, "semantic_map", None)
-        if smap is not None:
-            mp = self.map_panel.draw(smap, poses, getattr(agent, "goal_mask", None))
-        else:
-            mp = self.gt_panel.draw(poses)
-        rgb = self._up(np.asarray(obs["rgb"], dtype=np.uint8))
-        depth = self._up(colour_depth(obs["depth"]))
-        labels = self._up(colour_labels(obs["labels"]))
-        w, h = self.frame_size
-        img = np.full((h, w, 3), 255, dtype=np.uint8)
-        x = 0
-        for panel in (rgb, depth, labels, mp):
-            img[:self.ph, x:x + panel.shape[1]] = panel
-            x += panel.shape[1]
-        for xs in (self.pw, 2 * self.pw, 3 * self.pw):
-            img[:self.ph, xs - 1:xs + 1] = 0
-        step = len(actions)
-        last = ACTION_NAMES.get(actions[-1], str(actions[-1])) if actions else "-"
-        got = [c for _, c, _ in found]
-        rest = [c for c in self.targets if c not in got]
-        text = (f"step {step}/{self.max_steps}  action {last}  found {len(got)}/{len(self.targets)}: "
-                f"{', '.join(got) or '-'}  remaining: {', '.join(rest) or '-'}")
-        put_text(img, text, (6, self.ph + 15), 0.45)
-        return img
+def apartment_entries(scene: Scene, targets=()) -> list[LegendEntry]:
+    """What the top-down picture shows: each class present (targets bold), other furniture, rugs, walls."""
+    entries = class_entries(scene.classes(), targets)
+    entries.append(LegendEntry("box", CLUTTER_COLOR, "other furniture (not in the catalogue)"))
+    if any(c["kind"] == "rug" for c in scene.meta.get("clutter", [])):
+        entries.append(LegendEntry("box", RUG_COLOR, "rug"))
+    entries.append(LegendEntry("box", catalog.WALL_COLOR, "wall"))
+    return entries
 
 
 # ---- the trajectory figure ------------------------------------------------------------------------------
@@ -286,7 +249,7 @@ def trajectory_figure(scene: Scene, poses, found, targets, caption: str, title: 
     """
     pic = ScenePicture(scene)
     s = max(1, math.ceil(min_width / max(pic.rgb.shape[:2])))
-    base = _dim(pic.rgb, 0.45)  # non-target objects fade; targets are redrawn in full colour
+    base = _dim(pic.rgb, FADE)  # everything fades; target instances are redrawn in full colour
     base = cv2.resize(base, (pic.rgb.shape[1] * s, pic.rgb.shape[0] * s), interpolation=cv2.INTER_NEAREST)
 
     def to_screen(xy) -> np.ndarray:
@@ -304,15 +267,11 @@ def trajectory_figure(scene: Scene, poses, found, targets, caption: str, title: 
     scale = pic.a[0, 0] * s  # pixels per metre
     if len(pts):
         scr = np.round(to_screen(pts[:, :2])).astype(np.int32).reshape(-1, 1, 2)
-        if len(scr) > 1:
-            cv2.polylines(base, [scr], False, (255, 255, 255), 5, cv2.LINE_AA)
-            cv2.polylines(base, [scr], False, PATH_COLOR, 2, cv2.LINE_AA)
-        draw_pose_arrow(base, tuple(int(v) for v in scr[-1, 0]), _screen_yaw(pts[-1, 2]), max(8.0, 0.4 * scale))
+        draw_path(base, scr, 2)
+        draw_robot(base, tuple(int(v) for v in scr[-1, 0]), screen_yaw(pts[-1, 2]), max(10.0, 0.45 * scale))
         sx, sy = (int(v) for v in scr[0, 0])
         r = max(7, int(0.15 * scale))
-        tri = np.array([[sx, sy - r], [sx - r, sy + r], [sx + r, sy + r]], dtype=np.int32)
-        cv2.fillPoly(base, [tri], START_COLOR, cv2.LINE_AA)
-        cv2.polylines(base, [tri], True, (0, 0, 0), 1, cv2.LINE_AA)
+        draw_start(base, (sx, sy), r)
         put_text(base, "S", (sx + r + 2, sy + 4), 0.5, (0, 0, 0), 1, outline=(255, 255, 255))
     radius = max(9, int(0.18 * scale))
     for n, (_step, cls, xy) in enumerate(found, 1):
@@ -331,38 +290,29 @@ def trajectory_figure(scene: Scene, poses, found, targets, caption: str, title: 
         padded[:, left:left + w] = base
         base, w = padded, min_width
     got = {cls: (n, step) for n, (step, cls, _) in enumerate(found, 1)}
+    targets_e = []
+    for c in targets:
+        tag = f"target {c}: found #{got[c][0]} at step {got[c][1]}" if c in got else f"target {c}: not found"
+        targets_e.append(LegendEntry("box", catalog.class_by_name(c).color, tag, True))
+    marks = [LegendEntry("line", PATH_COLOR, "path"), LegendEntry("start", START_COLOR, "start (S)"),
+             LegendEntry("robot", ROBOT_COLOR, "robot at the end, heading"),
+             LegendEntry("circle", (200, 200, 200), "n: n-th target found, where")]
+    faded = [LegendEntry("box", tuple(int(v) for v in _dim(np.array([[e.color]], np.uint8), FADE)[0, 0]), e.text)
+             for e in apartment_entries(scene) if e.text not in targets]
+    col_w, faded_w = column_width(targets_e + marks, 0.45, 200), column_width(faded, 0.4, 150)
+    _, h1 = legend_size(targets_e + marks, w - 20, col_w, 20)
+    _, h2 = legend_size(faded, w - 20, faded_w, 18)
     lines = 1 + (1 if title else 0)
-    ncol = max(1, min(4, w // 225))
-    legend_h = 34 + 22 * lines + 22 * math.ceil((len(targets) + 3) / ncol)
+    legend_h = 30 + 22 * lines + h1 + 22 + h2
     out = np.full((h + legend_h, w, 3), 255, dtype=np.uint8)
     out[:h] = base
-    y = h + 22
+    y = h + 20
     if title:
         put_text(out, title, (10, y), 0.55, (0, 0, 0), 1)
-        y += 22
-    entries = []
-    for c in targets:
-        tag = f"{c}: found #{got[c][0]} at step {got[c][1]}" if c in got else f"{c}: not found"
-        entries.append(("box", catalog.class_by_name(c).color, tag))
-    entries += [("line", PATH_COLOR, "path"), ("start", START_COLOR, "start"),
-                ("circle", (200, 200, 200), "n = n-th target found (at that pose)")]
-    col_w = max(1, w // ncol)
-    for i, (kind, color, text) in enumerate(entries):
-        x0 = 10 + (i % ncol) * col_w
-        yy = y + (i // ncol) * 22
-        if kind == "box":
-            cv2.rectangle(out, (x0, yy - 11), (x0 + 14, yy + 3), color, -1)
-            cv2.rectangle(out, (x0, yy - 11), (x0 + 14, yy + 3), (0, 0, 0), 1)
-        elif kind == "line":
-            cv2.line(out, (x0, yy - 4), (x0 + 14, yy - 4), color, 2, cv2.LINE_AA)
-        elif kind == "start":
-            tri = np.array([[x0 + 7, yy - 11], [x0, yy + 3], [x0 + 14, yy + 3]], dtype=np.int32)
-            cv2.fillPoly(out, [tri], color)
-        else:
-            cv2.circle(out, (x0 + 7, yy - 4), 7, color, -1, cv2.LINE_AA)
-            cv2.circle(out, (x0 + 7, yy - 4), 7, (0, 0, 0), 1, cv2.LINE_AA)
-        put_text(out, text, (x0 + 20, yy), 0.45)
-    y += 22 * math.ceil(len(entries) / ncol) + 6
+        y += 12
+    y += draw_legend(out, targets_e + marks, 10, y, w - 20, col_w, 20, 0.45) + 16
+    put_text(out, "faded: the rest of the apartment (not targets)", (10, y), 0.45)
+    y += 6 + draw_legend(out, faded, 10, y, w - 20, faded_w, 18, 0.4) + 18
     put_text(out, caption, (10, y), 0.5, (0, 0, 0), 1)
     return out
 

@@ -5,7 +5,8 @@ agent seeded as `evaluate` seeds it (`episode_seed`), so a rollout replays an ev
 and writes into ``out``. The scene is a shipped name, an apartment's NAME.xml or
 ``procedural:SEED``; the episodes of the last two are drawn from ``seed`` as `evaluate` draws them.
 
-- ``rollout.mp4``: per step one frame RGB | depth | labels | map (`plots.FrameComposer`), ~8 fps;
+- ``rollout.mp4``: per step one frame RGB | depth | labels | map with titles, legends and the
+  episode's state (`frames.FrameComposer`), H.264 at 8 fps (`VideoWriter`);
 - ``trajectory.png``: the path over the apartment map, start, numbered finds, legend, metrics;
 - ``metrics.json``: the EpisodeResult (``to_dict``), the trajectory (poses, actions, found
   events) and the arguments.
@@ -14,11 +15,13 @@ and writes into ``out``. The scene is a shipped name, an apartment's NAME.xml or
 from __future__ import annotations
 
 import json
+import math
+import os
 import time
 from collections.abc import Mapping
+from fractions import Fraction
 from pathlib import Path
 
-import cv2
 import numpy as np
 
 from mjmultion.evaluation import plots
@@ -30,44 +33,88 @@ from mjmultion.evaluation.evaluate import (
     episode_seed,
     scene_episodes,
 )
+from mjmultion.evaluation.frames import FrameComposer
 from mjmultion.evaluation.store import EvaluationError
 
 VIDEO_NAME, TRAJECTORY_NAME, METRICS_NAME = "rollout.mp4", "trajectory.png", "metrics.json"
 
 
 class VideoWriter:
-    """cv2.VideoWriter for RGB frames of one size; raises a clear RuntimeError when it cannot be opened."""
+    """An H.264 MP4 (yuv420p, the format browsers play) of RGB frames of one even size.
 
-    def __init__(self, path: Path | str, size: tuple[int, int], fps: float = 8.0, codec: str = "mp4v"):
-        self.path, self.size, self.codec = Path(path), (int(size[0]), int(size[1])), codec
-        if len(codec) != 4:
-            raise RuntimeError(f"cannot open video writer for {self.path}: codec {codec!r} is not a FourCC "
-                               "(4 characters, e.g. 'mp4v')")
-        self._w = cv2.VideoWriter(str(self.path), cv2.VideoWriter_fourcc(*codec), float(fps), self.size)
-        if not self._w.isOpened():
-            self._w.release()
-            raise RuntimeError(f"cannot open video writer for {self.path} with codec {codec!r} "
-                               f"({self.size[0]}x{self.size[1]} at {fps} fps): is the directory writable and "
-                               "the codec available in this OpenCV build?")
+    Written with PyAV, whose wheels ship FFmpeg with libx264; the moov atom goes first
+    (``faststart``) so that a browser starts playing before the whole file has loaded. Bad
+    arguments raise ValueError, a file that cannot be written RuntimeError, both saying why.
+    """
+
+    CODEC, PIX_FMT = "libx264", "yuv420p"
+
+    def __init__(self, path: Path | str, size: tuple[int, int], fps: float = 8.0, crf: int = 30):
+        import av
+
+        self.path, self.size = Path(path), (int(size[0]), int(size[1]))
+        w, h = self.size
+        if w < 2 or h < 2 or w % 2 or h % 2:
+            raise ValueError(f"an H.264 video in {self.PIX_FMT} needs an even frame size, not {w}x{h}")
+        check_fps(fps)
+        try:  # opened here so that a bad path fails now (FFmpeg would say nothing until the end)
+            self._file = open(self.path, "w+b")
+        except OSError as err:
+            raise RuntimeError(f"cannot write the video {self.path}: {err.strerror or err}") from err
+        self._c = av.open(self._file, mode="w", format="mp4", options={"movflags": "+faststart"})
+        self._s = self._c.add_stream(self.CODEC, rate=Fraction(fps).limit_denominator(1000))
+        self._s.width, self._s.height, self._s.pix_fmt = w, h, self.PIX_FMT
+        self._s.options = {"crf": str(crf), "preset": "veryfast"}
+        self._frame = av.VideoFrame
         self.frames = 0
 
     def write(self, rgb: np.ndarray) -> None:
         h, w = rgb.shape[:2]
         if (w, h) != self.size:
             raise ValueError(f"frame is {w}x{h}, the video is {self.size[0]}x{self.size[1]}")
-        self._w.write(cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR))
+        frame = self._frame.from_ndarray(np.ascontiguousarray(rgb, dtype=np.uint8), format="rgb24")
+        self._c.mux(self._s.encode(frame))
         self.frames += 1
 
     def close(self) -> None:
-        if self._w is not None:
-            self._w.release()
-            self._w = None
+        if self._c is not None:
+            try:
+                self._c.mux(self._s.encode(None))  # flush the encoder
+            finally:
+                self._c.close()
+                self._file.close()
+                self._c = None
 
     def __enter__(self):
         return self
 
     def __exit__(self, *exc):
         self.close()
+
+
+def check_fps(fps) -> float:
+    if isinstance(fps, bool) or not isinstance(fps, (int, float)) or not math.isfinite(fps) or not 0 < fps <= 240:
+        raise ValueError(f"fps must be a number of frames per second in (0, 240], not {fps!r}")
+    return float(fps)
+
+
+def prepare_out(out: Path) -> list[Path]:
+    """Create the output directory (a clear EvaluationError when it cannot be) and remove a previous
+    rollout's files from it, so that a directory never mixes two rollouts; returns what was removed."""
+    if out.exists() and not out.is_dir():
+        raise EvaluationError(f"output {out} exists and is not a directory: give a directory (--out DIR)")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        raise EvaluationError(f"cannot create the output directory {out}: {err.strerror or err}") from err
+    if not os.access(out, os.W_OK | os.X_OK):
+        raise EvaluationError(f"cannot write into the output directory {out}: permission denied")
+    removed = []
+    for name in (VIDEO_NAME, TRAJECTORY_NAME, METRICS_NAME):
+        if (out / name).is_file():
+            (out / name).unlink()
+            removed.append(out / name)
+    return removed
 
 
 def parse_size(text: str) -> tuple[int, int]:
@@ -89,15 +136,20 @@ def _caption(result) -> str:
 
 def rollout(agent: str, scene: str, k: int, split: str = "test", episode: int = 0, seed: int = 0,
             out: Path | str | None = None, size: tuple[int, int] = (160, 120), video: bool = True,
-            max_steps: int | None = None, fps: float = 8.0, codec: str = "mp4v",
+            max_steps: int | None = None, fps: float = 8.0,
             agent_factories: Mapping | None = None, args: Mapping | None = None) -> dict:
-    """Run one episode offscreen and write the video, trajectory figure and metrics; returns a report."""
+    """Run one episode offscreen and write the video, trajectory figure and metrics; returns a report.
+
+    A previous rollout's files in ``out`` are removed first (reported under ``removed``): with
+    ``video=False`` no old video is left beside the new metrics.
+    """
     import mjmultion
     from mjmultion.evaluation.runner import run_episode
     from mjmultion.scene.scene import load_scene
     from mjmultion.task.episodes import MAX_STREAM_EPISODES, EpisodeError
 
     check_agents([agent], agent_factories)
+    fps = check_fps(fps)
     _, refs = check_request(split, [k], [scene], seed)
     if len(refs) != 1:
         raise EvaluationError(f"a rollout runs one scene; {scene!r} names {len(refs)}")
@@ -116,7 +168,7 @@ def rollout(agent: str, scene: str, k: int, split: str = "test", episode: int = 
     ep = scene_episodes(sc, k, episode + 1, split, seed)[episode]
     width, height = size
     out = Path(out) if out is not None else Path("out/rollout") / f"{agent}_{sc.name}_k{k}_ep{episode}"
-    out.mkdir(parents=True, exist_ok=True)
+    removed = prepare_out(out)
     options = agent_env_options(agent, agent_factories)
     if max_steps is not None:
         options["max_steps"] = max_steps
@@ -129,8 +181,10 @@ def rollout(agent: str, scene: str, k: int, split: str = "test", episode: int = 
         bot = build_agent(agent, agent_seed, agent_factories)
         on_step = None
         if video:
-            composer = plots.FrameComposer(task.scene, width, height, task.max_steps, ep.targets)
-            writer = VideoWriter(out / VIDEO_NAME, composer.frame_size, fps=fps, codec=codec)
+            where = sc.name if sc.shipped else scene
+            composer = FrameComposer(task.scene, width, height, task.max_steps, ep.targets,
+                                     title=f"{agent} | {where} | {k}-ON episode {episode}")
+            writer = VideoWriter(out / VIDEO_NAME, composer.frame_size, fps=fps)
 
             def on_step(ts, agent_obj, traj):
                 writer.write(composer.frame(ts.observation, agent_obj, traj.poses, traj.actions, traj.found))
@@ -164,7 +218,8 @@ def rollout(agent: str, scene: str, k: int, split: str = "test", episode: int = 
     }
     (out / METRICS_NAME).write_text(json.dumps(doc, indent=1, default=_jsonable) + "\n")
     return {"out": str(out), "files": files, "result": result, "trajectory": traj, "frames": frames,
-            "wall_s": run_s, "frame_size": composer.frame_size if video else None}
+            "wall_s": run_s, "frame_size": composer.frame_size if video else None,
+            "removed": [str(p) for p in removed]}
 
 
 def _jsonable(x):
