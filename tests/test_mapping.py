@@ -1,6 +1,6 @@
 """SemExp-style semantic mapping on real rendered frames of a shipped test apartment (Alderbrook).
 
-The survey (`mapping.bench.survey_poses`): five navigable spots spread by farthest-point sampling,
+The survey (`benchmarks.mapping.survey_poses`): five navigable spots spread by farthest-point sampling,
 a 12 x 30 deg scan on each and a walk along the geodesic between consecutive spots in 0.25 m steps,
 rendered with free cameras at 0.88 m (160 x 120, 79 deg HFOV).
 """
@@ -15,6 +15,7 @@ import pytest
 from scipy import ndimage
 
 from mjmultion import catalog
+from mjmultion.benchmarks.mapping import bench_mapper, survey_poses
 from mjmultion.mapping import (
     CURRENT,
     EXPLORED,
@@ -27,7 +28,6 @@ from mjmultion.mapping import (
     SemanticMap,
     category_channel,
 )
-from mjmultion.mapping.bench import bench_mapper, survey_poses
 from mjmultion.scene import navgrid
 from mjmultion.scene.scene import load_scene
 from mjmultion.sim.render import CameraPose, Renderer, intrinsics

@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
+from mjmultion.benchmarks.planning import full_map_grid, reveal
 from mjmultion.geometry import GridSpec, wrap_angle
 from mjmultion.planning import FMMPlanner, PlannerConfig, disk, march
-from mjmultion.planning.bench import full_map_grid, reveal
 
 RES = 0.05
 FORWARD, TURN, RADIUS = 0.25, math.radians(30), 0.18

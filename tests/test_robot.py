@@ -10,6 +10,7 @@ import mujoco
 import numpy as np
 import pytest
 
+from mjmultion.benchmarks.robot import bench_actions
 from mjmultion.geometry import wrap_angle
 from mjmultion.robot import (
     CAMERA_HEIGHT,
@@ -21,7 +22,6 @@ from mjmultion.robot import (
     ControllerGains,
     DiffDriveBase,
     attach_robot,
-    bench_actions,
     floor_world,
     load_scene_with_robot,
 )

@@ -28,10 +28,11 @@ import mjmultion  # noqa: F401 - first: it sets MUJOCO_GL before mujoco's own re
 import mujoco
 import numpy as np
 
+from mjmultion.camera import DEFAULT_CAMERA
 from mjmultion.sim.render import CameraPose, Renderer
 
 ROOT = Path(__file__).resolve().parents[1]
-CAMERA_HEIGHT = 0.88  # SemExp's camera height (m)
+CAMERA_HEIGHT = DEFAULT_CAMERA.camera_height  # the robot's camera height (m)
 STANDIN = "standin"
 
 # ---- the stand-in apartment ----------------------------------------------------------------
@@ -412,7 +413,7 @@ def bench_env(scene: str | None, quick: bool = False, large: bool = False) -> di
 
 def bench_robot(scene: str | None, quick: bool = False, large: bool = False) -> dict:
     """Physics alone: one forward and one turn action of the robot in the apartment."""
-    from mjmultion.robot.bench import bench_actions
+    from mjmultion.benchmarks.robot import bench_actions
 
     path = resolve_scene(scene)
     if path is None:
@@ -423,7 +424,7 @@ def bench_robot(scene: str | None, quick: bool = False, large: bool = False) -> 
 
 def bench_mapping(scene: str | None, quick: bool = False, large: bool = False) -> dict:
     """One 160x120 frame into the full semantic map (real frames of a shipped test apartment)."""
-    from mjmultion.mapping.bench import BENCH_SCENE, bench_mapper
+    from mjmultion.benchmarks.mapping import BENCH_SCENE, bench_mapper
 
     path = resolve_scene(scene)
     return bench_mapper(quick, Path(path).stem if large and path else BENCH_SCENE)
@@ -431,7 +432,7 @@ def bench_mapping(scene: str | None, quick: bool = False, large: bool = False) -
 
 def bench_planning(scene: str | None, quick: bool = False, large: bool = False) -> dict:
     """One FMM local-policy step on the full map (median over episodes driven in the environment)."""
-    from mjmultion.planning.bench import bench_planner
+    from mjmultion.benchmarks.planning import bench_planner
 
     path = resolve_scene(scene)
     return bench_planner(quick, (Path(path).stem,)) if large and path else bench_planner(quick)

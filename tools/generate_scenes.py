@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import time
 from pathlib import Path
@@ -92,6 +93,12 @@ def main(argv=None) -> int:
             ap.error(f"scene names must be plain file names (no folders, not hidden): {bad[0]!r}")
     if args.rooms is not None and not MIN_ROOMS <= args.rooms <= MAX_ROOMS:
         ap.error(f"--rooms must be between {MIN_ROOMS} and {MAX_ROOMS}, not {args.rooms}")
+    try:  # a folder below a file, or where nothing may be written: said now, not after generating
+        out.mkdir(parents=True, exist_ok=True)
+        if not os.access(out, os.W_OK):
+            raise PermissionError(f"no permission to write into {out}")
+    except OSError as err:
+        ap.error(f"--out {out} cannot be used as the output folder: {err.strerror or err}")
     for seed, name in zip(seeds, names):
         t = time.perf_counter()
         try:
@@ -99,7 +106,11 @@ def main(argv=None) -> int:
         except SceneGenerationError as err:
             print(f"error: {err}", file=sys.stderr)
             return 1
-        path = write_scene(scene, out)
+        try:
+            path = write_scene(scene, out)
+        except OSError as err:
+            print(f"error: cannot write {name} into {out}: {err}", file=sys.stderr)
+            return 1
         m = scene.meta
         print(f"{path}  seed {seed}  {len(m['rooms'])} rooms  {m['area']:.0f} m^2 {m['outline']}  "
               f"{len(m['objects'])} objects + {len(m['clutter'])} other pieces  {time.perf_counter() - t:.2f} s")

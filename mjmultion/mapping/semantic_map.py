@@ -34,6 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from mjmultion import catalog
+from mjmultion.camera import DEFAULT_CAMERA, CameraSpec, intrinsics
 from mjmultion.geometry import CELL, GridSpec
 from mjmultion.mapping.segmenter import GroundTruthSegmenter, Segmenter
 
@@ -49,35 +50,56 @@ def category_channel(class_id: int) -> int:
     return FIRST_CATEGORY + catalog.class_by_id(class_id).id - 1
 
 
+OBSTACLE_MIN_HEIGHT = 0.25  # metres: SemExp's lowest obstacle point (its top is the camera height + 1 cm)
+
+
 @dataclass(frozen=True)
 class MapConfig:
-    """Mapping constants; the defaults are SemExp's (shared/reference/anchors.md, "SemExp")."""
+    """Mapping constants; the defaults are SemExp's (shared/reference/anchors.md, "SemExp").
+
+    ``camera`` is the camera that makes the frames (`mjmultion.camera`): the intrinsics, the
+    camera height and the depth range come from it, never from constants of the mapper's own;
+    build it from the task's camera (``MapConfig(camera=env.camera)``). ``obstacle_band``
+    defaults to 25 cm .. camera height + 1 cm (SemExp's).
+    """
 
     size: int = 680  # M: 34 m at 5 cm (SemExp's 480 = 24 m is too small for our homes, see the module doc)
     res: float = CELL  # metres per cell
     local_size: int = 240  # SemExp's local map, the window around the robot that policies see
-    camera_height: float = 0.88  # metres above the floor
-    hfov_deg: float = 79.0
-    depth_range: tuple = (0.5, 5.0)  # metres along the optical axis; readings outside are ignored
-    obstacle_band: tuple = (0.25, 0.88 + 0.01)  # 25 cm to camera height + 1 cm
+    camera: CameraSpec = DEFAULT_CAMERA
+    obstacle_band: tuple | None = None  # None: (OBSTACLE_MIN_HEIGHT, camera height + 1 cm)
     category_threshold: int = 5  # points per cell per frame
     vision_range: float = 5.0  # metres: SemExp's 100-cell egocentric square
 
     def __post_init__(self):
+        if not isinstance(self.camera, CameraSpec):
+            raise TypeError(f"MapConfig.camera must be a mjmultion.camera.CameraSpec, got {type(self.camera).__name__}")
+        if self.obstacle_band is None:
+            object.__setattr__(self, "obstacle_band", (OBSTACLE_MIN_HEIGHT, self.camera.camera_height + 0.01))
         for name in ("size", "local_size", "category_threshold"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
                 raise ValueError(f"MapConfig.{name} must be a positive integer, got {value!r}")
-        for name in ("res", "camera_height", "vision_range"):
+        for name in ("res", "vision_range"):
             value = getattr(self, name)
             if not (isinstance(value, (int, float, np.floating)) and math.isfinite(value) and value > 0):
                 raise ValueError(f"MapConfig.{name} must be a positive number, got {value!r}")
-        if not 0.0 < float(self.hfov_deg) < 180.0:
-            raise ValueError(f"MapConfig.hfov_deg must be in (0, 180), got {self.hfov_deg!r}")
-        for name in ("depth_range", "obstacle_band"):
-            lo, hi = getattr(self, name)
-            if not lo < hi:
-                raise ValueError(f"MapConfig.{name} must be (low, high) with low < high, got {getattr(self, name)!r}")
+        lo, hi = self.obstacle_band
+        if not lo < hi:
+            raise ValueError(f"MapConfig.obstacle_band must be (low, high) with low < high, got {self.obstacle_band!r}")
+
+    # The camera's settings, read where the mapper needs them (one definition: self.camera).
+    @property
+    def camera_height(self) -> float:
+        return self.camera.camera_height
+
+    @property
+    def hfov_deg(self) -> float:
+        return self.camera.hfov_deg
+
+    @property
+    def depth_range(self) -> tuple[float, float]:
+        return self.camera.depth_range
 
 
 def _pose3(pose, what: str = "pose") -> tuple[float, float, float]:
@@ -142,9 +164,9 @@ class SemanticMap:
         """Per pixel (flattened): right = (u + 0.5 - cx) / f and down = (v + 0.5 - cy) / f."""
         key = (height, width)
         if key not in self._rays:
-            f = (width / 2.0) / math.tan(math.radians(self.config.hfov_deg) / 2.0)
-            right = (np.arange(width) + 0.5 - width / 2.0) / f
-            down = (np.arange(height) + 0.5 - height / 2.0) / f
+            f, _, cx, cy = intrinsics(width, height, self.config.hfov_deg)
+            right = (np.arange(width) + 0.5 - cx) / f
+            down = (np.arange(height) + 0.5 - cy) / f
             self._rays[key] = (np.broadcast_to(right[None, :], key).astype(np.float32).ravel(),
                                np.broadcast_to(down[:, None], key).astype(np.float32).ravel())
         return self._rays[key]

@@ -51,6 +51,7 @@ import numpy as np
 import skfmm
 from scipy.spatial import cKDTree
 
+from mjmultion.actions import Action
 from mjmultion.geometry import GridSpec, wrap_angle
 
 # SemExp constants (sem_exp.py / fmm_planner.py of Object-Goal-Navigation).
@@ -64,7 +65,7 @@ STALL_EPS = 0.05  # m: |dx| and |dy| below this count as "did not move" (widens 
 CLEAR_RADIUS = 1  # cells: the (2r+1)^2 square around the robot kept traversible
 RATIO_GUARD = -1.5  # SemExp: ring cells with (d - d0) / max(5, r) < -1.5 are ignored
 
-STOP, FORWARD, LEFT, RIGHT = 0, 1, 2, 3
+STOP, FORWARD, LEFT, RIGHT = Action.STOP, Action.MOVE_FORWARD, Action.TURN_LEFT, Action.TURN_RIGHT
 
 
 @dataclass(frozen=True)

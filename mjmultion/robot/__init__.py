@@ -12,11 +12,10 @@ from mjmultion.robot.base import (
     DiffDriveBase,
     check_action,
 )
-from mjmultion.robot.bench import bench_actions
 from mjmultion.robot.model import PREFIX, ROBOT_XML, attach_robot, floor_world, load_scene_with_robot
 
 __all__ = [
     "CAMERA_HEIGHT", "CAMERA_NAME", "FORWARD_STEP", "PREFIX", "ROBOT_RADIUS", "ROBOT_XML", "TURN_ANGLE",
-    "Action", "ActionResult", "ControllerGains", "DiffDriveBase", "attach_robot", "bench_actions",
+    "Action", "ActionResult", "ControllerGains", "DiffDriveBase", "attach_robot",
     "check_action", "floor_world", "load_scene_with_robot",
 ]

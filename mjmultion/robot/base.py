@@ -16,31 +16,22 @@ that hang above the chassis (table tops), and the step is cut short before it to
 
 from __future__ import annotations
 
-import enum
 import math
 from dataclasses import dataclass
 
 import mujoco
 import numpy as np
 
+from mjmultion.actions import FORWARD_STEP, TURN_ANGLE, Action, check_action  # noqa: F401 - re-exported
+from mjmultion.camera import DEFAULT_CAMERA
 from mjmultion.geometry import wrap_angle
-from mjmultion.robot.model import PREFIX
+from mjmultion.robot.model import CAMERA, PREFIX
 
-# The task's actions (MultiON / Habitat order and sizes).
-FORWARD_STEP = 0.25  # m
-TURN_ANGLE = math.radians(30)
 ROBOT_RADIUS = 0.18  # m, LoCoBot footprint (SemExp's agent radius)
-CAMERA_HEIGHT = 0.88  # m above the floor, at the base centre, looking along +x
-CAMERA_NAME = PREFIX + "camera"
+CAMERA_HEIGHT = DEFAULT_CAMERA.camera_height  # m above the floor, at the base centre, looking along +x
+CAMERA_NAME = PREFIX + CAMERA
 CHASSIS_TOP = 0.105  # m: the chassis collides from 0.015 m up to here
 BODY_TOP = 0.92  # m: the mast and camera head reach this high (not colliders)
-
-
-class Action(enum.IntEnum):
-    STOP = 0
-    MOVE_FORWARD = 1
-    TURN_LEFT = 2
-    TURN_RIGHT = 3
 
 
 @dataclass(frozen=True)
@@ -80,17 +71,6 @@ class ControllerGains:
     stall_min_error: float = 0.006  # m; and math.radians(2) for turns: closer than this is not a stall
     timeout_s: float = 4.0  # simulated seconds
     substeps: int = 2  # physics steps per control update (125 Hz at 4 ms): halves the Python cost per action
-
-
-def check_action(action) -> Action:
-    """The Action for an int (or numpy integer) in 0..3; a ValueError for anything else."""
-    if isinstance(action, (bool, np.bool_)) or not isinstance(action, (int, np.integer)):
-        raise ValueError(f"action must be an integer in 0..3 (0 stop, 1 move_forward, 2 turn_left, "
-                         f"3 turn_right), got {action!r} of type {type(action).__name__}")
-    if not 0 <= int(action) <= 3:
-        raise ValueError(f"action must be in 0..3 (0 stop, 1 move_forward, 2 turn_left, 3 turn_right), "
-                         f"got {int(action)}")
-    return Action(int(action))
 
 
 def _name_id(model, kind, name: str) -> int:

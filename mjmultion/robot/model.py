@@ -8,16 +8,26 @@ from pathlib import Path
 
 import mujoco
 
+from mjmultion.camera import DEFAULT_CAMERA
+
 ROBOT_XML = Path(__file__).resolve().parents[2] / "assets" / "robot" / "locobot.xml"
 PREFIX = "robot/"  # every robot name starts with it: the renderer labels it background (0)
 ROOT_BODY = "base"
+CAMERA = "camera"  # the robot's RGB-D camera (attached as robot/camera)
 
 
 @lru_cache(maxsize=1)
 def _robot_spec() -> mujoco.MjSpec:
     if not ROBOT_XML.is_file():
         raise FileNotFoundError(f"robot model {ROBOT_XML} is missing; it ships with the repository")
-    return mujoco.MjSpec.from_file(str(ROBOT_XML))
+    spec = mujoco.MjSpec.from_file(str(ROBOT_XML))
+    camera = spec.camera(CAMERA)
+    want = DEFAULT_CAMERA.camera_height
+    if camera is None or abs(float(camera.pos[2]) - want) > 1e-6:
+        have = "no camera" if camera is None else f"its camera at z = {float(camera.pos[2])} m"
+        raise ValueError(f"robot model {ROBOT_XML} has {have}, but mjmultion.camera.DEFAULT_CAMERA puts the "
+                         f"camera named {CAMERA!r} {want} m above the floor: change both together")
+    return spec
 
 
 def attach_robot(spec: mujoco.MjSpec, pos=(0.0, 0.0, 0.0)) -> mujoco.MjsBody:

@@ -380,6 +380,9 @@ def load_scene(name: str | os.PathLike, split: str | None = None, check: bool = 
     """A scene by name (searched in the split, or in every split), by the path of its XML, or
     ``procedural:SEED``. ``split`` only narrows the search for names. With check (the default)
     the JSON is cross-checked against the compiled XML (once per file version and process)."""
+    if not isinstance(name, (str, os.PathLike)) or not str(name):
+        raise SceneError(f"scene must be a shipped scene's name, the path of an apartment's NAME.xml or "
+                         f"procedural:SEED, not {name!r}")
     text = str(name)
     if text.startswith(PROCEDURAL_PREFIX):
         seed = parse_procedural(text)[0]

@@ -7,7 +7,7 @@ its read-back buffers) for every frame. A frame costs at most two ``mjr_render``
 there is one (RGB-only + depth frames read it with the shaded pass), so a depth + labels frame is
 a single render.
 
-Camera conventions (shared/DESIGN.md): pinhole from the horizontal FOV,
+Camera conventions (`mjmultion.camera`, the one definition): pinhole from the horizontal FOV,
 ``f = (W / 2) / tan(hfov / 2)``, principal point at the image centre, square pixels; depth is
 metric distance along the optical axis. Defaults follow SemExp / the SAM paper: 79 deg HFOV,
 camera 0.88 m above the floor, depth valid in 0.5-5.0 m, frames 160 x 120 (640 x 480 supported).
@@ -27,13 +27,14 @@ import mujoco
 import numpy as np
 
 from mjmultion import catalog
+from mjmultion.camera import DEFAULT_CAMERA, CameraSpec, intrinsics, vertical_fov_deg  # noqa: F401
 from mjmultion.sim import gl
 
-# SemExp (Object-Goal-Navigation) sensor settings, also used by the SAM paper.
-DEFAULT_HFOV_DEG = 79.0
-DEFAULT_CAMERA_HEIGHT = 0.88
-DEFAULT_DEPTH_RANGE = (0.5, 5.0)
-DEFAULT_SIZE = (160, 120)
+# The robot camera's settings (`mjmultion.camera`: SemExp's, which the SAM paper uses).
+DEFAULT_HFOV_DEG = DEFAULT_CAMERA.hfov_deg
+DEFAULT_CAMERA_HEIGHT = DEFAULT_CAMERA.camera_height
+DEFAULT_DEPTH_RANGE = DEFAULT_CAMERA.depth_range
+DEFAULT_SIZE = (DEFAULT_CAMERA.width, DEFAULT_CAMERA.height)
 
 NEAR_CLIP = 0.02  # m: small, so nothing a robot's camera can touch is clipped
 FAR_CLIP = 30.0  # m: generous, so RGB shows the far walls of any apartment
@@ -86,17 +87,6 @@ class Frame:
     depth: np.ndarray | None = None
     labels: np.ndarray | None = None
     instances: np.ndarray | None = None
-
-
-def intrinsics(width: int, height: int, hfov_deg: float) -> tuple[float, float, float, float]:
-    """(fx, fy, cx, cy) of the pinhole camera: f = (W/2)/tan(hfov/2), centre of the image."""
-    f = (width / 2.0) / math.tan(math.radians(hfov_deg) / 2.0)
-    return f, f, width / 2.0, height / 2.0
-
-
-def vertical_fov_deg(width: int, height: int, hfov_deg: float) -> float:
-    """Vertical FOV that square pixels imply for a horizontal FOV and an image size."""
-    return math.degrees(2.0 * math.atan(math.tan(math.radians(hfov_deg) / 2.0) * height / width))
 
 
 def _check_size(width, height) -> tuple[int, int]:

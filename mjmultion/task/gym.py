@@ -4,6 +4,9 @@ The observation space is a Dict with the dm_control environment's observations
 (same names, shapes and dtypes); actions are Discrete(4). ``info`` carries the
 episode's bookkeeping (`MultiONTask.episode_stats`). ``reset(seed=...)`` reseeds the
 episode draw, so the same seed gives the same episode and the same observations.
+Stepping after ``terminated`` or ``truncated`` (or before the first reset) raises
+``gymnasium.error.ResetNeeded``: call ``reset()`` first (no auto-reset). ``env.unwrapped.camera``
+is the camera of the observations (`mjmultion.camera.CameraSpec`).
 ``scene`` is anything `mjmultion.load` takes: a shipped name, an apartment's NAME.xml path or
 ``procedural:SEED`` (a fresh apartment; its episodes are drawn at every reset from the seed).
 """
@@ -14,7 +17,7 @@ import gymnasium
 import numpy as np
 from gymnasium import spaces
 
-from mjmultion.sim.render import DEFAULT_DEPTH_RANGE
+from mjmultion.actions import NUM_ACTIONS
 from mjmultion.task.multion import load
 
 _HIGH = {"rgb": 255, "labels": 16, "targets": 1.0, "found": 1.0}
@@ -40,30 +43,38 @@ class MultiONGymEnv(gymnasium.Env):
         task = self._env.task
         specs = task.observation_spec(self._env.physics)
         self.observation_space = spaces.Dict(
-            {n: _space(s, DEFAULT_DEPTH_RANGE[1], task.max_steps) for n, s in specs.items()})
-        self.action_space = spaces.Discrete(4)
+            {n: _space(s, task.camera.depth_range[1], task.max_steps) for n, s in specs.items()})
+        self.action_space = spaces.Discrete(NUM_ACTIONS)
         self.render_mode = render_mode
         self._last = None
+        self._over = True  # no episode until reset()
 
     @property
     def dm_env(self):
         return self._env
+
+    @property
+    def camera(self):
+        return self._env.camera
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
         if seed is not None:
             self._env.task.seed(seed)
         ts = self._env.reset()
-        self._last = ts.observation
+        self._last, self._over = ts.observation, False
         return ts.observation, self._env.episode_stats()
 
     def step(self, action):
+        if self._over:  # the dm_env below would silently start a new episode
+            raise gymnasium.error.ResetNeeded("the episode is over (or was never started): call reset() before step()")
         if isinstance(action, np.ndarray) and action.shape == ():
             action = action.item() if np.issubdtype(action.dtype, np.integer) else action
         ts = self._env.step(action)
         self._last = ts.observation
         terminated = ts.last() and ts.discount == 0.0
         truncated = ts.last() and not terminated
+        self._over = ts.last()
         return ts.observation, float(ts.reward), bool(terminated), bool(truncated), self._env.episode_stats()
 
     def render(self):

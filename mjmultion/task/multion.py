@@ -40,7 +40,9 @@ from dm_control.suite import base
 from dm_env import specs
 
 from mjmultion import catalog
-from mjmultion.robot.base import CAMERA_NAME, DiffDriveBase, check_action
+from mjmultion.actions import NUM_ACTIONS, Action, check_action
+from mjmultion.camera import DEFAULT_CAMERA, CameraSpec
+from mjmultion.robot.base import CAMERA_NAME, DiffDriveBase
 from mjmultion.robot.model import attach_robot
 from mjmultion.scene.scene import SPLITS, Scene, load_scene
 from mjmultion.sim.render import Renderer
@@ -60,6 +62,22 @@ from mjmultion.task.geodesics import Geodesics, scene_geodesics
 REWARDS = ("sam", "msemexp", "psm")
 FOUND_MODES = ("auto", "stop")
 POSE_SOURCES = ("gt", "odometry")
+
+
+def check_seed(seed) -> int | None:
+    """seed: None or a non-negative integer (a ValueError naming it otherwise)."""
+    if seed is None:
+        return None
+    if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"seed must be None or a non-negative integer, not {seed!r}")
+    return int(seed)
+
+
+def check_sequence(sequence) -> tuple[str, ...]:
+    """A PSM sequence of class names (aliases allowed) -> catalogue names; a str is refused, not split."""
+    if isinstance(sequence, str) or not isinstance(sequence, (list, tuple)):
+        raise ValueError(f"sequence must be a list or tuple of class names, e.g. ('couch', 'bed'), not {sequence!r}")
+    return tuple(catalog.class_by_name(c).name for c in sequence)
 
 
 @dataclass(frozen=True)
@@ -114,7 +132,11 @@ class MultiONTask(base.Task):
         self.max_steps = options.max_steps or MAX_STEPS.get(k, 1000)
         self._base: DiffDriveBase | None = None
         self._renderer: Renderer | None = None
+        self._closed = False
         self.state: EpisodeState | None = None
+        # The camera the observations come from: the mapper is built from it (MapConfig(camera=...)).
+        self.camera: CameraSpec = dataclasses.replace(DEFAULT_CAMERA, width=int(options.width),
+                                                      height=int(options.height))
 
     @property
     def robot(self) -> DiffDriveBase:
@@ -123,7 +145,7 @@ class MultiONTask(base.Task):
 
     # ---- episode life cycle ------------------------------------------------------------
     def seed(self, seed: int | None) -> None:
-        self._rng = np.random.default_rng(seed)
+        self._rng = np.random.default_rng(check_seed(seed))
         self._draws = 0
 
     def set_episode(self, episode: Episode | None, sequence=None) -> None:
@@ -134,16 +156,22 @@ class MultiONTask(base.Task):
         if episode is not None and (episode.scene != self.scene.name or episode.k != self.k):
             raise ValueError(f"episode is a {episode.k}-ON episode of {episode.scene}, "
                              f"not a {self.k}-ON episode of {self.scene.name}")
-        seq = tuple(catalog.class_by_name(c).name for c in sequence) if sequence else None
+        seq = check_sequence(sequence) if sequence else None
         self._fixed = episode
         self.options = dataclasses.replace(self.options, sequence=seq)
 
     def _setup(self, physics) -> None:
         if self._base is None:
             self._base = DiffDriveBase(physics.model.ptr, physics.data.ptr)
-            self._renderer = Renderer(physics.model.ptr, self.options.width, self.options.height)
+            cam = self.camera
+            self._renderer = Renderer(physics.model.ptr, cam.width, cam.height, cam.hfov_deg, cam.depth_range)
+
+    def _check_open(self) -> None:
+        if self._closed:
+            raise RuntimeError("this environment is closed; make a new one (mjmultion.load)")
 
     def initialize_episode(self, physics) -> None:
+        self._check_open()
         self._setup(physics)
         if self._fixed is not None:
             ep = self._fixed
@@ -183,6 +211,7 @@ class MultiONTask(base.Task):
     def before_step(self, action, physics) -> None:
         if isinstance(action, np.ndarray) and action.shape == () and np.issubdtype(action.dtype, np.integer):
             action = action.item()  # dm_env agents often hand over 0-d arrays
+        self._check_open()
         a = check_action(action)
         s = self.state
         before = list(s.remaining)
@@ -191,7 +220,7 @@ class MultiONTask(base.Task):
         s.displacement = tuple(float(v) for v in result.displacement)
         s.path_length += float(np.hypot(result.displacement[0], result.displacement[1]))
         s.collisions += result.status == "blocked"
-        stop = int(a) == 0
+        stop = a == Action.STOP
         new = self._update_found(stop=stop)
         if stop:  # auto mode: stop ends the episode; stop mode: only a stop that finds nothing does
             s.stopped = self.options.found_mode == "auto" or not new
@@ -222,7 +251,7 @@ class MultiONTask(base.Task):
 
     # ---- observations -------------------------------------------------------------------
     def action_spec(self, physics):
-        return specs.DiscreteArray(4, dtype=np.int64, name="action")
+        return specs.DiscreteArray(NUM_ACTIONS, dtype=np.int64, name="action")
 
     def observation_spec(self, physics):
         h, w = self.options.height, self.options.width
@@ -270,6 +299,8 @@ class MultiONTask(base.Task):
     # ---- bookkeeping for metrics -------------------------------------------------------------
     def episode_stats(self) -> dict:
         s = self.state
+        if s is None:
+            raise RuntimeError("no episode yet: call reset() first")
         order = sorted(s.found_steps, key=lambda c: (s.found_steps[c], s.sequence.index(c)))
         return {"scene": self.scene.name, "episode_id": s.episode.episode_id, "k": self.k,
                 "targets": list(s.episode.targets), "sequence": list(s.sequence),
@@ -278,6 +309,7 @@ class MultiONTask(base.Task):
                 "collisions": s.collisions, "stopped": s.stopped, "pose": self._base.pose().tolist()}
 
     def close(self) -> None:
+        self._closed = True
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None
@@ -288,6 +320,11 @@ class MultiONEnvironment(control.Environment):
 
     def episode_stats(self) -> dict:
         return self.task.episode_stats()
+
+    @property
+    def camera(self) -> CameraSpec:
+        """The camera of the observations (build the mapper from it: ``MapConfig(camera=env.camera)``)."""
+        return self.task.camera
 
     def close(self) -> None:
         self.task.close()
@@ -314,7 +351,8 @@ def load(scene: str, k: int = 2, split: str = "test", episode: int | Episode | N
         raise TypeError(f"unknown option(s) {', '.join(unknown)}; options are "
                         f"{', '.join(TaskOptions.__dataclass_fields__)}")
     if options.get("sequence") is not None:
-        options["sequence"] = tuple(catalog.class_by_name(c).name for c in options["sequence"])
+        options["sequence"] = check_sequence(options["sequence"])
+    seed = check_seed(seed)
     opts = TaskOptions(**options)
     opts.validate()
     if episode is not None and not isinstance(episode, Episode) and (
@@ -347,8 +385,10 @@ def load(scene: str, k: int = 2, split: str = "test", episode: int | Episode | N
             fixed = stream_episodes(sc, geo, k, int(episode) + 1, seed)[int(episode)]
     elif fixed.k != k or fixed.scene != sc.name:
         raise ValueError(f"episode is a {fixed.k}-ON episode of {fixed.scene}, not a {k}-ON episode of {sc.name}")
+    if isinstance(episode, Episode):  # the caller's: class aliases ("sofa") become catalogue names
+        fixed = dataclasses.replace(fixed, targets=tuple(catalog.class_by_name(c).name for c in fixed.targets),
+                                    g_order=tuple(catalog.class_by_name(c).name for c in fixed.g_order))
     for c in fixed.targets if fixed else ():
-        catalog.class_by_name(c)
         if c not in present:
             raise ValueError(f"target {c!r} has no instance in scene {sc.name}")
     physics = dm_mujoco.Physics.from_model(dm_mujoco.wrapper.MjModel(model))

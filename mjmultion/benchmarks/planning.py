@@ -22,13 +22,14 @@ import time
 
 import numpy as np
 
+from mjmultion.camera import DEFAULT_CAMERA
 from mjmultion.geometry import GridSpec
 from mjmultion.mapping.semantic_map import MapConfig
 from mjmultion.planning.fmm import FMMPlanner, PlannerConfig
 
 MAP_CELLS = MapConfig().size  # the navigator's full map (SemExp's is 480: 2400 cm at 5 cm)
 VISION_CELLS = 100  # SemExp: 5 m vision range
-HFOV_DEG = 79.0  # SemExp's camera
+HFOV_DEG = DEFAULT_CAMERA.hfov_deg  # the robot's camera (SemExp's 79 deg)
 
 
 def full_map_grid(grid: GridSpec, cells: int = MAP_CELLS) -> tuple[GridSpec, int, int]:

@@ -8,7 +8,8 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from mjmultion.robot.base import Action, DiffDriveBase
+from mjmultion.actions import Action
+from mjmultion.robot.base import DiffDriveBase
 from mjmultion.robot.model import attach_robot, floor_world, load_scene_with_robot
 
 

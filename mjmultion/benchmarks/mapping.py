@@ -15,14 +15,16 @@ import mujoco
 import numpy as np
 from scipy import ndimage
 
+from mjmultion.actions import FORWARD_STEP, TURN_ANGLE
+from mjmultion.camera import DEFAULT_CAMERA
 from mjmultion.scene import navgrid
 from mjmultion.scene.scene import Scene, load_scene
 from mjmultion.sim.render import CameraPose, Frame, Renderer
 from mjmultion.task.geodesics import scene_geodesics
 
 BENCH_SCENE = "Alderbrook"  # a shipped test apartment
-TURN = math.radians(30.0)  # the paper's turn action
-STEP = 0.25  # m, the paper's forward action
+TURN = TURN_ANGLE  # the paper's turn action
+STEP = FORWARD_STEP  # m, the paper's forward action
 
 
 def _spots(navigable: np.ndarray, n: int) -> list[tuple[int, int]]:
@@ -85,8 +87,9 @@ def survey_poses(scene: Scene, spots: int = 5, turns: int = 12) -> list[np.ndarr
     return poses
 
 
-def render_survey(scene: Scene, poses, width: int = 160, height: int = 120,
-                  camera_height: float = 0.88, passes=("rgb", "depth", "labels")) -> list[Frame]:
+def render_survey(scene: Scene, poses, width: int = DEFAULT_CAMERA.width, height: int = DEFAULT_CAMERA.height,
+                  camera_height: float = DEFAULT_CAMERA.camera_height,
+                  passes=("rgb", "depth", "labels")) -> list[Frame]:
     """Frames (rgb, depth and labels by default) of free cameras at the poses (pitch 0)."""
     model = scene.compile()
     data = mujoco.MjData(model)

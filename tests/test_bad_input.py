@@ -1,0 +1,84 @@
+"""Bad input to the API and the tools: each is a clear error that names what was wrong (issue 9)."""
+
+from __future__ import annotations
+
+import dataclasses
+import subprocess
+import sys
+from pathlib import Path
+
+import gymnasium
+import pytest
+
+import mjmultion
+from mjmultion.scene.scene import SceneError
+from mjmultion.task.episodes import split_episodes
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+@pytest.mark.parametrize("scene", [None, 3, ""])
+def test_a_scene_that_is_not_a_name_or_path(scene):
+    with pytest.raises(SceneError, match="scene must be a shipped scene's name.*procedural:SEED, not"):
+        mjmultion.load(scene)
+
+
+@pytest.mark.parametrize("seed", ["abc", -1, 1.5, True])
+def test_a_bad_seed_names_the_seed(seed):
+    with pytest.raises(ValueError, match=f"seed must be None or a non-negative integer, not {seed!r}"):
+        mjmultion.load("Alderbrook", seed=seed)
+
+
+def test_a_sequence_given_as_one_string_is_refused_not_read_letter_by_letter():
+    with pytest.raises(ValueError, match="sequence must be a list or tuple of class names.*not 'couch'"):
+        mjmultion.load("Alderbrook", k=2, sequence="couch")
+
+
+def test_a_class_alias_in_an_episode_is_its_class():
+    ep = split_episodes("test", 2, ["Alderbrook"])[0]
+    assert "couch" in ep.targets
+    aliased = dataclasses.replace(ep, targets=tuple("sofa" if c == "couch" else c for c in ep.targets))
+    env = mjmultion.load("Alderbrook", k=2, episode=aliased, max_steps=2)
+    env.reset()
+    assert env.episode_stats()["targets"] == list(ep.targets)
+    env.close()
+
+
+def test_the_life_cycle_of_an_environment_is_enforced():
+    env = mjmultion.load("Alderbrook", k=2, episode=0, max_steps=2)
+    with pytest.raises(RuntimeError, match="no episode yet: call reset\\(\\) first"):
+        env.episode_stats()
+    env.reset()
+    env.step(1)
+    env.close()
+    with pytest.raises(RuntimeError, match="environment is closed"):
+        env.step(1)
+    with pytest.raises(RuntimeError, match="environment is closed"):
+        env.reset()
+
+
+def test_gymnasium_step_after_the_end_asks_for_reset():
+    env = gymnasium.make("MjMultiON-v0", scene="Alderbrook", k=2, episode=0, max_steps=2)
+    with pytest.raises(gymnasium.error.ResetNeeded):
+        env.step(1)
+    env.reset(seed=0)
+    env.step(1)
+    *_, truncated, _ = env.step(1)
+    assert truncated
+    with pytest.raises(gymnasium.error.ResetNeeded, match="the episode is over.*call reset\\(\\)"):
+        env.step(1)
+    env.reset(seed=0)
+    env.step(1)  # a new episode steps again
+    env.close()
+
+
+def _cli(tool, *args):
+    return subprocess.run([sys.executable, str(REPO / "tools" / tool), *args], capture_output=True, text=True,
+                          timeout=120, cwd=REPO)
+
+
+def test_generate_scenes_refuses_an_output_below_a_file(tmp_path):
+    (tmp_path / "afile").write_text("")
+    p = _cli("generate_scenes.py", "--seed", "3", "--out", str(tmp_path / "afile" / "sub"))
+    assert p.returncode == 2 and "Traceback" not in p.stderr, p.stderr
+    assert "--out" in p.stderr and "afile" in p.stderr
