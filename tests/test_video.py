@@ -177,3 +177,18 @@ def test_trajectory_figure_legend_names_what_fades():
     faded = plots._dim(np.array([[catalog.class_by_name("bed").color]], np.uint8), plots.FADE)[0, 0]
     legend = fig[-200:]
     assert (legend == faded).all(axis=2).any()  # the faded bed colour is explained below the map
+
+
+def test_demo_frames_are_labelled_informative_views(tmp_path):
+    p = subprocess.run([sys.executable, str(REPO / "tools" / "demo.py"), "--out", str(tmp_path), "--size", "80x60"],
+                       capture_output=True, text=True, timeout=300, cwd=REPO)
+    assert p.returncode == 0, p.stderr
+    views = [line for line in p.stdout.splitlines() if line.startswith("  view ")]
+    assert len(views) >= 4
+    for line in views:  # no camera against a wall or an oven: every view sees the room
+        median = float(line.split("median depth ")[1].split(" m")[0])
+        assert median >= 1.2, line
+    frames = cv2.imread(str(tmp_path / "frames.png"))
+    assert frames.shape[1] == 190 + 3 * 80 and frames.shape[0] > len(views) * 60  # a label column, titles, legend
+    top = cv2.imread(str(tmp_path / "topdown.png"))
+    assert top.shape[1] >= 900

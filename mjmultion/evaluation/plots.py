@@ -226,9 +226,10 @@ def screen_yaw(yaw: float) -> float:
     return -float(yaw)  # north up: y grows upward in the world, downward on screen
 
 
-def apartment_entries(scene: Scene, targets=()) -> list[LegendEntry]:
-    """What the top-down picture shows: each class present (targets bold), other furniture, rugs, walls."""
-    entries = class_entries(scene.classes(), targets)
+def apartment_entries(scene, targets=()) -> list[LegendEntry]:
+    """What the top-down picture of a scene (anything with its ``meta``) shows: each class present
+    (targets bold), other furniture, rugs, walls."""
+    entries = class_entries({o["class"] for o in scene.meta["objects"]}, targets)
     entries.append(LegendEntry("box", CLUTTER_COLOR, "other furniture (not in the catalogue)"))
     if any(c["kind"] == "rug" for c in scene.meta.get("clutter", [])):
         entries.append(LegendEntry("box", RUG_COLOR, "rug"))
