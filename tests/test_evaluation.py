@@ -228,7 +228,10 @@ def _cli(tool, *args):
 
 @pytest.mark.parametrize("args, message", [
     (["--agents", "nope"], "unknown agent"),
-    (["--agents", "random", "--scenes", "Ashford"], "not in the test split"),
+    (["--agents", "random", "--scenes", "Ashford"], "not in the test split; it is a train scene: evaluate it with "
+                                                    "--split train"),
+    (["--agents", "random", "--scenes", "Alderbrook", "--k", "5"], "split has episode files for k = 2, 3, 4"),
+    (["--agents", "random", "--seed", "-1"], "seed must be a non-negative integer, not -1"),
     (["--agents", "random", "--scenes", "Elmstead", "--k", "7"], "holds only 6 goal classes"),
     (["--pair", "random"], "invalid pair"),
 ])

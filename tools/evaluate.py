@@ -10,7 +10,10 @@ that are not shipped run --episodes-per-scene episodes (default 20) drawn from -
 shipped episodes' rules; config.json records their files' fingerprints.
 
 Each finished episode is appended to OUT/episodes.csv at once; a rerun with the same OUT only
-runs the episodes it lacks (so an interrupted evaluation loses nothing). --pair A:B also runs B
+runs the episodes it lacks, and those that recorded an error or whose line is damaged (so an
+interrupted evaluation loses nothing): it says how many are new, retried and kept. summary.json
+and tables.md cover every episode in OUT. One evaluation at a time per OUT (it is locked); OUT
+must be new, empty or an evaluation's directory. --pair A:B also runs B
 pre-sequenced by the order A found the classes in (rows named B@A; the paper's Table I).
 """
 
@@ -77,6 +80,7 @@ def main(argv=None) -> int:
         print(f"\ninterrupted: the finished episodes are in {args.out / 'episodes.csv'}; rerun to resume",
               file=sys.stderr)
         return 130
+    print(f"summary of every episode in {args.out}:")
     for agent, by_k in summary.items():
         for k, s in by_k.items():
             ts = "-" if s["timesteps"] is None else f"{s['timesteps']:.1f}"

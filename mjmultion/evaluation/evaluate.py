@@ -9,7 +9,10 @@ writes ``summary.json`` and ``tables.md`` (`mjmultion.evaluation.tables`) from t
   max_steps, frame size); a directory holding a different evaluation is refused
   (`EvaluationError`); adding agents, k values, scenes or episodes to it is fine.
 - A crash inside an episode is recorded in that episode's row (``error``: the exception's one-line
-  summary; it scores as a failure) and the evaluation goes on.
+  summary; it scores as a failure) and the evaluation goes on; a rerun runs such episodes again, and
+  those of lines of the CSV that cannot be read, and says so ("N new, M retried, K kept").
+- One evaluation per directory at a time (`store.ResultStore` locks it); workers end with the
+  evaluation that started them, however it ends (SIGKILL included: `_watch_parent`).
 - ``workers > 1`` runs that many "spawn" worker processes; each builds its own environments (and
   GL contexts) and agents, one environment per (scene, k, agent options), reused across episodes.
   The parent writes the CSV as results arrive.
@@ -35,6 +38,7 @@ import json
 import multiprocessing
 import os
 import sys
+import threading
 import time
 from collections import OrderedDict
 from collections.abc import Callable, Iterable, Mapping, Sequence
@@ -81,6 +85,7 @@ DEFAULT_DRAWN_EPISODES = 20  # episodes per scene without episode files, unless 
 
 
 USER_ERRORS = (EvaluationError, SceneError, EpisodeError, catalog.UnknownClassError)
+PARENT_POLL_S = 0.5  # how often a worker checks that the evaluation that started it is alive
 
 
 # ---- settings, seeds, agents ----------------------------------------------------------------------------
@@ -169,8 +174,10 @@ def resolve_scenes(split: str, tokens: Sequence[str] | None) -> list[str]:
             refs += [f"{PROCEDURAL_PREFIX}{s}" for s in parse_procedural(token, allow_range=True)]
         elif is_shipped_ref(token) and not Path(token).exists():
             if token not in available:
-                raise EvaluationError(f"scene(s) {token} not in the {split} split; its scenes are "
-                                      f"{', '.join(available)} (or give apartments by path or procedural:SEED)")
+                elsewhere = [s for s in SPLITS if s != split and token in list_scenes(s)]
+                hint = (f"it is a {elsewhere[0]} scene: evaluate it with --split {elsewhere[0]}" if elsewhere else
+                        f"its scenes are {', '.join(available)} (or give apartments by path or procedural:SEED)")
+                raise EvaluationError(f"scene {token} is not in the {split} split; {hint}")
             refs.append(token)
         elif Path(token).is_dir():
             refs += [_path_ref(p, split) for p in apartment_files(token)]
@@ -333,8 +340,24 @@ class Worker:
 _WORKER: Worker | None = None
 
 
-def _init_worker(settings: Settings, factories: Mapping | None) -> None:
+def _watch_parent(parent: int) -> None:
+    """End this process as soon as its parent (the evaluation) is gone, whatever killed it.
+
+    A pool worker otherwise waits on its task pipe forever when the parent is SIGKILLed (it holds
+    both ends of that pipe, so it never reads end-of-file), with its GL context and scene in memory.
+    """
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(PARENT_POLL_S)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="watch-parent", daemon=True).start()
+
+
+def _init_worker(settings: Settings, factories: Mapping | None, parent: int) -> None:
     global _WORKER
+    _watch_parent(parent)
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     _WORKER = Worker(settings, factories)
 
@@ -345,12 +368,16 @@ def _run_in_worker(job: Job) -> dict:
 
 # ---- the evaluation ---------------------------------------------------------------------------------
 def plan_jobs(agents: Sequence[str], ks: Sequence[int], scenes: Sequence[str], split: str,
-              episodes_per_scene: int | None) -> list[Job]:
+              episodes_per_scene: int | None, notes: list[str] | None = None) -> list[Job]:
+    """Every (agent, k, scene, episode) asked for; a request beyond a scene's episode file is cut to
+    the file's episodes and said in ``notes``."""
     jobs = []
     for k in ks:
         for scene in scenes:
             if is_shipped_ref(scene):
                 n = len(split_episodes(split, k, [scene]))
+                if episodes_per_scene is not None and episodes_per_scene > n and notes is not None:
+                    notes.append(f"{scene} has {n} {k}-ON {split} episodes, not {episodes_per_scene}: running {n}")
                 n = n if episodes_per_scene is None else min(n, episodes_per_scene)
             else:
                 n = DEFAULT_DRAWN_EPISODES if episodes_per_scene is None else episodes_per_scene
@@ -369,8 +396,6 @@ def evaluate(out: Path | str, agents: Sequence[str] = (), ks: Sequence[int] = (2
     agent_factories: extra agents by name, ``factory(seed) -> agent`` (tests, extensions); with
     workers > 1 they must be picklable (module-level callables).
     """
-    from mjmultion.evaluation import tables
-
     factories = dict(agent_factories or {})
     pair = parse_pair(pair, factories)
     agents = list(dict.fromkeys(agents))
@@ -385,6 +410,8 @@ def evaluate(out: Path | str, agents: Sequence[str] = (), ks: Sequence[int] = (2
         raise EvaluationError(f"workers must be a positive integer, not {workers!r}")
     if max_steps is not None and (isinstance(max_steps, bool) or not isinstance(max_steps, int) or max_steps < 1):
         raise EvaluationError(f"max_steps must be a positive integer, not {max_steps!r}")
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise EvaluationError(f"seed must be a non-negative integer, not {seed!r}")
     width, height = size
     if width < 1 or height < 1:
         raise EvaluationError(f"frame size must be positive, not {width}x{height}")
@@ -396,18 +423,46 @@ def evaluate(out: Path | str, agents: Sequence[str] = (), ks: Sequence[int] = (2
         raise EvaluationError(f"episodes per scene must be <= {MAX_STREAM_EPISODES} for scenes whose episodes are "
                               f"drawn on the fly, not {episodes_per_scene}")
     settings = Settings(split=split, seed=int(seed), max_steps=max_steps, width=int(width), height=int(height))
-    store = ResultStore(Path(out), settings)
-    records = scene_records(scenes, split)
-    store.check_scenes(records)
-
-    jobs = plan_jobs(agents, ks, scenes, split, episodes_per_scene)
+    notes: list[str] = []
+    jobs = plan_jobs(agents, ks, scenes, split, episodes_per_scene, notes)
     pairs = []  # (A's key, B@A's job without its sequence)
     if pair:
         a, b = pair
         pairs = [(j.key, Job(pair_name(a, b), b, j.k, j.scene, j.episode)) for j in jobs if j.agent == a]
+    store = ResultStore(Path(out), settings)  # locks the directory until store.close()
+    try:
+        return _run(store, settings, factories, jobs, pairs, scenes, split, workers, progress, write_tables, notes)
+    finally:
+        store.close()
+
+
+def _run(store: ResultStore, settings: Settings, factories: Mapping, jobs: list[Job], pairs: list, scenes, split,
+         workers: int, progress: bool, write_tables: bool, notes: list[str]) -> dict:
+    from mjmultion.evaluation import tables
+
+    out = store.out
+    records = scene_records(scenes, split)
+    store.check_scenes(records)
+    # Rows that recorded an error are run again, with the paired rows built on them.
+    errored = {j.key for j in jobs if (store.get(j.key) or {}).get("error")}
+    errored |= {pj.key for ak, pj in pairs if ak in errored and store.get(pj.key) is not None}
+    errored |= {pj.key for _, pj in pairs if (store.get(pj.key) or {}).get("error")}
+    damaged, damaged_keys = store.damaged, set(store.damaged_keys)
+    store.retry(errored)
     done = store.keys()
     todo = [j for j in jobs if j.key not in done]
     pending = [(ak, pj) for ak, pj in pairs if pj.key not in done]
+    asked = {j.key for j in jobs} | {pj.key for _, pj in pairs}
+    kept = len(asked & done)
+    retried = errored | ((damaged_keys & asked) - done)
+    new = len(todo) + len(pending) - len(retried)
+    message = (f"{out}: {new} new, {len(retried)} retried ({len(errored)} had recorded an error, "
+               f"{len(retried) - len(errored)} had a damaged line), {kept} already there kept")
+    if damaged:
+        message += f"; {damaged} damaged line(s) dropped from {store.csv_path.name}"
+    for note in notes:
+        print(f"note: {note}", file=sys.stderr)
+    print(message, file=sys.stderr)
 
     store.open(records)
     bar = _progress(len(todo) + len(pending), progress)
@@ -448,7 +503,7 @@ def evaluate(out: Path | str, agents: Sequence[str] = (), ks: Sequence[int] = (2
         else:
             ctx = multiprocessing.get_context("spawn")
             pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_init_worker,
-                                       initargs=(settings, factories))
+                                       initargs=(settings, factories, os.getpid()))
             try:
                 futures: set = set()
                 while queue or futures:
@@ -467,11 +522,14 @@ def evaluate(out: Path | str, agents: Sequence[str] = (), ks: Sequence[int] = (2
                 pool.shutdown(wait=True, cancel_futures=True)
     finally:
         bar.close()
-        store.close()
     elapsed = time.perf_counter() - t0
     if ran:
         print(f"ran {ran} episode(s) in {elapsed:.1f} s ({elapsed / ran:.2f} s each, {workers} worker(s))",
               file=sys.stderr)
+    others = len(store.keys() - asked)
+    if others:
+        print(f"note: {SUMMARY_NAME} and {TABLES_NAME} cover all {len(store.rows)} episodes in {out}, "
+              f"{others} of them from earlier requests (other agents, k, scenes or episodes)", file=sys.stderr)
     results = [row_result(r) for r in store.rows]
     summary = tables.summary(results)
     _write_json(Path(out) / SUMMARY_NAME, summary)

@@ -1,17 +1,31 @@
 """The output directory of an evaluation: its settings (config.json) and its rows (episodes.csv).
 
 One row per finished episode, appended at once (flush + fsync); `ResultStore` refuses a
-directory that holds a different evaluation (other settings, a foreign CSV) rather than mix them.
-config.json also records the scenes without episode files (apartments on disk, procedural ones)
-with a fingerprint of their files (`check_scenes`): a changed apartment is refused, not mixed in.
+directory that holds a different evaluation (other settings, a foreign CSV) or other files (a
+rollout's, anything without an evaluation's config.json) rather than mix them. config.json also
+records the scenes without episode files (apartments on disk, procedural ones) with a fingerprint
+of their files (`check_scenes`): a changed apartment is refused, not mixed in.
+
+One evaluation at a time: the store holds an OS lock on ``DIR/.lock`` (``flock``, released by
+the kernel however the holder dies) from opening to `close`; a second run into the same
+directory is refused with the holder's pid, host, start time and command.
+
+Reading the CSV keeps every valid row once (the first of duplicates) and counts the lines it
+cannot read (`damaged`): those episodes, and the rows that recorded an error, are run again by a
+rerun (`retry` rewrites the CSV without them, atomically), so a damaged or errored episode is
+never kept for good.
 """
 
 from __future__ import annotations
 
 import csv
 import dataclasses
+import datetime
+import fcntl
 import json
 import os
+import socket
+import sys
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -25,6 +39,7 @@ COLUMNS = ("agent", "k", "scene", "episode", "episode_id", "agent_seed", "succes
            "d_ordered", "error", "extra")
 KEY_COLUMNS = ("agent", "k", "scene", "episode")
 SCENES_KEY = "scenes"  # config.json: scenes without episode files -> {name, fingerprint, episodes}
+LOCK_NAME = ".lock"  # held (flock) by the evaluation writing into the directory
 
 
 class EvaluationError(ValueError):
@@ -100,19 +115,59 @@ def pair_sequence(a_row: Mapping) -> tuple[str, ...]:
 
 # ---- the output directory ---------------------------------------------------------------------------------
 class ResultStore:
-    """``episodes.csv`` + ``config.json`` of one evaluation; rows appended durably, one at a time."""
+    """``episodes.csv`` + ``config.json`` of one evaluation; rows appended durably, one at a time.
+
+    Creating a store takes the directory's lock (refused while another evaluation holds it);
+    `close` releases it. ``damaged``: lines of the CSV that could not be read (or repeated a row).
+    """
 
     def __init__(self, out: Path, settings: Settings):
         self.out, self.settings = Path(out), settings
         self.csv_path, self.config_path = self.out / CSV_NAME, self.out / CONFIG_NAME
         self.rows: list[dict] = []
         self.index: dict = {}
+        self.damaged = 0
+        self.damaged_keys: set = set()  # the keys that damaged lines still show (their first columns)
         self._file = None
-        self._check()
+        self._lock = None
+        self._check_directory()
+        self._take_lock()
+        try:
+            self._check()
+        except BaseException:
+            self.close()
+            raise
 
-    def _check(self) -> None:
+    def _check_directory(self) -> None:
         if self.out.exists() and not self.out.is_dir():
             raise EvaluationError(f"output {self.out} exists and is not a directory")
+        if self.out.is_dir() and not self.config_path.exists():
+            others = sorted(p.name for p in self.out.iterdir() if p.name != LOCK_NAME)
+            if others and others != [CSV_NAME]:  # a CSV alone: refused below, with its own message
+                shown = ", ".join(others[:5]) + (f" and {len(others) - 5} more" if len(others) > 5 else "")
+                raise EvaluationError(f"output directory {self.out} holds other files ({shown}) and no "
+                                      f"evaluation ({CONFIG_NAME}): use a new or empty directory")
+
+    def _take_lock(self) -> None:
+        try:
+            self.out.mkdir(parents=True, exist_ok=True)
+            fd = os.open(self.out / LOCK_NAME, os.O_RDWR | os.O_CREAT, 0o644)
+        except OSError as err:
+            raise EvaluationError(f"cannot write into the output directory {self.out}: {err}") from err
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            holder = os.pread(fd, 4096, 0).decode("utf-8", errors="replace").strip() or "unknown"
+            os.close(fd)
+            raise EvaluationError(f"{self.out} is in use by another evaluation ({holder}); wait for it to finish "
+                                  "or use another output directory") from None
+        started = datetime.datetime.now().astimezone().isoformat(timespec="seconds")
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, f"pid {os.getpid()} on {socket.gethostname()} since {started}: "
+                      f"{' '.join(sys.argv)}\n".encode(), 0)
+        self._lock = fd
+
+    def _check(self) -> None:
         want = self.settings.to_config()
         if self.config_path.exists():
             try:
@@ -148,16 +203,34 @@ class ResultStore:
                                   f"({', '.join(COLUMNS)}); use another output directory")
         rows, seen = [], set()
         for row in reader:
-            if None in row or any(v is None for v in row.values()):
-                continue  # a damaged line: its episode is simply run again
-            try:
-                key = row_key(row)
-            except (ValueError, KeyError):
+            key = _valid_key(row)
+            if key is None or key in seen:
+                self.damaged += 1  # its episode is run again
+                try:
+                    self.damaged_keys.add(row_key(row))
+                except (ValueError, KeyError, TypeError):
+                    pass
                 continue
-            if key not in seen:
-                seen.add(key)
-                rows.append(dict(row))
+            seen.add(key)
+            rows.append(dict(row))
         return rows
+
+    def retry(self, keys) -> None:
+        """Forget the rows of these keys and the damaged lines: rewrite the CSV (atomically) without them."""
+        keys = set(keys)
+        if not keys and not self.damaged:
+            return
+        self.rows = [r for r in self.rows if row_key(r) not in keys]
+        self.index = {row_key(r): r for r in self.rows}
+        tmp = self.csv_path.with_suffix(".csv.tmp")
+        with open(tmp, "w", newline="", encoding="utf-8") as f:
+            writer = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
+            writer.writeheader()
+            writer.writerows(self.rows)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, self.csv_path)
+        self.damaged, self.damaged_keys = 0, set()
 
     def _recorded_scenes(self) -> dict:
         if not self.config_path.exists():
@@ -211,9 +284,27 @@ class ResultStore:
         self.index[row_key(row)] = self.rows[-1]
 
     def close(self) -> None:
+        """Close the CSV and release the directory's lock."""
         if self._file is not None:
             self._file.close()
             self._file = None
+        if self._lock is not None:
+            os.close(self._lock)  # closing the descriptor releases the flock
+            self._lock = None
+
+
+def _valid_key(row: Mapping) -> tuple | None:
+    """The key of a CSV row that reads back completely (every column, numbers, JSON); None if damaged."""
+    if None in row or any(v is None for v in row.values()):
+        return None
+    try:
+        key = row_key(row)
+        row_result(row)
+    except (ValueError, KeyError, TypeError, AttributeError):  # json.JSONDecodeError is a ValueError
+        return None
+    if row["success"] not in ("0", "1"):
+        return None
+    return key
 
 
 def read_rows(out: Path) -> list[dict]:

@@ -162,7 +162,15 @@ def load_episodes(path: Path) -> list[Episode]:
 
 def split_episodes(split: str, k: int, scenes: list[str] | None = None, root: Path | None = None) -> list[Episode]:
     """The episodes of a split for k, optionally only those of some scenes (in file order)."""
-    episodes = load_episodes(episodes_path(split, k, root))
+    path = episodes_path(split, k, root)
+    if not path.is_file():
+        have = sorted(int(f.name[len(split) + 1:-len("on.json.gz")]) for f in path.parent.glob(f"{split}_*on.json.gz")
+                      if f.name[len(split) + 1:-len("on.json.gz")].isdigit())
+        raise EpisodeError(f"no {k}-ON {split} episodes: {path} does not exist; the {split} split has episode files "
+                           f"for k = {', '.join(map(str, have)) or 'none'} (tools/generate_episodes.py writes the "
+                           "shipped ones); for another k, give apartments by path or procedural:SEED, whose "
+                           "episodes are drawn for any k")
+    episodes = load_episodes(path)
     if scenes is None:
         return episodes
     known = sorted({e.scene for e in episodes})
