@@ -140,6 +140,12 @@ def parse_object_name(name: str) -> tuple[int, int] | None:
     if len(parts) < 3 or parts[0] != OBJECT_PREFIX:
         return None
     try:
-        return class_id(parts[1]), int(parts[2])
-    except (UnknownClassError, ValueError) as err:
-        raise ValueError(f"malformed object name {name!r}: expected 'obj/<class>/<instance>/<part>'") from err
+        cid = class_id(parts[1])
+    except UnknownClassError as err:
+        raise UnknownClassError(f"object name {name!r} has class {parts[1]!r}, which is not in the catalogue "
+                                f"({', '.join(c.name for c in CLASSES)})") from err
+    try:
+        return cid, int(parts[2])
+    except ValueError as err:
+        raise ValueError(f"malformed object name {name!r}: its instance {parts[2]!r} is not an integer "
+                         "(expected 'obj/<class>/<instance>/<part>')") from err

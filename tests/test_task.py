@@ -197,7 +197,7 @@ def test_bad_load_arguments_raise_clear_errors(tmp_path):
         load_episodes(bad)
     with gzip.open(bad, "wt") as f:
         f.write('{"version": 1, "episodes": [{"scene": "x"}]}')
-    with pytest.raises(EpisodeError, match="corrupt"):
+    with pytest.raises(EpisodeError, match="episode 0 .*lacks episode_id, k, start"):
         load_episodes(bad)
     with pytest.raises(EpisodeError, match="does not exist"):
         split_episodes("test", 7)

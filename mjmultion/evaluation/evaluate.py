@@ -73,6 +73,8 @@ from mjmultion.scene.scene import (
 from mjmultion.task.episodes import (
     Episode,
     EpisodeError,
+    check_starts,
+    episodes_path,
     present_goal_classes,
     split_episodes,
     stream_episodes,
@@ -213,8 +215,8 @@ def check_request(split: str, ks: Iterable[int], scenes: Sequence[str] | None,
             if k > len(present):
                 raise EvaluationError(f"k={k} but scene {s} holds only {len(present)} goal classes "
                                       f"({', '.join(present)})")
-            if sc.shipped:
-                split_episodes(split, k, [s])  # raises EpisodeError when there are none
+            if sc.shipped:  # EpisodeError when there are none, or a start is off the navigable floor
+                check_starts(split_episodes(split, k, [s]), geo, sc, f"episode file {episodes_path(split, k)}")
             else:
                 stream_episodes(sc, geo, k, 1, seed)  # raises EpisodeError when none can be drawn
     return ks, scenes
@@ -536,6 +538,9 @@ def _run(store: ResultStore, settings: Settings, factories: Mapping, jobs: list[
     if write_tables:
         run_limits = {k: settings.max_steps or _paper_limit(k) for k in sorted({r.k for r in results})}
         (Path(out) / TABLES_NAME).write_text(tables.tables_markdown(results, run_limits, settings.to_config()))
+        from mjmultion.evaluation.report import write_report  # report.html: tables, plots, a gallery of episodes
+
+        write_report(out, quiet=not progress)
     return summary
 
 

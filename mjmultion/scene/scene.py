@@ -27,24 +27,20 @@ from functools import cached_property
 from pathlib import Path
 
 import mujoco
-import numpy as np
 
 from mjmultion import catalog
+from mjmultion.scene.check import description_problems, model_mismatches
 
 REPO_DIR = Path(__file__).resolve().parents[2]
 SCENES_DIR = REPO_DIR / "scenes"
 DEFAULT_CACHE = REPO_DIR / ".cache"  # as task.geodesics; $MJMULTION_CACHE overrides both
 SPLITS = ("train", "test")
-REQUIRED_KEYS = ("name", "seed", "bounds", "rooms", "objects")
-OBJECT_KEYS = ("class", "instance", "body", "position", "yaw", "size")
-CLUTTER_KEYS = ("kind", "instance", "body", "position")
 PROCEDURAL_PREFIX = "procedural:"
+SHOWN_PROBLEMS = 3  # mismatches named in a refusal (the rest are counted)
 # Generator seed of procedural:SEED = offset + SEED: far above the shipped splits' seeds
 # (scenes/manifest.json, 1000+ and 5000+; tests/test_any_scene.py checks), so a fresh apartment
 # is never a shipped one.
 PROCEDURAL_SEED_OFFSET = 1_000_000
-POSITION_TOLERANCE = 0.05  # metres: a JSON object farther than this from its XML body is a mismatch
-_BODY = re.compile(r"^(obj|clutter)/([^/]+)/(\d+)/")
 
 
 class SceneError(ValueError):
@@ -134,71 +130,15 @@ class Scene:
         return self.compile()
 
     def check(self, model: mujoco.MjModel) -> None:
-        """Cross-check the JSON against a compiled model of the XML (robot bodies are ignored).
-
-        Every object of ``meta["objects"]`` (and of ``meta["clutter"]`` when present) has its
-        body in the model, with the class (kind) and instance of its name and a world position
-        within POSITION_TOLERANCE; every ``obj/`` (``clutter/``) body of the model belongs to one
-        of them; classes are catalogue names. Raises SceneError naming both files and the first
-        mismatch.
-        """
-        problems = _mismatches(self.meta, model)
+        """Cross-check the JSON against a compiled model of the XML (`check.model_mismatches`: bodies,
+        classes, instances, positions, sizes and yaws, bounds; robot bodies are ignored). Raises
+        SceneError naming both files and the first mismatches."""
+        problems = model_mismatches(self.meta, model)
         if problems:
-            more = f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""
+            shown = "; ".join(problems[:SHOWN_PROBLEMS])
+            more = f" (and {len(problems) - SHOWN_PROBLEMS} more)" if len(problems) > SHOWN_PROBLEMS else ""
             raise SceneError(f"scene {self.xml_path} does not match its description {self.json_path}: "
-                             f"{problems[0]}{more}; regenerate both files (tools/generate_scenes.py)")
-
-
-def _mismatches(meta: dict, model: mujoco.MjModel) -> list[str]:
-    data = mujoco.MjData(model)
-    mujoco.mj_kinematics(model, data)
-    bodies: dict[str, int] = {}
-    for i in range(model.nbody):
-        name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, i) or ""
-        if name.startswith(("obj/", "clutter/")):
-            bodies[name] = i
-    groups = [("obj", "objects", "class")]
-    if "clutter" in meta:
-        groups.append(("clutter", "clutter", "kind"))
-    problems: list[str] = []
-    for prefix, key, label in groups:
-        listed: set[tuple[str, int]] = set()
-        for n, rec in enumerate(meta.get(key) or []):
-            what, inst, body = rec.get(label), rec.get("instance"), rec.get("body")
-            where = f"{key}[{n}] ({body})"
-            if label == "class":
-                try:
-                    canonical = catalog.class_by_name(what).name
-                except catalog.UnknownClassError:
-                    problems.append(f"{where}: unknown class {what!r}; classes are "
-                                    f"{', '.join(c.name for c in catalog.CLASSES)}")
-                    continue
-                if canonical != what:
-                    problems.append(f"{where}: class {what!r} is not a catalogue name (use {canonical!r})")
-                    continue
-            listed.add((str(what), inst if isinstance(inst, int) else -1))
-            if body not in bodies:
-                problems.append(f"{where}: body {body!r} is not in the XML")
-                continue
-            m = _BODY.match(body)
-            if m is None or m.group(1) != prefix or m.group(2) != what or int(m.group(3)) != inst:
-                problems.append(f"{where}: {label} {what!r} instance {inst!r} does not match the body's name")
-                continue
-            try:
-                pos = np.asarray(rec.get("position"), dtype=float).reshape(3)
-            except (TypeError, ValueError):
-                problems.append(f"{where}: position {rec.get('position')!r} is not [x, y, z]")
-                continue
-            d = float(np.linalg.norm(data.xpos[bodies[body]] - pos))
-            if not d <= POSITION_TOLERANCE:
-                xyz = ", ".join(f"{v:.3f}" for v in data.xpos[bodies[body]])
-                problems.append(f"{where}: position {[round(float(v), 3) for v in pos]} is {d:.3f} m from the "
-                                f"XML body's [{xyz}] (tolerance {POSITION_TOLERANCE} m)")
-        for name in bodies:
-            m = _BODY.match(name)
-            if name.startswith(prefix + "/") and (m is None or (m.group(2), int(m.group(3))) not in listed):
-                problems.append(f"XML body {name!r} is not in the JSON's {key}")
-    return problems
+                             f"{shown}{more}; regenerate both files (tools/generate_scenes.py)")
 
 
 def list_scenes(split: str) -> list[str]:
@@ -214,17 +154,11 @@ def _read_meta(path: Path) -> dict:
         raise SceneError(f"scene description {path} is missing") from err
     except (json.JSONDecodeError, UnicodeDecodeError) as err:
         raise SceneError(f"scene description {path} is corrupt: {err}") from err
-    missing = [k for k in REQUIRED_KEYS if not isinstance(meta, dict) or k not in meta]
-    if missing:
-        raise SceneError(f"scene description {path} lacks {', '.join(missing)}")
-    for key, needed in (("objects", OBJECT_KEYS), ("clutter", CLUTTER_KEYS)):
-        items = meta.get(key, [])
-        if not isinstance(items, list):
-            raise SceneError(f"scene description {path}: {key} is not a list")
-        for i, obj in enumerate(items):
-            lacking = [k for k in needed if not isinstance(obj, dict) or k not in obj]
-            if lacking:
-                raise SceneError(f"scene description {path}: {key}[{i}] lacks {', '.join(lacking)}")
+    problems = description_problems(meta)
+    if problems:
+        more = f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""
+        raise SceneError(f"scene description {path} {problems[0]}{more}" if problems[0].startswith("lacks")
+                         else f"scene description {path}: {problems[0]}{more}")
     return meta
 
 

@@ -21,6 +21,7 @@ from __future__ import annotations
 import gzip
 import hashlib
 import json
+import math
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -28,7 +29,7 @@ import numpy as np
 
 from mjmultion import catalog
 from mjmultion.scene import navgrid
-from mjmultion.scene.scene import SCENES_DIR, Scene
+from mjmultion.scene.scene import SCENES_DIR, Scene, list_scenes
 from mjmultion.task.geodesics import Geodesics
 from mjmultion.task.shortest import shortest_visit_all
 
@@ -142,7 +143,44 @@ def save_episodes(path: Path, split: str, k: int, episodes: list[Episode]) -> No
         z.write((json.dumps(doc, indent=0) + "\n").encode())
 
 
-def load_episodes(path: Path) -> list[Episode]:
+EPISODE_KEYS = ("scene", "episode_id", "k", "start", "targets", "seed", "g", "g_order")
+
+
+def _entry_problem(e, k: int | None, scenes: list[str] | None, split: str | None) -> str | None:
+    """What is wrong with one entry of an episode file (None when it is sound)."""
+    if not isinstance(e, dict):
+        return f"is {type(e).__name__}, not an object"
+    lacking = [key for key in EPISODE_KEYS if key not in e]
+    if lacking:
+        return f"lacks {', '.join(lacking)}"
+    if scenes is not None and e["scene"] not in scenes:
+        return f"scene {e['scene']!r} is not a {split} scene ({', '.join(scenes)})"
+    start, targets, g = e["start"], e["targets"], e["g"]
+    try:
+        ok = len(start) == 3 and all(math.isfinite(float(v)) for v in start)
+    except (TypeError, ValueError):
+        ok = False
+    if not ok:
+        return f"start {start!r} is not 3 finite numbers [x, y, yaw]"
+    if not isinstance(targets, list) or not all(isinstance(c, str) for c in targets):
+        return f"targets {targets!r} is not a list of class names"
+    unknown = [c for c in targets if c not in catalog.GOAL_CLASSES]
+    if unknown:
+        return f"targets {targets} name {unknown[0]!r}, not a goal class ({', '.join(catalog.GOAL_CLASSES)})"
+    if len(set(targets)) != len(targets):
+        return f"targets {targets} repeat a class"
+    if k is not None and (len(targets) != k or e["k"] != k):
+        return f"targets {targets} are {len(targets)} classes, not {k} (a {k}-ON file; the entry's k is {e['k']!r})"
+    if isinstance(g, bool) or not isinstance(g, (int, float)) or not math.isfinite(g) or g < 0:
+        return f"g {g!r} is not a finite number >= 0"
+    if sorted(e["g_order"]) != sorted(targets):
+        return f"g_order {e['g_order']} is not an order of the targets {targets}"
+    return None
+
+
+def load_episodes(path: Path, split: str | None = None, k: int | None = None) -> list[Episode]:
+    """The episodes of a file, every entry checked: its fields, targets (k distinct goal classes), g, and
+    (with split) that its scene is one of the split's. An EpisodeError names the file, the entry and the field."""
     path = Path(path)
     if not path.is_file():
         raise EpisodeError(f"episode file {path} does not exist (make it with tools/generate_episodes.py)")
@@ -152,12 +190,43 @@ def load_episodes(path: Path) -> list[Episode]:
         if doc.get("version") != FORMAT_VERSION:
             raise EpisodeError(f"episode file {path} has format version {doc.get('version')!r}, "
                                f"expected {FORMAT_VERSION}")
-        return [Episode.from_json(e) for e in doc["episodes"]]
+        entries = doc["episodes"]
+        if not isinstance(entries, list):
+            raise EpisodeError(f"episode file {path}: episodes is not a list")
+        if k is not None and doc.get("k") != k:
+            raise EpisodeError(f"episode file {path} holds k = {doc.get('k')!r} episodes, not {k}")
+        scenes = list_scenes(split) if split is not None else None
+        for i, e in enumerate(entries):
+            problem = _entry_problem(e, k, scenes, split)
+            if problem:
+                what = f"({e.get('scene')}, id {e.get('episode_id')})" if isinstance(e, dict) else ""
+                raise EpisodeError(f"episode file {path}: episode {i} {what}: {problem}")
+        return [Episode.from_json(e) for e in entries]
     except EpisodeError:
         raise
     except (OSError, EOFError, json.JSONDecodeError, UnicodeDecodeError, KeyError, TypeError, ValueError,
             AttributeError) as err:
         raise EpisodeError(f"episode file {path} is corrupt: {err}") from err
+
+
+def check_starts(episodes: list[Episode], geo: Geodesics, scene: Scene, source: str) -> None:
+    """Every start on a navigable cell of its scene (not outside it, not inside furniture or a wall)."""
+    x = np.array([e.start[0] for e in episodes])
+    y = np.array([e.start[1] for e in episodes])
+    rows, cols = geo.grid.to_cell(x, y)
+    inside = geo.grid.contains(rows, cols)
+    ok = inside.copy()
+    ok[inside] = geo.navigable[rows[inside], cols[inside]]
+    if ok.all():
+        return
+    i = int(np.flatnonzero(~ok)[0])
+    e = episodes[i]
+    rooms = navgrid.rooms_mask(geo.grid, scene.meta["rooms"])
+    if inside[i] and rooms[rows[i], cols[i]]:
+        why = f"is not on a navigable cell of {scene.name} (inside furniture or a wall, or too close to one)"
+    else:
+        why = f"lies outside {scene.name}"
+    raise EpisodeError(f"{source}: {scene.name} episode id {e.episode_id}: start {list(e.start)} {why}")
 
 
 def split_episodes(split: str, k: int, scenes: list[str] | None = None, root: Path | None = None) -> list[Episode]:
@@ -170,7 +239,7 @@ def split_episodes(split: str, k: int, scenes: list[str] | None = None, root: Pa
                            f"for k = {', '.join(map(str, have)) or 'none'} (tools/generate_episodes.py writes the "
                            "shipped ones); for another k, give apartments by path or procedural:SEED, whose "
                            "episodes are drawn for any k")
-    episodes = load_episodes(path)
+    episodes = load_episodes(path, split, k)
     if scenes is None:
         return episodes
     known = sorted({e.scene for e in episodes})

@@ -52,6 +52,8 @@ from mjmultion.task.episodes import (
     MAX_STREAM_EPISODES,
     Episode,
     EpisodeError,
+    check_starts,
+    episodes_path,
     generate_scene_episodes,
     present_goal_classes,
     split_episodes,
@@ -391,6 +393,12 @@ def load(scene: str, k: int = 2, split: str = "test", episode: int | Episode | N
     for c in fixed.targets if fixed else ():
         if c not in present:
             raise ValueError(f"target {c!r} has no instance in scene {sc.name}")
+    if sc.shipped and episodes:
+        check_starts(episodes, geo, sc, f"episode file {episodes_path(sc.split, k)}")
+    if isinstance(episode, Episode):
+        if len(set(fixed.targets)) != len(fixed.targets):
+            raise EpisodeError(f"the given episode's targets {list(fixed.targets)} repeat a class")
+        check_starts([fixed], geo, sc, "the given episode")
     physics = dm_mujoco.Physics.from_model(dm_mujoco.wrapper.MjModel(model))
     task = MultiONTask(sc, geo, k, episodes, opts, np.random.default_rng(seed), fixed)
     return MultiONEnvironment(physics, task, n_sub_steps=0, legacy_step=False)
