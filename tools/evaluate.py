@@ -1,4 +1,4 @@
-"""Evaluate agents over a split's episodes; write episodes.csv, summary.json and tables.md.
+"""Evaluate agents over a split's episodes; write episodes.csv, summary.json, tables.md and report.html.
 
     python tools/evaluate.py --agents random,frontier --k 2,3 --split test --out out/eval
         [--scenes Alderbrook,...] [--episodes-per-scene N] [--workers W] [--seed S]
@@ -15,6 +15,10 @@ interrupted evaluation loses nothing): it says how many are new, retried and kep
 and tables.md cover every episode in OUT. One evaluation at a time per OUT (it is locked); OUT
 must be new, empty or an evaluation's directory. --pair A:B also runs B
 pre-sequenced by the order A found the classes in (rows named B@A; the paper's Table I).
+
+report.html (mjmultion/evaluation/report.py) shows the tables, plots and, per agent, its best,
+a median and a failed episode, replayed into OUT/gallery/ (python tools/report.py OUT --videos
+adds their videos).
 """
 
 from __future__ import annotations
@@ -32,22 +36,24 @@ def _list(text: str | None) -> list[str]:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--agents", default="", help="comma-separated agent names")
-    ap.add_argument("--k", default="2", help="comma-separated k values (default 2)")
-    ap.add_argument("--split", default="test")
+    from mjmultion.cli import HelpFormatter, choices_epilog
+
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=HelpFormatter, epilog=choices_epilog())
+    ap.add_argument("--agents", default="", help="comma-separated agent names (listed below)")
+    ap.add_argument("--k", default="2", help="comma-separated k values (those with episodes are listed below)")
+    ap.add_argument("--split", default="test", help="train or test")
     ap.add_argument("--scenes", default=None,
                     help="comma-separated: shipped names, NAME.xml paths, directories, procedural:SEED, "
                          "procedural:FIRST-LAST (default: all of the split)")
     ap.add_argument("--episodes-per-scene", type=int, default=None,
                     help="first N episodes of each scene (default: all of a shipped scene's, 20 of others)")
-    ap.add_argument("--workers", type=int, default=1)
-    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--workers", type=int, default=1, help="worker processes")
+    ap.add_argument("--seed", type=int, default=0, help="evaluation seed (agent seeds, drawn episodes)")
     ap.add_argument("--pair", default=None, help="A:B: also run B pre-sequenced by A's found order")
-    ap.add_argument("--max-steps", type=int, default=None, help="override the paper's step limits")
-    ap.add_argument("--size", default="160x120", help="frame size WxH (default 160x120)")
-    ap.add_argument("--out", type=Path, required=True)
-    ap.add_argument("--no-progress", action="store_true")
+    ap.add_argument("--max-steps", type=int, default=None, help="step limit (default: the paper's, per k)")
+    ap.add_argument("--size", default="160x120", help="camera frame size WxH")
+    ap.add_argument("--out", type=Path, required=True, help="output directory")
+    ap.add_argument("--no-progress", action="store_true", help="no progress bar or report messages")
     args = ap.parse_args(argv)
 
     from mjmultion.evaluation.evaluate import USER_ERRORS, evaluate
@@ -86,7 +92,7 @@ def main(argv=None) -> int:
             ts = "-" if s["timesteps"] is None else f"{s['timesteps']:.1f}"
             print(f"{agent:>20} {k}-ON: success {s['success']:.1f}%  sub-success {s['sub_success']:.1f}%  "
                   f"G-SPL {s['g_spl']:.1f}%  timesteps {ts}  ({s['episodes']} episodes)")
-    for name in ("episodes.csv", "summary.json", "tables.md"):
+    for name in ("episodes.csv", "summary.json", "tables.md", "report.html"):
         print(f"{name}: {args.out / name}")
     return 0
 
