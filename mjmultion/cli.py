@@ -26,7 +26,7 @@ def episode_ks(split: str) -> list[int]:
     return sorted(int(m.group(1)) for m in found if m)
 
 
-def choices_epilog(agents: bool = True, scenes: bool = True, ks: bool = True) -> str:
+def choices_epilog(agents: bool = True, scenes: bool = True, ks: bool = True, other_refs: bool = True) -> str:
     """A help epilog listing what exists: agents, splits with their scenes, the k each split has episodes for."""
     from mjmultion.scene.scene import SPLITS, list_scenes
 
@@ -46,6 +46,6 @@ def choices_epilog(agents: bool = True, scenes: bool = True, ks: bool = True) ->
             lines.append(head)
             if scenes:
                 lines += textwrap.wrap(", ".join(names), 96, initial_indent="    ", subsequent_indent="    ")
-        if scenes:
+        if scenes and other_refs:
             lines.append("  also: an apartment's NAME.xml, or procedural:SEED (episodes drawn from --seed)")
     return "\n".join(lines)

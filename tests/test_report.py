@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import shutil
 import subprocess
+import sys
 from html.parser import HTMLParser
 from pathlib import Path
 
@@ -16,7 +17,9 @@ import pytest
 from mjmultion.evaluation.evaluate import evaluate
 from mjmultion.evaluation.report import GALLERY_DIR, REPORT_NAME, gallery_picks, write_report
 from mjmultion.evaluation.store import read_rows
+from mjmultion.scene.scene import list_scenes
 
+REPO = Path(__file__).resolve().parents[1]
 BROWSERS = ("chromium-headless-shell", "chromium", "chromium-browser", "google-chrome")
 
 
@@ -144,3 +147,18 @@ def test_report_renders_in_headless_chromium(report_dir, tmp_path):
     img = cv2.imread(str(shot))
     assert img is not None and img.shape[:2] == (2400, 1280)
     assert np.std(img) > 20  # text, charts and pictures, not a blank page
+
+
+@pytest.mark.parametrize("tool", ["rollout.py", "evaluate.py"])
+def test_tools_help_lists_what_exists(tool):
+    from mjmultion.agents import AGENTS
+
+    p = subprocess.run([sys.executable, str(REPO / "tools" / tool), "--help"], capture_output=True, text=True,
+                       timeout=120, cwd=REPO)
+    assert p.returncode == 0, p.stderr
+    text = " ".join(p.stdout.split())
+    assert f"agents: {', '.join(AGENTS)}" in text
+    for scene in list_scenes("test") + list_scenes("train"):
+        assert scene in text
+    assert "test: k = 2 (600 steps), 3 (1000 steps), 4 (800 steps)" in text
+    assert "(default: test)" in text and "(default: 160x120)" in text

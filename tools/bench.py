@@ -1,6 +1,6 @@
 """Benchmarks of mjmultion's hot paths; writes a flat dict of metrics to JSON.
 
-    python tools/bench.py --out FILE.json [--quick] [--scene PATH]
+    python tools/bench.py [--out FILE.json] [--quick] [--scene PATH]
 
 Each group of metrics is one ``bench_*`` function returning a flat dict; `main` merges them
 with the machine info. Add a group by writing a function and listing it in ``GROUPS``.
@@ -475,8 +475,10 @@ def largest_test_scene() -> str | None:
 
 
 def main(argv: list[str] | None = None) -> dict:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", required=True, help="JSON file to write the metrics to")
+    from mjmultion.cli import HelpFormatter
+
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=HelpFormatter)
+    parser.add_argument("--out", default=None, help="JSON file to write the metrics to (default: print them only)")
     parser.add_argument("--no-large", action="store_true", help="skip the *_large figures (the largest test home)")
     parser.add_argument("--quick", action="store_true", help="fewer poses and repeats (well under a minute)")
     parser.add_argument("--scene", default=None,
@@ -495,6 +497,9 @@ def main(argv: list[str] | None = None) -> dict:
     metrics["bench_wall_s"] = round(time.perf_counter() - t0, 2)
     for key, value in metrics.items():
         print(f"{key:32s} {value}")
+    if args.out is None:
+        print("(printed only: give --out FILE.json to keep them, as docs/bench.json is kept)")
+        return metrics
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(metrics, indent=2) + "\n")

@@ -18,7 +18,9 @@ from mjmultion.textures import TEXTURE_DIR, TEXTURES, generate_textures
 
 
 def main(argv=None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    from mjmultion.cli import HelpFormatter
+
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=HelpFormatter)
     parser.add_argument("--seed", type=int, default=0, help="style jitter seed (default 0)")
     parser.add_argument("--out", type=pathlib.Path, default=ASSET_DIR,
                         help=f"furniture output folder (default {ASSET_DIR})")

@@ -34,10 +34,13 @@ PLAN = {"test": {2: 200, 3: 200, 4: 200}, "train": {2: 20, 3: 20}}
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--split", choices=["test", "train", "all"], default="all")
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--out", type=Path, default=EPISODES_DIR)
+    from mjmultion.cli import HelpFormatter, choices_epilog
+
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=HelpFormatter,
+                                 epilog="shipped now:\n" + choices_epilog(agents=False, scenes=False))
+    ap.add_argument("--split", choices=["test", "train", "all"], default="all", help="which split's files")
+    ap.add_argument("--seed", type=int, default=0, help="episode generator seed")
+    ap.add_argument("--out", type=Path, default=EPISODES_DIR, help="output folder")
     args = ap.parse_args(argv)
     for split in ("test", "train") if args.split == "all" else (args.split,):
         for k, per_scene in PLAN[split].items():

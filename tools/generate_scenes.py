@@ -58,7 +58,10 @@ def make_manifest() -> dict:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    from mjmultion.cli import HelpFormatter, choices_epilog
+
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=HelpFormatter,
+                                 epilog="shipped now:\n" + choices_epilog(agents=False, other_refs=False))
     ap.add_argument("--seed", type=int, help="seed of the first scene (a non-negative integer)")
     ap.add_argument("--count", type=int, default=1, help="number of scenes (default 1)")
     ap.add_argument("--out", type=Path, help="output folder")
