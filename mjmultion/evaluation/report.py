@@ -306,6 +306,7 @@ def report_html(out: Path, rows: Sequence[dict], config: dict, gallery: str) -> 
     ks = sorted({r.k for r in results})
     limits = run_limits(config, ks)
     md = tables.tables_markdown(results, limits, config)
+    md = md.split("\n", 1)[1] if md.startswith("# ") else md  # its title: the page's "Tables" section
     plots = success_curves(results, limits) + gspl_bars(results)
     paired = paired_scatter(results)
     files = [n for n in (CSV_NAME, SUMMARY_NAME, TABLES_NAME, CONFIG_NAME) if (out / n).is_file()]
