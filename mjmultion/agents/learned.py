@@ -1,0 +1,133 @@
+"""Learned goal sources: a trained actor (`agents.sac`) picking long-term goals, and its policy files.
+
+A policy file (``assets/policies/<agent>.pt``, written by `save_policy`) holds the convs and
+the actor of one SAC learner with everything needed to act as it was trained: which agent it is
+(sam, psm, msemexp), the networks' `SACConfig`, the `ViewConfig` (view size, goal
+parameterisation) and the map layout it saw. `load_policy` refuses a file that is missing,
+damaged, of another agent or of another map layout, naming the file and what was expected.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from mjmultion.agents.base import EpisodeInfo, GoalRequest, GroundTruth, SourceBase
+from mjmultion.agents.sac import SAC, Actor, Convs, SACConfig
+from mjmultion.agents.view import GoalDecoder, ViewConfig, policy_view
+from mjmultion.mapping.semantic_map import NUM_CHANNELS, MapConfig
+
+POLICY_FORMAT = "mjmultion-policy"
+POLICY_VERSION = 1
+LEARNED_AGENTS = ("sam", "psm", "msemexp")
+POLICY_DIR = Path(__file__).resolve().parents[2] / "assets" / "policies"
+
+
+class PolicyError(ValueError):
+    """A policy file that cannot be used as asked."""
+
+
+def map_layout(config: MapConfig | None = None) -> dict:
+    config = config or MapConfig()
+    return {"channels": NUM_CHANNELS, "size": config.size, "res": config.res, "local_size": config.local_size}
+
+
+def save_policy(path, sac: SAC, agent: str, view: ViewConfig, meta: dict | None = None) -> Path:
+    """Write the acting part of a learner atomically (temporary file, then rename)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    payload = {"format": POLICY_FORMAT, "version": POLICY_VERSION, "agent": agent, "sac": sac.cfg.to_dict(),
+               "view": view.to_dict(), "map": map_layout(), "policy": sac.policy_state(), "meta": meta or {}}
+    tmp = path.with_name(path.name + ".tmp")
+    torch.save(payload, tmp)
+    os.replace(tmp, path)
+    return path
+
+
+class Policy:
+    """A loaded actor: `act(view, targets)` gives the mean action (deterministic) or a sample."""
+
+    def __init__(self, payload: dict, path: Path):
+        self.path, self.agent, self.meta = path, payload["agent"], payload.get("meta", {})
+        cfg = dict(payload["sac"])
+        cfg["log_std_bounds"] = tuple(cfg["log_std_bounds"])
+        self.sac_config, self.view = SACConfig(**cfg), ViewConfig(**payload["view"])
+        self.conv = Convs(self.sac_config).to(memory_format=torch.channels_last)
+        self.actor = Actor(self.conv.out_dim, self.sac_config)
+        self.conv.load_state_dict(payload["policy"]["conv"])
+        self.actor.load_state_dict(payload["policy"]["actor"])
+        self.conv.eval()
+        self.actor.eval()
+        self.generator = torch.Generator().manual_seed(0)
+
+    @classmethod
+    def from_sac(cls, sac: SAC, agent: str, view: ViewConfig) -> Policy:
+        """The live networks of a learner (no copy), for evaluation during training."""
+        policy = cls.__new__(cls)
+        policy.path, policy.agent, policy.meta = None, agent, {}
+        policy.sac_config, policy.view, policy.conv, policy.actor = sac.cfg, view, sac.conv, sac.actor
+        policy.generator = torch.Generator().manual_seed(0)
+        return policy
+
+    @torch.no_grad()
+    def act(self, view: np.ndarray, targets: np.ndarray, sample: bool = False) -> np.ndarray:
+        x = torch.from_numpy(np.ascontiguousarray(view[None])).float().contiguous(memory_format=torch.channels_last)
+        mu, std = self.actor(self.conv(x), torch.as_tensor(targets[None]).float())
+        if sample:
+            return torch.tanh(mu + std * torch.randn(mu.shape, generator=self.generator)).numpy()[0]
+        return torch.tanh(mu).numpy()[0]
+
+
+def default_policy_path(agent: str) -> Path:
+    return POLICY_DIR / f"{agent}.pt"
+
+
+def load_policy(path, agent: str | None = None, map_config: MapConfig | None = None) -> Policy:
+    """A policy file, checked: it must be a readable policy of `agent` for this map layout."""
+    path = Path(path)
+    if not path.is_file():
+        raise PolicyError(f"policy file {path} does not exist"
+                          + (f" (train one with: python tools/train.py --agent {agent})" if agent else ""))
+    try:
+        payload = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as err:  # noqa: BLE001 - torch raises many kinds for a damaged file
+        raise PolicyError(f"policy file {path} cannot be read (truncated or not a policy file): "
+                          f"{type(err).__name__}: {err}") from None
+    if not isinstance(payload, dict) or payload.get("format") != POLICY_FORMAT:
+        raise PolicyError(f"{path} is not a {POLICY_FORMAT} file (a training checkpoint? "
+                          f"use the run's policy.pt)")
+    if payload.get("version") != POLICY_VERSION:
+        raise PolicyError(f"{path} is a version {payload.get('version')} policy file; "
+                          f"this code reads version {POLICY_VERSION}")
+    if agent is not None and payload.get("agent") != agent:
+        raise PolicyError(f"{path} holds a {payload.get('agent')!r} policy, not a {agent!r} one")
+    expected = map_layout(map_config)
+    if payload.get("map") != expected:
+        raise PolicyError(f"{path} was trained on the map layout {payload.get('map')}, "
+                          f"this navigator's map is {expected}")
+    try:
+        return Policy(payload, path)
+    except (KeyError, TypeError, RuntimeError, ValueError) as err:
+        raise PolicyError(f"policy file {path} is damaged: {type(err).__name__}: {err}") from None
+
+
+class LearnedSource(SourceBase):
+    """Long-term goals from a trained actor: the mean action in evaluation mode, a sample in
+    training mode (from the generator handed over at reset)."""
+
+    def __init__(self, policy: Policy, name: str | None = None):
+        self.policy, self.name = policy, name or policy.agent
+        self.decoder = GoalDecoder(policy.view)
+
+    def reset(self, info: EpisodeInfo, rng: np.random.Generator, truth: GroundTruth | None = None) -> None:
+        super().reset(info, rng)
+        self.policy.generator.manual_seed(int(rng.integers(2 ** 62)))
+        self.decoder.reset()
+
+    def choose(self, request: GoalRequest) -> np.ndarray:
+        view = policy_view(request.map, request.pose, self.policy.view)
+        action = self.policy.act(view, request.targets, sample=self.training)
+        return self.decoder.decode(action, request)

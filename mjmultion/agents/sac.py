@@ -1,0 +1,350 @@
+"""SAM's actor-critic: DrQ's SAC (Kostrikov, Yarats, Fergus 2020) over the policy's view of the map.
+
+The paper's networks (section III-B):
+
+- encoder: 4 conv 3x3, 32 channels, ReLU after each; a fully connected layer to 50, LayerNorm,
+  tanh; orthogonal weights, zero biases. Actor and critic share the conv layers; each has its own
+  fully connected head; only the critic's optimiser updates the convs (the actor sees them detached).
+- the remaining targets (multi-hot over 16) join the 50 features;
+- actor: MLP (2 hidden layers, ReLU) to the mean and log-std of a tanh Gaussian over the 2D goal;
+- critic: clipped double Q (two 3-layer MLPs over features, targets and action), target networks
+  updated by Polyak averaging;
+- learned temperature with target entropy -|A|; random-shift augmentation (pad 4, replicate).
+
+A transition is one decision; its reward is the task reward summed over its steps, and its
+discount is gamma ** (n / 25) for the n low-level steps it (and, with n-step returns, the decisions
+folded into it) took, 0 after a real end (all found or stop) and not 0 after the step limit, so
+the target bootstraps through a time limit.
+
+``arch="paper"`` keeps stride 1 in every conv; ``arch="cpu"`` (the default) uses strides 2, 2, 1, 1,
+about 20x cheaper on 60 x 60 views (README, "Learned policies").
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+ARCH_STRIDES = {"paper": (1, 1, 1, 1), "cpu": (2, 2, 1, 1)}
+
+
+@dataclass(frozen=True)
+class SACConfig:
+    arch: str = "cpu"
+    in_channels: int = 40
+    view_size: int = 48
+    num_targets: int = 16
+    action_dim: int = 2
+    feature_dim: int = 50
+    hidden_dim: int = 256  # DrQ: 1024; 256 (RLPD's width) is 1.3x faster here (README)
+    lr: float = 1e-3
+    batch_size: int = 128
+    discount: float = 0.99  # per decision of 25 steps
+    critic_tau: float = 0.01
+    init_temperature: float = 0.1
+    actor_update_every: int = 2
+    target_update_every: int = 2
+    pad: int = 4
+    target_augs: int = 1  # DrQ averages the target over 2 augmented next views
+    log_std_bounds: tuple = (-10.0, 2.0)
+
+    def __post_init__(self):
+        if self.arch not in ARCH_STRIDES:
+            raise ValueError(f"unknown arch {self.arch!r}; choose one of {', '.join(ARCH_STRIDES)}")
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+def _orthogonal(m: nn.Module) -> None:
+    if isinstance(m, (nn.Linear, nn.Conv2d)):
+        nn.init.orthogonal_(m.weight.data, gain=nn.init.calculate_gain("relu") if isinstance(m, nn.Conv2d) else 1.0)
+        if m.bias is not None:
+            m.bias.data.fill_(0.0)
+
+
+def _mlp(inp: int, hidden: int, out: int) -> nn.Sequential:
+    return nn.Sequential(nn.Linear(inp, hidden), nn.ReLU(inplace=True), nn.Linear(hidden, hidden),
+                         nn.ReLU(inplace=True), nn.Linear(hidden, out))
+
+
+class Convs(nn.Module):
+    """The 4 shared conv layers: uint8 0/1 views in, flat features out."""
+
+    def __init__(self, cfg: SACConfig):
+        super().__init__()
+        layers, c = [], cfg.in_channels
+        for stride in ARCH_STRIDES[cfg.arch]:
+            layers += [nn.Conv2d(c, 32, 3, stride=stride), nn.ReLU(inplace=True)]
+            c = 32
+        self.net = nn.Sequential(*layers)
+        with torch.no_grad():
+            self.out_dim = int(self.net(torch.zeros(1, cfg.in_channels, cfg.view_size, cfg.view_size)).numel())
+
+    def forward(self, view: torch.Tensor) -> torch.Tensor:
+        return self.net(view).flatten(1)
+
+
+class Head(nn.Module):
+    """Fully connected to 50, LayerNorm, tanh."""
+
+    def __init__(self, inp: int, cfg: SACConfig):
+        super().__init__()
+        self.fc, self.ln = nn.Linear(inp, cfg.feature_dim), nn.LayerNorm(cfg.feature_dim)
+
+    def forward(self, h: torch.Tensor) -> torch.Tensor:
+        return torch.tanh(self.ln(self.fc(h)))
+
+
+class Actor(nn.Module):
+    def __init__(self, conv_dim: int, cfg: SACConfig):
+        super().__init__()
+        self.head = Head(conv_dim, cfg)
+        self.mlp = _mlp(cfg.feature_dim + cfg.num_targets, cfg.hidden_dim, 2 * cfg.action_dim)
+        self.log_std_bounds = cfg.log_std_bounds
+
+    def forward(self, conv: torch.Tensor, targets: torch.Tensor):
+        mu, log_std = self.mlp(torch.cat([self.head(conv), targets], 1)).chunk(2, dim=-1)
+        lo, hi = self.log_std_bounds
+        log_std = lo + 0.5 * (hi - lo) * (torch.tanh(log_std) + 1)  # DrQ's soft bounds
+        return mu, log_std.exp()
+
+
+class Critic(nn.Module):
+    def __init__(self, conv_dim: int, cfg: SACConfig):
+        super().__init__()
+        self.head = Head(conv_dim, cfg)
+        inp = cfg.feature_dim + cfg.num_targets + cfg.action_dim
+        self.q1, self.q2 = _mlp(inp, cfg.hidden_dim, 1), _mlp(inp, cfg.hidden_dim, 1)
+
+    def forward(self, conv: torch.Tensor, targets: torch.Tensor, action: torch.Tensor):
+        x = torch.cat([self.head(conv), targets, action], 1)
+        return self.q1(x), self.q2(x)
+
+
+def sample_tanh_gaussian(mu: torch.Tensor, std: torch.Tensor):
+    """A reparameterised sample of tanh(N(mu, std)) and its log-probability."""
+    u = mu + std * torch.randn_like(mu)
+    a = torch.tanh(u)
+    log_prob = (-0.5 * ((u - mu) / std) ** 2 - std.log() - 0.5 * math.log(2 * math.pi)).sum(-1, keepdim=True)
+    log_prob = log_prob - (2 * (math.log(2) - u - F.softplus(-2 * u))).sum(-1, keepdim=True)
+    return a, log_prob
+
+
+def random_shift(views: np.ndarray, pad: int, rng: np.random.Generator) -> np.ndarray:
+    """DrQ's augmentation on uint8 (B, S, S, C) views: pad by repeating the edge, crop back at a
+    random integer offset per sample."""
+    if pad == 0:
+        return views
+    n, h, w, _ = views.shape
+    padded = np.pad(views, ((0, 0), (pad, pad), (pad, pad), (0, 0)), mode="edge")
+    off = rng.integers(0, 2 * pad + 1, (n, 2))
+    out = np.empty_like(views)
+    for i in range(n):
+        out[i] = padded[i, off[i, 0]:off[i, 0] + h, off[i, 1]:off[i, 1] + w]
+    return out
+
+
+def to_input(views: np.ndarray) -> torch.Tensor:
+    """uint8 (B, S, S, C) views to the float (B, C, S, S) channels-last input of the convs."""
+    return torch.from_numpy(np.ascontiguousarray(views)).permute(0, 3, 1, 2).float()
+
+
+class SAC(nn.Module):
+    """The learner: networks, optimisers and one `update` step."""
+
+    def __init__(self, cfg: SACConfig = SACConfig(), seed: int = 0):
+        super().__init__()
+        torch.manual_seed(seed)
+        self.cfg = cfg
+        self.generator = torch.Generator().manual_seed(seed)
+        self.rng = np.random.default_rng(seed)  # augmentation
+        self.conv = Convs(cfg)
+        self.critic = Critic(self.conv.out_dim, cfg)
+        self.actor = Actor(self.conv.out_dim, cfg)
+        self.apply(_orthogonal)
+        self.conv.to(memory_format=torch.channels_last)  # 2-3x faster convs on a CPU
+        self.conv_target, self.critic_target = copy.deepcopy(self.conv), copy.deepcopy(self.critic)
+        for p in list(self.conv_target.parameters()) + list(self.critic_target.parameters()):
+            p.requires_grad_(False)
+        self.log_alpha = nn.Parameter(torch.tensor(math.log(cfg.init_temperature)))
+        self.target_entropy = -float(cfg.action_dim)
+        self.critic_opt = torch.optim.Adam(list(self.conv.parameters()) + list(self.critic.parameters()), lr=cfg.lr)
+        self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=cfg.lr)
+        self.alpha_opt = torch.optim.Adam([self.log_alpha], lr=cfg.lr)
+        self.updates = 0
+
+    @property
+    def alpha(self) -> torch.Tensor:
+        return self.log_alpha.exp()
+
+    @torch.no_grad()
+    def act(self, view: np.ndarray, targets: np.ndarray, sample: bool) -> np.ndarray:
+        """Actions for a batch of views (uint8 (B, C, S, S), as `policy_view` makes them) and targets
+        ((B, 16)): a sample of the policy (training) or its mean (evaluation)."""
+        x = torch.from_numpy(np.ascontiguousarray(view)).float().contiguous(memory_format=torch.channels_last)
+        mu, std = self.actor(self.conv(x), torch.as_tensor(targets).float())
+        if sample:
+            return torch.tanh(mu + std * torch.randn(mu.shape, generator=self.generator)).numpy()
+        return torch.tanh(mu).numpy()
+
+    def update(self, batch: dict) -> dict:
+        """One SAC step on a batch (the replay buffer's `sample`): critic, then every
+        `actor_update_every` updates the actor and temperature, every `target_update_every` the
+        target networks. Returns the losses as floats."""
+        cfg, rng = self.cfg, self.rng
+        targets, next_targets = batch["targets"], batch["next_targets"]
+        action, reward, discount = batch["action"], batch["reward"], batch["discount"]
+        with torch.no_grad():
+            target_q = 0.0
+            for _ in range(cfg.target_augs):
+                nv = to_input(random_shift(batch["next_view"], cfg.pad, rng))
+                mu, std = self.actor(self.conv(nv), next_targets)
+                next_action, log_prob = sample_tanh_gaussian(mu, std)
+                q1, q2 = self.critic_target(self.conv_target(nv), next_targets, next_action)
+                target_q = target_q + (torch.min(q1, q2) - self.alpha.detach() * log_prob) / cfg.target_augs
+            target_q = reward + discount * target_q
+        conv = self.conv(to_input(random_shift(batch["view"], cfg.pad, rng)))
+        q1, q2 = self.critic(conv, targets, action)
+        critic_loss = F.mse_loss(q1, target_q) + F.mse_loss(q2, target_q)
+        self.critic_opt.zero_grad(set_to_none=True)
+        critic_loss.backward()
+        self.critic_opt.step()
+        out = {"critic_loss": float(critic_loss.detach()), "q": float(q1.detach().mean())}
+        self.updates += 1
+        if self.updates % cfg.actor_update_every == 0:
+            conv = conv.detach()  # the actor never trains the convs
+            mu, std = self.actor(conv, targets)
+            a, log_prob = sample_tanh_gaussian(mu, std)
+            q1, q2 = self.critic(conv, targets, a)
+            actor_loss = (self.alpha.detach() * log_prob - torch.min(q1, q2)).mean()
+            self.actor_opt.zero_grad(set_to_none=True)
+            actor_loss.backward()
+            self.actor_opt.step()
+            alpha_loss = (self.alpha * (-log_prob - self.target_entropy).detach()).mean()
+            self.alpha_opt.zero_grad(set_to_none=True)
+            alpha_loss.backward()
+            self.alpha_opt.step()
+            out.update(actor_loss=float(actor_loss.detach()), alpha_loss=float(alpha_loss.detach()),
+                       alpha=float(self.alpha.detach()), entropy=float(-log_prob.detach().mean()))
+        if self.updates % cfg.target_update_every == 0:
+            with torch.no_grad():
+                for net, tgt in ((self.conv, self.conv_target), (self.critic, self.critic_target)):
+                    for p, tp in zip(net.parameters(), tgt.parameters()):
+                        tp.lerp_(p, cfg.critic_tau)
+        return out
+
+    # ---- checkpoints ---------------------------------------------------------------------------
+    def training_state(self) -> dict:
+        return {"model": self.state_dict(), "critic_opt": self.critic_opt.state_dict(),
+                "actor_opt": self.actor_opt.state_dict(), "alpha_opt": self.alpha_opt.state_dict(),
+                "updates": self.updates, "generator": self.generator.get_state(),
+                "rng": self.rng.bit_generator.state}
+
+    def load_training_state(self, state: dict) -> None:
+        self.load_state_dict(state["model"])
+        self.critic_opt.load_state_dict(state["critic_opt"])
+        self.actor_opt.load_state_dict(state["actor_opt"])
+        self.alpha_opt.load_state_dict(state["alpha_opt"])
+        self.updates = int(state["updates"])
+        self.generator.set_state(state["generator"])
+        self.rng.bit_generator.state = state["rng"]
+
+    def policy_state(self) -> dict:
+        """What acting needs: the convs and the actor (a shipped policy)."""
+        return {"conv": self.conv.state_dict(), "actor": self.actor.state_dict()}
+
+
+class ReplayBuffer:
+    """Transitions with views stored as uint8 (channels last: (S, S, C)), within a memory budget (bytes).
+
+    Capacity = min(capacity, budget // bytes per transition); the arrays are allocated lazily by
+    the OS (np.zeros), so memory grows with what is stored. Oldest transitions are overwritten."""
+
+    def __init__(self, view_shape: tuple, num_targets: int = 16, action_dim: int = 2, capacity: int = 100_000,
+                 budget: int = 4 * 2 ** 30):
+        per = 2 * int(np.prod(view_shape)) + 2 * num_targets * 4 + action_dim * 4 + 8
+        self.capacity = int(min(capacity, budget // per))
+        if self.capacity < 1:
+            raise ValueError(f"a memory budget of {budget} bytes holds no transition of {per} bytes")
+        n, (c, h, w) = self.capacity, view_shape
+        self.view = np.zeros((n, h, w, c), np.uint8)
+        self.next_view = np.zeros((n, h, w, c), np.uint8)
+        self.targets = np.zeros((n, num_targets), np.float32)
+        self.next_targets = np.zeros((n, num_targets), np.float32)
+        self.action = np.zeros((n, action_dim), np.float32)
+        self.reward = np.zeros((n, 1), np.float32)
+        self.discount = np.zeros((n, 1), np.float32)
+        self.size, self.pos = 0, 0
+
+    def add(self, view, targets, action, reward, discount, next_view, next_targets) -> None:
+        """One transition; views as the environment gives them, (C, S, S)."""
+        i = self.pos
+        self.view[i], self.targets[i], self.action[i] = view.transpose(1, 2, 0), targets, action
+        self.reward[i], self.discount[i] = reward, discount
+        self.next_view[i], self.next_targets[i] = next_view.transpose(1, 2, 0), next_targets
+        self.pos = (i + 1) % self.capacity
+        self.size = min(self.size + 1, self.capacity)
+
+    def sample(self, n: int, rng: np.random.Generator) -> dict:
+        if self.size == 0:
+            raise ValueError("the replay buffer is empty")
+        idx = rng.integers(0, self.size, n)
+        batch = {"view": self.view[idx], "next_view": self.next_view[idx]}  # uint8, augmented in `SAC.update`
+        for name in ("targets", "next_targets", "action", "reward", "discount"):
+            batch[name] = torch.from_numpy(getattr(self, name)[idx])
+        return batch
+
+    def state(self) -> dict:
+        k = self.size
+        return {"size": k, "pos": self.pos, **{name: getattr(self, name)[:k].copy() for name in self.FIELDS}}
+
+    def load(self, state: dict) -> None:
+        k = int(state["size"])
+        if k > self.capacity:
+            raise ValueError(f"a saved buffer of {k} transitions does not fit a capacity of {self.capacity}")
+        for name in self.FIELDS:
+            getattr(self, name)[:k] = state[name]
+        self.size, self.pos = k, int(state["pos"]) % self.capacity
+
+    FIELDS = ("view", "next_view", "targets", "next_targets", "action", "reward", "discount")
+
+
+def concat_batches(a: dict, b: dict) -> dict:
+    """Symmetric sampling (RLPD): half a batch from each buffer."""
+    return {k: np.concatenate([a[k], b[k]]) if isinstance(a[k], np.ndarray) else torch.cat([a[k], b[k]]) for k in a}
+
+
+@dataclass
+class NStep:
+    """Folds consecutive decisions of one environment into n-step transitions.
+
+    Each decision's (view, targets, action, reward, steps, terminal); `push` returns the transitions
+    that are complete: the oldest decision with the next n rewards discounted by gamma ** (steps / 25)."""
+
+    n: int
+    gamma: float
+    interval: int = 25
+    pending: list = field(default_factory=list)
+
+    def push(self, view, targets, action, reward, steps, next_view, next_targets, terminated, truncated) -> list:
+        self.pending.append((view, targets, action, float(reward), int(steps)))
+        out = []
+        end = terminated or truncated
+        while self.pending and (len(self.pending) >= self.n or end):
+            ret, disc = 0.0, 1.0
+            for (_, _, _, r, s) in self.pending[:self.n]:
+                ret += disc * r
+                disc *= self.gamma ** (s / self.interval)
+            v, t, a = self.pending[0][:3]
+            out.append((v, t, a, ret, 0.0 if terminated else disc, next_view, next_targets))
+            self.pending.pop(0)
+            if not end:
+                break
+        return out

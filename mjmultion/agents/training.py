@@ -1,0 +1,387 @@
+"""Training a learned goal source (SAM, PSM or M-SemExp) with SAC on decision-level environments.
+
+`train(out, config, hours=..., steps=..., resume=...)` runs `config.workers` `DecisionEnv`
+processes (Gymnasium's AsyncVectorEnv, one GL context each) on the train split's apartments and
+on fresh procedural ones, and one learner in this process. The agent only chooses the reward:
+``sam`` eq. (1-5), ``psm`` the pre-sequenced reward (only the current class encoded and rewarded),
+``msemexp`` eq. (6); everything else is held equal.
+
+Steps are decisions (one long-term goal each, one transition). Each round: the learner picks
+actions (a teacher's during the prior phase, uniform ones during the seed phase, then samples of
+the policy), the workers run them while the learner does its updates (`utd` per decision), and
+the finished decisions go through the n-step folding (`sac.NStep`) into the replay buffer
+(teacher transitions into a buffer of their own, sampled half and half with the online one as
+RLPD does).
+
+The run directory:
+
+- ``config.json``: the `TrainConfig`; a resume with another config is refused;
+- ``checkpoint.pt``: learner, optimisers, counters and generators, replaced atomically (temporary
+  file + rename) every ``checkpoint_minutes``; ``policy.pt``: its acting part (`agents.learned`);
+- ``replay/``: the transitions, appended in chunks at each checkpoint (views bit-packed);
+- ``scalars.csv`` (wall time, training hours, decisions, env steps, tag, value) and TensorBoard
+  event files with the same tags: ``losses/*``, ``charts/*`` (training episodes), ``eval/*``
+  (the deterministic policy on held-out episodes of the train split's episode files).
+
+`--resume` continues from the checkpoint with the same counts; the workers start new episodes.
+A NaN in a loss stops the run, naming the update and the last good checkpoint.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import json
+import math
+import os
+import time
+from dataclasses import asdict, dataclass
+from functools import partial
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from mjmultion.agents.learned import LEARNED_AGENTS, save_policy
+from mjmultion.agents.sac import SAC, NStep, ReplayBuffer, SACConfig, concat_batches
+from mjmultion.agents.view import ViewConfig
+
+CHECKPOINT, POLICY, CONFIG, SCALARS = "checkpoint.pt", "policy.pt", "config.json", "scalars.csv"
+PRIORS = ("none", "frontier", "oracle")
+
+
+class TrainingError(RuntimeError):
+    pass
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    agent: str = "sam"
+    seed: int = 0
+    workers: int = 2  # DecisionEnv processes (0: one environment in this process)
+    fresh: float = 0.5  # share of episodes on new procedural apartments (the rest: the 25 train scenes)
+    ks: tuple = (2, 3)
+    goal: str = "frontier"  # ViewConfig.goal: "point" is the paper's
+    view_size: int = 48
+    arch: str = "cpu"
+    hidden_dim: int = 256
+    batch_size: int = 128
+    utd: float = 1.0  # learner updates per decision collected
+    n_step: int = 3
+    discount: float = 0.99
+    seed_decisions: int = 500  # uniform random actions first (without prior data)
+    prior: str = "none"  # teacher of the prior data: none, frontier, oracle
+    prior_decisions: int = 0
+    buffer_gb: float = 4.0
+    max_steps: int | None = None  # episode step limit (None: the paper's, 600 / 1000)
+    eval_minutes: float = 20.0
+    eval_episodes: int = 10
+    checkpoint_minutes: float = 5.0
+    threads: int = 1  # torch threads of the learner: on 2 cores beside 2 workers, 2 threads oversubscribe
+
+    def validate(self) -> None:
+        if self.agent not in LEARNED_AGENTS:
+            raise ValueError(f"unknown agent {self.agent!r}; learned agents are {', '.join(LEARNED_AGENTS)}")
+        if self.prior not in PRIORS:
+            raise ValueError(f"unknown prior {self.prior!r}; choose one of {', '.join(PRIORS)}")
+        if self.prior != "none" and self.prior_decisions < 1:
+            raise ValueError("prior data needs prior_decisions >= 1")
+        for name in ("workers", "seed_decisions", "prior_decisions", "eval_episodes"):
+            if getattr(self, name) < 0:
+                raise ValueError(f"{name} must be >= 0, not {getattr(self, name)}")
+        for name in ("n_step", "batch_size", "threads"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"{name} must be >= 1, not {getattr(self, name)}")
+        if self.seed < 0:
+            raise ValueError(f"seed must be >= 0, not {self.seed}")
+        if not self.utd > 0:
+            raise ValueError(f"utd must be > 0, not {self.utd}")
+        self.view()
+        self.sac()
+
+    def view(self) -> ViewConfig:
+        return ViewConfig(size=self.view_size, goal=self.goal)
+
+    def sac(self) -> SACConfig:
+        return SACConfig(arch=self.arch, view_size=self.view_size, hidden_dim=self.hidden_dim,
+                         batch_size=self.batch_size, discount=self.discount)
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d["ks"] = list(self.ks)
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict) -> TrainConfig:
+        d = dict(d)
+        d["ks"] = tuple(d["ks"])
+        return cls(**d)
+
+
+def make_env(config: TrainConfig, seed: int, teacher: str | None):
+    from mjmultion.agents.decision import DecisionEnv
+    from mjmultion.scene.scene import list_scenes
+
+    return DecisionEnv(list_scenes("train"), ks=config.ks, split="train", reward=config.agent,
+                       view=config.view(), seed=seed, fresh=config.fresh, max_steps=config.max_steps,
+                       teacher=teacher)
+
+
+def eval_episodes(n: int) -> list[tuple[str, int, int]]:
+    """Held-out (scene, k, index) of the train split's episode files, spread over scenes and k."""
+    from mjmultion.scene.scene import list_scenes
+
+    scenes = list_scenes("train")
+    return [(scenes[i % len(scenes)], 2 + i % 2, i // len(scenes)) for i in range(n)]
+
+
+class Trainer:
+    def __init__(self, out, config: TrainConfig, resume: bool = False):
+        config.validate()
+        self.out, self.config = Path(out), config
+        self._check_dir(resume)
+        torch.set_num_threads(config.threads)
+        self.sac = SAC(config.sac(), seed=config.seed)
+        shape = (config.view().channels, config.view_size, config.view_size)
+        budget = int(config.buffer_gb * 2 ** 30)
+        self.online = ReplayBuffer(shape, budget=budget // (2 if config.prior != "none" else 1))
+        self.prior = ReplayBuffer(shape, budget=budget // 2) if config.prior != "none" else None
+        self.rng = np.random.default_rng([config.seed, 1])
+        self.count = {"decisions": 0, "env_steps": 0, "updates": 0, "episodes": 0, "train_seconds": 0.0,
+                      "chunks_online": 0, "chunks_prior": 0, "starts": 0}
+        self._new = {"online": [], "prior": []}  # transitions since the last checkpoint
+        self.checkpointed = None
+        if resume:
+            self._load()
+        self.writer = None
+
+    # ---- run directory -----------------------------------------------------------------------
+    def _check_dir(self, resume: bool) -> None:
+        path = self.out / CONFIG
+        if resume:
+            if not path.is_file():
+                raise TrainingError(f"nothing to resume in {self.out}: it has no {CONFIG}")
+            saved = json.loads(path.read_text())
+            if saved != self.config.to_dict():
+                diff = {k: (saved.get(k), v) for k, v in self.config.to_dict().items() if saved.get(k) != v}
+                raise TrainingError(f"{self.out} holds a run with another config; refusing to resume it with "
+                                    f"{', '.join(f'{k}={new!r} (run: {old!r})' for k, (old, new) in diff.items())}")
+            return
+        if path.exists():
+            raise TrainingError(f"{self.out} already holds a run; pass --resume to continue it or choose another --out")
+        if self.out.exists() and not self.out.is_dir():
+            raise TrainingError(f"--out {self.out} is a file, not a directory")
+        self.out.mkdir(parents=True, exist_ok=True)
+        (self.out / "replay").mkdir(exist_ok=True)
+        path.write_text(json.dumps(self.config.to_dict(), indent=1) + "\n")
+
+    def _load(self) -> None:
+        path = self.out / CHECKPOINT
+        if not path.is_file():
+            return  # killed before its first checkpoint: start again from nothing
+        state = torch.load(path, map_location="cpu", weights_only=False)
+        self.sac.load_training_state(state["sac"])
+        self.count.update(state["count"])
+        self.rng.bit_generator.state = state["rng"]
+        for name, buf in (("online", self.online), ("prior", self.prior)):
+            for i in range(self.count[f"chunks_{name}"]):
+                _load_chunk(self.out / "replay" / f"{name}_{i:05d}.npz", buf)
+        self.checkpointed = path
+
+    def checkpoint(self) -> Path:
+        for name in ("online", "prior"):
+            if self._new[name]:
+                i = self.count[f"chunks_{name}"]
+                _save_chunk(self.out / "replay" / f"{name}_{i:05d}.npz", self._new[name])
+                self.count[f"chunks_{name}"] = i + 1
+                self._new[name] = []
+        state = {"sac": self.sac.training_state(), "count": dict(self.count), "rng": self.rng.bit_generator.state,
+                 "config": self.config.to_dict()}
+        path = self.out / CHECKPOINT
+        tmp = path.with_name(path.name + ".tmp")
+        torch.save(state, tmp)
+        os.replace(tmp, path)
+        save_policy(self.out / POLICY, self.sac, self.config.agent, self.config.view(),
+                    meta={"decisions": self.count["decisions"], "env_steps": self.count["env_steps"],
+                          "train_hours": self.count["train_seconds"] / 3600, "config": self.config.to_dict()})
+        self.checkpointed = path
+        return path
+
+    # ---- logging -----------------------------------------------------------------------------
+    def log(self, tag: str, value: float) -> None:
+        hours = self.count["train_seconds"] / 3600
+        new = not (self.out / SCALARS).exists()
+        with open(self.out / SCALARS, "a", newline="") as f:
+            w = csv.writer(f)
+            if new:
+                w.writerow(["wall_time", "train_hours", "decisions", "env_steps", "tag", "value"])
+            w.writerow([f"{time.time():.1f}", f"{hours:.4f}", self.count["decisions"], self.count["env_steps"], tag,
+                        f"{value:.6g}"])
+        if self.writer is not None:
+            self.writer.add_scalar(tag, value, self.count["decisions"])
+
+    # ---- the loop ----------------------------------------------------------------------------
+    def _actions(self, envs, obs, n: int) -> tuple[np.ndarray, str]:
+        c, cfg = self.count, self.config
+        if cfg.prior != "none" and c["decisions"] < cfg.prior_decisions:
+            return np.stack(envs.call("teacher_action")).astype(np.float32), "prior"
+        if cfg.prior == "none" and c["decisions"] < cfg.seed_decisions:
+            return self.rng.uniform(-1, 1, (n, 2)).astype(np.float32), "online"
+        return self.sac.act(obs["map"], obs["targets"], sample=True).astype(np.float32), "online"
+
+    def _sample(self) -> dict | None:
+        b = self.config.batch_size
+        if self.prior is not None and self.prior.size >= b // 2:
+            if self.online.size >= b // 2:
+                return concat_batches(self.online.sample(b - b // 2, self.rng), self.prior.sample(b // 2, self.rng))
+            return self.prior.sample(b, self.rng)
+        return self.online.sample(b, self.rng) if self.online.size >= b else None
+
+    def _update(self, n: int, losses: dict) -> None:
+        for _ in range(n):
+            batch = self._sample()
+            if batch is None:
+                return
+            out = self.sac.update(batch)
+            self.count["updates"] += 1
+            for k, v in out.items():
+                if not math.isfinite(v):
+                    last = self.checkpointed or "none (no checkpoint yet)"
+                    raise TrainingError(f"{k} is {v} at update {self.count['updates']} (decision "
+                                        f"{self.count['decisions']}); the last good checkpoint is {last}")
+                losses.setdefault(k, []).append(v)
+
+    def evaluate(self) -> dict:
+        """The deterministic policy on the held-out episodes; success and G-SPL."""
+        import mjmultion
+        from mjmultion.agents.learned import LearnedSource, Policy
+        from mjmultion.agents.modular import ModularNavigator
+        from mjmultion.evaluation.runner import run_episode
+
+        policy = Policy.from_sac(self.sac, self.config.agent, self.config.view())
+        results = []
+        for scene, k, i in eval_episodes(self.config.eval_episodes):
+            options = {"reward": "psm"} if self.config.agent == "psm" else {}
+            env = mjmultion.load(scene, k=k, split="train", episode=i, max_steps=self.config.max_steps, **options)
+            nav = ModularNavigator(LearnedSource(policy), rng=np.random.default_rng([self.config.seed, i]))
+            result, _ = run_episode(env, nav)
+            env.close()
+            results.append(result)
+        return {"success": float(np.mean([r.success for r in results])),
+                "g_spl": float(np.mean([r.g_spl for r in results])),
+                "sub_success": float(np.mean([r.sub_success for r in results])), "episodes": len(results)}
+
+    def run(self, hours: float | None = None, steps: int | None = None, progress: bool = True) -> dict:
+        from gymnasium.vector import AsyncVectorEnv, AutoresetMode, SyncVectorEnv
+        from torch.utils.tensorboard import SummaryWriter
+        from tqdm import tqdm
+
+        if hours is None and steps is None:
+            raise ValueError("give a budget: hours or steps")
+        cfg, c = self.config, self.count
+        self.writer = SummaryWriter(str(self.out), purge_step=c["decisions"] or None)
+        c["starts"] += 1
+        teacher = cfg.prior if cfg.prior != "none" else None
+        n = max(cfg.workers, 1)
+        fns = [partial(make_env, cfg, int(np.random.SeedSequence([cfg.seed, c["starts"], i]).generate_state(1)[0]),
+                       teacher) for i in range(n)]
+        envs = (AsyncVectorEnv(fns, context="spawn", autoreset_mode=AutoresetMode.SAME_STEP) if cfg.workers
+                else SyncVectorEnv(fns, autoreset_mode=AutoresetMode.SAME_STEP))
+        folds = [NStep(cfg.n_step, cfg.discount) for _ in range(n)]
+        bar = tqdm(total=steps, initial=c["decisions"], unit="dec", disable=not progress, dynamic_ncols=True)
+        try:
+            obs, _ = envs.reset()
+            start = time.monotonic()
+            base_seconds = c["train_seconds"]
+            last_ckpt = last_eval = last_log = time.monotonic()
+            losses, episodes, debt = {}, [], 0.0
+
+            def done() -> bool:
+                return ((steps is not None and c["decisions"] >= steps)
+                        or (hours is not None and c["train_seconds"] >= hours * 3600))
+
+            while not done():
+                actions, kind = self._actions(envs, obs, n)
+                if cfg.workers:
+                    envs.step_async(actions)  # the workers run the decisions while the learner updates
+                debt += cfg.utd * n if self.online.size + (self.prior.size if self.prior else 0) else 0.0
+                self._update(int(debt), losses)
+                debt -= int(debt)
+                step = envs.step_wait() if cfg.workers else envs.step(actions)
+                next_obs, reward, terminated, truncated, info = step
+                for i in range(n):
+                    end = bool(terminated[i] or truncated[i])
+                    nv = info["final_obs"][i] if end else {"map": next_obs["map"][i], "targets": next_obs["targets"][i]}
+                    src = info["final_info"] if end else info
+                    c["env_steps"] += int(src["steps"][i])
+                    for t in folds[i].push(obs["map"][i], obs["targets"][i], actions[i], reward[i], src["steps"][i],
+                                           nv["map"], nv["targets"], bool(terminated[i]), bool(truncated[i])):
+                        (self.prior if kind == "prior" else self.online).add(*t)
+                        self._new[kind].append(t)
+                    if end:
+                        c["episodes"] += 1
+                        episodes.append({k: float(src[k][i]) for k in ("success", "g_spl", "found", "timesteps")})
+                c["decisions"] += n
+                obs = next_obs
+                bar.update(n)
+                now = time.monotonic()
+                c["train_seconds"] = base_seconds + (now - start)
+                if now - last_log > 60 or done():
+                    for k, v in losses.items():
+                        self.log(f"losses/{k}", float(np.mean(v)))
+                    for k in ("success", "g_spl", "found", "timesteps"):
+                        if episodes:
+                            self.log(f"charts/episode_{k}", float(np.mean([e[k] for e in episodes])))
+                    self.log("charts/decisions_per_hour", c["decisions"] / max(c["train_seconds"], 1) * 3600)
+                    self.log("charts/env_steps_per_s", c["env_steps"] / max(c["train_seconds"], 1))
+                    bar.set_postfix(ep=c["episodes"], upd=c["updates"],
+                                    succ=f"{np.mean([e['success'] for e in episodes]):.2f}" if episodes else "-")
+                    losses, episodes, last_log = {}, [], now
+                if cfg.eval_episodes and (now - last_eval > cfg.eval_minutes * 60 or done()):
+                    t = time.monotonic()
+                    for k, v in self.evaluate().items():
+                        self.log(f"eval/{k}", v)
+                    start += time.monotonic() - t  # evaluation time is not training time
+                    last_eval = time.monotonic()
+                if now - last_ckpt > cfg.checkpoint_minutes * 60 or done():
+                    self.checkpoint()
+                    last_ckpt = time.monotonic()
+        finally:
+            bar.close()
+            envs.close()
+            self.writer.close()
+        return dict(c)
+
+
+def train(out, config: TrainConfig, hours: float | None = None, steps: int | None = None, resume: bool = False,
+          progress: bool = True) -> dict:
+    return Trainer(out, config, resume).run(hours, steps, progress)
+
+
+# ---- replay chunks: bit-packed views (their values are 0/1) ------------------------------------
+def _save_chunk(path: Path, transitions: list) -> None:
+    view, targets, action, reward, discount, next_view, next_targets = (np.stack(x) for x in zip(*transitions))
+    for v in (view, next_view):
+        if v.max(initial=0) > 1:
+            raise TrainingError("views hold values above 1: they cannot be bit-packed")
+    tmp = path.with_name(path.name + ".tmp.npz")
+    np.savez(tmp, shape=np.array(view.shape), view=np.packbits(view), next_view=np.packbits(next_view),
+             targets=targets, action=action, reward=reward, discount=discount, next_targets=next_targets)
+    os.replace(tmp, path)
+
+
+def _load_chunk(path: Path, buf: ReplayBuffer) -> None:
+    if not path.is_file():
+        raise TrainingError(f"the checkpoint needs replay chunk {path}, which is missing")
+    with np.load(path) as z:
+        shape = tuple(int(v) for v in z["shape"])
+        count = int(np.prod(shape))
+        view = np.unpackbits(z["view"], count=count).reshape(shape)
+        next_view = np.unpackbits(z["next_view"], count=count).reshape(shape)
+        for i in range(shape[0]):
+            buf.add(view[i], z["targets"][i], z["action"][i], z["reward"][i], z["discount"][i], next_view[i],
+                    z["next_targets"][i])
+
+
+def config_replace(config: TrainConfig, **changes) -> TrainConfig:
+    return dataclasses.replace(config, **changes)

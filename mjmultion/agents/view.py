@@ -1,0 +1,152 @@
+"""What a learned goal source sees and how its action becomes a long-term goal.
+
+The policy's view of a `MapSnapshot` (the paper's encoder input, section III-B) is two stacks of
+the 20 map channels (obstacles, explored, current and past locations, the 16 classes found so
+far), each ``size`` x ``size``, uint8 0/1:
+
+- the local window of ``local_size`` cells (SemExp's 240: 12 m) around the robot, max-pooled by
+  ``local_size // size``;
+- the whole map, zero-padded to a multiple of ``size`` and max-pooled to the same size.
+
+Max pooling keeps every thin wall and every class cell visible at the coarser scale.
+
+The action is a point a in [-1, 1]^2 of the local window (x to the right = +x in the world,
+y up = +y), taken every 25 steps (`GoalDecoder`):
+
+- ``goal="point"``: the paper's parameterisation; the goal is that cell (the local policy dilates
+  it by SemExp's 10 cells);
+- ``goal="frontier"``: the point snapped to the nearest frontier cell of the map (explored, free,
+  next to unexplored space; cells the robot stood within 1 m of at a decision are dropped, as in
+  `FrontierSource`), the goal being the frontier cells within ``SNAP_RADIUS`` of it. Every action
+  then explores, and learning only has to choose where. With no frontier left it is the point.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from mjmultion.agents.base import GoalRequest, MapSnapshot
+from mjmultion.mapping.semantic_map import NUM_CHANNELS
+
+GOAL_MODES = ("point", "frontier")
+SNAP_RADIUS = 10  # cells (0.5 m) of frontier around the snapped cell
+DEAD_RADIUS = 1.0  # m, as FrontierSource
+
+
+@dataclass(frozen=True)
+class ViewConfig:
+    size: int = 48  # cells per side of each stack (local: 25 cm cells; whole map: 75 cm)
+    local_size: int = 240  # the local window (SemExp's), cells
+    goal: str = "frontier"  # "point" (the paper) or "frontier"
+
+    def __post_init__(self):
+        for name in ("size", "local_size"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 1:
+                raise ValueError(f"ViewConfig.{name} must be a positive integer, got {v!r}")
+        if self.local_size % self.size:
+            raise ValueError(f"ViewConfig.local_size ({self.local_size}) must be a multiple of size ({self.size})")
+        if self.goal not in GOAL_MODES:
+            raise ValueError(f"unknown goal parameterisation {self.goal!r}; choose one of {', '.join(GOAL_MODES)}")
+
+    @property
+    def channels(self) -> int:
+        return 2 * NUM_CHANNELS
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+def _max_pool(a: np.ndarray, f: int) -> np.ndarray:
+    c, h, w = a.shape
+    return a.reshape(c, h // f, f, w // f, f).max(axis=(2, 4))
+
+
+def _window_origin(snapshot: MapSnapshot, pose, local_size: int) -> tuple[int, int]:
+    row, col = (int(v) for v in snapshot.grid.to_cell(float(pose[0]), float(pose[1])))
+    return row - local_size // 2, col - local_size // 2
+
+
+def policy_view(snapshot: MapSnapshot, pose, config: ViewConfig) -> np.ndarray:
+    """uint8 (2 * NUM_CHANNELS, size, size): the pooled local window, then the pooled whole map."""
+    ch, m = snapshot.channels, snapshot.grid.rows
+    s, L = config.size, config.local_size
+    r0, c0 = _window_origin(snapshot, pose, L)
+    local = np.zeros((NUM_CHANNELS, L, L), dtype=np.uint8)
+    ra, rb, ca, cb = max(r0, 0), min(r0 + L, m), max(c0, 0), min(c0 + L, m)
+    if ra < rb and ca < cb:
+        local[:, ra - r0:rb - r0, ca - c0:cb - c0] = ch[:, ra:rb, ca:cb]
+    f = math.ceil(m / s)
+    padded = np.zeros((NUM_CHANNELS, f * s, f * s), dtype=np.uint8)
+    off = (f * s - m) // 2
+    padded[:, off:off + m, off:off + m] = ch
+    return np.concatenate([_max_pool(local, L // s), _max_pool(padded, f)])
+
+
+class GoalDecoder:
+    """Turns actions into goal masks (and a teacher's goal masks into actions), per episode."""
+
+    def __init__(self, config: ViewConfig):
+        self.config = config
+        self._dead = None
+
+    def reset(self) -> None:
+        self._dead = None
+
+    def _cell(self, action, request: GoalRequest) -> tuple[int, int]:
+        a = np.asarray(action, dtype=np.float64).reshape(-1)
+        if a.shape != (2,) or not np.isfinite(a).all() or (np.abs(a) > 1.0 + 1e-6).any():
+            raise ValueError(f"an action is 2 finite numbers in [-1, 1], got {action!r}")
+        L = self.config.local_size
+        r0, c0 = _window_origin(request.map, request.pose, L)
+        a = np.clip(a, -1.0, 1.0)  # float32 rounding only: anything further out was refused above
+        m = request.map.grid.rows
+        col = int(np.clip(c0 + round((a[0] + 1) / 2 * (L - 1)), 0, m - 1))
+        row = int(np.clip(r0 + round((a[1] + 1) / 2 * (L - 1)), 0, m - 1))
+        return row, col
+
+    def decode(self, action, request: GoalRequest) -> np.ndarray:
+        """A bool goal mask on the map grid for an action of the policy."""
+        row, col = self._cell(action, request)
+        goal = np.zeros(request.map.grid.shape, dtype=bool)
+        if self.config.goal == "frontier":
+            snapped = self._snap(row, col, request)
+            if snapped is not None:
+                return snapped
+        goal[row, col] = True
+        return goal
+
+    def _snap(self, row: int, col: int, request: GoalRequest) -> np.ndarray | None:
+        from mjmultion.agents.baselines import frontier_cells
+
+        frontier, _ = frontier_cells(request)
+        grid = request.map.grid
+        rr, cc = np.ogrid[:grid.rows, :grid.cols]
+        here = grid.to_cell(request.pose[0], request.pose[1])
+        near = (rr - int(here[0])) ** 2 + (cc - int(here[1])) ** 2 < (DEAD_RADIUS / grid.res) ** 2
+        if self._dead is None:
+            self._dead = np.zeros_like(frontier)
+        self._dead |= frontier & near
+        frontier &= ~self._dead
+        cells = np.argwhere(frontier)
+        if not len(cells):
+            return None
+        k = int(np.argmin((cells[:, 0] - row) ** 2 + (cells[:, 1] - col) ** 2))
+        r, c = cells[k]
+        return frontier & ((rr - r) ** 2 + (cc - c) ** 2 <= SNAP_RADIUS ** 2)
+
+    def encode(self, goal: np.ndarray, request: GoalRequest) -> np.ndarray:
+        """The action whose point is the goal cell nearest to the robot (a teacher's goal as an action;
+        points beyond the local window are brought to its edge)."""
+        cells = np.argwhere(goal)
+        if not len(cells):
+            raise ValueError("an empty goal mask has no action")
+        here = request.map.grid.to_cell(request.pose[0], request.pose[1])
+        k = int(np.argmin((cells[:, 0] - int(here[0])) ** 2 + (cells[:, 1] - int(here[1])) ** 2))
+        L = self.config.local_size
+        r0, c0 = _window_origin(request.map, request.pose, L)
+        a = np.array([(cells[k][1] - c0) / (L - 1) * 2 - 1, (cells[k][0] - r0) / (L - 1) * 2 - 1])
+        return np.clip(a, -1.0, 1.0).astype(np.float32)

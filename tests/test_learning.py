@@ -1,0 +1,229 @@
+"""The learner: policy view, goal parameterisation, n-step folding, SAC, replay, policy files,
+the decision-level environment and the trainer (tiny runs on real apartments)."""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import json
+
+import numpy as np
+import pytest
+import torch
+
+import mjmultion
+from mjmultion import catalog
+from mjmultion.agents import make_agent
+from mjmultion.agents.base import GoalRequest, MapSnapshot
+from mjmultion.agents.decision import DecisionEnv
+from mjmultion.agents.learned import PolicyError, load_policy, save_policy
+from mjmultion.agents.sac import SAC, NStep, ReplayBuffer, SACConfig
+from mjmultion.agents.training import TrainConfig, Trainer, TrainingError, train
+from mjmultion.agents.view import GoalDecoder, ViewConfig, policy_view
+from mjmultion.evaluation.runner import run_episode
+from mjmultion.geometry import GridSpec
+from mjmultion.mapping.semantic_map import EXPLORED, NUM_CHANNELS, OBSTACLES
+
+TRAIN_SCENE = "Bramley"
+
+
+@pytest.fixture(autouse=True)
+def one_thread():
+    """One torch thread: beside other processes on two cores, two OpenMP threads spin and crawl."""
+    n = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(n)
+
+
+def _request(channels, pose=(0.0, 0.0, 0.0), m=680) -> GoalRequest:
+    grid = GridSpec(-m // 2 * 0.05, -m // 2 * 0.05, m, m, 0.05)
+    return GoalRequest(MapSnapshot(channels, grid), np.asarray(pose, float), ("bed",), (), catalog.multi_hot(["bed"]),
+                       0, 0, 0.0)
+
+
+def test_policy_view_pools_the_local_window_and_the_whole_map():
+    ch = np.zeros((NUM_CHANNELS, 680, 680), np.uint8)
+    ch[OBSTACLES, 340 + 100, 340 - 60] = 1  # 5 m up, 3 m left of the robot, inside the 12 m window
+    ch[EXPLORED, 5, 670] = 1  # a far corner: only in the whole-map stack
+    view = policy_view(_request(ch).map, (0.0, 0.0, 0.0), ViewConfig(size=48))
+    assert view.shape == (2 * NUM_CHANNELS, 48, 48) and view.dtype == np.uint8
+    r, c = np.argwhere(view[OBSTACLES])[0]
+    assert (r, c) == ((120 + 100) // 5, (120 - 60) // 5)  # window origin 340 - 120, pooled by 5
+    assert not view[EXPLORED].any() and view[NUM_CHANNELS + EXPLORED].sum() == 1
+    assert view[NUM_CHANNELS + OBSTACLES].sum() == 1
+    with pytest.raises(ValueError, match="multiple"):
+        ViewConfig(size=50)
+    with pytest.raises(ValueError, match="goal parameterisation 'nearest'"):
+        ViewConfig(goal="nearest")
+
+
+def test_the_decoder_puts_the_point_in_the_local_window_and_snaps_to_frontiers():
+    ch = np.zeros((NUM_CHANNELS, 680, 680), np.uint8)
+    ch[EXPLORED, 300:380, 300:380] = 1  # an explored square around the robot: its rim is the frontier
+    req = _request(ch)
+    point = GoalDecoder(ViewConfig(goal="point"))
+    assert tuple(np.argwhere(point.decode([-1.0, -1.0], req))[0]) == (220, 220)
+    assert tuple(np.argwhere(point.decode([1.0, 1.0], req))[0]) == (459, 459)
+    goal = point.decode([0.5, -0.25], req)
+    assert np.array_equal(point.decode(point.encode(goal, req), req), goal)
+    for bad in ([1.5, 0.0], [np.nan, 0.0], [0.0]):
+        with pytest.raises(ValueError, match="2 finite numbers"):
+            point.decode(bad, req)
+    snap = GoalDecoder(ViewConfig(goal="frontier"))
+    goal = snap.decode([1.0, 0.0], req)  # far to the right: the right edge of the explored square
+    cells = np.argwhere(goal)
+    assert len(cells) and cells[:, 1].min() >= 370 and np.abs(cells[:, 0] - 340).max() <= 10
+
+
+def test_n_step_folding_discounts_by_steps_and_stops_at_a_real_end():
+    g = 0.9
+    fold = NStep(n=2, gamma=g)
+    v = np.zeros((1, 1, 1), np.uint8)
+    t = np.zeros(16, np.float32)
+    assert fold.push(v, t, [0, 0], 1.0, 25, v, t, False, False) == []
+    (_, _, _, ret, disc, _, _), = fold.push(v, t, [0, 0], 2.0, 50, v + 1, t, False, False)
+    assert ret == pytest.approx(1.0 + g * 2.0) and disc == pytest.approx(g ** 3)
+    out = fold.push(v, t, [0, 0], 4.0, 25, v + 2, t, True, False)  # terminated: flush, no bootstrap
+    assert [o[3] for o in out] == pytest.approx([2.0 + g ** 2 * 4.0, 4.0]) and [o[4] for o in out] == [0.0, 0.0]
+    fold = NStep(n=3, gamma=g)
+    out = fold.push(v, t, [0, 0], 1.0, 10, v, t, False, True)  # truncated: bootstrap
+    assert out[0][4] == pytest.approx(g ** 0.4) and out[0][4] > 0
+
+
+def test_sac_learns_a_one_step_bandit():
+    """Reward -|a - a*|^2 with discount 0: the critic fits it and the actor's mean moves to a*."""
+    cfg = SACConfig(arch="paper", in_channels=2, view_size=10, hidden_dim=64, batch_size=64, discount=0.0,
+                    pad=1, lr=3e-3, actor_update_every=1)
+    sac = SAC(cfg, seed=0)
+    rng = np.random.default_rng(0)
+    best = np.array([0.6, -0.4])
+    buf = ReplayBuffer((2, 10, 10), capacity=2000)
+    for _ in range(2000):
+        a = rng.uniform(-1, 1, 2)
+        v = np.zeros((2, 10, 10), np.uint8)
+        buf.add(v, np.zeros(16), a, -float(np.sum((a - best) ** 2)), 0.0, v, np.zeros(16))
+    first = sac.update(buf.sample(64, rng))["critic_loss"]
+    for _ in range(400):
+        out = sac.update(buf.sample(64, rng))
+    assert out["critic_loss"] < 0.2 * first
+    mean = sac.act(np.zeros((1, 2, 10, 10), np.uint8), np.zeros((1, 16)), sample=False)[0]
+    assert np.abs(mean - best).max() < 0.2
+
+
+def test_replay_buffer_budget_wraps_and_round_trips():
+    buf = ReplayBuffer((4, 8, 8), capacity=10 ** 6, budget=2 * 4 * 8 * 8 * 5 + 5 * (2 * 16 * 4 + 16))
+    assert buf.capacity == 5
+    for i in range(7):
+        v = np.full((4, 8, 8), i % 2, np.uint8)
+        buf.add(v, np.zeros(16), [i, 0], float(i), 0.99, v, np.zeros(16))
+    assert buf.size == 5 and sorted(buf.reward[:, 0]) == [2, 3, 4, 5, 6]
+    batch = buf.sample(3, np.random.default_rng(0))
+    assert batch["view"].shape == (3, 8, 8, 4) and batch["reward"].shape == (3, 1)
+    with pytest.raises(ValueError, match="holds no transition"):
+        ReplayBuffer((4, 8, 8), budget=10)
+
+
+def test_policy_files_round_trip_and_bad_files_are_refused(tmp_path):
+    sac = SAC(SACConfig(), seed=1)
+    path = save_policy(tmp_path / "sam.pt", sac, "sam", ViewConfig())
+    policy = load_policy(path, "sam")
+    view = np.random.default_rng(0).integers(0, 2, (40, 48, 48)).astype(np.uint8)
+    t = catalog.multi_hot(["bed", "tv"])
+    assert np.allclose(policy.act(view, t), sac.act(view[None], t[None], sample=False)[0], atol=1e-6)
+    assert path.stat().st_size < 20 * 2 ** 20
+    with pytest.raises(PolicyError, match="missing.pt does not exist"):
+        load_policy(tmp_path / "missing.pt", "sam")
+    cut = tmp_path / "cut.pt"
+    cut.write_bytes(path.read_bytes()[:5000])
+    with pytest.raises(PolicyError, match="cut.pt cannot be read"):
+        load_policy(cut, "sam")
+    with pytest.raises(PolicyError, match="holds a 'sam' policy, not a 'psm' one"):
+        load_policy(path, "psm")
+    from mjmultion.mapping import MapConfig
+
+    with pytest.raises(PolicyError, match="map layout"):
+        load_policy(path, "sam", MapConfig(size=480))
+    torch.save({"sac": {}}, tmp_path / "ckpt.pt")
+    with pytest.raises(PolicyError, match="not a mjmultion-policy file"):
+        load_policy(tmp_path / "ckpt.pt", "sam")
+    with pytest.raises(PolicyError, match="psm.pt does not exist"):
+        make_agent("psm", policy=tmp_path / "psm.pt")
+
+
+def test_a_learned_agent_runs_an_evaluation_episode(tmp_path):
+    path = save_policy(tmp_path / "sam.pt", SAC(SACConfig(), seed=2), "sam", ViewConfig())
+    env = mjmultion.load("Alderbrook", k=2, episode=0, max_steps=60)
+    result, traj = run_episode(env, make_agent("sam", seed=0, policy=path))
+    assert result.timesteps == 60 or result.success
+    env2 = mjmultion.load("Alderbrook", k=2, episode=0, max_steps=60)
+    _, traj2 = run_episode(env2, make_agent("sam", seed=0, policy=path))
+    assert traj.actions == traj2.actions  # deterministic in evaluation mode
+
+
+def test_decision_env_runs_whole_decisions_and_adds_up():
+    env = DecisionEnv([TRAIN_SCENE], ks=(2,), seed=3, max_steps=80, teacher="frontier")
+    obs, info = env.reset()
+    assert env.observation_space.contains(obs) and info["k"] == 2
+    steps, total, rewards = 0, 0.0, []
+    while True:
+        obs, r, term, trunc, info = env.step(env.teacher_action())
+        assert env.observation_space.contains(obs)
+        steps += info["steps"]
+        total += r
+        rewards.append(r)
+        if term or trunc:
+            break
+    assert steps == info["timesteps"] and (trunc == (steps == 80)) and term != trunc
+    assert len(rewards) > 2
+    with pytest.raises(RuntimeError, match="call reset"):
+        env.step(np.zeros(2, np.float32))
+    with pytest.raises(ValueError, match="unknown reward"):
+        DecisionEnv([TRAIN_SCENE], reward="dense")
+    with pytest.raises(ValueError, match="unknown teacher"):
+        DecisionEnv([TRAIN_SCENE], teacher="human")
+    env.close()
+
+
+def test_psm_decisions_encode_only_the_current_class():
+    env = DecisionEnv([TRAIN_SCENE], ks=(3,), reward="psm", seed=4, max_steps=40)
+    obs, _ = env.reset()
+    assert obs["targets"].sum() == 1.0
+    sam = DecisionEnv([TRAIN_SCENE], ks=(3,), reward="sam", seed=4, max_steps=40)
+    assert sam.reset()[0]["targets"].sum() == 3.0
+    env.close()
+    sam.close()
+
+
+TINY = dict(workers=0, seed_decisions=8, batch_size=8, eval_episodes=1, max_steps=40, checkpoint_minutes=100.0,
+            ks=(2,), fresh=0.0, view_size=24, hidden_dim=32)
+
+
+def test_a_tiny_training_run_checkpoints_logs_and_resumes(tmp_path):
+    out = tmp_path / "run"
+    cfg = TrainConfig(**TINY)
+    counts = train(out, cfg, steps=12, progress=False)
+    assert counts["decisions"] == 12 and counts["updates"] > 0
+    for name in ("config.json", "checkpoint.pt", "policy.pt", "scalars.csv"):
+        assert (out / name).is_file(), name
+    assert list(out.glob("events.out.tfevents.*"))
+    tags = {row["tag"] for row in csv.DictReader(open(out / "scalars.csv"))}
+    assert {"losses/critic_loss", "eval/success", "eval/g_spl", "charts/decisions_per_hour"} <= tags
+    assert json.loads((out / "config.json").read_text())["agent"] == "sam"
+    load_policy(out / "policy.pt", "sam")
+    again = train(out, cfg, steps=16, resume=True, progress=False)
+    assert again["decisions"] == 16 and again["updates"] > counts["updates"] and again["starts"] == 2
+    with pytest.raises(TrainingError, match="another config.*n_step=1 \\(run: 3\\)"):
+        Trainer(out, dataclasses.replace(cfg, n_step=1), resume=True)
+    with pytest.raises(TrainingError, match="already holds a run"):
+        Trainer(out, cfg)
+    with pytest.raises(TrainingError, match="nothing to resume"):
+        Trainer(tmp_path / "empty", cfg, resume=True)
+
+
+def test_a_nan_loss_stops_the_run_naming_the_checkpoint(tmp_path, monkeypatch):
+    cfg = TrainConfig(**{**TINY, "eval_episodes": 0})
+    trainer = Trainer(tmp_path / "run", cfg)
+    monkeypatch.setattr(trainer.sac, "update", lambda batch: {"critic_loss": float("nan")})
+    with pytest.raises(TrainingError, match="critic_loss is nan at update 1 .*last good checkpoint is none"):
+        trainer.run(steps=40, progress=False)

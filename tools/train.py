@@ -1,0 +1,90 @@
+"""Train a learned long-term-goal policy (SAM, PSM or M-SemExp) with SAC; see mjmultion/agents/training.py.
+
+    python tools/train.py --agent sam --hours 3 --out runs/sam [--workers 2] [--seed 0] [--resume]
+
+It trains on the train split's 25 apartments and on fresh procedural ones (k drawn from {2, 3}
+per episode), never on the test split. The run directory holds config.json, checkpoint.pt
+(replaced atomically every few minutes), policy.pt (what `make_agent(name, policy=...)` loads),
+replay/ (the transitions), scalars.csv and TensorBoard event files (tensorboard --logdir runs).
+A killed run continues with --resume (same config, same counts); --hours / --steps are the
+total budget of the run, counted in training time (evaluation excluded).
+Long runs belong in the background:  nohup python tools/train.py ... --resume > runs/sam.log &
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+
+def main(argv=None) -> int:
+    from mjmultion.agents.learned import LEARNED_AGENTS
+    from mjmultion.agents.sac import ARCH_STRIDES
+    from mjmultion.agents.training import PRIORS, TrainConfig, TrainingError, train
+    from mjmultion.agents.view import GOAL_MODES
+
+    d = TrainConfig()
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--agent", required=True, choices=LEARNED_AGENTS, help="which reward to train with")
+    budget = ap.add_mutually_exclusive_group(required=True)
+    budget.add_argument("--hours", type=float, help="training time budget of the run (hours)")
+    budget.add_argument("--steps", type=int, help="decision budget of the run (one long-term goal each)")
+    ap.add_argument("--out", required=True, help="run directory (new, or the run to --resume)")
+    ap.add_argument("--resume", action="store_true", help="continue the run in --out")
+    ap.add_argument("--workers", type=int, default=d.workers, help=f"environment processes (default {d.workers}; "
+                    "0: one environment in this process)")
+    ap.add_argument("--seed", type=int, default=d.seed, help=f"default {d.seed}")
+    ap.add_argument("--device", default="auto", choices=("auto", "cpu", "cuda"),
+                    help="the learner's device (auto: cpu here; the shipped policies were trained on cpu)")
+    ap.add_argument("--goal", default=d.goal, choices=GOAL_MODES,
+                    help=f"goal parameterisation (default {d.goal}; point is the paper's)")
+    ap.add_argument("--arch", default=d.arch, choices=tuple(ARCH_STRIDES),
+                    help=f"conv strides (default {d.arch}: 2,2,1,1; paper: 1 everywhere)")
+    ap.add_argument("--view-size", type=int, default=d.view_size, help=f"cells per side (default {d.view_size})")
+    ap.add_argument("--hidden", type=int, default=d.hidden_dim, help=f"MLP width (default {d.hidden_dim})")
+    ap.add_argument("--utd", type=float, default=d.utd, help=f"updates per decision (default {d.utd})")
+    ap.add_argument("--n-step", type=int, default=d.n_step, help=f"n-step returns (default {d.n_step})")
+    ap.add_argument("--prior", default=d.prior, choices=PRIORS, help="teacher of prior data (default none)")
+    ap.add_argument("--prior-decisions", type=int, default=d.prior_decisions,
+                    help="decisions of prior data collected first (part of the budget)")
+    ap.add_argument("--fresh", type=float, default=d.fresh,
+                    help=f"share of episodes on new procedural apartments (default {d.fresh})")
+    ap.add_argument("--buffer-gb", type=float, default=d.buffer_gb, help=f"replay memory (default {d.buffer_gb})")
+    ap.add_argument("--eval-episodes", type=int, default=d.eval_episodes,
+                    help=f"held-out train-split episodes per evaluation (default {d.eval_episodes})")
+    ap.add_argument("--eval-minutes", type=float, default=d.eval_minutes, help=f"default {d.eval_minutes}")
+    ap.add_argument("--checkpoint-minutes", type=float, default=d.checkpoint_minutes,
+                    help=f"default {d.checkpoint_minutes}")
+    ap.add_argument("--max-steps", type=int, default=None, help="episode step limit (default: the paper's)")
+    ap.add_argument("--threads", type=int, default=d.threads,
+                    help=f"torch threads of the learner (default {d.threads}: the workers need the other cores)")
+    ap.add_argument("--no-progress", action="store_true")
+    args = ap.parse_args(argv)
+    if args.device == "cuda":
+        ap.error("--device cuda: the learner runs on the cpu in this version (it is not the bottleneck here)")
+    if (args.hours is not None and not args.hours > 0) or (args.steps is not None and args.steps < 1):
+        ap.error("the budget (--hours or --steps) must be positive")
+    try:
+        config = TrainConfig(agent=args.agent, seed=args.seed, workers=args.workers, fresh=args.fresh,
+                             goal=args.goal, view_size=args.view_size, arch=args.arch, hidden_dim=args.hidden,
+                             utd=args.utd, n_step=args.n_step, prior=args.prior,
+                             prior_decisions=args.prior_decisions, buffer_gb=args.buffer_gb,
+                             max_steps=args.max_steps, eval_minutes=args.eval_minutes,
+                             eval_episodes=args.eval_episodes, checkpoint_minutes=args.checkpoint_minutes,
+                             threads=args.threads)
+        config.validate()
+        counts = train(args.out, config, hours=args.hours, steps=args.steps, resume=args.resume,
+                       progress=not args.no_progress)
+    except (TrainingError, ValueError) as err:
+        print(f"train.py: error: {err}", file=sys.stderr)
+        return 2
+    print(f"trained {counts['decisions']} decisions, {counts['env_steps']} env steps, {counts['updates']} updates, "
+          f"{counts['train_seconds'] / 3600:.2f} h; policy: {Path(args.out) / 'policy.pt'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
