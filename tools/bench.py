@@ -462,8 +462,18 @@ def bench_agent(scene: str | None, quick: bool = False, large: bool = False) -> 
         1e3 * statistics.fmean(times), 3), "agent_steps_timed": steps}
 
 
+def bench_learning(scene: str | None, quick: bool = False, large: bool = False) -> dict:
+    """The learner: one SAC update, a short training run, one step of the SAM agent."""
+    from mjmultion.benchmarks.learning import bench_sac, bench_sam_agent, bench_training
+
+    path = resolve_scene(scene)
+    out = {} if large else {**bench_sac(quick), **bench_training(quick)}
+    return {**out, **(bench_sam_agent(Path(path).stem, quick) if path else {})}
+
+
 # Each group: f(scene: str | None, quick: bool, large: bool) -> flat dict.
-GROUPS = (bench_scenes, bench_render, bench_robot, bench_env, bench_mapping, bench_planning, bench_agent)
+GROUPS = (bench_scenes, bench_render, bench_robot, bench_env, bench_mapping, bench_planning, bench_agent,
+          bench_learning)
 LARGE_GROUPS = (bench_scenes, bench_render, bench_env, bench_mapping, bench_planning, bench_agent)
 
 

@@ -1,0 +1,108 @@
+"""Training curves from run directories (their scalars.csv), as PNG.
+
+    python tools/plot_training.py runs/sam [runs/psm runs/msemexp] --out docs/training/curves.png
+        [--frontier]
+
+One column per measure: held-out success and G-SPL (eval/) and training-episode success (charts/)
+against training hours, one line per run (named by its agent), critic loss below. --frontier
+draws the frontier explorer on the same held-out episodes as a horizontal line (run once, kept
+in OUT's folder as frontier_heldout.json with the episodes it ran).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+
+def read_scalars(run: Path) -> dict:
+    """tag -> (hours, value) lists."""
+    path = run / "scalars.csv"
+    if not path.is_file():
+        raise SystemExit(f"plot_training.py: error: {run} has no scalars.csv (not a training run directory)")
+    out = defaultdict(lambda: ([], []))
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            h, v = out[row["tag"]]
+            h.append(float(row["train_hours"]))
+            v.append(float(row["value"]))
+    return out
+
+
+def frontier_heldout(n: int, cache: Path) -> dict:
+    """The frontier agent on the trainer's held-out episodes (`training.eval_episodes`)."""
+    if cache.is_file():
+        saved = json.loads(cache.read_text())
+        if saved["episodes"] == n:
+            return saved
+    import numpy as np
+
+    import mjmultion
+    from mjmultion.agents import make_agent
+    from mjmultion.agents.training import eval_episodes
+    from mjmultion.evaluation.runner import run_episode
+
+    results = []
+    for scene, k, i in eval_episodes(n):
+        env = mjmultion.load(scene, k=k, split="train", episode=i)
+        result, _ = run_episode(env, make_agent("frontier", seed=i))
+        env.close()
+        results.append(result)
+    saved = {"episodes": n, "success": float(np.mean([r.success for r in results])),
+             "g_spl": float(np.mean([r.g_spl for r in results]))}
+    cache.write_text(json.dumps(saved, indent=1) + "\n")
+    return saved
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("runs", nargs="+", help="training run directories")
+    ap.add_argument("--out", required=True, help="PNG file")
+    ap.add_argument("--frontier", action="store_true", help="draw the frontier explorer on the held-out episodes")
+    args = ap.parse_args(argv)
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    runs = [Path(r) for r in args.runs]
+    data = {r: read_scalars(r) for r in runs}
+    names = {r: json.loads((r / "config.json").read_text())["agent"] for r in runs}
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    panels = [("eval/success", "held-out success"), ("eval/g_spl", "held-out G-SPL"),
+              ("charts/episode_success", "training-episode success"), ("losses/critic_loss", "critic loss")]
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.4))
+    base = None
+    if args.frontier:
+        cfgs = [json.loads((r / "config.json").read_text()) for r in runs]
+        base = frontier_heldout(max(c["eval_episodes"] for c in cfgs), out.parent / "frontier_heldout.json")
+    for ax, (tag, title) in zip(axes, panels):
+        for r in runs:
+            h, v = data[r].get(tag, ([], []))
+            ax.plot(h, v, marker="o" if tag.startswith("eval/") else None, ms=3, label=f"{names[r]} ({r.name})")
+        if base is not None and tag in ("eval/success", "eval/g_spl"):
+            ax.axhline(base[tag.split("/")[1]], color="k", ls="--", lw=1,
+                       label=f"frontier ({base['episodes']} episodes)")
+        ax.set_title(title)
+        ax.set_xlabel("training hours")
+        ax.grid(alpha=0.3)
+        if tag.startswith("eval/") or tag.startswith("charts/"):
+            ax.set_ylim(-0.02, 1.02)
+        if tag.startswith("losses/"):
+            ax.set_yscale("log")
+    axes[0].legend(fontsize=7, loc="lower right")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    print(f"wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
