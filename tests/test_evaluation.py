@@ -29,11 +29,12 @@ class GreedyAgent:
     """Walks down the ground-truth geodesic field of the nearest remaining target (finds things fast)."""
 
     name = "greedy"
+    privileged = False  # it reads the geodesics itself, not the task's ground truth
 
     def __init__(self, seed=0):
         pass
 
-    def reset(self, info, timestep):
+    def reset(self, info, timestep, truth=None):
         self.geo = scene_geodesics(load_scene(info.scene, "test"))
         self.fields = {c: self.geo.class_field(c) for c in info.targets}
 
@@ -50,6 +51,9 @@ class GreedyAgent:
         d = math.atan2(math.sin(heading - yaw), math.cos(heading - yaw))
         return 1 if abs(d) < math.radians(20) else (2 if d > 0 else 3)
 
+    def finish(self, timestep):
+        pass
+
 
 def greedy_factory(seed):
     return GreedyAgent(seed)
@@ -59,9 +63,13 @@ class BoomAgent:
     """Raises on its third action."""
 
     name = "boom"
+    privileged = False
 
-    def reset(self, info, timestep):
+    def reset(self, info, timestep, truth=None):
         self.n = 0
+
+    def finish(self, timestep):
+        pass
 
     def act(self, timestep):
         self.n += 1
