@@ -25,10 +25,13 @@ def iter_episodes(split: str, k: int, scenes=None):
     yield from split_episodes(split, k, scenes)
 
 
-try:  # gymnasium.make("MjMultiON-v0", ...) after `import mjmultion`
+try:  # gymnasium.make("MjMultiON-v0" / "MjMultiON-Decision-v0", ...) after `import mjmultion`
     import gymnasium as _gymnasium
 
     if "MjMultiON-v0" not in _gymnasium.registry:
         _gymnasium.register("MjMultiON-v0", entry_point="mjmultion.task.gym:MultiONGymEnv")
+    if "MjMultiON-Decision-v0" not in _gymnasium.registry:  # one step = one long-term goal (agents.decision)
+        _gymnasium.register("MjMultiON-Decision-v0", entry_point="mjmultion.agents.decision:DecisionEnv",
+                            disable_env_checker=True)
 except ImportError:  # gymnasium is a dependency; tolerate its absence for the non-gym parts
     pass

@@ -185,6 +185,17 @@ def test_decision_env_runs_whole_decisions_and_adds_up():
     env.close()
 
 
+def test_the_decision_env_is_registered_with_gymnasium():
+    import gymnasium
+
+    env = gymnasium.make("MjMultiON-Decision-v0", scenes=[TRAIN_SCENE], ks=(2,), seed=5, max_steps=30)
+    obs, _ = env.reset()
+    assert obs["map"].shape == (40, 48, 48)
+    obs, r, term, trunc, info = env.step(env.action_space.sample())
+    assert info["steps"] >= 1 and isinstance(r, float)
+    env.close()
+
+
 def test_psm_decisions_encode_only_the_current_class():
     env = DecisionEnv([TRAIN_SCENE], ks=(3,), reward="psm", seed=4, max_steps=40)
     obs, _ = env.reset()
