@@ -203,6 +203,7 @@ class Trainer:
         os.replace(tmp, path)
         save_policy(self.out / POLICY, self.sac, self.config.agent, self.config.view(),
                     meta={"decisions": self.count["decisions"], "env_steps": self.count["env_steps"],
+                          "updates": self.count["updates"], "episodes": self.count["episodes"],
                           "train_hours": self.count["train_seconds"] / 3600, "config": self.config.to_dict()})
         self.checkpointed = path
         return path

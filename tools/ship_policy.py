@@ -1,0 +1,55 @@
+"""Ship a trained policy: copy a run's policy.pt to assets/policies/<agent>.pt with what documents it.
+
+    python tools/ship_policy.py runs/sam [--frontier]
+
+Writes assets/policies/<agent>.pt (checked by loading it back; at most 20 MB), <agent>.json (the
+run's config, its counts at the checkpoint: decisions, env steps, updates, training hours) and
+<agent>_curves.png (tools/plot_training.py of the run).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+MAX_BYTES = 20 * 2 ** 20
+
+
+def main(argv=None) -> int:
+    from mjmultion.agents.learned import POLICY_DIR, load_policy
+
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run", help="training run directory")
+    ap.add_argument("--frontier", action="store_true", help="draw the frontier line in the curves")
+    args = ap.parse_args(argv)
+    run = Path(args.run)
+    config = json.loads((run / "config.json").read_text())
+    agent = config["agent"]
+    policy = load_policy(run / "policy.pt", agent)
+    size = (run / "policy.pt").stat().st_size
+    if size > MAX_BYTES:
+        print(f"ship_policy.py: error: {run / 'policy.pt'} is {size / 2 ** 20:.1f} MB, over 20 MB", file=sys.stderr)
+        return 2
+    POLICY_DIR.mkdir(parents=True, exist_ok=True)
+    dest = POLICY_DIR / f"{agent}.pt"
+    shutil.copyfile(run / "policy.pt", dest)
+    load_policy(dest, agent)
+    meta = {"agent": agent, "run": run.name, "config": config, "trained": policy.meta,
+            "bytes": size}
+    (POLICY_DIR / f"{agent}.json").write_text(json.dumps(meta, indent=1) + "\n")
+    import plot_training
+
+    plot_training.main([str(run), "--out", str(POLICY_DIR / f"{agent}_curves.png")]
+                       + (["--frontier"] if args.frontier else []))
+    print(f"shipped {dest} ({size / 2 ** 20:.1f} MB): {policy.meta.get('decisions')} decisions, "
+          f"{policy.meta.get('train_hours', 0):.2f} h")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
