@@ -77,6 +77,18 @@ def _cli(tool, *args):
                           timeout=120, cwd=REPO)
 
 
+@pytest.mark.parametrize("args, message", [
+    (["--seed", "-1"], "--seed must be a non-negative integer, not -1"),
+    (["--seed", "3", "--rooms", "0"], "--rooms must be between 4 and 12, not 0"),
+    (["--seed", "3", "--rooms", "2"], "--rooms must be between 4 and 12, not 2"),
+    (["--seed", "3", "--names", "../x"], "scene names must be plain file names (no folders, not hidden): '../x'"),
+])
+def test_generate_scenes_bad_arguments_are_clear(tmp_path, args, message):
+    p = _cli("generate_scenes.py", *args, "--out", str(tmp_path / "o"))
+    assert p.returncode == 2 and message in p.stderr and "Traceback" not in p.stderr, p.stderr
+    assert not (tmp_path / "x.xml").exists() and not list(tmp_path.glob("o/*"))
+
+
 def test_generate_scenes_refuses_an_output_below_a_file(tmp_path):
     (tmp_path / "afile").write_text("")
     p = _cli("generate_scenes.py", "--seed", "3", "--out", str(tmp_path / "afile" / "sub"))
