@@ -51,6 +51,9 @@ class Policy:
     """A loaded actor: `act(view, targets)` gives the mean action (deterministic) or a sample."""
 
     def __init__(self, payload: dict, path: Path):
+        # Acting is a batch of one: one torch thread does it in 2.5 ms, while two threads beside other
+        # busy processes (evaluation workers) spin in OpenMP and took 117 ms here. This sets the process's.
+        torch.set_num_threads(1)
         self.path, self.agent, self.meta = path, payload["agent"], payload.get("meta", {})
         cfg = dict(payload["sac"])
         cfg["log_std_bounds"] = tuple(cfg["log_std_bounds"])
