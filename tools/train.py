@@ -21,7 +21,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 
 def main(argv=None) -> int:
-    from mjmultion.agents.learned import LEARNED_AGENTS
+    from mjmultion.agents.base import LEARNED_AGENTS
     from mjmultion.agents.sac import ARCH_STRIDES
     from mjmultion.agents.training import PRIORS, TrainConfig, TrainingError, train
     from mjmultion.agents.view import GOAL_MODES

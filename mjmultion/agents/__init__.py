@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from mjmultion.agents.base import LEARNED_AGENTS
 from mjmultion.agents.baselines import FrontierSource, OracleSource, RandomAgent
-from mjmultion.agents.learned import LEARNED_AGENTS, LearnedSource, default_policy_path, load_policy
 from mjmultion.agents.modular import ModularNavigator
 from mjmultion.planning import PlannerConfig
 
@@ -32,6 +32,8 @@ def _check(name: str) -> None:
 
 def _policy(name: str, path):
     from pathlib import Path
+
+    from mjmultion.agents.learned import default_policy_path, load_policy  # torch: only when needed
 
     path = Path(path) if path is not None else default_policy_path(name)
     key = (str(path.resolve()), path.stat().st_mtime_ns if path.is_file() else None)
@@ -56,6 +58,8 @@ def make_agent(name: str, seed: int | None = 0, policy=None, **kwargs):
         kwargs.setdefault("planner_config", PlannerConfig(goal_dilation=0, stop_cells=0, obstacle_dilation=0))
         return ModularNavigator(OracleSource(), confirm=False, rng=rng, **kwargs)
     if name in LEARNED_AGENTS:
+        from mjmultion.agents.learned import LearnedSource
+
         source = LearnedSource(_policy(name, policy), name)
         source.train(False)
         return ModularNavigator(source, rng=rng, **kwargs)

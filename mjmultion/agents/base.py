@@ -24,6 +24,7 @@ import numpy as np
 from mjmultion.geometry import GridSpec
 
 LTG_INTERVAL = 25  # steps between long-term goals (the paper, section III-B)
+LEARNED_AGENTS = ("sam", "psm", "msemexp")  # agents.learned: a trained actor each, differing only in the reward
 
 
 @dataclass(frozen=True)

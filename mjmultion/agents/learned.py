@@ -22,7 +22,6 @@ from mjmultion.mapping.semantic_map import NUM_CHANNELS, MapConfig
 
 POLICY_FORMAT = "mjmultion-policy"
 POLICY_VERSION = 1
-LEARNED_AGENTS = ("sam", "psm", "msemexp")
 POLICY_DIR = Path(__file__).resolve().parents[2] / "assets" / "policies"
 
 

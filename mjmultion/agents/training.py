@@ -42,7 +42,8 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from mjmultion.agents.learned import LEARNED_AGENTS, save_policy
+from mjmultion.agents.base import LEARNED_AGENTS
+from mjmultion.agents.learned import save_policy
 from mjmultion.agents.sac import SAC, NStep, ReplayBuffer, SACConfig, concat_batches
 from mjmultion.agents.view import ViewConfig
 
