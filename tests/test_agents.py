@@ -143,3 +143,13 @@ def test_confirm_heads_for_a_mapped_target_instance():
             assert agent.goal_mask.any() and (agent.goal_mask <= mapped).all()
             return
     pytest.fail("no target instance was ever mapped and confirmed")
+
+
+def test_the_navigator_maps_with_the_camera_of_the_task():
+    env = mjmultion.load(SCENE, k=2, episode=0, width=80, height=60, max_steps=5)
+    agent = make_agent("frontier")
+    ts, info = start_episode(env, agent)
+    assert info.camera == env.camera and info.camera.width == 80
+    assert agent.semantic_map.config.camera == env.camera
+    while not ts.last():
+        ts = env.step(agent.act(ts))

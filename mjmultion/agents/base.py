@@ -21,6 +21,7 @@ from typing import Protocol
 import dm_env
 import numpy as np
 
+from mjmultion.camera import DEFAULT_CAMERA, CameraSpec
 from mjmultion.geometry import GridSpec
 
 LTG_INTERVAL = 25  # steps between long-term goals (the paper, section III-B)
@@ -38,6 +39,7 @@ class EpisodeInfo:
     found_mode: str = "auto"
     sequence: tuple[str, ...] | None = None  # set for pre-sequenced (PSM) episodes
     episode_id: int = 0
+    camera: CameraSpec = DEFAULT_CAMERA  # the camera of the frames (the navigator's mapper is built from it)
 
 
 @dataclass(frozen=True)

@@ -18,10 +18,13 @@ the same code.
 
 from __future__ import annotations
 
+import dataclasses
+
 import cv2
 import numpy as np
 
 from mjmultion import catalog
+from mjmultion.actions import Action
 from mjmultion.agents.base import LTG_INTERVAL, EpisodeInfo, GoalRequest, GoalSource, GroundTruth, MapSnapshot
 from mjmultion.mapping import MapConfig, SemanticMap
 from mjmultion.planning import FMMPlanner, PlannerConfig
@@ -61,6 +64,8 @@ class ModularNavigator:
             raise ValueError(f"the {self.name} agent needs the episode's ground truth (truth=task.ground_truth())")
         obs = timestep.observation
         self.info = info
+        if self.semantic_map.config.camera != info.camera:  # map what this camera sees
+            self.semantic_map = SemanticMap(dataclasses.replace(self.semantic_map.config, camera=info.camera))
         self.semantic_map.reset(obs["pose"])
         self.planner.reset(self.semantic_map.grid)
         self.source.reset(info, self.rng, truth if self.privileged else None)
@@ -131,16 +136,17 @@ class ModularNavigator:
         """The local policy's action towards the current goal."""
         obs = timestep.observation
         pose = obs["pose"]
-        if self._last_action == 1 and np.hypot(*obs["displacement"][:2]) < STALL_DISTANCE:
+        forward = self._last_action == Action.MOVE_FORWARD
+        if forward and np.hypot(*obs["displacement"][:2]) < STALL_DISTANCE:
             self._stalls += 1
-        elif self._last_action == 1:
+        elif forward:
             self._stalls = 0
         if self._stalls >= STUCK_STALLS:
             # wedged: the marks of its own stalls have sealed it in; forget them and turn away
             self.planner.reset(self.semantic_map.grid)
-            self._stalls, self._last_action = 0, 2
+            self._stalls, self._last_action = 0, Action.TURN_LEFT
             self._step += 1
-            return 2
+            return int(Action.TURN_LEFT)
         stop = self.info.found_mode == "stop" and self.goal_kind == "confirm"
         known = self.source.planning_obstacles()  # a source with its own (ground-truth) map
         result = self.planner.act(self.semantic_map.obstacles() if known is None else known, pose, self.goal_mask,

@@ -21,11 +21,12 @@ import cv2
 import numpy as np
 
 from mjmultion import catalog
+from mjmultion.camera import DEFAULT_CAMERA
 from mjmultion.geometry import footprint_corners
 from mjmultion.scene.navgrid import CLUTTER_COLOR, RUG_COLOR
 from mjmultion.scene.scene import Scene
 
-DEPTH_MIN, DEPTH_FAR = 0.5, 5.0  # metres: the renderer's (SemExp's) valid depth range
+DEPTH_MIN, DEPTH_FAR = DEFAULT_CAMERA.depth_range  # metres: the camera's valid depth range (mjmultion.camera)
 PATH_COLOR = (0, 0, 0)  # black (with a white halo where it crosses dark walls)
 GOAL_COLOR = (0, 255, 0)  # lime: the current goal; no class colour is near it
 START_COLOR = (255, 255, 255)  # white triangle, black outline

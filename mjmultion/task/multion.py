@@ -290,7 +290,7 @@ class MultiONTask(base.Task):
         psm = self.options.reward == "psm"
         return EpisodeInfo(scene=self.scene.ref, k=self.k, targets=tuple(s.episode.targets), max_steps=self.max_steps,
                            found_mode=self.options.found_mode, sequence=tuple(s.sequence) if psm else None,
-                           episode_id=s.episode.episode_id)
+                           episode_id=s.episode.episode_id, camera=self.camera)
 
     def ground_truth(self):
         """The current episode's privileged `agents.base.GroundTruth` (only for the oracle)."""
