@@ -139,21 +139,21 @@ def sample_tanh_gaussian(mu: torch.Tensor, std: torch.Tensor):
 
 def random_shift(views: np.ndarray, pad: int, rng: np.random.Generator) -> np.ndarray:
     """DrQ's augmentation on uint8 (B, S, S, C) views: pad by repeating the edge, crop back at a
-    random integer offset per sample."""
-    if pad == 0:
-        return views
+    random integer offset per sample. Returns float32 (B, S, S, C), ready for `to_input`."""
     n, h, w, _ = views.shape
+    if pad == 0:
+        return views.astype(np.float32)
     padded = np.pad(views, ((0, 0), (pad, pad), (pad, pad), (0, 0)), mode="edge")
     off = rng.integers(0, 2 * pad + 1, (n, 2))
-    out = np.empty_like(views)
+    out = np.empty(views.shape, np.float32)
     for i in range(n):
-        out[i] = padded[i, off[i, 0]:off[i, 0] + h, off[i, 1]:off[i, 1] + w]
+        out[i] = padded[i, off[i, 0]:off[i, 0] + h, off[i, 1]:off[i, 1] + w]  # crop and convert in one pass
     return out
 
 
 def to_input(views: np.ndarray) -> torch.Tensor:
-    """uint8 (B, S, S, C) views to the float (B, C, S, S) channels-last input of the convs."""
-    return torch.from_numpy(np.ascontiguousarray(views)).permute(0, 3, 1, 2).float()
+    """(B, S, S, C) views to the float (B, C, S, S) channels-last input of the convs (no copy when float32)."""
+    return torch.from_numpy(np.ascontiguousarray(views, dtype=np.float32)).permute(0, 3, 1, 2)
 
 
 class SAC(nn.Module):
