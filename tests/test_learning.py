@@ -238,3 +238,23 @@ def test_a_nan_loss_stops_the_run_naming_the_checkpoint(tmp_path, monkeypatch):
     monkeypatch.setattr(trainer.sac, "update", lambda batch: {"critic_loss": float("nan")})
     with pytest.raises(TrainingError, match="critic_loss is nan at update 1 .*last good checkpoint is none"):
         trainer.run(steps=40, progress=False)
+
+
+def test_evaluate_records_the_policy_files_and_refuses_another_under_the_same_name(tmp_path):
+    from mjmultion.evaluation.evaluate import evaluate
+    from mjmultion.evaluation.store import EvaluationError
+
+    a = save_policy(tmp_path / "a.pt", SAC(SACConfig(), seed=1), "sam", ViewConfig())
+    b = save_policy(tmp_path / "b.pt", SAC(SACConfig(), seed=2), "sam", ViewConfig())
+    out = tmp_path / "eval"
+    kw = dict(ks=[2], split="test", scenes=["Alderbrook"], episodes_per_scene=1, max_steps=30, progress=False)
+    summary = evaluate(out, ["sam"], policies={"sam": str(a)}, **kw)
+    assert [s["episodes"] for s in summary["sam"].values()] == [1]
+    recorded = json.loads((out / "config.json").read_text())["policies"]["sam"]
+    assert recorded["path"] == str(a) and len(recorded["sha256"]) == 16
+    with pytest.raises(EvaluationError, match="another policy"):
+        evaluate(out, ["sam"], policies={"sam": str(b)}, **kw)
+    with pytest.raises(EvaluationError, match="nope.pt does not exist"):
+        evaluate(tmp_path / "eval2", ["sam"], policies={"sam": str(tmp_path / "nope.pt")}, **kw)
+    with pytest.raises(EvaluationError, match="frontier is not a learned agent"):
+        evaluate(tmp_path / "eval3", ["frontier"], policies={"frontier": str(a)}, **kw)

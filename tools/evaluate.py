@@ -53,6 +53,9 @@ def main(argv=None) -> int:
     ap.add_argument("--max-steps", type=int, default=None, help="step limit (default: the paper's, per k)")
     ap.add_argument("--size", default="160x120", help="camera frame size WxH")
     ap.add_argument("--out", type=Path, required=True, help="output directory")
+    ap.add_argument("--policy", action="append", default=[], metavar="NAME=PATH",
+                    help="policy file of a learned agent (sam, psm, msemexp; default: assets/policies/NAME.pt); "
+                         "repeatable")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar or report messages")
     args = ap.parse_args(argv)
 
@@ -72,10 +75,16 @@ def main(argv=None) -> int:
             ks = [int(v) for v in _list(args.k)]
         except ValueError as err:
             raise EvaluationError(f"--k must be comma-separated integers, not {args.k!r}") from err
+        policies = {}
+        for item in args.policy:
+            name, sep, path = item.partition("=")
+            if not sep or not name or not path:
+                raise EvaluationError(f"--policy takes NAME=PATH (e.g. sam=runs/sam/policy.pt), not {item!r}")
+            policies[name.strip()] = path.strip()
         summary = evaluate(args.out, agents, ks, split=args.split, scenes=_list(args.scenes) or None,
                            episodes_per_scene=args.episodes_per_scene, workers=args.workers, seed=args.seed,
                            pair=args.pair, max_steps=args.max_steps, size=parse_size(args.size),
-                           progress=not args.no_progress)
+                           progress=not args.no_progress, policies=policies)
     except USER_ERRORS as err:
         print(f"error: {err}", file=sys.stderr)
         return 2

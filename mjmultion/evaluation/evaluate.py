@@ -129,6 +129,46 @@ def build_agent(name: str, seed: int, factories: Mapping | None = None):
     return make_agent(name, seed)
 
 
+class PolicyAgent:
+    """A learned agent with a given policy file (picklable, for the workers): ``factory(seed)``."""
+
+    def __init__(self, name: str, path: str):
+        from mjmultion.agents import env_options
+
+        self.name, self.path, self.env_options = name, path, env_options(name)
+
+    def __call__(self, seed: int):
+        from mjmultion.agents import make_agent
+
+        return make_agent(self.name, seed, policy=self.path)
+
+
+def policy_records(names: Iterable[str], policies: Mapping | None, factories: dict) -> dict:
+    """Check the policy file of each learned agent asked for (``policies[name]``, else the shipped
+    one) before any episode runs; returns config.json's records {name: {path, sha256}} and adds a
+    `PolicyAgent` factory for each given file."""
+    from mjmultion.agents.base import LEARNED_AGENTS
+    from mjmultion.agents.learned import PolicyError, default_policy_path, load_policy
+
+    policies = dict(policies or {})
+    for name in policies:
+        if name not in LEARNED_AGENTS:
+            raise EvaluationError(f"--policy {name}=...: {name} is not a learned agent ({', '.join(LEARNED_AGENTS)})")
+    records = {}
+    for name in dict.fromkeys(names):
+        if name not in LEARNED_AGENTS or (name in factories and name not in policies):
+            continue
+        path = Path(policies[name]) if name in policies else default_policy_path(name)
+        try:
+            load_policy(path, name)
+        except PolicyError as err:
+            raise EvaluationError(str(err)) from None
+        records[name] = {"path": str(path), "sha256": hashlib.sha256(path.read_bytes()).hexdigest()[:16]}
+        if name in policies:
+            factories[name] = PolicyAgent(name, str(path))
+    return records
+
+
 def check_agents(names: Iterable[str], factories: Mapping | None = None) -> list[str]:
     known = known_agents(factories)
     names = list(names)
@@ -392,11 +432,13 @@ def evaluate(out: Path | str, agents: Sequence[str] = (), ks: Sequence[int] = (2
              scenes: Sequence[str] | None = None, episodes_per_scene: int | None = None, workers: int = 1,
              seed: int = 0, pair: str | Sequence[str] | None = None, max_steps: int | None = None,
              size: tuple[int, int] = (160, 120), agent_factories: Mapping[str, Callable] | None = None,
-             progress: bool = True, write_tables: bool = True) -> dict:
+             progress: bool = True, write_tables: bool = True, policies: Mapping[str, str] | None = None) -> dict:
     """Run what ``out`` lacks, then write summary.json and tables.md; returns the summary.
 
     agent_factories: extra agents by name, ``factory(seed) -> agent`` (tests, extensions); with
     workers > 1 they must be picklable (module-level callables).
+    policies: policy files of learned agents by name (default: the shipped ones); config.json
+    records each learned agent's file and hash, and a rerun with another file is refused.
     """
     factories = dict(agent_factories or {})
     pair = parse_pair(pair, factories)
@@ -431,20 +473,23 @@ def evaluate(out: Path | str, agents: Sequence[str] = (), ks: Sequence[int] = (2
     if pair:
         a, b = pair
         pairs = [(j.key, Job(pair_name(a, b), b, j.k, j.scene, j.episode)) for j in jobs if j.agent == a]
+    policy = policy_records(agents + ([pair[1]] if pair else []), policies, factories)
     store = ResultStore(Path(out), settings)  # locks the directory until store.close()
     try:
-        return _run(store, settings, factories, jobs, pairs, scenes, split, workers, progress, write_tables, notes)
+        return _run(store, settings, factories, jobs, pairs, scenes, split, workers, progress, write_tables, notes,
+                    policy)
     finally:
         store.close()
 
 
 def _run(store: ResultStore, settings: Settings, factories: Mapping, jobs: list[Job], pairs: list, scenes, split,
-         workers: int, progress: bool, write_tables: bool, notes: list[str]) -> dict:
+         workers: int, progress: bool, write_tables: bool, notes: list[str], policies: Mapping) -> dict:
     from mjmultion.evaluation import tables
 
     out = store.out
     records = scene_records(scenes, split)
     store.check_scenes(records)
+    store.check_policies(policies)
     # Rows that recorded an error are run again, with the paired rows built on them.
     errored = {j.key for j in jobs if (store.get(j.key) or {}).get("error")}
     errored |= {pj.key for ak, pj in pairs if ak in errored and store.get(pj.key) is not None}
@@ -466,7 +511,7 @@ def _run(store: ResultStore, settings: Settings, factories: Mapping, jobs: list[
         print(f"note: {note}", file=sys.stderr)
     print(message, file=sys.stderr)
 
-    store.open(records)
+    store.open(records, policies)
     bar = _progress(len(todo) + len(pending), progress)
     t0 = time.perf_counter()
     ran = 0

@@ -39,6 +39,7 @@ COLUMNS = ("agent", "k", "scene", "episode", "episode_id", "agent_seed", "succes
            "d_ordered", "error", "extra")
 KEY_COLUMNS = ("agent", "k", "scene", "episode")
 SCENES_KEY = "scenes"  # config.json: scenes without episode files -> {name, fingerprint, episodes}
+POLICIES_KEY = "policies"  # config.json: learned agents -> {path, sha256} of the policy file their rows ran
 LOCK_NAME = ".lock"  # held (flock) by the evaluation writing into the directory
 
 
@@ -248,15 +249,35 @@ class ResultStore:
                                       f"{old.get('fingerprint')!r} there, {rec.get('fingerprint')!r} now): the "
                                       "apartment changed; use another output directory")
 
-    def open(self, scenes: Mapping[str, Mapping] | None = None) -> None:
-        """Write config.json (with the records of the scenes without episode files) and open the CSV."""
+    def _recorded_policies(self) -> dict:
+        if not self.config_path.exists():
+            return {}
+        policies = json.loads(self.config_path.read_text()).get(POLICIES_KEY, {})
+        return policies if isinstance(policies, dict) else {}
+
+    def check_policies(self, records: Mapping[str, Mapping]) -> None:
+        """Refuse a learned agent whose policy file is not the one this directory's rows ran."""
+        have = self._recorded_policies()
+        for name, rec in records.items():
+            old = have.get(name)
+            if isinstance(old, Mapping) and old.get("sha256") != rec.get("sha256"):
+                raise EvaluationError(f"{self.out} ran agent {name} with policy {old.get('path')} (sha256 "
+                                      f"{old.get('sha256')}); {rec.get('path')} is another policy (sha256 "
+                                      f"{rec.get('sha256')}): use another output directory")
+
+    def open(self, scenes: Mapping[str, Mapping] | None = None, policies: Mapping[str, Mapping] | None = None) -> None:
+        """Write config.json (with the records of the scenes without episode files and of the learned
+        agents' policy files) and open the CSV."""
         self.out.mkdir(parents=True, exist_ok=True)
         config = self.settings.to_config()
         recorded = {**self._recorded_scenes(), **{k: dict(v) for k, v in (scenes or {}).items()}}
+        used = {**self._recorded_policies(), **{k: dict(v) for k, v in (policies or {}).items()}}
         if self.config_path.exists():
             config = {**json.loads(self.config_path.read_text()), **config}
         if recorded:
             config[SCENES_KEY] = dict(sorted(recorded.items()))
+        if used:
+            config[POLICIES_KEY] = dict(sorted(used.items()))
         tmp = self.config_path.with_suffix(".json.tmp")
         tmp.write_text(json.dumps(config, indent=2) + "\n")
         os.replace(tmp, self.config_path)
