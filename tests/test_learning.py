@@ -258,3 +258,25 @@ def test_evaluate_records_the_policy_files_and_refuses_another_under_the_same_na
         evaluate(tmp_path / "eval2", ["sam"], policies={"sam": str(tmp_path / "nope.pt")}, **kw)
     with pytest.raises(EvaluationError, match="frontier is not a learned agent"):
         evaluate(tmp_path / "eval3", ["frontier"], policies={"frontier": str(a)}, **kw)
+
+
+def _train_tool(*args):
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    tool = Path(__file__).resolve().parents[1] / "tools" / "train.py"
+    return subprocess.run([sys.executable, str(tool), *args], capture_output=True, text=True, timeout=120)
+
+
+def test_train_tool_explains_itself_and_refuses_bad_input(tmp_path):
+    done = _train_tool("--help")
+    assert done.returncode == 0 and "--resume" in done.stdout and "sam" in done.stdout
+    bad = _train_tool("--agent", "sam", "--steps", "0", "--out", str(tmp_path / "r"))
+    assert bad.returncode == 2 and "must be positive" in bad.stderr
+    bad = _train_tool("--agent", "sam", "--steps", "5", "--out", str(tmp_path / "r"), "--prior", "frontier")
+    assert bad.returncode == 2 and "prior_decisions >= 1" in bad.stderr
+    bad = _train_tool("--agent", "sam", "--steps", "5", "--out", str(tmp_path / "none"), "--resume")
+    assert bad.returncode == 2 and "nothing to resume" in bad.stderr
+    bad = _train_tool("--agent", "dqn", "--steps", "5", "--out", str(tmp_path / "r"))
+    assert bad.returncode == 2 and "invalid choice: 'dqn'" in bad.stderr
