@@ -162,7 +162,7 @@ class Trainer:
         if resume:
             if not path.is_file():
                 raise TrainingError(f"nothing to resume in {self.out}: it has no {CONFIG}")
-            saved = json.loads(path.read_text())
+            saved = {**TrainConfig().to_dict(), **json.loads(path.read_text())}  # a field added since: its default
             if saved != self.config.to_dict():
                 diff = {k: (saved.get(k), v) for k, v in self.config.to_dict().items() if saved.get(k) != v}
                 raise TrainingError(f"{self.out} holds a run with another config; refusing to resume it with "
