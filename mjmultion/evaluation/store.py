@@ -233,45 +233,47 @@ class ResultStore:
         os.replace(tmp, self.csv_path)
         self.damaged, self.damaged_keys = 0, set()
 
-    def _recorded_scenes(self) -> dict:
+    def _recorded(self, key: str) -> dict:
+        """config.json's records under `key` (SCENES_KEY, POLICIES_KEY)."""
         if not self.config_path.exists():
             return {}
-        scenes = json.loads(self.config_path.read_text()).get(SCENES_KEY, {})
-        return scenes if isinstance(scenes, dict) else {}
+        records = json.loads(self.config_path.read_text()).get(key, {})
+        return records if isinstance(records, dict) else {}
+
+    def _changed(self, key: str, field: str, records: Mapping[str, Mapping]):
+        """The first (name, old record, new record) whose `field` differs from what this directory ran."""
+        have = self._recorded(key)
+        for name, rec in records.items():
+            old = have.get(name)
+            if isinstance(old, Mapping) and old.get(field) != rec.get(field):
+                return name, old, rec
+        return None
 
     def check_scenes(self, records: Mapping[str, Mapping]) -> None:
         """Refuse scenes (without episode files) whose files changed since this directory ran them."""
-        have = self._recorded_scenes()
-        for ref, rec in records.items():
-            old = have.get(ref)
-            if isinstance(old, Mapping) and old.get("fingerprint") != rec.get("fingerprint"):
-                raise EvaluationError(f"{self.out} ran scene {ref} from other files (fingerprint "
-                                      f"{old.get('fingerprint')!r} there, {rec.get('fingerprint')!r} now): the "
-                                      "apartment changed; use another output directory")
-
-    def _recorded_policies(self) -> dict:
-        if not self.config_path.exists():
-            return {}
-        policies = json.loads(self.config_path.read_text()).get(POLICIES_KEY, {})
-        return policies if isinstance(policies, dict) else {}
+        changed = self._changed(SCENES_KEY, "fingerprint", records)
+        if changed:
+            ref, old, rec = changed
+            raise EvaluationError(f"{self.out} ran scene {ref} from other files (fingerprint "
+                                  f"{old.get('fingerprint')!r} there, {rec.get('fingerprint')!r} now): the "
+                                  "apartment changed; use another output directory")
 
     def check_policies(self, records: Mapping[str, Mapping]) -> None:
         """Refuse a learned agent whose policy file is not the one this directory's rows ran."""
-        have = self._recorded_policies()
-        for name, rec in records.items():
-            old = have.get(name)
-            if isinstance(old, Mapping) and old.get("sha256") != rec.get("sha256"):
-                raise EvaluationError(f"{self.out} ran agent {name} with policy {old.get('path')} (sha256 "
-                                      f"{old.get('sha256')}); {rec.get('path')} is another policy (sha256 "
-                                      f"{rec.get('sha256')}): use another output directory")
+        changed = self._changed(POLICIES_KEY, "sha256", records)
+        if changed:
+            name, old, rec = changed
+            raise EvaluationError(f"{self.out} ran agent {name} with policy {old.get('path')} (sha256 "
+                                  f"{old.get('sha256')}); {rec.get('path')} is another policy (sha256 "
+                                  f"{rec.get('sha256')}): use another output directory")
 
     def open(self, scenes: Mapping[str, Mapping] | None = None, policies: Mapping[str, Mapping] | None = None) -> None:
         """Write config.json (with the records of the scenes without episode files and of the learned
         agents' policy files) and open the CSV."""
         self.out.mkdir(parents=True, exist_ok=True)
         config = self.settings.to_config()
-        recorded = {**self._recorded_scenes(), **{k: dict(v) for k, v in (scenes or {}).items()}}
-        used = {**self._recorded_policies(), **{k: dict(v) for k, v in (policies or {}).items()}}
+        recorded = {**self._recorded(SCENES_KEY), **{k: dict(v) for k, v in (scenes or {}).items()}}
+        used = {**self._recorded(POLICIES_KEY), **{k: dict(v) for k, v in (policies or {}).items()}}
         if self.config_path.exists():
             config = {**json.loads(self.config_path.read_text()), **config}
         if recorded:
