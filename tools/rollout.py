@@ -40,6 +40,8 @@ def main(argv=None) -> int:
     ap.add_argument("--no-video", action="store_true", help="skip the video (faster)")
     ap.add_argument("--max-steps", type=int, default=None, help="step limit (default: the paper's)")
     ap.add_argument("--fps", type=float, default=8.0, help="video frames per second")
+    ap.add_argument("--policy", type=Path, default=None,
+                    help="policy file of a learned agent (default: assets/policies/AGENT.pt)")
     args = ap.parse_args(argv)
 
     from mjmultion.evaluation.evaluate import USER_ERRORS
@@ -49,8 +51,15 @@ def main(argv=None) -> int:
         size = parse_size(args.size)
         if args.max_steps is not None and args.max_steps < 1:
             raise ValueError(f"--max-steps must be >= 1, not {args.max_steps}")
+        factories = None
+        if args.policy is not None:
+            from mjmultion.evaluation.evaluate import policy_records
+
+            factories = {}
+            policy_records([args.agent], {args.agent: str(args.policy)}, factories)  # checks the file
         report = rollout(args.agent, args.scene, args.k, split=args.split, episode=args.episode, seed=args.seed,
                          out=args.out, size=size, video=not args.no_video, max_steps=args.max_steps, fps=args.fps,
+                         agent_factories=factories,
                          args={k: (str(v) if isinstance(v, Path) else v) for k, v in vars(args).items()})
     except USER_ERRORS as err:
         print(f"error: {err}", file=sys.stderr)
