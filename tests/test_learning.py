@@ -280,3 +280,23 @@ def test_train_tool_explains_itself_and_refuses_bad_input(tmp_path):
     assert bad.returncode == 2 and "nothing to resume" in bad.stderr
     bad = _train_tool("--agent", "dqn", "--steps", "5", "--out", str(tmp_path / "r"))
     assert bad.returncode == 2 and "invalid choice: 'dqn'" in bad.stderr
+
+
+def test_an_interrupt_writes_a_checkpoint_first(tmp_path, monkeypatch):
+    cfg = TrainConfig(**{**TINY, "eval_episodes": 0})
+    trainer = Trainer(tmp_path / "run", cfg)
+    real, calls = trainer.sac.update, []
+
+    def update(batch):
+        calls.append(1)
+        if len(calls) == 3:
+            raise KeyboardInterrupt
+        return real(batch)
+
+    monkeypatch.setattr(trainer.sac, "update", update)
+    with pytest.raises(KeyboardInterrupt):
+        trainer.run(steps=100, progress=False)
+    state = torch.load(tmp_path / "run" / "checkpoint.pt", weights_only=False)
+    assert state["count"]["updates"] == 2 and state["count"]["decisions"] >= 8
+    resumed = Trainer(tmp_path / "run", cfg, resume=True)
+    assert resumed.count["decisions"] == state["count"]["decisions"] and resumed.online.size > 0

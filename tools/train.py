@@ -1,6 +1,7 @@
 """Train a learned long-term-goal policy (SAM, PSM or M-SemExp) with SAC; see mjmultion/agents/training.py.
 
     python tools/train.py --agent sam --hours 3 --out runs/sam [--workers 2] [--seed 0] [--resume]
+        [--backend local|ray [--ray-address ADDR]]
 
 It trains on the train split's 25 apartments and on fresh procedural ones (k drawn from {2, 3}
 per episode), never on the test split. The run directory holds config.json, checkpoint.pt
@@ -8,12 +9,16 @@ per episode), never on the test split. The run directory holds config.json, chec
 replay/ (the transitions), scalars.csv and TensorBoard event files (tensorboard --logdir runs).
 A killed run continues with --resume (same config, same counts); --hours / --steps are the
 total budget of the run, counted in training time (evaluation excluded).
+--backend ray runs the --workers environments as Ray actors (pip install .[distributed]) on a local
+Ray instance or, with --ray-address HOST:PORT, on the cluster started there by `ray start --head`;
+the learner stays here. The backend is not part of the run's config: a run resumes with either.
 Long runs belong in the background:  nohup python tools/train.py ... --resume > runs/sam.log &
 """
 
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 from pathlib import Path
 
@@ -36,6 +41,11 @@ def main(argv=None) -> int:
     ap.add_argument("--resume", action="store_true", help="continue the run in --out")
     ap.add_argument("--workers", type=int, default=d.workers, help=f"environment processes (default {d.workers}; "
                     "0: one environment in this process)")
+    ap.add_argument("--backend", default="local", choices=("local", "ray"),
+                    help="where the environment workers run: processes of this machine, or Ray actors (default local)")
+    ap.add_argument("--ray-address", default=None, metavar="ADDR",
+                    help="with --backend ray: join the Ray cluster at ADDR (HOST:PORT, ray://HOST:PORT, auto) "
+                         "instead of starting a local Ray")
     ap.add_argument("--seed", type=int, default=d.seed, help=f"default {d.seed}")
     ap.add_argument("--device", default="auto", choices=("auto", "cpu", "cuda"),
                     help="the learner's device (auto: cpu here; the shipped policies were trained on cpu)")
@@ -67,6 +77,10 @@ def main(argv=None) -> int:
         ap.error("--device cuda: the learner runs on the cpu in this version (it is not the bottleneck here)")
     if (args.hours is not None and not args.hours > 0) or (args.steps is not None and args.steps < 1):
         ap.error("the budget (--hours or --steps) must be positive")
+    def _terminate(signum, frame):  # a kill checkpoints as Ctrl-C does
+        raise KeyboardInterrupt
+
+    signal.signal(signal.SIGTERM, _terminate)
     try:
         config = TrainConfig(agent=args.agent, seed=args.seed, workers=args.workers, fresh=args.fresh,
                              goal=args.goal, view_size=args.view_size, arch=args.arch, hidden_dim=args.hidden,
@@ -77,10 +91,14 @@ def main(argv=None) -> int:
                              threads=args.threads)
         config.validate()
         counts = train(args.out, config, hours=args.hours, steps=args.steps, resume=args.resume,
-                       progress=not args.no_progress)
+                       progress=not args.no_progress, backend=args.backend, ray_address=args.ray_address)
     except (TrainingError, ValueError) as err:
         print(f"train.py: error: {err}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print(f"\ninterrupted: checkpoint written to {Path(args.out) / 'checkpoint.pt'}; continue with --resume",
+              file=sys.stderr)
+        return 130
     print(f"trained {counts['decisions']} decisions, {counts['env_steps']} env steps, {counts['updates']} updates, "
           f"{counts['train_seconds'] / 3600:.2f} h; policy: {Path(args.out) / 'policy.pt'}")
     return 0

@@ -24,6 +24,10 @@ The run directory:
   (the deterministic policy on held-out episodes of the train split's episode files).
 
 `--resume` continues from the checkpoint with the same counts; the workers start new episodes.
+An interrupt (Ctrl-C; SIGTERM through tools/train.py) writes a checkpoint before it stops the run.
+``run(..., backend="ray")`` runs the workers as Ray actors (`agents.ray_envs.RayVectorEnv`, on a
+local Ray instance or the cluster at ``ray_address``) and the learner here; the backend is not part
+of the config, so a run may be resumed with either.
 A NaN in a loss stops the run, naming the update and the last good checkpoint.
 """
 
@@ -49,6 +53,7 @@ from mjmultion.agents.view import ViewConfig
 
 CHECKPOINT, POLICY, CONFIG, SCALARS = "checkpoint.pt", "policy.pt", "config.json", "scalars.csv"
 PRIORS = ("none", "frontier", "oracle")
+BACKENDS = ("local", "ray")  # the environment workers: this machine's processes, or Ray actors
 
 
 class TrainingError(RuntimeError):
@@ -273,7 +278,8 @@ class Trainer:
                 "g_spl": float(np.mean([r.g_spl for r in results])),
                 "sub_success": float(np.mean([r.sub_success for r in results])), "episodes": len(results)}
 
-    def run(self, hours: float | None = None, steps: int | None = None, progress: bool = True) -> dict:
+    def run(self, hours: float | None = None, steps: int | None = None, progress: bool = True,
+            backend: str = "local", ray_address: str | None = None) -> dict:
         from gymnasium.vector import AsyncVectorEnv, AutoresetMode, SyncVectorEnv
         from torch.utils.tensorboard import SummaryWriter
         from tqdm import tqdm
@@ -281,14 +287,29 @@ class Trainer:
         if hours is None and steps is None:
             raise ValueError("give a budget: hours or steps")
         cfg, c = self.config, self.count
+        if backend not in BACKENDS:
+            raise TrainingError(f"unknown backend {backend!r}; backends are {', '.join(BACKENDS)}")
+        if backend == "ray":
+            from mjmultion.distributed import import_ray
+
+            import_ray(TrainingError)  # before anything is written
+            if not cfg.workers:
+                raise TrainingError("the ray backend runs the environments as Ray actors: give workers >= 1")
+        if ray_address is not None and backend != "ray":
+            raise TrainingError("a Ray address is for the ray backend: add --backend ray (or drop --ray-address)")
         self.writer = SummaryWriter(str(self.out), purge_step=c["decisions"] or None)
         c["starts"] += 1
         teacher = cfg.prior if cfg.prior != "none" else None
         n = max(cfg.workers, 1)
         fns = [partial(make_env, cfg, int(np.random.SeedSequence([cfg.seed, c["starts"], i]).generate_state(1)[0]),
                        teacher) for i in range(n)]
-        envs = (AsyncVectorEnv(fns, context="spawn", autoreset_mode=AutoresetMode.SAME_STEP) if cfg.workers
-                else SyncVectorEnv(fns, autoreset_mode=AutoresetMode.SAME_STEP))
+        if backend == "ray":
+            from mjmultion.agents.ray_envs import RayVectorEnv
+
+            envs = RayVectorEnv(fns, address=ray_address)
+        else:
+            envs = (AsyncVectorEnv(fns, context="spawn", autoreset_mode=AutoresetMode.SAME_STEP) if cfg.workers
+                    else SyncVectorEnv(fns, autoreset_mode=AutoresetMode.SAME_STEP))
         folds = [NStep(cfg.n_step, cfg.discount) for _ in range(n)]
         bar = tqdm(total=steps, initial=c["decisions"], unit="dec", disable=not progress, dynamic_ncols=True)
         try:
@@ -348,16 +369,23 @@ class Trainer:
                 if now - last_ckpt > cfg.checkpoint_minutes * 60 or done():
                     self.checkpoint()
                     last_ckpt = time.monotonic()
+        except KeyboardInterrupt:  # Ctrl-C, or SIGTERM through tools/train.py: keep what was learned
+            if c["decisions"]:
+                self.checkpoint()
+            raise
         finally:
             bar.close()
-            envs.close()
+            try:
+                envs.close()
+            except Exception:  # noqa: BLE001 - workers an interrupt already ended
+                pass
             self.writer.close()
         return dict(c)
 
 
 def train(out, config: TrainConfig, hours: float | None = None, steps: int | None = None, resume: bool = False,
-          progress: bool = True) -> dict:
-    return Trainer(out, config, resume).run(hours, steps, progress)
+          progress: bool = True, backend: str = "local", ray_address: str | None = None) -> dict:
+    return Trainer(out, config, resume).run(hours, steps, progress, backend, ray_address)
 
 
 # ---- replay chunks: bit-packed views (their values are 0/1) ------------------------------------
