@@ -230,6 +230,20 @@ def test_a_tiny_training_run_checkpoints_logs_and_resumes(tmp_path):
         Trainer(out, cfg)
     with pytest.raises(TrainingError, match="nothing to resume"):
         Trainer(tmp_path / "empty", cfg, resume=True)
+    # the curves and the table of runs read what the run logged
+    import importlib.util
+    from pathlib import Path
+
+    tool = Path(__file__).resolve().parents[1] / "tools" / "plot_training.py"
+    spec = importlib.util.spec_from_file_location("plot_training", tool)
+    plot = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(plot)
+    assert plot.main([str(out), "--out", str(tmp_path / "c.png"), "--table", str(tmp_path / "t.md")]) == 0
+    import cv2
+
+    assert cv2.imread(str(tmp_path / "c.png")).shape[1] > 800
+    row = (tmp_path / "t.md").read_text().splitlines()[2]
+    assert row.startswith("| run | sam |") and "| 16 |" in row and "view_size=24" in row
 
 
 def test_a_nan_loss_stops_the_run_naming_the_checkpoint(tmp_path, monkeypatch):

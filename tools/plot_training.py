@@ -1,12 +1,14 @@
 """Training curves from run directories (their scalars.csv), as PNG.
 
     python tools/plot_training.py runs/sam [runs/psm runs/msemexp] --out docs/training/curves.png
-        [--frontier]
+        [--frontier] [--table docs/training/runs.md]
 
 One column per measure: held-out success and G-SPL (eval/) and training-episode success (charts/)
 against training hours, one line per run (named by its agent), critic loss below. --frontier
 draws the frontier explorer on the same held-out episodes as a horizontal line (run once, kept
-in OUT's folder as frontier_heldout.json with the episodes it ran).
+in OUT's folder as frontier_heldout.json with the episodes it ran). --table writes a markdown
+table of the runs (their settings that differ from the defaults, counts and last held-out
+evaluation): the ablation table.
 """
 
 from __future__ import annotations
@@ -60,11 +62,32 @@ def frontier_heldout(n: int, cache: Path) -> dict:
     return saved
 
 
+def runs_table(runs: list[Path], data: dict) -> str:
+    """Markdown: one row per run with its non-default settings, its counts and its last evaluation."""
+    from mjmultion.agents.training import TrainConfig
+
+    default = TrainConfig().to_dict()
+    lines = ["| run | agent | settings (non-default) | decisions | env steps | hours | held-out episodes "
+             "| success | G-SPL |", "|---|---|---|---|---|---|---|---|---|"]
+    for r in runs:
+        cfg = json.loads((r / "config.json").read_text())
+        changed = ", ".join(f"{k}={v}" for k, v in cfg.items() if k != "agent" and default.get(k) != v) or "-"
+        last = {tag: data[r][tag][1][-1] for tag in ("eval/success", "eval/g_spl", "eval/episodes") if tag in data[r]}
+        rows = list(csv.DictReader(open(r / "scalars.csv", newline="")))
+        end = rows[-1] if rows else {"decisions": "-", "env_steps": "-", "train_hours": "0"}
+        ev = (f"{int(last['eval/episodes'])} | {100 * last['eval/success']:.0f}% | {100 * last['eval/g_spl']:.1f}%"
+              if last else "- | - | -")
+        lines.append(f"| {r.name} | {cfg['agent']} | {changed} | {end['decisions']} | {end['env_steps']} | "
+                     f"{float(end['train_hours']):.2f} | {ev} |")
+    return "\n".join(lines) + "\n"
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("runs", nargs="+", help="training run directories")
     ap.add_argument("--out", required=True, help="PNG file")
     ap.add_argument("--frontier", action="store_true", help="draw the frontier explorer on the held-out episodes")
+    ap.add_argument("--table", default=None, help="also write a markdown table of the runs here")
     args = ap.parse_args(argv)
     import matplotlib
 
@@ -101,6 +124,9 @@ def main(argv=None) -> int:
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     print(f"wrote {out}")
+    if args.table:
+        Path(args.table).write_text(runs_table(runs, data))
+        print(f"wrote {args.table}")
     return 0
 
 
