@@ -19,7 +19,8 @@ from mjmultion.task.metrics import EpisodeResult, summarize, truncate_result
 
 PAIR_SEP = "@"
 
-# The paper's numbers (shared/paper/sequence-agnostic-multion.md), on Gibson in Habitat: not ours.
+# The paper's numbers (Gireesh et al., "Sequence-Agnostic Multi-Object Navigation", Tables I-IV),
+# on Gibson in Habitat: not ours.
 # Table II: (success, sub-success, G-SPL) per k; 4-ON success from the text (section V).
 PAPER_TABLE_II: dict[str, dict[int, tuple]] = {
     "Random": {2: (3.3, 11.5, 0.0), 3: (4.7, 14.2, 0.0)},
