@@ -2,7 +2,7 @@
 
     python tools/evaluate.py --agents random,frontier --k 2,3 --split test --out out/eval
         [--scenes Alderbrook,...] [--episodes-per-scene N] [--workers W] [--seed S]
-        [--pair A:B] [--max-steps N] [--size 160x120]
+        [--pair A:B] [--max-steps N] [--size 160x120] [--backend local|ray [--ray-address ADDR]]
 
 --scenes takes shipped names of the split, apartments by path (NAME.xml, or a directory: each
 NAME.xml with its NAME.json) and procedural:SEED or procedural:FIRST-LAST (inclusive). Scenes
@@ -15,6 +15,11 @@ interrupted evaluation loses nothing): it says how many are new, retried and kep
 and tables.md cover every episode in OUT. One evaluation at a time per OUT (it is locked); OUT
 must be new, empty or an evaluation's directory. --pair A:B also runs B
 pre-sequenced by the order A found the classes in (rows named B@A; the paper's Table I).
+
+--backend ray runs the episodes on W Ray actors (pip install .[distributed]): a local Ray instance
+of W CPUs, or with --ray-address HOST:PORT the cluster started there by `ray start --head`
+(--ray-address auto: the one started on this machine). The rows are the same as with the local
+backend; a worker that dies costs its episode a retry, a lost cluster ends the run (rows kept).
 
 report.html (mjmultion/evaluation/report.py) shows the tables, plots and, per agent, its best,
 a median and a failed episode, replayed into OUT/gallery/ (python tools/report.py OUT --videos
@@ -47,7 +52,12 @@ def main(argv=None) -> int:
                          "procedural:FIRST-LAST (default: all of the split)")
     ap.add_argument("--episodes-per-scene", type=int, default=None,
                     help="first N episodes of each scene (default: all of a shipped scene's, 20 of others)")
-    ap.add_argument("--workers", type=int, default=1, help="worker processes")
+    ap.add_argument("--workers", type=int, default=1, help="worker processes (--backend ray: Ray actors)")
+    ap.add_argument("--backend", default="local", choices=("local", "ray"),
+                    help="where the workers run: processes of this machine, or Ray actors")
+    ap.add_argument("--ray-address", default=None, metavar="ADDR",
+                    help="with --backend ray: join the Ray cluster at ADDR (HOST:PORT, ray://HOST:PORT, auto) "
+                         "instead of starting a local Ray")
     ap.add_argument("--seed", type=int, default=0, help="evaluation seed (agent seeds, drawn episodes)")
     ap.add_argument("--pair", default=None, help="A:B: also run B pre-sequenced by A's found order")
     ap.add_argument("--max-steps", type=int, default=None, help="step limit (default: the paper's, per k)")
@@ -84,11 +94,12 @@ def main(argv=None) -> int:
         summary = evaluate(args.out, agents, ks, split=args.split, scenes=_list(args.scenes) or None,
                            episodes_per_scene=args.episodes_per_scene, workers=args.workers, seed=args.seed,
                            pair=args.pair, max_steps=args.max_steps, size=parse_size(args.size),
-                           progress=not args.no_progress, policies=policies)
+                           progress=not args.no_progress, policies=policies, backend=args.backend,
+                           ray_address=args.ray_address)
     except USER_ERRORS as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
-    except RuntimeError as err:  # a worker process died: what finished is kept, a rerun resumes
+    except RuntimeError as err:  # a worker process died or the Ray cluster was lost: what finished is kept
         print(f"error: {err}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:

@@ -15,7 +15,8 @@ writes ``summary.json`` and ``tables.md`` (`mjmultion.evaluation.tables`) from t
   evaluation that started them, however it ends (SIGKILL included: `_watch_parent`).
 - ``workers > 1`` runs that many "spawn" worker processes; each builds its own environments (and
   GL contexts) and agents, one environment per (scene, k, agent options), reused across episodes.
-  The parent writes the CSV as results arrive.
+  The parent writes the CSV as results arrive. ``backend="ray"``: the workers are Ray actors
+  (`ray_pool`), on a local Ray instance or on the cluster at ``ray_address``; the rest is the same.
 - Each episode's agent seed is `episode_seed(seed, agent, k, scene, episode)`, so results do not
   depend on the number of workers or the order of work.
 - Scenes: shipped names of the split, apartments on disk (a NAME.xml, or a directory: each of its
@@ -88,6 +89,7 @@ DEFAULT_DRAWN_EPISODES = 20  # episodes per scene without episode files, unless 
 
 USER_ERRORS = (EvaluationError, SceneError, EpisodeError, catalog.UnknownClassError)
 PARENT_POLL_S = 0.5  # how often a worker checks that the evaluation that started it is alive
+BACKENDS = ("local", "ray")  # worker processes of this machine, or Ray actors (mjmultion.evaluation.ray_pool)
 
 
 # ---- settings, seeds, agents ----------------------------------------------------------------------------
@@ -365,6 +367,12 @@ class Worker:
                 self._drop(env_key)  # the next episode gets a fresh environment, as it would elsewhere
         return result_row(result, job.agent, job.episode, seed)
 
+    def failure_row(self, job: Job, error: str) -> dict:
+        """The row of an episode that could not run (its worker died): a failure recording the error."""
+        seed = episode_seed(self.settings.seed, job.agent, job.k, job.scene, job.episode)
+        return result_row(self._failure(job, self._episode(job.scene, job.k, job.episode), None, error), job.agent,
+                          job.episode, seed)
+
     @staticmethod
     def _failure(job: Job, ep: Episode, env, error: str) -> EpisodeResult:
         state = getattr(getattr(env, "task", None), "state", None)
@@ -432,13 +440,16 @@ def evaluate(out: Path | str, agents: Sequence[str] = (), ks: Sequence[int] = (2
              scenes: Sequence[str] | None = None, episodes_per_scene: int | None = None, workers: int = 1,
              seed: int = 0, pair: str | Sequence[str] | None = None, max_steps: int | None = None,
              size: tuple[int, int] = (160, 120), agent_factories: Mapping[str, Callable] | None = None,
-             progress: bool = True, write_tables: bool = True, policies: Mapping[str, str] | None = None) -> dict:
+             progress: bool = True, write_tables: bool = True, policies: Mapping[str, str] | None = None,
+             backend: str = "local", ray_address: str | None = None) -> dict:
     """Run what ``out`` lacks, then write summary.json and tables.md; returns the summary.
 
     agent_factories: extra agents by name, ``factory(seed) -> agent`` (tests, extensions); with
     workers > 1 they must be picklable (module-level callables).
     policies: policy files of learned agents by name (default: the shipped ones); config.json
     records each learned agent's file and hash, and a rerun with another file is refused.
+    backend: "local" (this machine's processes) or "ray" (``workers`` Ray actors: a local Ray
+    instance of that many CPUs, or the cluster at ``ray_address``); the rows do not depend on it.
     """
     factories = dict(agent_factories or {})
     pair = parse_pair(pair, factories)
@@ -456,6 +467,14 @@ def evaluate(out: Path | str, agents: Sequence[str] = (), ks: Sequence[int] = (2
         raise EvaluationError(f"max_steps must be a positive integer, not {max_steps!r}")
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise EvaluationError(f"seed must be a non-negative integer, not {seed!r}")
+    if backend not in BACKENDS:
+        raise EvaluationError(f"unknown backend {backend!r}; backends are {', '.join(BACKENDS)}")
+    if ray_address is not None and backend != "ray":
+        raise EvaluationError("a Ray address is for the ray backend: add --backend ray (or drop --ray-address)")
+    if backend == "ray":
+        from mjmultion.distributed import import_ray
+
+        import_ray(EvaluationError)  # before anything is written
     width, height = size
     if width < 1 or height < 1:
         raise EvaluationError(f"frame size must be positive, not {width}x{height}")
@@ -477,13 +496,14 @@ def evaluate(out: Path | str, agents: Sequence[str] = (), ks: Sequence[int] = (2
     store = ResultStore(Path(out), settings)  # locks the directory until store.close()
     try:
         return _run(store, settings, factories, jobs, pairs, scenes, split, workers, progress, write_tables, notes,
-                    policy)
+                    policy, backend, ray_address)
     finally:
         store.close()
 
 
 def _run(store: ResultStore, settings: Settings, factories: Mapping, jobs: list[Job], pairs: list, scenes, split,
-         workers: int, progress: bool, write_tables: bool, notes: list[str], policies: Mapping) -> dict:
+         workers: int, progress: bool, write_tables: bool, notes: list[str], policies: Mapping, backend: str,
+         ray_address: str | None) -> dict:
     from mjmultion.evaluation import tables
 
     out = store.out
@@ -511,6 +531,11 @@ def _run(store: ResultStore, settings: Settings, factories: Mapping, jobs: list[
         print(f"note: {note}", file=sys.stderr)
     print(message, file=sys.stderr)
 
+    session = None
+    if backend == "ray" and (todo or pending):
+        from mjmultion.distributed import connect
+
+        session = connect(ray_address, workers, EvaluationError)
     store.open(records, policies)
     bar = _progress(len(todo) + len(pending), progress)
     t0 = time.perf_counter()
@@ -538,7 +563,11 @@ def _run(store: ResultStore, settings: Settings, factories: Mapping, jobs: list[
 
     try:
         queue = list(todo) + ready_pairs()
-        if workers == 1:
+        if session is not None:
+            from mjmultion.evaluation.ray_pool import run_jobs
+
+            run_jobs(session, queue, ready_pairs, record, settings, factories, workers, store.csv_path)
+        elif workers == 1:
             worker = Worker(settings, factories)
             try:
                 while queue:
@@ -569,10 +598,12 @@ def _run(store: ResultStore, settings: Settings, factories: Mapping, jobs: list[
                 pool.shutdown(wait=True, cancel_futures=True)
     finally:
         bar.close()
+        if session is not None:
+            session.close()
     elapsed = time.perf_counter() - t0
     if ran:
-        print(f"ran {ran} episode(s) in {elapsed:.1f} s ({elapsed / ran:.2f} s each, {workers} worker(s))",
-              file=sys.stderr)
+        print(f"ran {ran} episode(s) in {elapsed:.1f} s ({elapsed / ran:.2f} s each, {workers} "
+              f"{'Ray worker(s)' if session else 'worker(s)'})", file=sys.stderr)
     others = len(store.keys() - asked)
     if others:
         print(f"note: {SUMMARY_NAME} and {TABLES_NAME} cover all {len(store.rows)} episodes in {out}, "
