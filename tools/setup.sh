@@ -24,6 +24,16 @@ ensure_browser() {
     echo "setup: no headless Chromium (e.g. sudo apt-get install $BROWSER_PACKAGE): the browser test will be skipped" >&2
   fi
 }
+# tools/test.sh calls this: the ray backends' tests need the distributed extra (Ray).
+ensure_distributed() {
+  local stamp=.venv/.mjmultion-distributed
+  if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ]; then return 0; fi
+  echo "setup: installing mjmultion[distributed] (Ray) into .venv for the ray backends' tests (log: .venv/pip.log)"
+  .venv/bin/python -m pip install -e ".[dev,distributed]" >> .venv/pip.log 2>&1 \
+    || { tail -n 30 .venv/pip.log >&2; echo "setup: pip failed (see .venv/pip.log)" >&2; exit 1; }
+  .venv/bin/python -c 'import ray' || { echo "setup: ray did not install (see .venv/pip.log)" >&2; exit 1; }
+  echo "$want" > "$stamp"
+}
 if ! { have_lib 'libEGL.so.1' && have_lib 'libEGL_mesa.so.0'; } && ! have_lib 'libOSMesa.so'; then
   if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
     echo "setup: installing the GL libraries for offscreen rendering: $GL_PACKAGES"
