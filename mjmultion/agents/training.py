@@ -290,11 +290,11 @@ class Trainer:
         if backend not in BACKENDS:
             raise TrainingError(f"unknown backend {backend!r}; backends are {', '.join(BACKENDS)}")
         if backend == "ray":
+            if not cfg.workers:
+                raise TrainingError("the ray backend runs the environments as Ray actors: give workers >= 1")
             from mjmultion.distributed import import_ray
 
             import_ray(TrainingError)  # before anything is written
-            if not cfg.workers:
-                raise TrainingError("the ray backend runs the environments as Ray actors: give workers >= 1")
         if ray_address is not None and backend != "ray":
             raise TrainingError("a Ray address is for the ray backend: add --backend ray (or drop --ray-address)")
         self.writer = SummaryWriter(str(self.out), purge_step=c["decisions"] or None)
