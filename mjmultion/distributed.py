@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import signal
 import socket
-import sys
 import threading
 from dataclasses import dataclass
 
@@ -46,6 +45,10 @@ class RaySession:
     ray: object  # the module
     initialised: bool  # this session called ray.init (and ends it: a local instance stops, a cluster is left)
     where: str  # for messages: "a local Ray instance (2 CPUs)", "the Ray cluster at HOST:PORT"
+
+    def cpus(self) -> int:
+        """The cluster's CPUs now (each worker actor takes one; one that finds none waits for it)."""
+        return int(self.ray.cluster_resources().get("CPU", 0))
 
     def alive(self, timeout: float = PROBE_TIMEOUT_S) -> bool:
         """Whether the cluster's head answers (a node table with a live node) within timeout seconds."""
@@ -101,10 +104,6 @@ def connect(address: str | None, num_cpus: int, error: type[Exception] = Runtime
         finally:
             if sigterm is not None:
                 signal.signal(signal.SIGTERM, sigterm)
-        cpus = int(ray.cluster_resources().get("CPU", 0))
-        if cpus < num_cpus:
-            print(f"note: the Ray cluster at {address} has {cpus} CPUs; {num_cpus} workers of 1 CPU each will "
-                  "wait for one another", file=sys.stderr)
         return RaySession(ray, initialised=True, where=f"the Ray cluster at {address}")
     try:
         ray.init(address="local", num_cpus=int(num_cpus), include_dashboard=False, logging_level="WARNING")

@@ -67,7 +67,12 @@ class RayVectorEnv(VectorEnv):
         self.num_envs = len(env_fns)
         self.session = connect(address, self.num_envs, TrainingError)
         self.ray = self.session.ray
-        self.closed = False
+        self.closed, self.actors = False, []
+        if self.session.cpus() < self.num_envs:  # an actor without a CPU would wait, and the learner with it
+            cpus = self.session.cpus()
+            self.close()
+            raise TrainingError(f"{self.session.where} has {cpus} CPUs for {self.num_envs} environment workers "
+                                "of one CPU each: add machines to it, or train with fewer --workers (a new run)")
         remote = self.ray.remote(num_cpus=1)(EnvActor)
         self.actors = [remote.remote(fn) for fn in env_fns]
         try:

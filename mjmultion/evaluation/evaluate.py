@@ -566,7 +566,7 @@ def _run(store: ResultStore, settings: Settings, factories: Mapping, jobs: list[
         if session is not None:
             from mjmultion.evaluation.ray_pool import run_jobs
 
-            run_jobs(session, queue, ready_pairs, record, settings, factories, workers, store.csv_path)
+            workers = run_jobs(session, queue, ready_pairs, record, settings, factories, workers, store.csv_path)
         elif workers == 1:
             worker = Worker(settings, factories)
             try:

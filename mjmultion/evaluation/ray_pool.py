@@ -30,7 +30,7 @@ from ray.exceptions import RayActorError, RayTaskError
 
 from mjmultion.distributed import PROBE_S, ClusterLost, RaySession
 from mjmultion.evaluation.evaluate import Job, Worker, one_line
-from mjmultion.evaluation.store import Settings
+from mjmultion.evaluation.store import EvaluationError, Settings
 
 MAX_ATTEMPTS = 3  # an episode whose actor died this many times is recorded as an error
 
@@ -48,9 +48,16 @@ class EpisodeActor:
 
 
 def run_jobs(session: RaySession, queue: list[Job], more: Callable[[], list[Job]], record: Callable[[dict], None],
-             settings: Settings, factories: Mapping, workers: int, csv_path) -> None:
-    """Run ``queue`` (and the jobs ``more()`` releases as rows arrive) on ``workers`` actors."""
+             settings: Settings, factories: Mapping, workers: int, csv_path) -> int:
+    """Run ``queue`` (and the jobs ``more()`` releases as rows arrive) on ``workers`` actors (fewer if the
+    cluster has fewer CPUs); returns how many ran them."""
     finished = f"the episodes finished so far are in {csv_path}: rerun the same command to resume"
+    cpus = session.cpus()
+    if cpus < 1:
+        raise EvaluationError(f"{session.where} has no CPUs for Ray workers (one CPU each)")
+    if cpus < workers:  # an actor beyond the CPUs would wait, with its episode, until the end
+        print(f"note: {session.where} has {cpus} CPUs: running {cpus} Ray workers, not {workers}", file=sys.stderr)
+        workers = cpus
 
     def new_actor():
         return EpisodeActor.remote(settings, factories)
@@ -97,6 +104,7 @@ def run_jobs(session: RaySession, queue: list[Job], more: Callable[[], list[Job]
                 idle.append(actor)
                 record(row)
             queue += more()
+        return workers
     except ClusterLost:
         idle, busy = [], {}  # nothing to kill: they went with the cluster, or end with this driver
         raise
