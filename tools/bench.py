@@ -471,9 +471,16 @@ def bench_learning(scene: str | None, quick: bool = False, large: bool = False) 
     return {**out, **(bench_sam_agent(Path(path).stem, quick) if path else {})}
 
 
+def bench_distributed(scene: str | None, quick: bool = False, large: bool = False) -> dict:
+    """Evaluation on the local and ray backends, two workers each (shipped Alderbrook, whatever the scene)."""
+    from mjmultion.benchmarks.distributed import bench_eval_backends
+
+    return bench_eval_backends(quick)
+
+
 # Each group: f(scene: str | None, quick: bool, large: bool) -> flat dict.
 GROUPS = (bench_scenes, bench_render, bench_robot, bench_env, bench_mapping, bench_planning, bench_agent,
-          bench_learning)
+          bench_learning, bench_distributed)
 LARGE_GROUPS = (bench_scenes, bench_render, bench_env, bench_mapping, bench_planning, bench_agent)
 
 
@@ -494,15 +501,25 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument("--scene", default=None,
                         help=f"MJCF file, or '{STANDIN}' for the built-in stand-in apartment "
                              "(default: the first scenes/test/*.xml, else the stand-in)")
+    parser.add_argument("--groups", default=None,
+                        help="comma-separated groups to run, e.g. distributed,env (default: all: "
+                             f"{', '.join(g.__name__.removeprefix('bench_') for g in GROUPS)})")
     args = parser.parse_args(argv)
+    names = {g.__name__.removeprefix("bench_"): g for g in GROUPS}
+    chosen = [t.strip() for t in args.groups.split(",") if t.strip()] if args.groups else list(names)
+    unknown = [t for t in chosen if t not in names]
+    if unknown or not chosen:
+        parser.error(f"--groups: unknown {', '.join(unknown) or '(none given)'}; groups are {', '.join(names)}")
     metrics: dict = {"scene": scene_source(args.scene), "quick": bool(args.quick), **machine_info()}
     t0 = time.perf_counter()
     for group in GROUPS:
-        metrics.update(group(args.scene, quick=args.quick))
-    large = largest_test_scene() if not args.no_large else None
+        if group.__name__.removeprefix("bench_") in chosen:
+            metrics.update(group(args.scene, quick=args.quick))
+    large_groups = [g for g in LARGE_GROUPS if g.__name__.removeprefix("bench_") in chosen]
+    large = largest_test_scene() if large_groups and not args.no_large else None
     if large is not None:  # the same figures on the largest shipped test apartment, as *_large
         metrics["scene_large"] = scene_source(large)
-        for group in LARGE_GROUPS:
+        for group in large_groups:
             metrics.update({f"{k}_large": v for k, v in group(large, quick=args.quick, large=True).items()})
     metrics["bench_wall_s"] = round(time.perf_counter() - t0, 2)
     for key, value in metrics.items():
