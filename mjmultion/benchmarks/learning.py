@@ -61,10 +61,10 @@ def bench_sac(quick: bool = False) -> dict:
 def bench_training(quick: bool = False) -> dict:
     from mjmultion.agents.training import TrainConfig, train
 
-    cfg = TrainConfig(prior="frontier", prior_decisions=100 if quick else 300, eval_episodes=0,
+    cfg = TrainConfig(prior="frontier", prior_decisions=100 if quick else 200, eval_episodes=0,
                       checkpoint_minutes=1e6)
     with tempfile.TemporaryDirectory() as tmp:
-        counts = train(f"{tmp}/run", cfg, steps=160 if quick else 600, progress=False)
+        counts = train(f"{tmp}/run", cfg, steps=160 if quick else 480, progress=False)
     s = counts["train_seconds"]
     return {"train_decisions_per_hour": round(counts["decisions"] / s * 3600),
             "train_env_steps_per_s": round(counts["env_steps"] / s, 1), "train_workers": cfg.workers,
