@@ -6,7 +6,9 @@
 One column per measure: held-out success and G-SPL (eval/) and training-episode success (charts/)
 against training hours, one line per run (named by its agent), critic loss below. --frontier
 draws the frontier explorer on the same held-out episodes as a horizontal line (run once, kept
-in OUT's folder as frontier_heldout.json with the episodes it ran). --table writes a markdown
+in OUT's folder as frontier_heldout.json with the episodes it ran); --untrained the first run's
+networks as initialised (its seed and config, no update), where learning starts from
+(untrained_heldout.json). --table writes a markdown
 table of the runs (their settings that differ from the defaults, counts and last held-out
 evaluation): the ablation table.
 """
@@ -82,11 +84,31 @@ def runs_table(runs: list[Path], data: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
+def untrained_heldout(run: Path, cache: Path) -> dict:
+    """The run's networks as initialised (its seed and config, no update) on the same held-out episodes:
+    where learning starts from."""
+    cfg = json.loads((run / "config.json").read_text())
+    key = {k: cfg[k] for k in ("agent", "seed", "goal", "view_size", "arch", "hidden_dim", "eval_episodes")}
+    if cache.is_file() and json.loads(cache.read_text()).get("key") == key:
+        return json.loads(cache.read_text())
+    from mjmultion.agents.learned import Policy
+    from mjmultion.agents.sac import SAC
+    from mjmultion.agents.training import TrainConfig, heldout_eval
+
+    config = TrainConfig.from_dict(cfg)
+    policy = Policy.from_sac(SAC(config.sac(), seed=config.seed), config.agent, config.view())
+    saved = {"key": key, **heldout_eval(policy, config.eval_episodes, config.seed, config.max_steps)}
+    cache.write_text(json.dumps(saved, indent=1) + "\n")
+    return saved
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("runs", nargs="+", help="training run directories")
     ap.add_argument("--out", required=True, help="PNG file")
     ap.add_argument("--frontier", action="store_true", help="draw the frontier explorer on the held-out episodes")
+    ap.add_argument("--untrained", action="store_true",
+                    help="draw the first run's networks as initialised (no update) on the same episodes")
     ap.add_argument("--table", default=None, help="also write a markdown table of the runs here")
     args = ap.parse_args(argv)
     import matplotlib
@@ -106,6 +128,7 @@ def main(argv=None) -> int:
     if args.frontier:
         cfgs = [json.loads((r / "config.json").read_text()) for r in runs]
         base = frontier_heldout(max(c["eval_episodes"] for c in cfgs), out.parent / "frontier_heldout.json")
+    start = untrained_heldout(runs[0], out.parent / "untrained_heldout.json") if args.untrained else None
     for ax, (tag, title) in zip(axes, panels):
         for r in runs:
             h, v = data[r].get(tag, ([], []))
@@ -113,6 +136,8 @@ def main(argv=None) -> int:
         if base is not None and tag in ("eval/success", "eval/g_spl"):
             ax.axhline(base[tag.split("/")[1]], color="k", ls="--", lw=1,
                        label=f"frontier ({base['episodes']} episodes)")
+        if start is not None and tag in ("eval/success", "eval/g_spl"):
+            ax.axhline(start[tag.split("/")[1]], color="grey", ls=":", lw=1, label="untrained (same episodes)")
         ax.set_title(title)
         ax.set_xlabel("training hours")
         ax.grid(alpha=0.3)

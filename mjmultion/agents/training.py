@@ -133,6 +133,26 @@ def make_env(config: TrainConfig, seed: int, teacher: str | None):
                        teacher=teacher)
 
 
+def heldout_eval(policy, n: int, seed: int = 0, max_steps: int | None = None) -> dict:
+    """A policy (`learned.Policy`), deterministic, on the first n held-out episodes (`eval_episodes`)."""
+    import mjmultion
+    from mjmultion.agents.learned import LearnedSource
+    from mjmultion.agents.modular import ModularNavigator
+    from mjmultion.evaluation.runner import run_episode
+
+    results = []
+    for scene, k, i in eval_episodes(n):
+        options = {"reward": "psm"} if policy.agent == "psm" else {}
+        env = mjmultion.load(scene, k=k, split="train", episode=i, max_steps=max_steps, **options)
+        nav = ModularNavigator(LearnedSource(policy), rng=np.random.default_rng([seed, i]))
+        result, _ = run_episode(env, nav)
+        env.close()
+        results.append(result)
+    return {"success": float(np.mean([r.success for r in results])),
+            "g_spl": float(np.mean([r.g_spl for r in results])),
+            "sub_success": float(np.mean([r.sub_success for r in results])), "episodes": len(results)}
+
+
 def eval_episodes(n: int) -> list[tuple[str, int, int]]:
     """Held-out (scene, k, index) of the train split's episode files, spread over scenes and k."""
     from mjmultion.scene.scene import list_scenes
@@ -260,23 +280,10 @@ class Trainer:
 
     def evaluate(self) -> dict:
         """The deterministic policy on the held-out episodes; success and G-SPL."""
-        import mjmultion
-        from mjmultion.agents.learned import LearnedSource, Policy
-        from mjmultion.agents.modular import ModularNavigator
-        from mjmultion.evaluation.runner import run_episode
+        from mjmultion.agents.learned import Policy
 
         policy = Policy.from_sac(self.sac, self.config.agent, self.config.view())
-        results = []
-        for scene, k, i in eval_episodes(self.config.eval_episodes):
-            options = {"reward": "psm"} if self.config.agent == "psm" else {}
-            env = mjmultion.load(scene, k=k, split="train", episode=i, max_steps=self.config.max_steps, **options)
-            nav = ModularNavigator(LearnedSource(policy), rng=np.random.default_rng([self.config.seed, i]))
-            result, _ = run_episode(env, nav)
-            env.close()
-            results.append(result)
-        return {"success": float(np.mean([r.success for r in results])),
-                "g_spl": float(np.mean([r.g_spl for r in results])),
-                "sub_success": float(np.mean([r.sub_success for r in results])), "episodes": len(results)}
+        return heldout_eval(policy, self.config.eval_episodes, self.config.seed, self.config.max_steps)
 
     def run(self, hours: float | None = None, steps: int | None = None, progress: bool = True,
             backend: str = "local", ray_address: str | None = None) -> dict:
