@@ -74,6 +74,23 @@ def test_the_decoder_puts_the_point_in_the_local_window_and_snaps_to_frontiers()
     goal = snap.decode([1.0, 0.0], req)  # far to the right: the right edge of the explored square
     cells = np.argwhere(goal)
     assert len(cells) and cells[:, 1].min() >= 370 and np.abs(cells[:, 0] - 340).max() <= 10
+    # residual: the action 0 is the nearest-frontier choice, wherever the frontier is
+    ch[EXPLORED, 300:380, 300:310] = 0  # the left edge moves 10 cells closer to the robot
+    req = _request(ch)
+    residual = GoalDecoder(ViewConfig(goal="residual"))
+    goal = residual.decode([0.0, 0.0], req)
+    from mjmultion.agents.baselines import frontier_cells
+
+    frontier, _ = frontier_cells(req)
+    cells = np.argwhere(frontier)
+    d2 = (cells[:, 0] - 340) ** 2 + (cells[:, 1] - 340) ** 2
+    live = cells[d2 >= 20 ** 2]  # the frontier within 1 m of the robot is dropped, as the explorer does
+    nearest = live[np.argmin((live[:, 0] - 340) ** 2 + (live[:, 1] - 340) ** 2)]
+    assert nearest[1] < 320  # on the moved left edge
+    assert goal[tuple(nearest)] and np.abs(np.argwhere(goal) - nearest).max() <= 10
+    # a small step right stays near that frontier; around the robot it would reach the right edge
+    assert np.argwhere(residual.decode([0.2, 0.0], req))[:, 1].max() < 330
+    assert np.argwhere(GoalDecoder(ViewConfig(goal="frontier")).decode([0.2, 0.0], req))[:, 1].min() >= 370
 
 
 def test_n_step_folding_discounts_by_steps_and_stops_at_a_real_end():

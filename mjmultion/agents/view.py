@@ -19,6 +19,9 @@ y up = +y), taken every 25 steps (`GoalDecoder`):
   next to unexplored space; cells the robot stood within 1 m of at a decision are dropped, as in
   `FrontierSource`), the goal being the frontier cells within ``SNAP_RADIUS`` of it. Every action
   then explores, and learning only has to choose where. With no frontier left it is the point.
+- ``goal="residual"``: the same snapping, but the window is centred on the live frontier cell
+  nearest to the robot, so that the action 0 is the nearest-frontier explorer's choice and the
+  policy learns departures from it.
 """
 
 from __future__ import annotations
@@ -31,7 +34,7 @@ import numpy as np
 from mjmultion.agents.base import GoalRequest, MapSnapshot
 from mjmultion.mapping.semantic_map import NUM_CHANNELS
 
-GOAL_MODES = ("point", "frontier")
+GOAL_MODES = ("point", "frontier", "residual")
 SNAP_RADIUS = 10  # cells (0.5 m) of frontier around the snapped cell
 DEAD_RADIUS = 1.0  # m, as FrontierSource
 
@@ -98,30 +101,8 @@ class GoalDecoder:
     def reset(self) -> None:
         self._dead = None
 
-    def _cell(self, action, request: GoalRequest) -> tuple[int, int]:
-        a = np.asarray(action, dtype=np.float64).reshape(-1)
-        if a.shape != (2,) or not np.isfinite(a).all() or (np.abs(a) > 1.0 + 1e-6).any():
-            raise ValueError(f"an action is 2 finite numbers in [-1, 1], got {action!r}")
-        L = self.config.local_size
-        r0, c0 = _window_origin(request.map, request.pose, L)
-        a = np.clip(a, -1.0, 1.0)  # float32 rounding only: anything further out was refused above
-        m = request.map.grid.rows
-        col = int(np.clip(c0 + round((a[0] + 1) / 2 * (L - 1)), 0, m - 1))
-        row = int(np.clip(r0 + round((a[1] + 1) / 2 * (L - 1)), 0, m - 1))
-        return row, col
-
-    def decode(self, action, request: GoalRequest) -> np.ndarray:
-        """A bool goal mask on the map grid for an action of the policy."""
-        row, col = self._cell(action, request)
-        goal = np.zeros(request.map.grid.shape, dtype=bool)
-        if self.config.goal == "frontier":
-            snapped = self._snap(row, col, request)
-            if snapped is not None:
-                return snapped
-        goal[row, col] = True
-        return goal
-
-    def _snap(self, row: int, col: int, request: GoalRequest) -> np.ndarray | None:
+    def _frontier(self, request: GoalRequest) -> np.ndarray:
+        """The live frontier: frontier cells, less those the robot stood within DEAD_RADIUS of at a decision."""
         from mjmultion.agents.baselines import frontier_cells
 
         frontier, _ = frontier_cells(request)
@@ -132,23 +113,48 @@ class GoalDecoder:
         if self._dead is None:
             self._dead = np.zeros_like(frontier)
         self._dead |= frontier & near
-        frontier &= ~self._dead
-        cells = np.argwhere(frontier)
-        if not len(cells):
-            return None
-        k = int(np.argmin((cells[:, 0] - row) ** 2 + (cells[:, 1] - col) ** 2))
-        r, c = cells[k]
-        return frontier & ((rr - r) ** 2 + (cc - c) ** 2 <= SNAP_RADIUS ** 2)
+        return frontier & ~self._dead
+
+    def _origin(self, request: GoalRequest, frontier: np.ndarray | None) -> tuple[int, int]:
+        """The top-left cell of the action's window: centred on the robot, or for "residual" on the
+        live frontier cell nearest to it (the robot when there is none)."""
+        L = self.config.local_size
+        if self.config.goal == "residual" and frontier is not None and frontier.any():
+            cells = np.argwhere(frontier)
+            here = request.map.grid.to_cell(request.pose[0], request.pose[1])
+            r, c = cells[int(np.argmin((cells[:, 0] - int(here[0])) ** 2 + (cells[:, 1] - int(here[1])) ** 2))]
+            return int(r) - L // 2, int(c) - L // 2
+        return _window_origin(request.map, request.pose, L)
+
+    def decode(self, action, request: GoalRequest) -> np.ndarray:
+        """A bool goal mask on the map grid for an action of the policy."""
+        a = np.asarray(action, dtype=np.float64).reshape(-1)
+        if a.shape != (2,) or not np.isfinite(a).all() or (np.abs(a) > 1.0 + 1e-6).any():
+            raise ValueError(f"an action is 2 finite numbers in [-1, 1], got {action!r}")
+        a = np.clip(a, -1.0, 1.0)  # float32 rounding only: anything further out was refused above
+        frontier = None if self.config.goal == "point" else self._frontier(request)
+        L, m = self.config.local_size, request.map.grid.rows
+        r0, c0 = self._origin(request, frontier)
+        col = int(np.clip(c0 + round((a[0] + 1) / 2 * (L - 1)), 0, m - 1))
+        row = int(np.clip(r0 + round((a[1] + 1) / 2 * (L - 1)), 0, m - 1))
+        if frontier is not None and frontier.any():  # snapped to the nearest live frontier cell
+            cells = np.argwhere(frontier)
+            r, c = cells[int(np.argmin((cells[:, 0] - row) ** 2 + (cells[:, 1] - col) ** 2))]
+            rr, cc = np.ogrid[:m, :m]
+            return frontier & ((rr - r) ** 2 + (cc - c) ** 2 <= SNAP_RADIUS ** 2)
+        goal = np.zeros(request.map.grid.shape, dtype=bool)
+        goal[row, col] = True
+        return goal
 
     def encode(self, goal: np.ndarray, request: GoalRequest) -> np.ndarray:
         """The action whose point is the goal cell nearest to the robot (a teacher's goal as an action;
-        points beyond the local window are brought to its edge)."""
+        points beyond the window are brought to its edge)."""
         cells = np.argwhere(goal)
         if not len(cells):
             raise ValueError("an empty goal mask has no action")
         here = request.map.grid.to_cell(request.pose[0], request.pose[1])
         k = int(np.argmin((cells[:, 0] - int(here[0])) ** 2 + (cells[:, 1] - int(here[1])) ** 2))
         L = self.config.local_size
-        r0, c0 = _window_origin(request.map, request.pose, L)
+        r0, c0 = self._origin(request, None if self.config.goal == "point" else self._frontier(request))
         a = np.array([(cells[k][1] - c0) / (L - 1) * 2 - 1, (cells[k][0] - r0) / (L - 1) * 2 - 1])
         return np.clip(a, -1.0, 1.0).astype(np.float32)
