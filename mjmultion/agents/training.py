@@ -80,8 +80,8 @@ class TrainConfig:
     prior_decisions: int = 0
     buffer_gb: float = 4.0
     max_steps: int | None = None  # episode step limit (None: the paper's, 600 / 1000)
-    eval_minutes: float = 20.0
-    eval_episodes: int = 10
+    eval_minutes: float = 30.0
+    eval_episodes: int = 20  # held-out episodes per evaluation (the first run used 10: too noisy to rank)
     checkpoint_minutes: float = 5.0
     threads: int = 1  # torch threads of the learner: on 2 cores beside 2 workers, 2 threads oversubscribe
 
