@@ -45,21 +45,11 @@ def frontier_heldout(n: int, cache: Path) -> dict:
         saved = json.loads(cache.read_text())
         if saved["episodes"] == n:
             return saved
-    import numpy as np
-
-    import mjmultion
     from mjmultion.agents import make_agent
-    from mjmultion.agents.training import eval_episodes
-    from mjmultion.evaluation.runner import run_episode
+    from mjmultion.agents.training import heldout_eval
 
-    results = []
-    for scene, k, i in eval_episodes(n):
-        env = mjmultion.load(scene, k=k, split="train", episode=i)
-        result, _ = run_episode(env, make_agent("frontier", seed=i))
-        env.close()
-        results.append(result)
-    saved = {"episodes": n, "success": float(np.mean([r.success for r in results])),
-             "g_spl": float(np.mean([r.g_spl for r in results]))}
+    result = heldout_eval(lambda i: make_agent("frontier", seed=i), n)
+    saved = {"episodes": n, "success": result["success"], "g_spl": result["g_spl"]}
     cache.write_text(json.dumps(saved, indent=1) + "\n")
     return saved
 
@@ -93,11 +83,11 @@ def untrained_heldout(run: Path, cache: Path) -> dict:
         return json.loads(cache.read_text())
     from mjmultion.agents.learned import Policy
     from mjmultion.agents.sac import SAC
-    from mjmultion.agents.training import TrainConfig, heldout_eval
+    from mjmultion.agents.training import TrainConfig, policy_heldout
 
     config = TrainConfig.from_dict(cfg)
     policy = Policy.from_sac(SAC(config.sac(), seed=config.seed), config.agent, config.view())
-    saved = {"key": key, **heldout_eval(policy, config.eval_episodes, config.seed, config.max_steps)}
+    saved = {"key": key, **policy_heldout(policy, config.eval_episodes, config.seed, config.max_steps)}
     cache.write_text(json.dumps(saved, indent=1) + "\n")
     return saved
 

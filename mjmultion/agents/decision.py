@@ -36,10 +36,10 @@ from mjmultion.agents.modular import ModularNavigator
 from mjmultion.agents.view import GoalDecoder, ViewConfig, policy_view
 from mjmultion.evaluation.runner import start_episode
 from mjmultion.task.episodes import generate_scene_episodes
+from mjmultion.task.multion import REWARDS
 
 TEACHERS = ("frontier", "oracle")
 MAX_ENVS = 4  # compiled scenes kept per process
-REWARD_OF_AGENT = {"sam": "sam", "psm": "psm", "msemexp": "msemexp"}
 
 
 class DecisionEnv(gymnasium.Env):
@@ -57,8 +57,8 @@ class DecisionEnv(gymnasium.Env):
             raise ValueError("DecisionEnv needs scenes, or fresh=1.0 (only new procedural apartments)")
         if not 0.0 <= fresh <= 1.0:
             raise ValueError(f"fresh is a probability in [0, 1], got {fresh!r}")
-        if reward not in REWARD_OF_AGENT:
-            raise ValueError(f"unknown reward {reward!r}; choose one of {', '.join(REWARD_OF_AGENT)}")
+        if reward not in REWARDS:
+            raise ValueError(f"unknown reward {reward!r}; choose one of {', '.join(REWARDS)}")
         self.scenes, self.ks, self.split, self.reward = list(scenes), tuple(ks), split, reward
         self.fresh, self.fresh_seeds, self.max_steps = float(fresh), fresh_seeds, max_steps
         self.size = (width, height)
@@ -108,8 +108,7 @@ class DecisionEnv(gymnasium.Env):
             self.nav.rng = self._rng
         while True:
             scene = self._scene()
-            ks = [k for k in self.ks]
-            k = ks[int(self._rng.integers(len(ks)))]
+            k = self.ks[int(self._rng.integers(len(self.ks)))]
             try:
                 env = self._load(scene, k)
             except ValueError:  # a fresh apartment without k goal classes: draw again

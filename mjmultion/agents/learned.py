@@ -16,7 +16,7 @@ import numpy as np
 import torch
 
 from mjmultion.agents.base import EpisodeInfo, GoalRequest, GroundTruth, SourceBase
-from mjmultion.agents.sac import SAC, Actor, Convs, SACConfig
+from mjmultion.agents.sac import SAC, Actor, Convs, SACConfig, act
 from mjmultion.agents.view import GoalDecoder, ViewConfig, policy_view
 from mjmultion.mapping.semantic_map import NUM_CHANNELS, MapConfig
 
@@ -74,13 +74,8 @@ class Policy:
         policy.generator = torch.Generator().manual_seed(0)
         return policy
 
-    @torch.no_grad()
     def act(self, view: np.ndarray, targets: np.ndarray, sample: bool = False) -> np.ndarray:
-        x = torch.from_numpy(np.ascontiguousarray(view[None])).float().contiguous(memory_format=torch.channels_last)
-        mu, std = self.actor(self.conv(x), torch.as_tensor(targets[None]).float())
-        if sample:
-            return torch.tanh(mu + std * torch.randn(mu.shape, generator=self.generator)).numpy()[0]
-        return torch.tanh(mu).numpy()[0]
+        return act(self.conv, self.actor, view[None], targets[None], sample, self.generator)[0]
 
 
 def default_policy_path(agent: str) -> Path:

@@ -156,6 +156,17 @@ def to_input(views: np.ndarray) -> torch.Tensor:
     return torch.from_numpy(np.ascontiguousarray(views, dtype=np.float32)).permute(0, 3, 1, 2)
 
 
+@torch.no_grad()
+def act(conv: Convs, actor: Actor, view: np.ndarray, targets: np.ndarray, sample: bool,
+        generator: torch.Generator) -> np.ndarray:
+    """The actor on a batch of uint8 (B, C, S, S) views and (B, 16) targets: tanh of a sample or of the mean."""
+    x = torch.from_numpy(np.ascontiguousarray(view)).float().contiguous(memory_format=torch.channels_last)
+    mu, std = actor(conv(x), torch.as_tensor(targets).float())
+    if sample:
+        return torch.tanh(mu + std * torch.randn(mu.shape, generator=generator)).numpy()
+    return torch.tanh(mu).numpy()
+
+
 class SAC(nn.Module):
     """The learner: networks, optimisers and one `update` step."""
 
@@ -188,11 +199,7 @@ class SAC(nn.Module):
     def act(self, view: np.ndarray, targets: np.ndarray, sample: bool) -> np.ndarray:
         """Actions for a batch of views (uint8 (B, C, S, S), as `policy_view` makes them) and targets
         ((B, 16)): a sample of the policy (training) or its mean (evaluation)."""
-        x = torch.from_numpy(np.ascontiguousarray(view)).float().contiguous(memory_format=torch.channels_last)
-        mu, std = self.actor(self.conv(x), torch.as_tensor(targets).float())
-        if sample:
-            return torch.tanh(mu + std * torch.randn(mu.shape, generator=self.generator)).numpy()
-        return torch.tanh(mu).numpy()
+        return act(self.conv, self.actor, view, targets, sample, self.generator)
 
     def update(self, batch: dict) -> dict:
         """One SAC step on a batch (the replay buffer's `sample`): critic, then every

@@ -34,7 +34,6 @@ A NaN in a loss stops the run, naming the update and the last good checkpoint.
 from __future__ import annotations
 
 import csv
-import dataclasses
 import json
 import math
 import os
@@ -133,24 +132,31 @@ def make_env(config: TrainConfig, seed: int, teacher: str | None):
                        teacher=teacher)
 
 
-def heldout_eval(policy, n: int, seed: int = 0, max_steps: int | None = None) -> dict:
-    """A policy (`learned.Policy`), deterministic, on the first n held-out episodes (`eval_episodes`)."""
+def heldout_eval(make_agent, n: int, max_steps: int | None = None, psm: bool = False) -> dict:
+    """An agent (``make_agent(i)``, i the episode's index in its file) on the first n held-out episodes
+    (`eval_episodes`)."""
     import mjmultion
-    from mjmultion.agents.learned import LearnedSource
-    from mjmultion.agents.modular import ModularNavigator
     from mjmultion.evaluation.runner import run_episode
 
     results = []
     for scene, k, i in eval_episodes(n):
-        options = {"reward": "psm"} if policy.agent == "psm" else {}
+        options = {"reward": "psm"} if psm else {}
         env = mjmultion.load(scene, k=k, split="train", episode=i, max_steps=max_steps, **options)
-        nav = ModularNavigator(LearnedSource(policy), rng=np.random.default_rng([seed, i]))
-        result, _ = run_episode(env, nav)
+        result, _ = run_episode(env, make_agent(i))
         env.close()
         results.append(result)
     return {"success": float(np.mean([r.success for r in results])),
             "g_spl": float(np.mean([r.g_spl for r in results])),
             "sub_success": float(np.mean([r.sub_success for r in results])), "episodes": len(results)}
+
+
+def policy_heldout(policy, n: int, seed: int = 0, max_steps: int | None = None) -> dict:
+    """A policy (`learned.Policy`), deterministic, on the held-out episodes (`heldout_eval`)."""
+    from mjmultion.agents.learned import LearnedSource
+    from mjmultion.agents.modular import ModularNavigator
+
+    return heldout_eval(lambda i: ModularNavigator(LearnedSource(policy), rng=np.random.default_rng([seed, i])),
+                        n, max_steps, psm=policy.agent == "psm")
 
 
 def eval_episodes(n: int) -> list[tuple[str, int, int]]:
@@ -283,7 +289,7 @@ class Trainer:
         from mjmultion.agents.learned import Policy
 
         policy = Policy.from_sac(self.sac, self.config.agent, self.config.view())
-        return heldout_eval(policy, self.config.eval_episodes, self.config.seed, self.config.max_steps)
+        return policy_heldout(policy, self.config.eval_episodes, self.config.seed, self.config.max_steps)
 
     def run(self, hours: float | None = None, steps: int | None = None, progress: bool = True,
             backend: str = "local", ray_address: str | None = None) -> dict:
@@ -418,7 +424,3 @@ def _load_chunk(path: Path, buf: ReplayBuffer) -> None:
         for i in range(shape[0]):
             buf.add(view[i], z["targets"][i], z["action"][i], z["reward"][i], z["discount"][i], next_view[i],
                     z["next_targets"][i])
-
-
-def config_replace(config: TrainConfig, **changes) -> TrainConfig:
-    return dataclasses.replace(config, **changes)
