@@ -324,6 +324,7 @@ class Trainer:
             envs = (AsyncVectorEnv(fns, context="spawn", autoreset_mode=AutoresetMode.SAME_STEP) if cfg.workers
                     else SyncVectorEnv(fns, autoreset_mode=AutoresetMode.SAME_STEP))
         folds = [NStep(cfg.n_step, cfg.discount) for _ in range(n)]
+        interrupted = False
         bar = tqdm(total=steps, initial=c["decisions"], unit="dec", disable=not progress, dynamic_ncols=True)
         try:
             obs, _ = envs.reset()
@@ -383,13 +384,16 @@ class Trainer:
                     self.checkpoint()
                     last_ckpt = time.monotonic()
         except KeyboardInterrupt:  # Ctrl-C, or SIGTERM through tools/train.py: keep what was learned
+            interrupted = True
             if c["decisions"]:
                 self.checkpoint()
             raise
         finally:
             bar.close()
             try:
-                envs.close()
+                # after an interrupt the decisions in flight are not kept: end the workers rather than
+                # wait for them (a plain close waited on a pending step for over a minute here)
+                envs.close(terminate=interrupted)
             except Exception:  # noqa: BLE001 - workers an interrupt already ended
                 pass
             self.writer.close()
