@@ -331,3 +331,30 @@ def test_an_interrupt_writes_a_checkpoint_first(tmp_path, monkeypatch):
     assert state["count"]["updates"] == 2 and state["count"]["decisions"] >= 8
     resumed = Trainer(tmp_path / "run", cfg, resume=True)
     assert resumed.count["decisions"] == state["count"]["decisions"] and resumed.online.size > 0
+
+
+def test_the_shipped_policies_load_and_share_everything_but_the_reward():
+    from mjmultion.agents.learned import default_policy_path
+
+    docs = {}
+    for agent in ("sam", "psm", "msemexp"):
+        path = default_policy_path(agent)
+        assert path.is_file() and path.stat().st_size <= 20 * 2 ** 20
+        policy = load_policy(path, agent)
+        docs[agent] = json.loads(path.with_suffix(".json").read_text())
+        assert docs[agent]["agent"] == agent and policy.meta["decisions"] == docs[agent]["trained"]["decisions"]
+    # the paper's claim is that the reward makes the difference: same settings, seed and budget
+    configs = [{k: v for k, v in d["config"].items() if k != "agent"} for d in docs.values()]
+    assert configs[0] == configs[1] == configs[2]
+    assert len({d["trained"]["decisions"] for d in docs.values()}) == 1
+
+
+def test_make_agent_loads_the_shipped_sam_policy_and_acts_with_it():
+    from mjmultion.agents.learned import default_policy_path
+
+    env = mjmultion.load("Alderbrook", k=2, episode=1, max_steps=50)
+    agent = make_agent("sam", seed=0)
+    assert agent.source.policy.path.resolve() == default_policy_path("sam").resolve()
+    result, traj = run_episode(env, agent)
+    assert len(traj.actions) == result.timesteps <= 50
+    assert agent.source.policy.meta["updates"] >= 1000  # a trained actor, not networks as initialised

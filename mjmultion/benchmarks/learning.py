@@ -5,7 +5,7 @@
   threads, the CPU default networks; ``sac_update_ms_paper``: the same with ``arch="paper"``
   (stride 1 everywhere), fewer repeats.
 - ``train_decisions_per_hour``, ``train_env_steps_per_s``: a short `training.train` run with the
-  default workers and config (frontier prior data first, as the shipped runs), in a temporary
+  default workers and config (frontier prior data first), in a temporary
   directory.
 - ``sam_agent_step_ms``: one step of the SAM agent (environment + mapper + policy + planner), the
   mean over the steps of whole episodes, decisions included (the median too); the

@@ -1,0 +1,73 @@
+"""How far the shipped policies' goals lie from where the nearest-frontier explorer would go.
+
+    python tools/policy_actions.py runs/sam [--agents sam,psm,msemexp]
+
+With ``goal="residual"`` the action (0, 0) is the live frontier cell nearest to the robot, the
+frontier explorer's choice, and an action a is a point a * local_size * res / 2 metres from it
+(then snapped to the frontier). This applies each shipped policy, deterministically, to the views
+of the run's replay chunks (``replay/online_*.npz``: states the learner itself met, each with the
+targets it had left; for PSM only its current class is set) and prints the distance of its
+points from the window's centre, in metres, with the same for the actions stored with those
+views (the learner's own, sampled, in training) and with the prior data's (``replay/prior_*``:
+the teacher's).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+import numpy as np  # noqa: E402
+
+
+def load_chunks(run: Path, kind: str):
+    views, targets, actions = [], [], []
+    for path in sorted((run / "replay").glob(f"{kind}_*.npz")):
+        with np.load(path) as z:
+            shape = tuple(int(v) for v in z["shape"])
+            views.append(np.unpackbits(z["view"], count=int(np.prod(shape))).reshape(shape))
+            targets.append(z["targets"])
+            actions.append(z["action"])
+    if not views:
+        raise SystemExit(f"policy_actions.py: error: {run / 'replay'} holds no {kind}_*.npz chunk")
+    return np.concatenate(views), np.concatenate(targets), np.concatenate(actions)
+
+
+def describe(name: str, actions: np.ndarray, metres: float) -> str:
+    d = np.linalg.norm(actions, axis=1) * metres
+    return (f"{name:28s} n={len(d):5d}  distance from the nearest frontier: median {np.median(d):.2f} m, "
+            f"mean {d.mean():.2f} m, beyond 1 m {100 * (d > 1).mean():.0f}%, beyond 3 m {100 * (d > 3).mean():.0f}%")
+
+
+def main(argv=None) -> int:
+    from mjmultion.agents.learned import default_policy_path, load_policy
+    from mjmultion.mapping.semantic_map import MapConfig
+
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run", help="a training run directory (its replay chunks give the views)")
+    ap.add_argument("--agents", default="sam,psm,msemexp", help="shipped policies to apply (default: all three)")
+    args = ap.parse_args(argv)
+    run = Path(args.run)
+    views, targets, stored = load_chunks(run, "online")
+    _, _, prior = load_chunks(run, "prior")
+    metres = MapConfig().local_size * MapConfig().res / 2
+    print(describe(f"{run.name}: stored (sampled)", stored, metres))
+    print(describe(f"{run.name}: prior (teacher)", prior, metres))
+    for agent in args.agents.split(","):
+        policy = load_policy(default_policy_path(agent), agent)
+        if agent == "psm":  # only the current class: keep the first remaining one
+            first = np.argmax(targets > 0, axis=1)
+            t = np.zeros_like(targets)
+            t[np.arange(len(t)), first] = targets.max(axis=1)
+        else:
+            t = targets
+        acts = np.stack([policy.act(v, tt) for v, tt in zip(views, t)])
+        print(describe(f"shipped {agent} (deterministic)", acts, metres))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
