@@ -10,6 +10,11 @@ targets it had left; for PSM only its current class is set) and prints the dista
 points from the window's centre, in metres, with the same for the actions stored with those
 views (the learner's own, sampled, in training) and with the prior data's (``replay/prior_*``:
 the teacher's).
+
+    python tools/policy_actions.py --rewards runs/sam runs/psm runs/msemexp
+
+prints instead, per run, the rewards stored in its replay chunks (n-step sums, online and prior
+data) and the last logged critic value, temperature and policy entropy (``scalars.csv``).
 """
 
 from __future__ import annotations
@@ -42,15 +47,41 @@ def describe(name: str, actions: np.ndarray, metres: float) -> str:
             f"mean {d.mean():.2f} m, beyond 1 m {100 * (d > 1).mean():.0f}%, beyond 3 m {100 * (d > 3).mean():.0f}%")
 
 
+def rewards(run: Path) -> None:
+    import csv
+
+    for kind in ("online", "prior"):
+        chunks = sorted((run / "replay").glob(f"{kind}_*.npz"))
+        if chunks:
+            r = np.concatenate([np.load(c)["reward"].ravel() for c in chunks])
+            print(f"{run.name:10s} {kind:6s} rewards n={len(r):5d}  mean {r.mean():.3f}  std {r.std():.3f}  "
+                  f"min {r.min():.2f}  max {r.max():.2f}")
+    last = {}
+    with open(run / "scalars.csv") as f:
+        for row in csv.DictReader(f):
+            last[row["tag"]] = (row["decisions"], float(row["value"]))
+    print(f"{run.name:10s} last logged: " + ", ".join(f"{tag} {v:.4g} (at {d} decisions)" for tag, (d, v) in
+                                                     sorted(last.items()) if tag in ("losses/q", "losses/alpha",
+                                                                                    "losses/entropy")))
+
+
 def main(argv=None) -> int:
     from mjmultion.agents.learned import default_policy_path, load_policy
     from mjmultion.mapping.semantic_map import MapConfig
 
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("run", help="a training run directory (its replay chunks give the views)")
+    ap.add_argument("run", nargs="+", help="training run directory (its replay chunks give the views)")
+    ap.add_argument("--rewards", action="store_true", help="print each run's stored rewards and last Q, "
+                    "temperature and entropy instead")
     ap.add_argument("--agents", default="sam,psm,msemexp", help="shipped policies to apply (default: all three)")
     args = ap.parse_args(argv)
-    run = Path(args.run)
+    if args.rewards:
+        for run in args.run:
+            rewards(Path(run))
+        return 0
+    if len(args.run) != 1:
+        ap.error("give one run (or --rewards with several)")
+    run = Path(args.run[0])
     views, targets, stored = load_chunks(run, "online")
     _, _, prior = load_chunks(run, "prior")
     metres = MapConfig().local_size * MapConfig().res / 2
