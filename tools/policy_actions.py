@@ -28,17 +28,14 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import numpy as np  # noqa: E402
 
 
-def load_chunks(run: Path, kind: str):
-    views, targets, actions = [], [], []
-    for path in sorted((run / "replay").glob(f"{kind}_*.npz")):
-        with np.load(path) as z:
-            shape = tuple(int(v) for v in z["shape"])
-            views.append(np.unpackbits(z["view"], count=int(np.prod(shape))).reshape(shape))
-            targets.append(z["targets"])
-            actions.append(z["action"])
-    if not views:
+def load_chunks(run: Path, kind: str) -> dict:
+    """The run's replay chunks of one kind (online, prior), concatenated (`training.read_chunk`)."""
+    from mjmultion.agents.training import read_chunk
+
+    chunks = [read_chunk(path) for path in sorted((run / "replay").glob(f"{kind}_*.npz"))]
+    if not chunks:
         raise SystemExit(f"policy_actions.py: error: {run / 'replay'} holds no {kind}_*.npz chunk")
-    return np.concatenate(views), np.concatenate(targets), np.concatenate(actions)
+    return {name: np.concatenate([c[name] for c in chunks]) for name in ("view", "targets", "action", "reward")}
 
 
 def describe(name: str, actions: np.ndarray, metres: float) -> str:
@@ -51,9 +48,8 @@ def rewards(run: Path) -> None:
     import csv
 
     for kind in ("online", "prior"):
-        chunks = sorted((run / "replay").glob(f"{kind}_*.npz"))
-        if chunks:
-            r = np.concatenate([np.load(c)["reward"].ravel() for c in chunks])
+        if any((run / "replay").glob(f"{kind}_*.npz")):
+            r = load_chunks(run, kind)["reward"].ravel()
             print(f"{run.name:10s} {kind:6s} rewards n={len(r):5d}  mean {r.mean():.3f}  std {r.std():.3f}  "
                   f"min {r.min():.2f}  max {r.max():.2f}")
     last = {}
@@ -82,8 +78,9 @@ def main(argv=None) -> int:
     if len(args.run) != 1:
         ap.error("give one run (or --rewards with several)")
     run = Path(args.run[0])
-    views, targets, stored = load_chunks(run, "online")
-    _, _, prior = load_chunks(run, "prior")
+    online = load_chunks(run, "online")
+    views, targets, stored = online["view"], online["targets"], online["action"]
+    prior = load_chunks(run, "prior")["action"]
     metres = MapConfig().local_size * MapConfig().res / 2
     print(describe(f"{run.name}: stored (sampled)", stored, metres))
     print(describe(f"{run.name}: prior (teacher)", prior, metres))

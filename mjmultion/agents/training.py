@@ -417,14 +417,21 @@ def _save_chunk(path: Path, transitions: list) -> None:
     os.replace(tmp, path)
 
 
-def _load_chunk(path: Path, buf: ReplayBuffer) -> None:
-    if not path.is_file():
-        raise TrainingError(f"the checkpoint needs replay chunk {path}, which is missing")
+def read_chunk(path: Path) -> dict:
+    """One replay chunk (`_save_chunk`) as arrays: the views unpacked to uint8 (N, C, S, S)."""
     with np.load(path) as z:
         shape = tuple(int(v) for v in z["shape"])
         count = int(np.prod(shape))
-        view = np.unpackbits(z["view"], count=count).reshape(shape)
-        next_view = np.unpackbits(z["next_view"], count=count).reshape(shape)
-        for i in range(shape[0]):
-            buf.add(view[i], z["targets"][i], z["action"][i], z["reward"][i], z["discount"][i], next_view[i],
-                    z["next_targets"][i])
+        chunk = {name: z[name] for name in ("targets", "action", "reward", "discount", "next_targets")}
+        for name in ("view", "next_view"):
+            chunk[name] = np.unpackbits(z[name], count=count).reshape(shape)
+    return chunk
+
+
+def _load_chunk(path: Path, buf: ReplayBuffer) -> None:
+    if not path.is_file():
+        raise TrainingError(f"the checkpoint needs replay chunk {path}, which is missing")
+    c = read_chunk(path)
+    for i in range(len(c["view"])):
+        buf.add(c["view"][i], c["targets"][i], c["action"][i], c["reward"][i], c["discount"][i], c["next_view"][i],
+                c["next_targets"][i])
