@@ -93,6 +93,21 @@ def test_the_decoder_puts_the_point_in_the_local_window_and_snaps_to_frontiers()
     assert np.argwhere(GoalDecoder(ViewConfig(goal="frontier")).decode([0.2, 0.0], req))[:, 1].min() >= 370
 
 
+
+def test_reach_caps_how_far_from_the_window_centre_an_action_goes():
+    ch = np.zeros((NUM_CHANNELS, 680, 680), np.uint8)
+    req = _request(ch)
+    third = GoalDecoder(ViewConfig(goal="point", reach=1 / 3))
+    cell = np.argwhere(third.decode([1.0, -1.0], req))[0]
+    assert np.abs(cell - (340 - 40, 340 + 40)).max() <= 1  # 2 m from the centre, not 6
+    goal = GoalDecoder(ViewConfig(goal="point")).decode([0.9, 0.0], req)  # 5.4 m away: beyond 2 m
+    assert np.allclose(third.encode(goal, req), [1.0, 0.0], atol=0.02)  # brought to the edge of the reach (half a cell)
+    near = third.decode([0.5, 0.25], req)
+    assert np.array_equal(third.decode(third.encode(near, req), req), near)
+    for bad in (0, 1.5, -0.2, True):
+        with pytest.raises(ValueError, match="reach must be a number in"):
+            ViewConfig(reach=bad)
+
 def test_n_step_folding_discounts_by_steps_and_stops_at_a_real_end():
     g = 0.9
     fold = NStep(n=2, gamma=g)
@@ -263,6 +278,19 @@ def test_a_tiny_training_run_checkpoints_logs_and_resumes(tmp_path):
     assert row.startswith("| run | sam |") and "| 16 |" in row and "view_size=24" in row
 
 
+
+def test_reward_scale_scales_the_stored_rewards_and_the_entropy_target_reaches_sac(tmp_path):
+    cfg = TrainConfig(**{**TINY, "eval_episodes": 0})
+    train(tmp_path / "a", cfg, steps=6, progress=False)  # all 6 in the uniform seed phase: the same actions
+    train(tmp_path / "b", dataclasses.replace(cfg, reward_scale=0.5), steps=6, progress=False)
+    from mjmultion.agents.training import read_chunk
+
+    a, b = (read_chunk(tmp_path / r / "replay" / "online_00000.npz") for r in "ab")
+    assert np.array_equal(a["action"], b["action"]) and np.abs(a["reward"]).max() > 0
+    assert np.allclose(b["reward"], 0.5 * a["reward"])
+    assert SAC(dataclasses.replace(cfg, target_entropy=-4.0).sac()).target_entropy == -4.0
+    assert SAC(cfg.sac()).target_entropy == -2.0
+
 def test_a_nan_loss_stops_the_run_naming_the_checkpoint(tmp_path, monkeypatch):
     cfg = TrainConfig(**{**TINY, "eval_episodes": 0})
     trainer = Trainer(tmp_path / "run", cfg)
@@ -311,6 +339,10 @@ def test_train_tool_explains_itself_and_refuses_bad_input(tmp_path):
     assert bad.returncode == 2 and "nothing to resume" in bad.stderr
     bad = _train_tool("--agent", "dqn", "--steps", "5", "--out", str(tmp_path / "r"))
     assert bad.returncode == 2 and "invalid choice: 'dqn'" in bad.stderr
+    bad = _train_tool("--agent", "sam", "--steps", "5", "--out", str(tmp_path / "r"), "--reward-scale", "0")
+    assert bad.returncode == 2 and "reward_scale must be a positive number" in bad.stderr
+    bad = _train_tool("--agent", "sam", "--steps", "5", "--out", str(tmp_path / "r"), "--reach", "2")
+    assert bad.returncode == 2 and "reach must be a number in (0, 1]" in bad.stderr
 
 
 def test_an_interrupt_writes_a_checkpoint_first(tmp_path, monkeypatch):

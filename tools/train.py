@@ -51,6 +51,12 @@ def main(argv=None) -> int:
                     help="the learner's device (auto: cpu here; the shipped policies were trained on cpu)")
     ap.add_argument("--goal", default=d.goal, choices=GOAL_MODES,
                     help=f"goal parameterisation (default {d.goal}; point is the paper's)")
+    ap.add_argument("--reach", type=float, default=d.reach,
+                    help="share of the half window (6 m) an action reaches (default 1; 0.33: +-2 m)")
+    ap.add_argument("--reward-scale", type=float, default=d.reward_scale,
+                    help="rewards are multiplied by this before they are stored (default 1)")
+    ap.add_argument("--target-entropy", type=float, default=d.target_entropy,
+                    help="SAC's entropy target (default -2, minus the action's dimension)")
     ap.add_argument("--arch", default=d.arch, choices=tuple(ARCH_STRIDES),
                     help=f"conv strides (default {d.arch}: 2,2,1,1; paper: 1 everywhere)")
     ap.add_argument("--view-size", type=int, default=d.view_size, help=f"cells per side (default {d.view_size})")
@@ -83,7 +89,9 @@ def main(argv=None) -> int:
     signal.signal(signal.SIGTERM, _terminate)
     try:
         config = TrainConfig(agent=args.agent, seed=args.seed, workers=args.workers, fresh=args.fresh,
-                             goal=args.goal, view_size=args.view_size, arch=args.arch, hidden_dim=args.hidden,
+                             goal=args.goal, reach=args.reach, reward_scale=args.reward_scale,
+                             target_entropy=args.target_entropy, view_size=args.view_size, arch=args.arch,
+                             hidden_dim=args.hidden,
                              utd=args.utd, n_step=args.n_step, prior=args.prior,
                              prior_decisions=args.prior_decisions, buffer_gb=args.buffer_gb,
                              max_steps=args.max_steps, eval_minutes=args.eval_minutes,

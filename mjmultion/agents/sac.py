@@ -9,7 +9,8 @@ The paper's networks (section III-B):
 - actor: MLP (2 hidden layers, ReLU) to the mean and log-std of a tanh Gaussian over the 2D goal;
 - critic: clipped double Q (two 3-layer MLPs over features, targets and action), target networks
   updated by Polyak averaging;
-- learned temperature with target entropy -|A|; random-shift augmentation (pad 4, replicate).
+- learned temperature with target entropy -|A| (or `SACConfig.target_entropy`);
+  random-shift augmentation (pad 4, replicate).
 
 A transition is one decision; its reward is the task reward summed over its steps, and its
 discount is gamma ** (n / 25) for the n low-level steps it (and, with n-step returns, the decisions
@@ -53,6 +54,7 @@ class SACConfig:
     pad: int = 4
     target_augs: int = 1  # DrQ averages the target over 2 augmented next views
     log_std_bounds: tuple = (-10.0, 2.0)
+    target_entropy: float | None = None  # None: SAC's -|A|
 
     def __post_init__(self):
         if self.arch not in ARCH_STRIDES:
@@ -185,7 +187,7 @@ class SAC(nn.Module):
         for p in list(self.conv_target.parameters()) + list(self.critic_target.parameters()):
             p.requires_grad_(False)
         self.log_alpha = nn.Parameter(torch.tensor(math.log(cfg.init_temperature)))
-        self.target_entropy = -float(cfg.action_dim)
+        self.target_entropy = -float(cfg.action_dim) if cfg.target_entropy is None else float(cfg.target_entropy)
         self.critic_opt = torch.optim.Adam(list(self.conv.parameters()) + list(self.critic.parameters()), lr=cfg.lr)
         self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=cfg.lr)
         self.alpha_opt = torch.optim.Adam([self.log_alpha], lr=cfg.lr)

@@ -67,6 +67,9 @@ class TrainConfig:
     fresh: float = 0.5  # share of episodes on new procedural apartments (the rest: the 25 train scenes)
     ks: tuple = (2, 3)
     goal: str = "frontier"  # ViewConfig.goal: "point" is the paper's
+    reach: float = 1.0  # ViewConfig.reach: 1 the whole window, 1/3 +-2 m (a capped residual)
+    reward_scale: float = 1.0  # rewards are multiplied by this before they are stored
+    target_entropy: float | None = None  # SAC's temperature target (None: -|A| = -2)
     view_size: int = 48
     arch: str = "cpu"
     hidden_dim: int = 256
@@ -99,17 +102,21 @@ class TrainConfig:
                 raise ValueError(f"{name} must be >= 1, not {getattr(self, name)}")
         if self.seed < 0:
             raise ValueError(f"seed must be >= 0, not {self.seed}")
+        if not (self.reward_scale > 0 and math.isfinite(self.reward_scale)):
+            raise ValueError(f"reward_scale must be a positive number, not {self.reward_scale}")
+        if self.target_entropy is not None and not math.isfinite(self.target_entropy):
+            raise ValueError(f"target_entropy must be a finite number or None, not {self.target_entropy}")
         if not self.utd > 0:
             raise ValueError(f"utd must be > 0, not {self.utd}")
         self.view()
         self.sac()
 
     def view(self) -> ViewConfig:
-        return ViewConfig(size=self.view_size, goal=self.goal)
+        return ViewConfig(size=self.view_size, goal=self.goal, reach=self.reach)
 
     def sac(self) -> SACConfig:
         return SACConfig(arch=self.arch, view_size=self.view_size, hidden_dim=self.hidden_dim,
-                         batch_size=self.batch_size, discount=self.discount)
+                         batch_size=self.batch_size, discount=self.discount, target_entropy=self.target_entropy)
 
     def to_dict(self) -> dict:
         d = asdict(self)
@@ -351,7 +358,8 @@ class Trainer:
                     nv = info["final_obs"][i] if end else {"map": next_obs["map"][i], "targets": next_obs["targets"][i]}
                     src = info["final_info"] if end else info
                     c["env_steps"] += int(src["steps"][i])
-                    for t in folds[i].push(obs["map"][i], obs["targets"][i], actions[i], reward[i], src["steps"][i],
+                    r = float(reward[i]) * cfg.reward_scale
+                    for t in folds[i].push(obs["map"][i], obs["targets"][i], actions[i], r, src["steps"][i],
                                            nv["map"], nv["targets"], bool(terminated[i]), bool(truncated[i])):
                         (self.prior if kind == "prior" else self.online).add(*t)
                         self._new[kind].append(t)

@@ -22,6 +22,10 @@ y up = +y), taken every 25 steps (`GoalDecoder`):
 - ``goal="residual"``: the same snapping, but the window is centred on the live frontier cell
   nearest to the robot, so that the action 0 is the nearest-frontier explorer's choice and the
   policy learns departures from it.
+
+``reach`` (0, 1] scales the action before it is placed in the window: 1 spans the whole window
+(+-6 m), 1/3 only +-2 m around the window's centre. A small reach keeps a saturated actor near the
+nearest frontier (the "capped residual" of the README's ablations).
 """
 
 from __future__ import annotations
@@ -43,7 +47,8 @@ DEAD_RADIUS = 1.0  # m, as FrontierSource
 class ViewConfig:
     size: int = 48  # cells per side of each stack (local: 25 cm cells; whole map: 75 cm)
     local_size: int = 240  # the local window (SemExp's), cells
-    goal: str = "frontier"  # "point" (the paper) or "frontier"
+    goal: str = "frontier"  # "point" (the paper), "frontier" or "residual"
+    reach: float = 1.0  # the share of the half window an action of magnitude 1 reaches
 
     def __post_init__(self):
         for name in ("size", "local_size"):
@@ -52,6 +57,8 @@ class ViewConfig:
                 raise ValueError(f"ViewConfig.{name} must be a positive integer, got {v!r}")
         if self.local_size % self.size:
             raise ValueError(f"ViewConfig.local_size ({self.local_size}) must be a multiple of size ({self.size})")
+        if isinstance(self.reach, bool) or not isinstance(self.reach, (int, float)) or not 0 < self.reach <= 1:
+            raise ValueError(f"ViewConfig.reach must be a number in (0, 1], got {self.reach!r}")
         if self.goal not in GOAL_MODES:
             raise ValueError(f"unknown goal parameterisation {self.goal!r}; choose one of {', '.join(GOAL_MODES)}")
 
@@ -131,7 +138,7 @@ class GoalDecoder:
         a = np.asarray(action, dtype=np.float64).reshape(-1)
         if a.shape != (2,) or not np.isfinite(a).all() or (np.abs(a) > 1.0 + 1e-6).any():
             raise ValueError(f"an action is 2 finite numbers in [-1, 1], got {action!r}")
-        a = np.clip(a, -1.0, 1.0)  # float32 rounding only: anything further out was refused above
+        a = np.clip(a, -1.0, 1.0) * self.config.reach  # clip: float32 rounding only, the rest was refused above
         frontier = None if self.config.goal == "point" else self._frontier(request)
         L, m = self.config.local_size, request.map.grid.rows
         r0, c0 = self._origin(request, frontier)
@@ -148,7 +155,7 @@ class GoalDecoder:
 
     def encode(self, goal: np.ndarray, request: GoalRequest) -> np.ndarray:
         """The action whose point is the goal cell nearest to the robot (a teacher's goal as an action;
-        points beyond the window are brought to its edge)."""
+        points beyond the action's reach are brought to its edge)."""
         cells = np.argwhere(goal)
         if not len(cells):
             raise ValueError("an empty goal mask has no action")
@@ -156,5 +163,5 @@ class GoalDecoder:
         k = int(np.argmin((cells[:, 0] - int(here[0])) ** 2 + (cells[:, 1] - int(here[1])) ** 2))
         L = self.config.local_size
         r0, c0 = self._origin(request, None if self.config.goal == "point" else self._frontier(request))
-        a = np.array([(cells[k][1] - c0) / (L - 1) * 2 - 1, (cells[k][0] - r0) / (L - 1) * 2 - 1])
+        a = np.array([(cells[k][1] - c0) / (L - 1) * 2 - 1, (cells[k][0] - r0) / (L - 1) * 2 - 1]) / self.config.reach
         return np.clip(a, -1.0, 1.0).astype(np.float32)
