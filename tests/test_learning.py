@@ -390,3 +390,39 @@ def test_make_agent_loads_the_shipped_sam_policy_and_acts_with_it():
     result, traj = run_episode(env, agent)
     assert len(traj.actions) == result.timesteps <= 50
     assert agent.source.policy.meta["updates"] >= 1000  # a trained actor, not networks as initialised
+
+
+def _tool(name: str):
+    import importlib.util
+    from pathlib import Path
+
+    spec = importlib.util.spec_from_file_location(name, Path(__file__).resolve().parents[1] / "tools" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_ablation_table_pairs_each_run_with_the_baseline_on_the_same_episodes(tmp_path):
+    ablations = _tool("ablations")
+    run = tmp_path / "runs" / "sam_reach33"
+    run.mkdir(parents=True)
+    (run / "config.json").write_text(json.dumps({**TrainConfig().to_dict(), "goal": "residual", "reach": 0.33}))
+    (run / "scalars.csv").write_text("wall_time,train_hours,decisions,env_steps,tag,value\n1,0.5,3000,50000,x,1\n")
+    ev = tmp_path / "val"
+    ev.mkdir()
+    (ev / "config.json").write_text(json.dumps({"policies": {"sam": {"path": str(run / "policy.pt")}}}))
+    head = "agent,k,scene,episode,success,g_spl,error\n"
+    lines = [f"frontier,{k},S,{i},1,0.4,\n" for k in (2, 3) for i in range(3)]
+    lines += [f"sam,{k},S,{i},1,{0.5 + 0.01 * i},\n" for k in (2, 3) for i in range(3)]
+    lines += ["sam,2,S,9,0,0.0,\n", "sam,3,S,5,,,RuntimeError: boom\n"]  # unpaired; an error row is left out
+    (ev / "episodes.csv").write_text(head + "".join(lines))
+    reference = {**TrainConfig().to_dict(), "goal": "residual"}
+    text = ablations.table([ev], "frontier", reference)
+    row = next(line for line in text.splitlines() if line.startswith("| sam_reach33"))
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert cells[1] == "reach=0.33" and cells[2] == "3000" and cells[3] == "7"
+    assert cells[-1] == "6" and cells[-2] == "+11.0 ± 0.4"  # 10, 11, 12 twice: mean 11, s.d. 0.89, s.e. 0.37
+    with pytest.raises(SystemExit, match="no agent named 'oracle'"):
+        ablations.table([ev], "oracle", reference)
+    with pytest.raises(SystemExit, match="not an evaluation directory"):
+        ablations.table([tmp_path / "runs"], "frontier", reference)

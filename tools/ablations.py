@@ -1,0 +1,140 @@
+"""The ablation table: training runs judged on the same validation episodes, paired with a baseline.
+
+    python tools/ablations.py runs/val_base runs/val_sam_reach33 ... [--baseline frontier]
+        [--reference assets/policies/sam.json] [--out docs/training/ablations.md]
+
+Each argument is an evaluation directory (`tools/evaluate.py --out`, for instance on the train split,
+whose episode files training never draws from). One row per agent in it; a learned agent is named by
+the run its policy file came from (the directory of ``--policy sam=runs/NAME/policy.pt``) and shows
+that run's settings that differ from ``--reference`` (the shipped SAM's config by default).
+
+Besides success and G-SPL per k, each row gives the paired difference in G-SPL to ``--baseline`` on
+the episodes both ran (the same scene, k and episode index, so the same targets and start): its
+mean and standard error over those episodes, and how many episodes that is. A row whose
+difference is within two standard errors of 0 has not been shown to differ from the baseline.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import sys
+from pathlib import Path
+
+
+def read_rows(directory: Path) -> list[dict]:
+    """The agents of one evaluation directory: name, run directory (or None) and episodes by key."""
+    config_path, episodes_path = directory / "config.json", directory / "episodes.csv"
+    for path in (config_path, episodes_path):
+        if not path.is_file():
+            raise SystemExit(f"ablations.py: error: {directory} is not an evaluation directory: it has no {path.name}")
+    policies = json.loads(config_path.read_text()).get("policies", {})
+    by_agent: dict[str, dict] = {}
+    with open(episodes_path, newline="") as f:
+        for row in csv.DictReader(f):
+            if row["error"]:
+                continue
+            key = (row["scene"], int(row["k"]), int(row["episode"]))
+            by_agent.setdefault(row["agent"], {})[key] = {"success": float(row["success"]),
+                                                         "g_spl": float(row["g_spl"])}
+    rows = []
+    for agent, episodes in by_agent.items():
+        policy = Path(policies[agent]["path"]) if agent in policies else None
+        name, config, decisions = trained_with(policy) if policy else (agent, None, "-")
+        rows.append({"name": name, "agent": agent, "config": config, "decisions": decisions, "episodes": episodes})
+    return rows
+
+
+def trained_with(policy: Path) -> tuple[str, dict | None, str]:
+    """(name, training config, decisions) of a policy file: a run's policy.pt (named by the run) or a
+    shipped one (assets/policies/NAME.pt with its NAME.json)."""
+    run, shipped = policy.parent, policy.with_suffix(".json")
+    if (run / "config.json").is_file():
+        decisions = "?"
+        if (run / "scalars.csv").is_file():
+            with open(run / "scalars.csv", newline="") as f:
+                logged = list(csv.DictReader(f))
+            decisions = logged[-1]["decisions"] if logged else "?"
+        return run.name, json.loads((run / "config.json").read_text()), decisions
+    if shipped.is_file():
+        doc = json.loads(shipped.read_text())
+        return f"{policy.stem} (shipped)", doc["config"], str(doc["trained"]["decisions"])
+    return str(policy), None, "?"
+
+
+def settings(config: dict | None, reference: dict) -> str:
+    """The settings of a training config that differ from the reference config."""
+    if config is None:
+        return "-"
+    from mjmultion.agents.training import TrainConfig
+
+    full = {**TrainConfig().to_dict(), **config}
+    ref = {**TrainConfig().to_dict(), **reference}
+    return ", ".join(f"{k}={v}" for k, v in full.items() if ref.get(k) != v) or "(the reference's)"
+
+
+def paired(a: dict, b: dict) -> tuple[float, float, int]:
+    """Mean and standard error of a's G-SPL minus b's over the episodes both ran (percent)."""
+    keys = sorted(set(a) & set(b))
+    d = [100 * (a[k]["g_spl"] - b[k]["g_spl"]) for k in keys]
+    if len(d) < 2:
+        return float("nan"), float("nan"), len(d)
+    mean = sum(d) / len(d)
+    sd = math.sqrt(sum((x - mean) ** 2 for x in d) / (len(d) - 1))
+    return mean, sd / math.sqrt(len(d)), len(d)
+
+
+def per_k(episodes: dict, k: int, measure: str) -> str:
+    values = [v[measure] for (_, kk, _), v in episodes.items() if kk == k]
+    return f"{100 * sum(values) / len(values):.1f}" if values else "-"
+
+
+def table(directories: list[Path], baseline: str, reference: dict) -> str:
+    rows = [r for d in directories for r in read_rows(d)]
+    base = next((r for r in rows if r["name"] == baseline), None)
+    if base is None:
+        raise SystemExit(f"ablations.py: error: no agent named {baseline!r} in {', '.join(map(str, directories))}")
+    ks = sorted({k for r in rows for (_, k, _) in r["episodes"]})
+    head = (["run", "settings (differing from the reference)", "decisions", "episodes"]
+            + [f"success {k}-ON" for k in ks] + [f"G-SPL {k}-ON" for k in ks]
+            + [f"G-SPL minus {baseline} (paired, ± s.e.)", "paired episodes"])
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in rows:
+        cells = [r["name"], settings(r["config"], reference), r["decisions"], str(len(r["episodes"]))]
+        cells += [per_k(r["episodes"], k, "success") for k in ks] + [per_k(r["episodes"], k, "g_spl") for k in ks]
+        if r is base:
+            cells += ["(the baseline)", "-"]
+        else:
+            mean, se, n = paired(r["episodes"], base["episodes"])
+            cells += [f"{mean:+.1f} ± {se:.1f}", str(n)]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
+    ap.add_argument("evaluations", nargs="+", type=Path, help="evaluation directories (tools/evaluate.py --out)")
+    ap.add_argument("--baseline", default="frontier", help="the agent (or run name) every row is paired with")
+    ap.add_argument("--reference", type=Path, default=Path(__file__).resolve().parents[1] / "assets" / "policies"
+                    / "sam.json", help="a shipped policy's .json (or a run's config.json) whose settings rows are "
+                    "compared with (default: the shipped SAM)")
+    ap.add_argument("--out", type=Path, help="also write the table here (markdown)")
+    args = ap.parse_args(argv)
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+    if not args.reference.is_file():
+        ap.error(f"--reference {args.reference} does not exist")
+    ref = json.loads(args.reference.read_text())
+    ref = ref.get("config", ref)
+    text = table(args.evaluations, args.baseline, ref)
+    if args.out:
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        args.out.write_text(text)
+    print(text, end="")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
