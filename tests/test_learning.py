@@ -426,3 +426,17 @@ def test_the_ablation_table_pairs_each_run_with_the_baseline_on_the_same_episode
         ablations.table([ev], "oracle", reference)
     with pytest.raises(SystemExit, match="not an evaluation directory"):
         ablations.table([tmp_path / "runs"], "frontier", reference)
+
+
+def test_the_null_policy_always_answers_the_window_centre(tmp_path):
+    null = _tool("null_policy")
+    assert null.main(["--out", str(tmp_path / "null"), "--reach", "0.5"]) == 0
+    policy = load_policy(tmp_path / "null" / "policy.pt", "sam")
+    assert policy.view.goal == "residual" and policy.view.reach == 0.5
+    rng = np.random.default_rng(0)
+    for _ in range(3):
+        view = rng.integers(0, 2, (2 * NUM_CHANNELS, 48, 48)).astype(np.uint8)
+        assert np.array_equal(policy.act(view, catalog.multi_hot(["bed", "tv"])), [0.0, 0.0])
+    assert json.loads((tmp_path / "null" / "config.json").read_text())["reach"] == 0.5
+    with pytest.raises(SystemExit):
+        null.main(["--out", str(tmp_path / "null")])  # already there
