@@ -440,3 +440,11 @@ def test_the_null_policy_always_answers_the_window_centre(tmp_path):
     assert json.loads((tmp_path / "null" / "config.json").read_text())["reach"] == 0.5
     with pytest.raises(SystemExit):
         null.main(["--out", str(tmp_path / "null")])  # already there
+    ev = tmp_path / "val"  # the ablation table names it for what it is
+    ev.mkdir()
+    (ev / "config.json").write_text(json.dumps({"policies": {"sam": {"path": str(tmp_path / "null" / "policy.pt")}}}))
+    (ev / "episodes.csv").write_text("agent,k,scene,episode,success,g_spl,error\nfrontier,2,S,0,1,0.5,\n"
+                                     "frontier,2,S,1,1,0.5,\nsam,2,S,0,1,0.5,\nsam,2,S,1,1,0.3,\n")
+    row = _tool("ablations").table([ev], "frontier", TrainConfig().to_dict()).splitlines()[-1]
+    assert row.startswith("| null | no learning: the action (0, 0) always (goal=residual, reach=0.5) | 0 | 2 |")
+    assert "-10.0 ± 10.0" in row

@@ -43,8 +43,22 @@ def read_rows(directory: Path) -> list[dict]:
     for agent, episodes in by_agent.items():
         policy = Path(policies[agent]["path"]) if agent in policies else None
         name, config, decisions = trained_with(policy) if policy else (agent, None, "-")
-        rows.append({"name": name, "agent": agent, "config": config, "decisions": decisions, "episodes": episodes})
+        row = {"name": name, "agent": agent, "config": config, "decisions": decisions, "episodes": episodes}
+        if policy is not None and _is_null(policy):
+            row["settings"] = (f"no learning: the action (0, 0) always (goal={config['goal']}, "
+                               f"reach={config.get('reach', 1.0)})")
+            row["decisions"] = "0"
+        rows.append(row)
     return rows
+
+
+def _is_null(policy: Path) -> bool:
+    """Whether a policy file is `tools/null_policy.py`'s (its meta says so)."""
+    if not policy.is_file():
+        return False
+    import torch
+
+    return bool(torch.load(policy, map_location="cpu", weights_only=True).get("meta", {}).get("null"))
 
 
 def trained_with(policy: Path) -> tuple[str, dict | None, str]:
@@ -102,7 +116,8 @@ def table(directories: list[Path], baseline: str, reference: dict) -> str:
             + [f"G-SPL minus {baseline} (paired, ± s.e.)", "paired episodes"])
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
-        cells = [r["name"], settings(r["config"], reference), r["decisions"], str(len(r["episodes"]))]
+        changed = r.get("settings") or settings(r["config"], reference)
+        cells = [r["name"], changed, r["decisions"], str(len(r["episodes"]))]
         cells += [per_k(r["episodes"], k, "success") for k in ks] + [per_k(r["episodes"], k, "g_spl") for k in ks]
         if r is base:
             cells += ["(the baseline)", "-"]
