@@ -263,13 +263,7 @@ def test_a_tiny_training_run_checkpoints_logs_and_resumes(tmp_path):
     with pytest.raises(TrainingError, match="nothing to resume"):
         Trainer(tmp_path / "empty", cfg, resume=True)
     # the curves and the table of runs read what the run logged
-    import importlib.util
-    from pathlib import Path
-
-    tool = Path(__file__).resolve().parents[1] / "tools" / "plot_training.py"
-    spec = importlib.util.spec_from_file_location("plot_training", tool)
-    plot = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(plot)
+    plot = _tool("plot_training")
     assert plot.main([str(out), "--out", str(tmp_path / "c.png"), "--table", str(tmp_path / "t.md")]) == 0
     import cv2
 
