@@ -94,6 +94,28 @@ def test_the_decoder_puts_the_point_in_the_local_window_and_snaps_to_frontiers()
 
 
 
+def test_blob_goals_at_the_action_0_are_the_frontier_explorers_choices():
+    """On a real apartment, decision after decision: the blob decoder's action 0 is exactly the
+    goal `FrontierSource` picks, and another action picks another whole blob."""
+    env = DecisionEnv([TRAIN_SCENE], ks=(2,), seed=3, max_steps=150, teacher="frontier", view=ViewConfig(goal="blob"))
+    env.reset()
+    compared = moved = 0
+    while True:
+        explorer = env.teacher.choose(env.request)
+        ours = env.decoder.decode([0.0, 0.0], env.request)
+        if explorer.sum() > 1:  # a blob (a single cell is the explorer's random fallback)
+            assert np.array_equal(ours, explorer)
+            compared += 1
+            far = env.decoder.decode([-1.0, 1.0], env.request)
+            assert far.sum() >= 10  # a whole blob of at least half a metre
+            moved += not np.array_equal(far, explorer)
+        _, _, term, trunc, _ = env.step(np.zeros(2, np.float32))
+        if term or trunc:
+            break
+    assert compared >= 3 and moved >= 1
+    env.close()
+
+
 def test_reach_caps_how_far_from_the_window_centre_an_action_goes():
     ch = np.zeros((NUM_CHANNELS, 680, 680), np.uint8)
     req = _request(ch)
@@ -123,10 +145,10 @@ def test_n_step_folding_discounts_by_steps_and_stops_at_a_real_end():
     assert out[0][4] == pytest.approx(g ** 0.4) and out[0][4] > 0
 
 
-def test_sac_learns_a_one_step_bandit():
-    """Reward -|a - a*|^2 with discount 0: the critic fits it and the actor's mean moves to a*."""
+def _bandit(anchor_weight: float = 0.0) -> tuple[np.ndarray, float, dict, np.ndarray]:
+    """(a*, first critic loss, last losses, the actor's mean) of SAC on the bandit -|a - a*|^2."""
     cfg = SACConfig(arch="paper", in_channels=2, view_size=10, hidden_dim=64, batch_size=64, discount=0.0,
-                    pad=1, lr=3e-3, actor_update_every=1)
+                    pad=1, lr=3e-3, actor_update_every=1, anchor_weight=anchor_weight)
     sac = SAC(cfg, seed=0)
     rng = np.random.default_rng(0)
     best = np.array([0.6, -0.4])
@@ -138,9 +160,24 @@ def test_sac_learns_a_one_step_bandit():
     first = sac.update(buf.sample(64, rng))["critic_loss"]
     for _ in range(400):
         out = sac.update(buf.sample(64, rng))
+    return best, first, out, sac.act(np.zeros((1, 2, 10, 10), np.uint8), np.zeros((1, 16)), sample=False)[0]
+
+
+def test_sac_learns_a_one_step_bandit():
+    """Reward -|a - a*|^2 with discount 0: the critic fits it and the actor's mean moves to a*."""
+    best, first, out, mean = _bandit()
     assert out["critic_loss"] < 0.2 * first
-    mean = sac.act(np.zeros((1, 2, 10, 10), np.uint8), np.zeros((1, 16)), sample=False)[0]
     assert np.abs(mean - best).max() < 0.2
+
+
+def test_the_anchor_weight_pulls_the_actor_toward_the_action_0():
+    """The same bandit with the actor regularised toward 0: its mean stops short of a*, on the way there."""
+    best, _, out, mean = _bandit(anchor_weight=4.0)
+    assert "anchor_pull" in out
+    assert np.linalg.norm(mean) < 0.7 * np.linalg.norm(best) and float(mean @ best) > 0
+    for bad in (-0.1, float("nan")):
+        with pytest.raises(ValueError, match="anchor_weight must be"):
+            SACConfig(anchor_weight=bad)
 
 
 def test_replay_buffer_budget_wraps_and_round_trips():

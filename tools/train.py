@@ -57,6 +57,9 @@ def main(argv=None) -> int:
                     help="rewards are multiplied by this before they are stored (default 1)")
     ap.add_argument("--target-entropy", type=float, default=d.target_entropy,
                     help="SAC's entropy target (default -2, minus the action's dimension)")
+    ap.add_argument("--anchor-weight", type=float, default=d.anchor_weight,
+                    help="pull the actor's mean toward the action 0, the explorer's choice with --goal residual "
+                         "or blob (TD3+BC's form; 0.4 is its alpha 2.5; default 0: off)")
     ap.add_argument("--arch", default=d.arch, choices=tuple(ARCH_STRIDES),
                     help=f"conv strides (default {d.arch}: 2,2,1,1; paper: 1 everywhere)")
     ap.add_argument("--view-size", type=int, default=d.view_size, help=f"cells per side (default {d.view_size})")
@@ -90,7 +93,8 @@ def main(argv=None) -> int:
     try:
         config = TrainConfig(agent=args.agent, seed=args.seed, workers=args.workers, fresh=args.fresh,
                              goal=args.goal, reach=args.reach, reward_scale=args.reward_scale,
-                             target_entropy=args.target_entropy, view_size=args.view_size, arch=args.arch,
+                             target_entropy=args.target_entropy, anchor_weight=args.anchor_weight,
+                             view_size=args.view_size, arch=args.arch,
                              hidden_dim=args.hidden,
                              utd=args.utd, n_step=args.n_step, prior=args.prior,
                              prior_decisions=args.prior_decisions, buffer_gb=args.buffer_gb,

@@ -46,6 +46,26 @@ def frontier_cells(request: GoalRequest) -> tuple[np.ndarray, np.ndarray]:
     return free & unknown, free
 
 
+def frontier_blobs(frontier: np.ndarray, min_cells: int) -> tuple[np.ndarray, np.ndarray]:
+    """(labels, big): the frontier's 8-connected blobs, and per label whether it has at least
+    min_cells cells (the background, label 0, never has)."""
+    _, comp, stats, _ = cv2.connectedComponentsWithStats(frontier.astype(np.uint8), connectivity=8)
+    big = stats[:, cv2.CC_STAT_AREA] >= min_cells
+    big[0] = False
+    return comp, big
+
+
+def nearest_blob(comp: np.ndarray, big: np.ndarray, dist: np.ndarray) -> int | None:
+    """The label of the big blob nearest to the robot (`dist`: each cell's distance to it; the first
+    label on a tie), or None without one. `FrontierSource`'s choice."""
+    best = None
+    for k in np.flatnonzero(big):
+        d = float(dist[comp == k].min())
+        if best is None or d < best[0]:
+            best = (d, int(k))
+    return None if best is None else best[1]
+
+
 class FrontierSource(SourceBase):
     """Classical nearest-frontier exploration (Yamauchi 1997): the goal is the nearest frontier.
 
@@ -74,16 +94,10 @@ class FrontierSource(SourceBase):
             self._dead = np.zeros_like(frontier)
         self._dead |= frontier & (dist < self.DEAD_RADIUS)
         frontier &= ~self._dead
-        n, comp, stats, _ = cv2.connectedComponentsWithStats(frontier.astype(np.uint8), connectivity=8)
-        best = None
-        for k in range(1, n):
-            if stats[k, cv2.CC_STAT_AREA] < self.MIN_CELLS:
-                continue
-            d = float(dist[comp == k].min())
-            if best is None or d < best[0]:
-                best = (d, k)
+        comp, big = frontier_blobs(frontier, self.MIN_CELLS)
+        best = nearest_blob(comp, big, dist)
         if best is not None:
-            return comp == best[1]
+            return comp == best
         # nothing left to explore: a random explored free cell away from the robot
         cells = np.argwhere(free & (dist >= self.DEAD_RADIUS))
         if not len(cells):

@@ -11,6 +11,11 @@ The paper's networks (section III-B):
   updated by Polyak averaging;
 - learned temperature with target entropy -|A| (or `SACConfig.target_entropy`);
   random-shift augmentation (pad 4, replicate).
+- ``anchor_weight`` w > 0 (0 by default, off) regularises the actor toward the action 0, which with
+  ``goal="residual"`` or ``"blob"`` is the frontier explorer's choice: the actor's loss gains
+  w * mean|Q| * |tanh(mean)|^2, TD3+BC's form (Fujimoto and Gu 2021; its alpha 2.5 is w = 0.4) with
+  the action 0 as the behaviour. The mean |Q| of the batch (no gradient) makes w independent of the
+  reward's scale. Only the mean is pulled: the samples keep the spread the entropy target asks for.
 
 A transition is one decision; its reward is the task reward summed over its steps, and its
 discount is gamma ** (n / 25) for the n low-level steps it (and, with n-step returns, the decisions
@@ -55,10 +60,13 @@ class SACConfig:
     target_augs: int = 1  # DrQ averages the target over 2 augmented next views
     log_std_bounds: tuple = (-10.0, 2.0)
     target_entropy: float | None = None  # None: SAC's -|A|
+    anchor_weight: float = 0.0  # behaviour regularisation toward the action 0 (see `SAC.update`)
 
     def __post_init__(self):
         if self.arch not in ARCH_STRIDES:
             raise ValueError(f"unknown arch {self.arch!r}; choose one of {', '.join(ARCH_STRIDES)}")
+        if not (self.anchor_weight >= 0 and math.isfinite(self.anchor_weight)):
+            raise ValueError(f"anchor_weight must be a number >= 0, not {self.anchor_weight}")
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -232,7 +240,12 @@ class SAC(nn.Module):
             mu, std = self.actor(conv, targets)
             a, log_prob = sample_tanh_gaussian(mu, std)
             q1, q2 = self.critic(conv, targets, a)
-            actor_loss = (self.alpha.detach() * log_prob - torch.min(q1, q2)).mean()
+            q = torch.min(q1, q2)
+            actor_loss = (self.alpha.detach() * log_prob - q).mean()
+            if cfg.anchor_weight > 0:
+                pull = torch.tanh(mu).pow(2).sum(-1).mean()
+                actor_loss = actor_loss + cfg.anchor_weight * q.detach().abs().mean() * pull
+                out["anchor_pull"] = float(pull.detach())
             self.actor_opt.zero_grad(set_to_none=True)
             actor_loss.backward()
             self.actor_opt.step()

@@ -70,6 +70,7 @@ class TrainConfig:
     reach: float = 1.0  # ViewConfig.reach: 1 the whole window, 1/3 +-2 m (a capped residual)
     reward_scale: float = 1.0  # rewards are multiplied by this before they are stored
     target_entropy: float | None = None  # SAC's temperature target (None: -|A| = -2)
+    anchor_weight: float = 0.0  # SACConfig.anchor_weight: the actor pulled toward the action 0 (off)
     view_size: int = 48
     arch: str = "cpu"
     hidden_dim: int = 256
@@ -116,7 +117,8 @@ class TrainConfig:
 
     def sac(self) -> SACConfig:
         return SACConfig(arch=self.arch, view_size=self.view_size, hidden_dim=self.hidden_dim,
-                         batch_size=self.batch_size, discount=self.discount, target_entropy=self.target_entropy)
+                         batch_size=self.batch_size, discount=self.discount, target_entropy=self.target_entropy,
+                         anchor_weight=self.anchor_weight)
 
     def to_dict(self) -> dict:
         d = asdict(self)

@@ -22,6 +22,11 @@ y up = +y), taken every 25 steps (`GoalDecoder`):
 - ``goal="residual"``: the same snapping, but the window is centred on the live frontier cell
   nearest to the robot, so that the action 0 is the nearest-frontier explorer's choice and the
   policy learns departures from it.
+- ``goal="blob"``: an action chooses a whole frontier blob. The window is centred on the nearest
+  cell of `FrontierSource`'s blob (the nearest live blob of at least ``FrontierSource.MIN_CELLS``
+  cells); the point is snapped to the nearest cell of such a blob and the goal is that blob. The
+  action 0 is then exactly `FrontierSource`'s goal (with no blob left, both fall back: the
+  explorer to a random free cell, this to the point).
 
 ``reach`` (0, 1] scales the action before it is placed in the window: 1 spans the whole window
 (+-6 m), 1/3 only +-2 m around the window's centre. A small reach keeps a saturated actor near the
@@ -38,7 +43,7 @@ import numpy as np
 from mjmultion.agents.base import GoalRequest, MapSnapshot
 from mjmultion.mapping.semantic_map import NUM_CHANNELS
 
-GOAL_MODES = ("point", "frontier", "residual")
+GOAL_MODES = ("point", "frontier", "residual", "blob")
 SNAP_RADIUS = 10  # cells (0.5 m) of frontier around the snapped cell
 DEAD_RADIUS = 1.0  # m, as FrontierSource
 
@@ -47,7 +52,7 @@ DEAD_RADIUS = 1.0  # m, as FrontierSource
 class ViewConfig:
     size: int = 48  # cells per side of each stack (local: 25 cm cells; whole map: 75 cm)
     local_size: int = 240  # the local window (SemExp's), cells
-    goal: str = "frontier"  # "point" (the paper), "frontier" or "residual"
+    goal: str = "frontier"  # "point" (the paper), "frontier", "residual" or "blob"
     reach: float = 1.0  # the share of the half window an action of magnitude 1 reaches
 
     def __post_init__(self):
@@ -122,14 +127,35 @@ class GoalDecoder:
         self._dead |= frontier & near
         return frontier & ~self._dead
 
-    def _origin(self, request: GoalRequest, frontier: np.ndarray | None) -> tuple[int, int]:
-        """The top-left cell of the action's window: centred on the robot, or for "residual" on the
-        live frontier cell nearest to it (the robot when there is none)."""
-        L = self.config.local_size
-        if self.config.goal == "residual" and frontier is not None and frontier.any():
-            cells = np.argwhere(frontier)
+    def _candidates(self, request: GoalRequest) -> tuple:
+        """(anchor cells, snap cells, live frontier, blob labels): the window is centred on the anchor
+        cell nearest to the robot (None: on the robot) and a point snaps to the nearest snap cell
+        (None: the point itself); the blob labels are those of "blob"."""
+        goal = self.config.goal
+        if goal == "point":
+            return None, None, None, None
+        frontier = self._frontier(request)
+        if goal == "blob":
+            from mjmultion.agents.baselines import FrontierSource, frontier_blobs, nearest_blob
+
+            comp, big = frontier_blobs(frontier, FrontierSource.MIN_CELLS)
             here = request.map.grid.to_cell(request.pose[0], request.pose[1])
-            r, c = cells[int(np.argmin((cells[:, 0] - int(here[0])) ** 2 + (cells[:, 1] - int(here[1])) ** 2))]
+            rr, cc = np.ogrid[:frontier.shape[0], :frontier.shape[1]]
+            dist = np.sqrt((rr - int(here[0])) ** 2 + (cc - int(here[1])) ** 2) * request.map.grid.res
+            best = nearest_blob(comp, big, dist)
+            if best is None:
+                return None, None, frontier, None
+            return np.argwhere(comp == best), np.argwhere(big[comp]), frontier, comp
+        cells = np.argwhere(frontier) if frontier.any() else None
+        return (cells if goal == "residual" else None), cells, frontier, None
+
+    def _origin(self, request: GoalRequest, anchors: np.ndarray | None) -> tuple[int, int]:
+        """The top-left cell of the action's window: centred on the anchor cell nearest to the robot
+        ("residual", "blob"), else on the robot."""
+        L = self.config.local_size
+        if anchors is not None:
+            here = request.map.grid.to_cell(request.pose[0], request.pose[1])
+            r, c = anchors[int(np.argmin((anchors[:, 0] - int(here[0])) ** 2 + (anchors[:, 1] - int(here[1])) ** 2))]
             return int(r) - L // 2, int(c) - L // 2
         return _window_origin(request.map, request.pose, L)
 
@@ -139,15 +165,16 @@ class GoalDecoder:
         if a.shape != (2,) or not np.isfinite(a).all() or (np.abs(a) > 1.0 + 1e-6).any():
             raise ValueError(f"an action is 2 finite numbers in [-1, 1], got {action!r}")
         a = np.clip(a, -1.0, 1.0) * self.config.reach  # clip: float32 rounding only, the rest was refused above
-        frontier = None if self.config.goal == "point" else self._frontier(request)
+        anchors, snaps, frontier, blobs = self._candidates(request)
         L, m = self.config.local_size, request.map.grid.rows
-        r0, c0 = self._origin(request, frontier)
+        r0, c0 = self._origin(request, anchors)
         col = int(np.clip(c0 + round((a[0] + 1) / 2 * (L - 1)), 0, m - 1))
         row = int(np.clip(r0 + round((a[1] + 1) / 2 * (L - 1)), 0, m - 1))
-        if frontier is not None and frontier.any():  # snapped to the nearest live frontier cell
-            cells = np.argwhere(frontier)
-            r, c = cells[int(np.argmin((cells[:, 0] - row) ** 2 + (cells[:, 1] - col) ** 2))]
-            rr, cc = np.ogrid[:m, :m]
+        if snaps is not None:
+            r, c = snaps[int(np.argmin((snaps[:, 0] - row) ** 2 + (snaps[:, 1] - col) ** 2))]
+            if blobs is not None:  # the whole blob
+                return blobs == blobs[r, c]
+            rr, cc = np.ogrid[:m, :m]  # the frontier cells around the snapped one
             return frontier & ((rr - r) ** 2 + (cc - c) ** 2 <= SNAP_RADIUS ** 2)
         goal = np.zeros(request.map.grid.shape, dtype=bool)
         goal[row, col] = True
@@ -162,6 +189,6 @@ class GoalDecoder:
         here = request.map.grid.to_cell(request.pose[0], request.pose[1])
         k = int(np.argmin((cells[:, 0] - int(here[0])) ** 2 + (cells[:, 1] - int(here[1])) ** 2))
         L = self.config.local_size
-        r0, c0 = self._origin(request, None if self.config.goal == "point" else self._frontier(request))
+        r0, c0 = self._origin(request, self._candidates(request)[0])
         a = np.array([(cells[k][1] - c0) / (L - 1) * 2 - 1, (cells[k][0] - r0) / (L - 1) * 2 - 1]) / self.config.reach
         return np.clip(a, -1.0, 1.0).astype(np.float32)
