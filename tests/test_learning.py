@@ -116,6 +116,30 @@ def test_blob_goals_at_the_action_0_are_the_frontier_explorers_choices():
     env.close()
 
 
+def test_the_view_can_share_the_actions_frame():
+    """centre="action": the view's local window is centred where the action 0 leads (the nearest cell
+    of the explorer's blob), not on the robot; the whole-map stack is the same."""
+    ch = np.zeros((NUM_CHANNELS, 680, 680), np.uint8)
+    ch[EXPLORED, 300:380, 300:380] = 1
+    ch[EXPLORED, 300:380, 300:310] = 0  # the left edge is the nearest frontier
+    ch[OBSTACLES, 340, 345] = 1  # a mark beside the robot
+    req = _request(ch)
+    cfg = ViewConfig(goal="blob", centre="action")
+    decoder = GoalDecoder(cfg)
+    cells = np.argwhere(decoder.decode([0.0, 0.0], req))
+    anchor = cells[np.argmin((cells[:, 0] - 340) ** 2 + (cells[:, 1] - 340) ** 2)]
+    assert anchor[1] < 320
+    view = decoder.view(req)
+    assert np.array_equal(view, policy_view(req.map, req.pose, cfg, origin=(anchor[0] - 120, anchor[1] - 120)))
+    robot = GoalDecoder(ViewConfig(goal="blob")).view(req)
+    assert not np.array_equal(view[:NUM_CHANNELS], robot[:NUM_CHANNELS])
+    assert np.array_equal(view[NUM_CHANNELS:], robot[NUM_CHANNELS:])
+    mark = np.argwhere(view[OBSTACLES])[0]
+    assert tuple(mark) == ((340 - anchor[0] + 120) // 5, (345 - anchor[1] + 120) // 5)
+    with pytest.raises(ValueError, match="unknown view centre"):
+        ViewConfig(centre="target")
+
+
 def test_reach_caps_how_far_from_the_window_centre_an_action_goes():
     ch = np.zeros((NUM_CHANNELS, 680, 680), np.uint8)
     req = _request(ch)

@@ -57,6 +57,9 @@ def main(argv=None) -> int:
                     help="rewards are multiplied by this before they are stored (default 1)")
     ap.add_argument("--target-entropy", type=float, default=d.target_entropy,
                     help="SAC's entropy target (default -2, minus the action's dimension)")
+    ap.add_argument("--centre", default=d.centre, choices=("robot", "action"),
+                    help="where the view's local window is centred: on the robot (default) or on the action's "
+                         "window (with --goal residual or blob, the explorer's choice)")
     ap.add_argument("--anchor-weight", type=float, default=d.anchor_weight,
                     help="pull the actor's mean toward the action 0, the explorer's choice with --goal residual "
                          "or blob (TD3+BC's form; 0.4 is its alpha 2.5; default 0: off)")
@@ -92,7 +95,7 @@ def main(argv=None) -> int:
     signal.signal(signal.SIGTERM, _terminate)
     try:
         config = TrainConfig(agent=args.agent, seed=args.seed, workers=args.workers, fresh=args.fresh,
-                             goal=args.goal, reach=args.reach, reward_scale=args.reward_scale,
+                             goal=args.goal, reach=args.reach, centre=args.centre, reward_scale=args.reward_scale,
                              target_entropy=args.target_entropy, anchor_weight=args.anchor_weight,
                              view_size=args.view_size, arch=args.arch,
                              hidden_dim=args.hidden,

@@ -33,7 +33,7 @@ from gymnasium import spaces
 from mjmultion import catalog
 from mjmultion.agents.base import GoalRequest, SourceBase
 from mjmultion.agents.modular import ModularNavigator
-from mjmultion.agents.view import GoalDecoder, ViewConfig, policy_view
+from mjmultion.agents.view import GoalDecoder, ViewConfig
 from mjmultion.evaluation.runner import start_episode
 from mjmultion.task.episodes import generate_scene_episodes
 from mjmultion.task.multion import REWARDS
@@ -99,7 +99,7 @@ class DecisionEnv(gymnasium.Env):
 
     # ---- Gymnasium ---------------------------------------------------------------------------
     def observation(self, request: GoalRequest) -> dict:
-        return {"map": policy_view(request.map, request.pose, self.view), "targets": request.targets.copy()}
+        return {"map": self.decoder.view(request), "targets": request.targets.copy()}
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)

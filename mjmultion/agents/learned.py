@@ -17,7 +17,7 @@ import torch
 
 from mjmultion.agents.base import EpisodeInfo, GoalRequest, GroundTruth, SourceBase
 from mjmultion.agents.sac import SAC, Actor, Convs, SACConfig, act
-from mjmultion.agents.view import GoalDecoder, ViewConfig, policy_view
+from mjmultion.agents.view import GoalDecoder, ViewConfig
 from mjmultion.mapping.semantic_map import NUM_CHANNELS, MapConfig
 
 POLICY_FORMAT = "mjmultion-policy"
@@ -125,6 +125,6 @@ class LearnedSource(SourceBase):
         self.decoder.reset()
 
     def choose(self, request: GoalRequest) -> np.ndarray:
-        view = policy_view(request.map, request.pose, self.policy.view)
+        view = self.decoder.view(request)
         action = self.policy.act(view, request.targets, sample=self.training)
         return self.decoder.decode(action, request)

@@ -68,6 +68,7 @@ class TrainConfig:
     ks: tuple = (2, 3)
     goal: str = "frontier"  # ViewConfig.goal: "point" is the paper's
     reach: float = 1.0  # ViewConfig.reach: 1 the whole window, 1/3 +-2 m (a capped residual)
+    centre: str = "robot"  # ViewConfig.centre: the view's local window on the robot or on the action's window
     reward_scale: float = 1.0  # rewards are multiplied by this before they are stored
     target_entropy: float | None = None  # SAC's temperature target (None: -|A| = -2)
     anchor_weight: float = 0.0  # SACConfig.anchor_weight: the actor pulled toward the action 0 (off)
@@ -113,7 +114,7 @@ class TrainConfig:
         self.sac()
 
     def view(self) -> ViewConfig:
-        return ViewConfig(size=self.view_size, goal=self.goal, reach=self.reach)
+        return ViewConfig(size=self.view_size, goal=self.goal, reach=self.reach, centre=self.centre)
 
     def sac(self) -> SACConfig:
         return SACConfig(arch=self.arch, view_size=self.view_size, hidden_dim=self.hidden_dim,

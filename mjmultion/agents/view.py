@@ -28,6 +28,11 @@ y up = +y), taken every 25 steps (`GoalDecoder`):
   action 0 is then exactly `FrontierSource`'s goal (with no blob left, both fall back: the
   explorer to a random free cell, this to the point).
 
+``centre="action"`` centres the local window of the view on the action's window (for "residual"
+and "blob" the explorer's choice) instead of on the robot (``"robot"``, the default), so that an
+action and the view share one frame: without it the network must find the anchor itself to know
+where an action leads. The robot stays visible in its current-location channel.
+
 ``reach`` (0, 1] scales the action before it is placed in the window: 1 spans the whole window
 (+-6 m), 1/3 only +-2 m around the window's centre. A small reach keeps a saturated actor near the
 nearest frontier (the "capped residual" of the README's ablations).
@@ -44,6 +49,7 @@ from mjmultion.agents.base import GoalRequest, MapSnapshot
 from mjmultion.mapping.semantic_map import NUM_CHANNELS
 
 GOAL_MODES = ("point", "frontier", "residual", "blob")
+CENTRES = ("robot", "action")
 SNAP_RADIUS = 10  # cells (0.5 m) of frontier around the snapped cell
 DEAD_RADIUS = 1.0  # m, as FrontierSource
 
@@ -54,6 +60,7 @@ class ViewConfig:
     local_size: int = 240  # the local window (SemExp's), cells
     goal: str = "frontier"  # "point" (the paper), "frontier", "residual" or "blob"
     reach: float = 1.0  # the share of the half window an action of magnitude 1 reaches
+    centre: str = "robot"  # the local window of the view: on the robot, or on the action's window
 
     def __post_init__(self):
         for name in ("size", "local_size"):
@@ -64,6 +71,8 @@ class ViewConfig:
             raise ValueError(f"ViewConfig.local_size ({self.local_size}) must be a multiple of size ({self.size})")
         if isinstance(self.reach, bool) or not isinstance(self.reach, (int, float)) or not 0 < self.reach <= 1:
             raise ValueError(f"ViewConfig.reach must be a number in (0, 1], got {self.reach!r}")
+        if self.centre not in CENTRES:
+            raise ValueError(f"unknown view centre {self.centre!r}; choose one of {', '.join(CENTRES)}")
         if self.goal not in GOAL_MODES:
             raise ValueError(f"unknown goal parameterisation {self.goal!r}; choose one of {', '.join(GOAL_MODES)}")
 
@@ -87,11 +96,12 @@ def _window_origin(snapshot: MapSnapshot, pose, local_size: int) -> tuple[int, i
     return row - local_size // 2, col - local_size // 2
 
 
-def policy_view(snapshot: MapSnapshot, pose, config: ViewConfig) -> np.ndarray:
-    """uint8 (2 * NUM_CHANNELS, size, size): the pooled local window, then the pooled whole map."""
+def policy_view(snapshot: MapSnapshot, pose, config: ViewConfig, origin: tuple[int, int] | None = None) -> np.ndarray:
+    """uint8 (2 * NUM_CHANNELS, size, size): the pooled local window (its top-left cell `origin`,
+    by default centred on the robot), then the pooled whole map."""
     ch, m = snapshot.channels, snapshot.grid.rows
     s, L = config.size, config.local_size
-    r0, c0 = _window_origin(snapshot, pose, L)
+    r0, c0 = _window_origin(snapshot, pose, L) if origin is None else origin
     local = np.zeros((NUM_CHANNELS, L, L), dtype=np.uint8)
     ra, rb, ca, cb = max(r0, 0), min(r0 + L, m), max(c0, 0), min(c0 + L, m)
     if ra < rb and ca < cb:
@@ -158,6 +168,13 @@ class GoalDecoder:
             r, c = anchors[int(np.argmin((anchors[:, 0] - int(here[0])) ** 2 + (anchors[:, 1] - int(here[1])) ** 2))]
             return int(r) - L // 2, int(c) - L // 2
         return _window_origin(request.map, request.pose, L)
+
+    def view(self, request: GoalRequest) -> np.ndarray:
+        """The policy's view of a request (`policy_view`), its local window where ``centre`` says."""
+        origin = None
+        if self.config.centre == "action":
+            origin = self._origin(request, self._candidates(request)[0])
+        return policy_view(request.map, request.pose, self.config, origin)
 
     def decode(self, action, request: GoalRequest) -> np.ndarray:
         """A bool goal mask on the map grid for an action of the policy."""
