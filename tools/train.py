@@ -29,7 +29,7 @@ def main(argv=None) -> int:
     from mjmultion.agents.base import LEARNED_AGENTS
     from mjmultion.agents.sac import ARCH_STRIDES
     from mjmultion.agents.training import PRIORS, TrainConfig, TrainingError, train
-    from mjmultion.agents.view import GOAL_MODES
+    from mjmultion.agents.view import CENTRES, GOAL_MODES
 
     d = TrainConfig()
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -57,7 +57,7 @@ def main(argv=None) -> int:
                     help="rewards are multiplied by this before they are stored (default 1)")
     ap.add_argument("--target-entropy", type=float, default=d.target_entropy,
                     help="SAC's entropy target (default -2, minus the action's dimension)")
-    ap.add_argument("--centre", default=d.centre, choices=("robot", "action"),
+    ap.add_argument("--centre", default=d.centre, choices=CENTRES,
                     help="where the view's local window is centred: on the robot (default) or on the action's "
                          "window (with --goal residual or blob, the explorer's choice)")
     ap.add_argument("--anchor-weight", type=float, default=d.anchor_weight,

@@ -46,6 +46,14 @@ def frontier_cells(request: GoalRequest) -> tuple[np.ndarray, np.ndarray]:
     return free & unknown, free
 
 
+def robot_distance(request: GoalRequest) -> np.ndarray:
+    """Each map cell's straight-line distance (m) to the robot's cell."""
+    grid = request.map.grid
+    row, col = (int(v) for v in grid.to_cell(request.pose[0], request.pose[1]))
+    rr, cc = np.ogrid[:grid.rows, :grid.cols]
+    return np.sqrt((rr - row) ** 2 + (cc - col) ** 2) * grid.res
+
+
 def frontier_blobs(frontier: np.ndarray, min_cells: int) -> tuple[np.ndarray, np.ndarray]:
     """(labels, big): the frontier's 8-connected blobs, and per label whether it has at least
     min_cells cells (the background, label 0, never has)."""
@@ -85,11 +93,8 @@ class FrontierSource(SourceBase):
         self._dead = None
 
     def choose(self, request: GoalRequest) -> np.ndarray:
-        m = request.map
         frontier, free = frontier_cells(request)
-        row, col = (int(v) for v in m.grid.to_cell(request.pose[0], request.pose[1]))
-        rr, cc = np.ogrid[:frontier.shape[0], :frontier.shape[1]]
-        dist = np.sqrt((rr - row) ** 2 + (cc - col) ** 2) * m.grid.res
+        dist = robot_distance(request)
         if self._dead is None:
             self._dead = np.zeros_like(frontier)
         self._dead |= frontier & (dist < self.DEAD_RADIUS)

@@ -146,13 +146,10 @@ class GoalDecoder:
             return None, None, None, None
         frontier = self._frontier(request)
         if goal == "blob":
-            from mjmultion.agents.baselines import FrontierSource, frontier_blobs, nearest_blob
+            from mjmultion.agents.baselines import FrontierSource, frontier_blobs, nearest_blob, robot_distance
 
             comp, big = frontier_blobs(frontier, FrontierSource.MIN_CELLS)
-            here = request.map.grid.to_cell(request.pose[0], request.pose[1])
-            rr, cc = np.ogrid[:frontier.shape[0], :frontier.shape[1]]
-            dist = np.sqrt((rr - int(here[0])) ** 2 + (cc - int(here[1])) ** 2) * request.map.grid.res
-            best = nearest_blob(comp, big, dist)
+            best = nearest_blob(comp, big, robot_distance(request))
             if best is None:
                 return None, None, frontier, None
             return np.argwhere(comp == best), np.argwhere(big[comp]), frontier, comp
