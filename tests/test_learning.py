@@ -204,6 +204,20 @@ def test_the_anchor_weight_pulls_the_actor_toward_the_action_0():
             SACConfig(anchor_weight=bad)
 
 
+def test_the_log_std_bound_caps_the_actors_spread():
+    """DrQ's soft bound: with a high end of 0 the std before the tanh stays <= 1 however large the MLP's output."""
+    cfg = SACConfig(arch="paper", in_channels=2, view_size=10, hidden_dim=64, log_std_bounds=(-10.0, 0.0))
+    sac = SAC(cfg, seed=0)
+    with torch.no_grad():
+        sac.actor.mlp[-1].bias.fill_(50.0)  # the raw log-std far above any bound
+        _, std = sac.actor(sac.conv(torch.zeros(3, 2, 10, 10)), torch.zeros(3, 16))
+    assert torch.all(std <= 1.0) and torch.all(std > 0.99)
+    assert TrainConfig(log_std_max=0.0).sac().log_std_bounds == (-10.0, 0.0)
+    for bad in (-10.0, float("nan")):
+        with pytest.raises(ValueError, match="log_std_bounds must be"):
+            TrainConfig(log_std_max=bad).validate()
+
+
 def test_replay_buffer_budget_wraps_and_round_trips():
     buf = ReplayBuffer((4, 8, 8), capacity=10 ** 6, budget=2 * 4 * 8 * 8 * 5 + 5 * (2 * 16 * 4 + 16))
     assert buf.capacity == 5

@@ -63,6 +63,9 @@ def main(argv=None) -> int:
     ap.add_argument("--anchor-weight", type=float, default=d.anchor_weight,
                     help="pull the actor's mean toward the action 0, the explorer's choice with --goal residual "
                          "or blob (TD3+BC's form; 0.4 is its alpha 2.5; default 0: off)")
+    ap.add_argument("--log-std-max", type=float, default=d.log_std_max,
+                    help="upper bound of the actor's log-std before the tanh (default 2, DrQ's: samples of "
+                         "std e^2 saturate at the window's edges; 0 keeps std <= 1)")
     ap.add_argument("--arch", default=d.arch, choices=tuple(ARCH_STRIDES),
                     help=f"conv strides (default {d.arch}: 2,2,1,1; paper: 1 everywhere)")
     ap.add_argument("--view-size", type=int, default=d.view_size, help=f"cells per side (default {d.view_size})")
@@ -97,6 +100,7 @@ def main(argv=None) -> int:
         config = TrainConfig(agent=args.agent, seed=args.seed, workers=args.workers, fresh=args.fresh,
                              goal=args.goal, reach=args.reach, centre=args.centre, reward_scale=args.reward_scale,
                              target_entropy=args.target_entropy, anchor_weight=args.anchor_weight,
+                             log_std_max=args.log_std_max,
                              view_size=args.view_size, arch=args.arch,
                              hidden_dim=args.hidden,
                              utd=args.utd, n_step=args.n_step, prior=args.prior,

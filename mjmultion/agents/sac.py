@@ -67,6 +67,9 @@ class SACConfig:
             raise ValueError(f"unknown arch {self.arch!r}; choose one of {', '.join(ARCH_STRIDES)}")
         if not (self.anchor_weight >= 0 and math.isfinite(self.anchor_weight)):
             raise ValueError(f"anchor_weight must be a number >= 0, not {self.anchor_weight}")
+        lo, hi = self.log_std_bounds
+        if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+            raise ValueError(f"log_std_bounds must be two finite numbers, low < high, not {self.log_std_bounds}")
 
     def to_dict(self) -> dict:
         return asdict(self)

@@ -72,6 +72,7 @@ class TrainConfig:
     reward_scale: float = 1.0  # rewards are multiplied by this before they are stored
     target_entropy: float | None = None  # SAC's temperature target (None: -|A| = -2)
     anchor_weight: float = 0.0  # SACConfig.anchor_weight: the actor pulled toward the action 0 (off)
+    log_std_max: float = 2.0  # SACConfig.log_std_bounds' upper end (DrQ's 2); 0 keeps std <= 1 before the tanh
     view_size: int = 48
     arch: str = "cpu"
     hidden_dim: int = 256
@@ -119,7 +120,7 @@ class TrainConfig:
     def sac(self) -> SACConfig:
         return SACConfig(arch=self.arch, view_size=self.view_size, hidden_dim=self.hidden_dim,
                          batch_size=self.batch_size, discount=self.discount, target_entropy=self.target_entropy,
-                         anchor_weight=self.anchor_weight)
+                         anchor_weight=self.anchor_weight, log_std_bounds=(-10.0, self.log_std_max))
 
     def to_dict(self) -> dict:
         d = asdict(self)
