@@ -218,6 +218,14 @@ def test_the_log_std_bound_caps_the_actors_spread():
             TrainConfig(log_std_max=bad).validate()
 
 
+def test_the_process_bonus_is_sams_and_a_number():
+    TrainConfig(process_bonus=0.0).validate()
+    with pytest.raises(ValueError, match="msemexp has none"):
+        TrainConfig(agent="msemexp", process_bonus=0.0).validate()
+    with pytest.raises(ValueError, match="process_bonus must be"):
+        TrainConfig(process_bonus=-1.0).validate()
+
+
 def test_replay_buffer_budget_wraps_and_round_trips():
     buf = ReplayBuffer((4, 8, 8), capacity=10 ** 6, budget=2 * 4 * 8 * 8 * 5 + 5 * (2 * 16 * 4 + 16))
     assert buf.capacity == 5

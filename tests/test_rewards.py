@@ -77,6 +77,12 @@ def test_overrides():
     assert t["total"] == pytest.approx(5.0 + 1.0 + 0.5)
 
 
+def test_process_bonus_weighs_the_n_over_N_term():
+    t = sam_reward_terms([3.0, 2.0], [2.75, 2.1], [False, False], process_bonus=0.0)
+    assert t["process"] == pytest.approx(0.15) and t["n"] == 1
+    assert sam_reward([3.0, 2.0], [2.75, 2.1], [False, False], process_bonus=0.5) == pytest.approx(0.1 * 0.4 - 0.01)
+
+
 def test_same_step_under_msemexp_and_psm():
     prev, now = [3.0, 2.0], [2.75, 2.1]
     assert msemexp_reward(prev, now) == pytest.approx(0.1 * 0.15)

@@ -91,6 +91,29 @@ def test_reward_matches_the_paper_from_ground_truth_distances():
         assert ts.reward == pytest.approx(rewards.sam_reward(before, after, found))
 
 
+def test_the_process_bonus_option_weighs_eq5s_n_over_N():
+    """process_bonus=0 (the ablation): the same steps pay SAM's reward without n / N, from real distances."""
+    env = _env(k=3, episode=0, process_bonus=0.0)
+    env.reset()
+    geo, task = env.task.geo, env.task
+    paid = 0
+    for action in (1, 1, 2, 1, 1):
+        remaining = list(task.state.remaining)
+        x, y, _ = task._base.pose()
+        before = np.array([geo.dtg(c, x, y) for c in remaining])
+        ts = env.step(action)
+        x, y, _ = task._base.pose()
+        after = np.array([geo.dtg(c, x, y) for c in remaining])
+        found = np.array([c not in task.state.remaining for c in remaining])
+        terms = rewards.sam_reward_terms(before, after, found)
+        assert ts.reward == pytest.approx(terms["total"] - rewards.ALPHA_PROCESS * terms["n"] / terms["N"])
+        paid += terms["n"] > 0
+    assert paid > 0  # some step brought a class nearer, so the two rewards differed
+    for bad in (-1.0, float("nan"), True):
+        with pytest.raises(ValueError, match="process_bonus must be"):
+            _env(process_bonus=bad)
+
+
 def _free_geodesic_from(nav, obj, objects):
     """Geodesic distance (m) from an object's footprint through free space, as the found rule uses."""
     foot = navgrid.footprint_mask(nav.grid, obj)

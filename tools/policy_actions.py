@@ -15,6 +15,16 @@ the teacher's).
 
 prints instead, per run, the rewards stored in its replay chunks (n-step sums, online and prior
 data) and the last logged critic value, temperature and policy entropy (``scalars.csv``).
+
+    python tools/policy_actions.py --critic runs/sam_blobc [runs/...] [--states 400] [--grid 9]
+
+loads each run's last checkpoint (critic and actor) and, on the last ``--states`` states of its
+replay (its own, online), evaluates the critic's min(Q1, Q2) on a grid of actions over the whole
+window (``--grid`` points per axis, corners included) and at the actor's mean. It prints, averaged over
+the states, Q at the action 0 (the explorer's choice), the grid's best Q minus it and its spread, how often
+the best grid action lies on the window's edge, how far (in metres) the best grid action and the actor's
+mean lie from the action 0, and the critic's TD error (the root of half the last logged critic loss,
+which sums the two heads' squared errors), to set those differences against.
 """
 
 from __future__ import annotations
@@ -61,6 +71,51 @@ def rewards(run: Path) -> None:
                                                                                     "losses/entropy")))
 
 
+def critic(run: Path, states: int, grid: int, metres: float) -> None:
+    import csv
+    import json
+
+    import torch
+
+    from mjmultion.agents.sac import SAC
+    from mjmultion.agents.training import CHECKPOINT, TrainConfig
+
+    if not (run / CHECKPOINT).is_file():
+        raise SystemExit(f"policy_actions.py: error: {run / CHECKPOINT} does not exist")
+    config = TrainConfig.from_dict({**TrainConfig().to_dict(), **json.loads((run / "config.json").read_text())})
+    sac = SAC(config.sac())
+    sac.load_training_state(torch.load(run / CHECKPOINT, map_location="cpu", weights_only=False)["sac"])
+    online = load_chunks(run, "online")
+    views, targets = online["view"][-states:], torch.as_tensor(online["targets"][-states:]).float()
+    axis = np.linspace(-1, 1, grid)
+    actions = torch.as_tensor(np.stack(np.meshgrid(axis, axis, indexing="ij"), -1).reshape(-1, 2)).float()
+    edge = (actions.abs().max(1).values == 1).numpy()
+    q, mean = [], []
+    with torch.no_grad():
+        for i in range(0, len(views), 50):
+            x = torch.from_numpy(views[i:i + 50]).float().contiguous(memory_format=torch.channels_last)
+            conv, t = sac.conv(x), targets[i:i + 50]
+            n = len(t)
+            rep = lambda z: z.repeat_interleave(len(actions), 0)  # noqa: E731
+            q1, q2 = sac.critic(rep(conv), rep(t), actions.repeat(n, 1))
+            q.append(torch.min(q1, q2).reshape(n, len(actions)).numpy())
+            mean.append(torch.tanh(sac.actor(conv, t)[0]).numpy())
+    q, mean = np.concatenate(q), np.concatenate(mean)
+    zero = q[:, np.argmin(np.abs(actions.numpy()).sum(1))]
+    best = q.argmax(1)
+    loss = {}
+    with open(run / "scalars.csv") as f:
+        for row in csv.DictReader(f):
+            loss[row["tag"]] = float(row["value"])
+    td = (loss.get("losses/critic_loss", float("nan")) / 2) ** 0.5
+    print(f"{run.name:18s} states {len(q)}, grid {grid}x{grid}, updates {sac.updates}: Q(0) {zero.mean():.2f}, "
+          f"best grid Q - Q(0) {(q.max(1) - zero).mean():.2f} (median {np.median(q.max(1) - zero):.2f}), "
+          f"Q spread over the grid (max - min) {(q.max(1) - q.min(1)).mean():.2f}, best on the edge "
+          f"{100 * edge[best].mean():.0f}% (of the grid: {100 * edge.mean():.0f}%), best's distance "
+          f"{np.linalg.norm(actions.numpy()[best], axis=1).mean() * metres:.2f} m, the actor's mean's "
+          f"{np.linalg.norm(mean, axis=1).mean() * metres:.2f} m; TD error (last) {td:.2f}")
+
+
 def main(argv=None) -> int:
     from mjmultion.agents.learned import default_policy_path, load_policy
     from mjmultion.mapping.semantic_map import MapConfig
@@ -69,11 +124,20 @@ def main(argv=None) -> int:
     ap.add_argument("run", nargs="+", help="training run directory (its replay chunks give the views)")
     ap.add_argument("--rewards", action="store_true", help="print each run's stored rewards and last Q, "
                     "temperature and entropy instead")
+    ap.add_argument("--critic", action="store_true", help="print each run's critic over a grid of actions instead")
+    ap.add_argument("--states", type=int, default=400, help="--critic: the last N replay states (default 400)")
+    ap.add_argument("--grid", type=int, default=9, help="--critic: actions per axis (default 9)")
     ap.add_argument("--agents", default="sam,psm,msemexp", help="shipped policies to apply (default: all three)")
     args = ap.parse_args(argv)
     if args.rewards:
         for run in args.run:
             rewards(Path(run))
+        return 0
+    if args.critic:
+        if args.states < 1 or args.grid < 2:
+            ap.error("--states must be >= 1 and --grid >= 2")
+        for run in args.run:
+            critic(Path(run), args.states, args.grid, MapConfig().local_size * MapConfig().res / 2)
         return 0
     if len(args.run) != 1:
         ap.error("give one run (or --rewards with several)")

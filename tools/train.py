@@ -55,6 +55,9 @@ def main(argv=None) -> int:
                     help="share of the half window (6 m) an action reaches (default 1; 0.33: +-2 m)")
     ap.add_argument("--reward-scale", type=float, default=d.reward_scale,
                     help="rewards are multiplied by this before they are stored (default 1)")
+    ap.add_argument("--process-bonus", type=float, default=d.process_bonus,
+                    help="weight of eq. (5)'s n/N in SAM's reward (default 1, the paper's; 0: without it, "
+                         "an ablation: n/N pays every step that nears any remaining class)")
     ap.add_argument("--target-entropy", type=float, default=d.target_entropy,
                     help="SAC's entropy target (default -2, minus the action's dimension)")
     ap.add_argument("--centre", default=d.centre, choices=CENTRES,
@@ -99,6 +102,7 @@ def main(argv=None) -> int:
     try:
         config = TrainConfig(agent=args.agent, seed=args.seed, workers=args.workers, fresh=args.fresh,
                              goal=args.goal, reach=args.reach, centre=args.centre, reward_scale=args.reward_scale,
+                             process_bonus=args.process_bonus,
                              target_entropy=args.target_entropy, anchor_weight=args.anchor_weight,
                              log_std_max=args.log_std_max,
                              view_size=args.view_size, arch=args.arch,

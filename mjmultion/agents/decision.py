@@ -48,7 +48,7 @@ class DecisionEnv(gymnasium.Env):
     def __init__(self, scenes, ks=(2, 3), split: str = "train", reward: str = "sam",
                  view: ViewConfig | dict | None = None, seed: int = 0, fresh: float = 0.0,
                  fresh_seeds: tuple[int, int] = (100_000, 1_000_000), max_steps: int | None = None,
-                 width: int = 160, height: int = 120, teacher: str | None = None):
+                 width: int = 160, height: int = 120, teacher: str | None = None, process_bonus: float = 1.0):
         import mjmultion  # noqa: F401 - registers the scenes' loader
 
         if isinstance(scenes, str):
@@ -61,7 +61,7 @@ class DecisionEnv(gymnasium.Env):
             raise ValueError(f"unknown reward {reward!r}; choose one of {', '.join(REWARDS)}")
         self.scenes, self.ks, self.split, self.reward = list(scenes), tuple(ks), split, reward
         self.fresh, self.fresh_seeds, self.max_steps = float(fresh), fresh_seeds, max_steps
-        self.size = (width, height)
+        self.size, self.process_bonus = (width, height), process_bonus
         self.view = view if isinstance(view, ViewConfig) else ViewConfig(**(view or {}))
         s = self.view.size
         self.observation_space = spaces.Dict({
@@ -89,6 +89,8 @@ class DecisionEnv(gymnasium.Env):
             self._envs.move_to_end(key)
             return self._envs[key]
         options = {"reward": self.reward, "width": self.size[0], "height": self.size[1]}
+        if self.process_bonus != 1.0:
+            options["process_bonus"] = self.process_bonus
         if self.max_steps is not None:
             options["max_steps"] = self.max_steps
         env = mjmultion.load(scene, k=k, split=self.split, **options)

@@ -70,6 +70,7 @@ class TrainConfig:
     reach: float = 1.0  # ViewConfig.reach: 1 the whole window, 1/3 +-2 m (a capped residual)
     centre: str = "robot"  # ViewConfig.centre: the view's local window on the robot or on the action's window
     reward_scale: float = 1.0  # rewards are multiplied by this before they are stored
+    process_bonus: float = 1.0  # TaskOptions.process_bonus: the weight of eq. (5)'s n / N (SAM's reward only)
     target_entropy: float | None = None  # SAC's temperature target (None: -|A| = -2)
     anchor_weight: float = 0.0  # SACConfig.anchor_weight: the actor pulled toward the action 0 (off)
     log_std_max: float = 2.0  # SACConfig.log_std_bounds' upper end (DrQ's 2); 0 keeps std <= 1 before the tanh
@@ -107,6 +108,10 @@ class TrainConfig:
             raise ValueError(f"seed must be >= 0, not {self.seed}")
         if not (self.reward_scale > 0 and math.isfinite(self.reward_scale)):
             raise ValueError(f"reward_scale must be a positive number, not {self.reward_scale}")
+        if not (self.process_bonus >= 0 and math.isfinite(self.process_bonus)):
+            raise ValueError(f"process_bonus must be a number >= 0, not {self.process_bonus}")
+        if self.process_bonus != 1.0 and self.agent != "sam":
+            raise ValueError(f"process_bonus weighs a term of SAM's reward; {self.agent} has none")
         if self.target_entropy is not None and not math.isfinite(self.target_entropy):
             raise ValueError(f"target_entropy must be a finite number or None, not {self.target_entropy}")
         if not self.utd > 0:
@@ -140,7 +145,7 @@ def make_env(config: TrainConfig, seed: int, teacher: str | None):
 
     return DecisionEnv(list_scenes("train"), ks=config.ks, split="train", reward=config.agent,
                        view=config.view(), seed=seed, fresh=config.fresh, max_steps=config.max_steps,
-                       teacher=teacher)
+                       teacher=teacher, process_bonus=config.process_bonus)
 
 
 def heldout_eval(make_agent, n: int, max_steps: int | None = None, psm: bool = False) -> dict:

@@ -31,6 +31,7 @@ stream for ``seed``; ``episode=None`` draws a fresh one at every reset from the 
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -89,6 +90,7 @@ class TaskOptions:
     pose_source: str = "gt"
     max_steps: int | None = None  # None: the paper's limit for k (600 / 1000 / 800)
     reward: str = "sam"
+    process_bonus: float = 1.0  # the weight of eq. (5)'s n / N in SAM's reward (1: the paper's; see rewards)
     found_mode: str = "auto"
     sequence: tuple[str, ...] | None = None  # PSM's order; None: the episode's target order
 
@@ -104,6 +106,9 @@ class TaskOptions:
         if self.max_steps is not None and (isinstance(self.max_steps, bool) or
                                            not isinstance(self.max_steps, (int, np.integer)) or self.max_steps < 1):
             raise ValueError(f"max_steps must be a positive integer, not {self.max_steps!r}")
+        if isinstance(self.process_bonus, bool) or not isinstance(self.process_bonus, (int, float, np.floating)) \
+                or not (math.isfinite(self.process_bonus) and self.process_bonus >= 0):
+            raise ValueError(f"process_bonus must be a number >= 0, not {self.process_bonus!r}")
 
 
 @dataclass
@@ -232,7 +237,8 @@ class MultiONTask(base.Task):
         if not before:
             s.reward = 0.0
         elif self.options.reward == "sam":
-            s.reward = rewards.sam_reward(prev, cur, np.array([c in new for c in before]))
+            s.reward = rewards.sam_reward(prev, cur, np.array([c in new for c in before]),
+                                          process_bonus=self.options.process_bonus)
         elif self.options.reward == "msemexp":
             s.reward = rewards.msemexp_reward(prev, cur)
         else:

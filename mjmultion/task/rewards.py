@@ -52,7 +52,7 @@ def _found(found, shape) -> np.ndarray:
 
 
 def sam_reward_terms(dtg_prev, dtg_now, found, *, r_subgoal: float = R_SUBGOAL,
-                     alpha_process: float = ALPHA_PROCESS, cnr: float = CNR) -> dict:
+                     alpha_process: float = ALPHA_PROCESS, cnr: float = CNR, process_bonus: float = 1.0) -> dict:
     """The parts of SAM's reward for one step (eqs. 1-5).
 
     ``dtg_prev``, ``dtg_now``: distances (m) to the nearest instance of each of the N
@@ -63,7 +63,9 @@ def sam_reward_terms(dtg_prev, dtg_now, found, *, r_subgoal: float = R_SUBGOAL,
       an indicator, so finding two classes at once still pays r_subgoal once);
     - d_t = sum_i (dtg_prev_i - dtg_now_i) (eq. 4);
     - n = number of classes whose dtg decreased by more than DECREASE_TOL;
-      process = n / N + d_t if n > 0 else d_t (eq. 5);
+      process = n / N + d_t if n > 0 else d_t (eq. 5); ``process_bonus`` weighs the n / N term
+      (1, the paper's; 0 leaves d_t alone, an ablation: n / N is paid at every step that brings the
+      robot nearer any remaining class, a bonus for moving that a longer episode earns more of);
     - total = subgoal + alpha_process * process + cnr (eq. 1).
 
     Returns {"subgoal", "process", "d_t", "n", "N", "cnr", "total"}.
@@ -73,7 +75,7 @@ def sam_reward_terms(dtg_prev, dtg_now, found, *, r_subgoal: float = R_SUBGOAL,
     N = int(prev.size)
     d_t = float(np.sum(prev - now))
     n = int(np.count_nonzero(prev - now > DECREASE_TOL))
-    process = n / N + d_t if n > 0 else d_t
+    process = float(process_bonus) * n / N + d_t if n > 0 else d_t
     subgoal = float(r_subgoal) if hit.any() else 0.0
     total = subgoal + float(alpha_process) * process + float(cnr)
     return {"subgoal": subgoal, "process": float(process), "d_t": d_t, "n": n, "N": N,
@@ -81,10 +83,10 @@ def sam_reward_terms(dtg_prev, dtg_now, found, *, r_subgoal: float = R_SUBGOAL,
 
 
 def sam_reward(dtg_prev, dtg_now, found, *, r_subgoal: float = R_SUBGOAL,
-               alpha_process: float = ALPHA_PROCESS, cnr: float = CNR) -> float:
+               alpha_process: float = ALPHA_PROCESS, cnr: float = CNR, process_bonus: float = 1.0) -> float:
     """SAM's reward for one step (eq. 1); see ``sam_reward_terms`` for the parts."""
     return sam_reward_terms(dtg_prev, dtg_now, found, r_subgoal=r_subgoal,
-                            alpha_process=alpha_process, cnr=cnr)["total"]
+                            alpha_process=alpha_process, cnr=cnr, process_bonus=process_bonus)["total"]
 
 
 def msemexp_reward(dtg_prev, dtg_now, *, alpha: float = ALPHA_SEMEXP) -> float:
