@@ -116,12 +116,13 @@ def test_backend_arguments_are_checked(tmp_path):
 # ---- subprocesses with their own Ray -------------------------------------------------------------------
 @needs_ray
 def test_an_address_where_nothing_listens_is_refused_at_once(tmp_path):
-    t = time.monotonic()
+    # The message is the probe's (a socket connect before ray.init), which answers at once; ray.init alone
+    # would wait for minutes. The timeout only guards against a hang: how long the tool takes to start
+    # depends on the machine's load (46 s once beside two trainings), so no duration is asserted.
     args = ["--agents", "random", "--scenes", "Alderbrook", "--backend", "ray", "--ray-address", "127.0.0.1:9"]
     proc = subprocess.run([sys.executable, str(REPO / "tools" / "evaluate.py"), *args, "--out", str(tmp_path / "x")],
-                          cwd=REPO, capture_output=True, text=True, timeout=60)
+                          cwd=REPO, capture_output=True, text=True, timeout=180)
     assert proc.returncode == 2 and "nothing answers at the Ray address 127.0.0.1:9" in proc.stderr, proc.stderr
-    assert time.monotonic() - t < 30  # ray.init alone would wait for minutes
     assert not (tmp_path / "x" / CSV_NAME).exists()
 
 
