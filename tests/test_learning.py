@@ -6,6 +6,7 @@ from __future__ import annotations
 import csv
 import dataclasses
 import json
+import re
 
 import numpy as np
 import pytest
@@ -499,6 +500,10 @@ def test_the_ablation_table_pairs_each_run_with_the_baseline_on_the_same_episode
     cells = [c.strip() for c in row.strip("|").split("|")]
     assert cells[1] == "reach=0.33" and cells[2] == "3000" and cells[3] == "7"
     assert cells[-1] == "6" and cells[-2] == "+11.0 ± 0.4"  # 10, 11, 12 twice: mean 11, s.d. 0.89, s.e. 0.37
+    torch.save({"meta": {"decisions": 3012}}, run / "policy.pt")  # the count the policy was written at wins
+    row = next(line for line in ablations.table([ev], "frontier", reference).splitlines()
+               if line.startswith("| sam_reach33"))
+    assert [c.strip() for c in row.strip("|").split("|")][2] == "3012"
     with pytest.raises(SystemExit, match="no agent named 'oracle'"):
         ablations.table([ev], "oracle", reference)
     with pytest.raises(SystemExit, match="not an evaluation directory"):
@@ -525,3 +530,15 @@ def test_the_null_policy_always_answers_the_window_centre(tmp_path):
     row = _tool("ablations").table([ev], "frontier", TrainConfig().to_dict()).splitlines()[-1]
     assert row.startswith("| null | no learning: the action (0, 0) always (goal=residual, reach=0.5) | 0 | 2 |")
     assert "-10.0 ± 10.0" in row
+
+
+def test_reward_terms_splits_sams_reward_of_real_episodes_into_parts_that_add_up(capsys):
+    """The oracle's first 2-ON episode in one train home: the parts add up to the task's own rewards (the
+    tool checks it, step count included), two classes pay the sub-goal twice, and the bonus is paid."""
+    assert _tool("reward_terms").main(["--agent", "oracle", "--scenes", "1"]) == 0
+    line = [x for x in capsys.readouterr().out.splitlines() if x.startswith("mean over 1 episodes of oracle")][0]
+    parts = dict(re.findall(r"(subgoal|bonus|progress|cnr|return) ([+-][0-9.]+)", line))
+    assert float(parts["subgoal"]) == 4.0 and float(parts["bonus"]) > 0 and float(parts["cnr"]) < 0
+    total = sum(float(parts[p]) for p in ("subgoal", "bonus", "progress", "cnr"))
+    assert float(parts["return"]) == pytest.approx(total, abs=0.02)
+

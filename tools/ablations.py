@@ -67,7 +67,12 @@ def trained_with(policy: Path) -> tuple[str, dict | None, str]:
     run, shipped = policy.parent, policy.with_suffix(".json")
     if (run / "config.json").is_file():
         decisions = "?"
-        if (run / "scalars.csv").is_file():
+        if policy.is_file():  # the count the policy was written at (scalars.csv's last row may be older)
+            import torch
+
+            decisions = str(torch.load(policy, map_location="cpu", weights_only=True).get("meta", {})
+                            .get("decisions", "?"))
+        if decisions == "?" and (run / "scalars.csv").is_file():
             with open(run / "scalars.csv", newline="") as f:
                 logged = list(csv.DictReader(f))
             decisions = logged[-1]["decisions"] if logged else "?"

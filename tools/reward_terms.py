@@ -24,13 +24,13 @@ PARTS = ("subgoal", "bonus", "progress", "cnr")
 
 def main(argv=None) -> int:
     from mjmultion.actions import Action
-    from mjmultion.agents import make_agent
+    from mjmultion.agents import AGENTS, make_agent
     from mjmultion.evaluation.runner import run_episode
     from mjmultion.scene.scene import list_scenes
     from mjmultion.task import multion, rewards
 
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--agent", default="frontier", help="agent to run (default frontier)")
+    ap.add_argument("--agent", default="frontier", choices=AGENTS, help="agent to run (default frontier)")
     ap.add_argument("--split", default="train", choices=("train", "test"))
     ap.add_argument("--k", type=int, default=2)
     ap.add_argument("--scenes", type=int, default=4, help="the split's first N scenes (default 4)")
@@ -40,6 +40,8 @@ def main(argv=None) -> int:
     if args.scenes < 1 or args.episodes < 1:
         ap.error("--scenes and --episodes must be >= 1")
     scenes = list_scenes(args.split)[:args.scenes]
+    if args.agent == "psm":
+        ap.error("psm is rewarded by its own sequence; this tool splits SAM's reward for agents that run without one")
 
     terms: list[dict] = []
 
@@ -58,9 +60,15 @@ def main(argv=None) -> int:
             for i in range(args.episodes):
                 env = multion.load(scene, k=args.k, split=args.split, episode=i, reward="sam")
                 terms.clear()
-                result, traj = run_episode(env, make_agent(args.agent, seed=args.seed))
+                paid = []  # the task's own rewards, to check that every step's parts were recorded
+                result, traj = run_episode(env, make_agent(args.agent, seed=args.seed),
+                                           on_step=lambda ts, agent, traj, paid=paid: paid.append(ts.reward or 0.0))
                 env.close()
                 sums = {p: sum(t[p] for t in terms) for p in PARTS}
+                if abs(sum(paid) - sum(sums.values())) > 1e-6 or len(terms) != len(traj.actions):
+                    raise SystemExit(f"reward_terms.py: error: the parts ({sum(sums.values()):.6f} over {len(terms)} "
+                                     f"steps) do not add up to the task's reward ({sum(paid):.6f} over "
+                                     f"{len(traj.actions)} steps) in {scene} episode {i}")
                 forward = sum(a == int(Action.MOVE_FORWARD) for a in traj.actions)
                 bonus_steps = sum(t["n"] > 0 for t in terms)
                 print(f"{scene:12s} {args.k}-ON ep {i}: {len(terms):4d} steps ({forward} forward, {bonus_steps} "
