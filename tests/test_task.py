@@ -76,35 +76,30 @@ def test_observations_do_not_share_memory_between_steps():
         assert not np.shares_memory(first[key], second[key]), key
 
 
-def test_reward_matches_the_paper_from_ground_truth_distances():
-    env = _env(k=3, episode=0)
+def _steps_with_distances(env, actions):
+    """Each action's timestep with the ground-truth distances to the classes remaining before it, before and
+    after it, and which of them it found: what SAM's reward is computed from."""
     env.reset()
     geo, task = env.task.geo, env.task
-    for action in (1, 1, 2, 1, 1, 3, 1):
+    for action in actions:
         remaining = list(task.state.remaining)
         x, y, _ = task._base.pose()
         before = np.array([geo.dtg(c, x, y) for c in remaining])
         ts = env.step(action)
         x, y, _ = task._base.pose()
         after = np.array([geo.dtg(c, x, y) for c in remaining])
-        found = np.array([c not in task.state.remaining for c in remaining])
+        yield ts, before, after, np.array([c not in task.state.remaining for c in remaining])
+
+
+def test_reward_matches_the_paper_from_ground_truth_distances():
+    for ts, before, after, found in _steps_with_distances(_env(k=3, episode=0), (1, 1, 2, 1, 1, 3, 1)):
         assert ts.reward == pytest.approx(rewards.sam_reward(before, after, found))
 
 
 def test_the_process_bonus_option_weighs_eq5s_n_over_N():
     """process_bonus=0 (the ablation): the same steps pay SAM's reward without n / N, from real distances."""
-    env = _env(k=3, episode=0, process_bonus=0.0)
-    env.reset()
-    geo, task = env.task.geo, env.task
     paid = 0
-    for action in (1, 1, 2, 1, 1):
-        remaining = list(task.state.remaining)
-        x, y, _ = task._base.pose()
-        before = np.array([geo.dtg(c, x, y) for c in remaining])
-        ts = env.step(action)
-        x, y, _ = task._base.pose()
-        after = np.array([geo.dtg(c, x, y) for c in remaining])
-        found = np.array([c not in task.state.remaining for c in remaining])
+    for ts, before, after, found in _steps_with_distances(_env(k=3, episode=0, process_bonus=0.0), (1, 1, 2, 1, 1)):
         terms = rewards.sam_reward_terms(before, after, found)
         assert ts.reward == pytest.approx(terms["total"] - rewards.ALPHA_PROCESS * terms["n"] / terms["N"])
         paid += terms["n"] > 0

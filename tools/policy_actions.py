@@ -54,25 +54,30 @@ def describe(name: str, actions: np.ndarray, metres: float) -> str:
             f"mean {d.mean():.2f} m, beyond 1 m {100 * (d > 1).mean():.0f}%, beyond 3 m {100 * (d > 3).mean():.0f}%")
 
 
-def rewards(run: Path) -> None:
+def last_logged(run: Path) -> dict:
+    """tag -> (decisions, value) of the last row logged for each tag in the run's scalars.csv."""
     import csv
 
+    last = {}
+    with open(run / "scalars.csv") as f:
+        for row in csv.DictReader(f):
+            last[row["tag"]] = (row["decisions"], float(row["value"]))
+    return last
+
+
+def rewards(run: Path) -> None:
     for kind in ("online", "prior"):
         if any((run / "replay").glob(f"{kind}_*.npz")):
             r = load_chunks(run, kind)["reward"].ravel()
             print(f"{run.name:10s} {kind:6s} rewards n={len(r):5d}  mean {r.mean():.3f}  std {r.std():.3f}  "
                   f"min {r.min():.2f}  max {r.max():.2f}")
-    last = {}
-    with open(run / "scalars.csv") as f:
-        for row in csv.DictReader(f):
-            last[row["tag"]] = (row["decisions"], float(row["value"]))
+    last = last_logged(run)
     print(f"{run.name:10s} last logged: " + ", ".join(f"{tag} {v:.4g} (at {d} decisions)" for tag, (d, v) in
                                                      sorted(last.items()) if tag in ("losses/q", "losses/alpha",
                                                                                     "losses/entropy")))
 
 
 def critic(run: Path, states: int, grid: int, metres: float) -> None:
-    import csv
     import json
 
     import torch
@@ -82,7 +87,7 @@ def critic(run: Path, states: int, grid: int, metres: float) -> None:
 
     if not (run / CHECKPOINT).is_file():
         raise SystemExit(f"policy_actions.py: error: {run / CHECKPOINT} does not exist")
-    config = TrainConfig.from_dict({**TrainConfig().to_dict(), **json.loads((run / "config.json").read_text())})
+    config = TrainConfig.from_dict(json.loads((run / "config.json").read_text()))  # a field added since: its default
     sac = SAC(config.sac())
     sac.load_training_state(torch.load(run / CHECKPOINT, map_location="cpu", weights_only=False)["sac"])
     online = load_chunks(run, "online")
@@ -96,18 +101,14 @@ def critic(run: Path, states: int, grid: int, metres: float) -> None:
             x = torch.from_numpy(views[i:i + 50]).float().contiguous(memory_format=torch.channels_last)
             conv, t = sac.conv(x), targets[i:i + 50]
             n = len(t)
-            rep = lambda z: z.repeat_interleave(len(actions), 0)  # noqa: E731
-            q1, q2 = sac.critic(rep(conv), rep(t), actions.repeat(n, 1))
+            q1, q2 = sac.critic(conv.repeat_interleave(len(actions), 0), t.repeat_interleave(len(actions), 0),
+                                actions.repeat(n, 1))
             q.append(torch.min(q1, q2).reshape(n, len(actions)).numpy())
             mean.append(torch.tanh(sac.actor(conv, t)[0]).numpy())
     q, mean = np.concatenate(q), np.concatenate(mean)
     zero = q[:, np.argmin(np.abs(actions.numpy()).sum(1))]
     best = q.argmax(1)
-    loss = {}
-    with open(run / "scalars.csv") as f:
-        for row in csv.DictReader(f):
-            loss[row["tag"]] = float(row["value"])
-    td = (loss.get("losses/critic_loss", float("nan")) / 2) ** 0.5
+    td = (last_logged(run).get("losses/critic_loss", (None, float("nan")))[1] / 2) ** 0.5
     print(f"{run.name:18s} states {len(q)}, grid {grid}x{grid}, updates {sac.updates}: Q(0) {zero.mean():.2f}, "
           f"best grid Q - Q(0) {(q.max(1) - zero).mean():.2f} (median {np.median(q.max(1) - zero):.2f}), "
           f"Q spread over the grid (max - min) {(q.max(1) - q.min(1)).mean():.2f}, best on the edge "

@@ -88,9 +88,8 @@ class DecisionEnv(gymnasium.Env):
         if key in self._envs:
             self._envs.move_to_end(key)
             return self._envs[key]
-        options = {"reward": self.reward, "width": self.size[0], "height": self.size[1]}
-        if self.process_bonus != 1.0:
-            options["process_bonus"] = self.process_bonus
+        options = {"reward": self.reward, "width": self.size[0], "height": self.size[1],
+                   "process_bonus": self.process_bonus}
         if self.max_steps is not None:
             options["max_steps"] = self.max_steps
         env = mjmultion.load(scene, k=k, split=self.split, **options)

@@ -108,8 +108,9 @@ class TrainConfig:
             raise ValueError(f"seed must be >= 0, not {self.seed}")
         if not (self.reward_scale > 0 and math.isfinite(self.reward_scale)):
             raise ValueError(f"reward_scale must be a positive number, not {self.reward_scale}")
-        if not (self.process_bonus >= 0 and math.isfinite(self.process_bonus)):
-            raise ValueError(f"process_bonus must be a number >= 0, not {self.process_bonus}")
+        from mjmultion.task.multion import TaskOptions
+
+        TaskOptions(process_bonus=self.process_bonus).validate()  # the task's own check of the number
         if self.process_bonus != 1.0 and self.agent != "sam":
             raise ValueError(f"process_bonus weighs a term of SAM's reward; {self.agent} has none")
         if self.target_entropy is not None and not math.isfinite(self.target_entropy):
