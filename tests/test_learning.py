@@ -504,6 +504,14 @@ def test_the_ablation_table_pairs_each_run_with_the_baseline_on_the_same_episode
     row = next(line for line in ablations.table([ev], "frontier", reference).splitlines()
                if line.startswith("| sam_reach33"))
     assert [c.strip() for c in row.strip("|").split("|")][2] == "3012"
+    row = next(line for line in ablations.table([ev], "frontier", reference, episodes=(1, 2)).splitlines()
+               if line.startswith("| sam_reach33"))
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert cells[3] == "4" and cells[-1] == "4" and cells[-2] == "+11.5 ± 0.3"  # episodes 1 and 2 only: 11, 12
+    assert ablations.episode_range("2-3") == (2, 3) and ablations.episode_range("4") == (4, 4)
+    for bad in ("3-2", "-1", "a-b", ""):
+        with pytest.raises(SystemExit):
+            ablations.main([str(ev), "--episodes", bad])
     with pytest.raises(SystemExit, match="no agent named 'oracle'"):
         ablations.table([ev], "oracle", reference)
     with pytest.raises(SystemExit, match="not an evaluation directory"):

@@ -1,7 +1,7 @@
 """The ablation table: training runs judged on the same validation episodes, paired with a baseline.
 
     python tools/ablations.py runs/val_base runs/val_sam_reach33 ... [--baseline frontier]
-        [--reference assets/policies/sam.json] [--out docs/training/ablations.md]
+        [--reference assets/policies/sam.json] [--episodes FIRST-LAST] [--out docs/training/ablations.md]
 
 Each argument is an evaluation directory (`tools/evaluate.py --out`, for instance on the train split,
 whose episode files training never draws from). One row per agent in it; a learned agent is named by
@@ -12,6 +12,9 @@ Besides success and G-SPL per k, each row gives the paired difference in G-SPL t
 the episodes both ran (the same scene, k and episode index, so the same targets and start): its
 mean and standard error over those episodes, and how many episodes that is. A row whose
 difference is within two standard errors of 0 has not been shown to differ from the baseline.
+
+``--episodes FIRST-LAST`` keeps only the episodes of those indices (inclusive) of each scene and k:
+for instance episodes no recipe was chosen on, to confirm a choice made on the others.
 """
 
 from __future__ import annotations
@@ -24,8 +27,21 @@ import sys
 from pathlib import Path
 
 
-def read_rows(directory: Path) -> list[dict]:
-    """The agents of one evaluation directory: name, run directory (or None) and episodes by key."""
+def episode_range(text: str) -> tuple[int, int]:
+    """'FIRST-LAST' (or 'N') as inclusive episode indices, 0 <= FIRST <= LAST."""
+    first, _, last = text.partition("-")
+    try:
+        a, b = int(first), int(last or first)
+    except ValueError:
+        a, b = -1, -1
+    if not 0 <= a <= b:
+        raise argparse.ArgumentTypeError(f"must be FIRST-LAST with 0 <= FIRST <= LAST (or one index), not {text!r}")
+    return a, b
+
+
+def read_rows(directory: Path, episodes: tuple[int, int] | None = None) -> list[dict]:
+    """The agents of one evaluation directory: name, run directory (or None) and episodes by key
+    (only those whose index lies in ``episodes``, inclusive, if given)."""
     config_path, episodes_path = directory / "config.json", directory / "episodes.csv"
     for path in (config_path, episodes_path):
         if not path.is_file():
@@ -37,6 +53,8 @@ def read_rows(directory: Path) -> list[dict]:
             if row["error"]:
                 continue
             key = (row["scene"], int(row["k"]), int(row["episode"]))
+            if episodes is not None and not episodes[0] <= key[2] <= episodes[1]:
+                continue
             by_agent.setdefault(row["agent"], {})[key] = {"success": float(row["success"]),
                                                          "g_spl": float(row["g_spl"])}
     rows = []
@@ -110,8 +128,9 @@ def per_k(episodes: dict, k: int, measure: str) -> str:
     return f"{100 * sum(values) / len(values):.1f}" if values else "-"
 
 
-def table(directories: list[Path], baseline: str, reference: dict) -> str:
-    rows = [r for d in directories for r in read_rows(d)]
+def table(directories: list[Path], baseline: str, reference: dict,
+          episodes: tuple[int, int] | None = None) -> str:
+    rows = [r for d in directories for r in read_rows(d, episodes)]
     base = next((r for r in rows if r["name"] == baseline), None)
     if base is None:
         raise SystemExit(f"ablations.py: error: no agent named {baseline!r} in {', '.join(map(str, directories))}")
@@ -141,6 +160,8 @@ def main(argv=None) -> int:
     ap.add_argument("--reference", type=Path, default=Path(__file__).resolve().parents[1] / "assets" / "policies"
                     / "sam.json", help="a shipped policy's .json (or a run's config.json) whose settings rows are "
                     "compared with (default: the shipped SAM)")
+    ap.add_argument("--episodes", type=episode_range, metavar="FIRST-LAST",
+                    help="only the episodes of these indices (inclusive) of each scene and k (default: all)")
     ap.add_argument("--out", type=Path, help="also write the table here (markdown)")
     args = ap.parse_args(argv)
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
@@ -148,7 +169,7 @@ def main(argv=None) -> int:
         ap.error(f"--reference {args.reference} does not exist")
     ref = json.loads(args.reference.read_text())
     ref = ref.get("config", ref)
-    text = table(args.evaluations, args.baseline, ref)
+    text = table(args.evaluations, args.baseline, ref, args.episodes)
     if args.out:
         args.out.parent.mkdir(parents=True, exist_ok=True)
         args.out.write_text(text)
