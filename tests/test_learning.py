@@ -301,6 +301,44 @@ def test_decision_env_runs_whole_decisions_and_adds_up():
     env.close()
 
 
+def _ground_truth_dtg(env: DecisionEnv) -> dict:
+    """The remaining classes' distances from the robot's pose now, from the scene's geodesics."""
+    task = env.env.task
+    x, y, _ = task._base.pose()
+    return {c: task.geo.dtg(c, x, y) for c in task.state.remaining}
+
+
+def test_the_decision_bonus_is_paid_once_per_decision_from_real_distances():
+    """bonus_per="decision": the same decisions earn the no-bonus reward plus alpha * n / N, with n and N
+    counted from ground-truth distances at the decision's start and end."""
+    kw = dict(ks=(3,), seed=3, max_steps=120, teacher="frontier")
+    per_decision = DecisionEnv([TRAIN_SCENE], bonus_per="decision", **kw)
+    without = DecisionEnv([TRAIN_SCENE], process_bonus=0.0, **kw)
+    per_decision.reset(), without.reset()
+    start, paid = _ground_truth_dtg(per_decision), 0
+    while True:
+        action = per_decision.teacher_action()
+        assert np.array_equal(action, without.teacher_action())  # the same episode, decision for decision
+        _, r, term, trunc, _ = per_decision.step(action)
+        _, r0, term0, trunc0, _ = without.step(action)
+        end = _ground_truth_dtg(per_decision)
+        n = sum(c not in end or start[c] - end[c] > 1e-9 for c in start)
+        assert r - r0 == pytest.approx(0.1 * n / len(start))
+        paid += n > 0
+        assert (term, trunc) == (term0, trunc0)
+        if term or trunc:
+            break
+        start = end
+    assert paid > 1
+    with pytest.raises(ValueError, match="unknown bonus_per"):
+        DecisionEnv([TRAIN_SCENE], bonus_per="episode")
+    with pytest.raises(ValueError, match="psm's reward has none"):
+        DecisionEnv([TRAIN_SCENE], reward="psm", bonus_per="decision")
+    with pytest.raises(ValueError, match="msemexp has none"):
+        TrainConfig(agent="msemexp", bonus_per="decision").validate()
+    per_decision.close(), without.close()
+
+
 def test_the_decision_env_is_registered_with_gymnasium():
     import gymnasium
 

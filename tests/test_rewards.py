@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from mjmultion.task import rewards
-from mjmultion.task.rewards import msemexp_reward, psm_reward, sam_reward, sam_reward_terms
+from mjmultion.task.rewards import decision_bonus, msemexp_reward, psm_reward, sam_reward, sam_reward_terms
 
 
 def test_constants_are_the_papers():
@@ -81,6 +81,15 @@ def test_process_bonus_weighs_the_n_over_N_term():
     t = sam_reward_terms([3.0, 2.0], [2.75, 2.1], [False, False], process_bonus=0.0)
     assert t["process"] == pytest.approx(0.15) and t["n"] == 1
     assert sam_reward([3.0, 2.0], [2.75, 2.1], [False, False], process_bonus=0.5) == pytest.approx(0.1 * 0.4 - 0.01)
+
+
+def test_the_decision_bonus_pays_n_over_N_once_over_a_decision():
+    # three classes at the decision's start: one nearer at its end, one found, one farther
+    assert decision_bonus([3.0, 2.0, 4.0], [2.5, 9.0, 4.5], [False, True, False]) == pytest.approx(0.1 * 2 / 3)
+    assert decision_bonus([3.0, 2.0], [3.0, 2.5], [False, False]) == 0.0
+    assert decision_bonus([3.0], [1.0], [False], process_bonus=0.5, alpha_process=1.0) == pytest.approx(0.5)
+    with pytest.raises(ValueError, match="shape"):
+        decision_bonus([1.0, 2.0], [1.0, 2.0], [True])
 
 
 def test_same_step_under_msemexp_and_psm():

@@ -58,6 +58,9 @@ def main(argv=None) -> int:
     ap.add_argument("--process-bonus", type=float, default=d.process_bonus,
                     help="weight of eq. (5)'s n/N in SAM's reward (default 1, the paper's; 0: without it, "
                          "an ablation: n/N pays every step that nears any remaining class)")
+    ap.add_argument("--bonus-per", default=d.bonus_per, choices=("step", "decision"),
+                    help="where SAM's n/N is paid: at each low-level step (default, the paper's) or once per "
+                         "long-term goal, over the classes remaining at its start (an ablation)")
     ap.add_argument("--target-entropy", type=float, default=d.target_entropy,
                     help="SAC's entropy target (default -2, minus the action's dimension)")
     ap.add_argument("--centre", default=d.centre, choices=CENTRES,
@@ -102,7 +105,7 @@ def main(argv=None) -> int:
     try:
         config = TrainConfig(agent=args.agent, seed=args.seed, workers=args.workers, fresh=args.fresh,
                              goal=args.goal, reach=args.reach, centre=args.centre, reward_scale=args.reward_scale,
-                             process_bonus=args.process_bonus,
+                             process_bonus=args.process_bonus, bonus_per=args.bonus_per,
                              target_entropy=args.target_entropy, anchor_weight=args.anchor_weight,
                              log_std_max=args.log_std_max,
                              view_size=args.view_size, arch=args.arch,

@@ -9,7 +9,9 @@ episode ends. It returns:
   targets = the multi-hot of the classes left, PSM: only the current class);
 - the task reward summed, undiscounted, over the low-level steps of the decision (the learner
   discounts a decision of n steps by gamma ** (n / 25), see `agents.sac`); the steps of a confirm
-  stretch belong to the decision that led there;
+  stretch belong to the decision that led there. With ``bonus_per="decision"`` (SAM only, an
+  ablation) the task pays eq. (5)'s n / N at no step and the decision gains it once instead, over
+  the classes remaining at its start (`rewards.decision_bonus`);
 - ``terminated`` (all targets found, or a stop) and ``truncated`` (the step limit);
 - ``info``: ``steps`` (low-level steps of this decision), and at the episode's end flat numbers
   for logging: ``success``, ``found``, ``k``, ``timesteps``, ``path_length``, ``g``, ``g_spl``.
@@ -35,10 +37,12 @@ from mjmultion.agents.base import GoalRequest, SourceBase
 from mjmultion.agents.modular import ModularNavigator
 from mjmultion.agents.view import GoalDecoder, ViewConfig
 from mjmultion.evaluation.runner import start_episode
+from mjmultion.task import rewards
 from mjmultion.task.episodes import generate_scene_episodes
 from mjmultion.task.multion import REWARDS
 
 TEACHERS = ("frontier", "oracle")
+BONUS_PER = ("step", "decision")  # where eq. (5)'s n / N is paid: each low-level step (the paper's) or each decision
 MAX_ENVS = 4  # compiled scenes kept per process
 
 
@@ -48,7 +52,8 @@ class DecisionEnv(gymnasium.Env):
     def __init__(self, scenes, ks=(2, 3), split: str = "train", reward: str = "sam",
                  view: ViewConfig | dict | None = None, seed: int = 0, fresh: float = 0.0,
                  fresh_seeds: tuple[int, int] = (100_000, 1_000_000), max_steps: int | None = None,
-                 width: int = 160, height: int = 120, teacher: str | None = None, process_bonus: float = 1.0):
+                 width: int = 160, height: int = 120, teacher: str | None = None, process_bonus: float = 1.0,
+                 bonus_per: str = "step"):
         import mjmultion  # noqa: F401 - registers the scenes' loader
 
         if isinstance(scenes, str):
@@ -59,9 +64,13 @@ class DecisionEnv(gymnasium.Env):
             raise ValueError(f"fresh is a probability in [0, 1], got {fresh!r}")
         if reward not in REWARDS:
             raise ValueError(f"unknown reward {reward!r}; choose one of {', '.join(REWARDS)}")
+        if bonus_per not in BONUS_PER:
+            raise ValueError(f"unknown bonus_per {bonus_per!r}; choose one of {', '.join(BONUS_PER)}")
+        if bonus_per != "step" and reward != "sam":
+            raise ValueError(f"bonus_per moves eq. (5)'s n / N of SAM's reward; {reward}'s reward has none")
         self.scenes, self.ks, self.split, self.reward = list(scenes), tuple(ks), split, reward
         self.fresh, self.fresh_seeds, self.max_steps = float(fresh), fresh_seeds, max_steps
-        self.size, self.process_bonus = (width, height), process_bonus
+        self.size, self.process_bonus, self.bonus_per = (width, height), process_bonus, bonus_per
         self.view = view if isinstance(view, ViewConfig) else ViewConfig(**(view or {}))
         s = self.view.size
         self.observation_space = spaces.Dict({
@@ -74,6 +83,7 @@ class DecisionEnv(gymnasium.Env):
         self.decoder = GoalDecoder(self.view)
         self.teacher = _teacher(teacher)
         self.env, self.timestep, self.request = None, None, None
+        self._dtg_start: dict = {}  # the remaining classes' distances when the pending decision was asked for
 
     # ---- environments ------------------------------------------------------------------------
     def _scene(self) -> str:
@@ -89,7 +99,7 @@ class DecisionEnv(gymnasium.Env):
             self._envs.move_to_end(key)
             return self._envs[key]
         options = {"reward": self.reward, "width": self.size[0], "height": self.size[1],
-                   "process_bonus": self.process_bonus}
+                   "process_bonus": self.process_bonus if self.bonus_per == "step" else 0.0}
         if self.max_steps is not None:
             options["max_steps"] = self.max_steps
         env = mjmultion.load(scene, k=k, split=self.split, **options)
@@ -131,7 +141,21 @@ class DecisionEnv(gymnasium.Env):
             if self.timestep.last():  # found everything while confirming: start another episode
                 return self.reset(options=options)
             self.request = self.nav.observe(self.timestep)
+        self._dtg_start = dict(task.state.dtg)
         return self.observation(self.request), {"scene": task.scene.ref, "k": k}
+
+    def _decision_bonus(self) -> float:
+        """With bonus_per="decision": eq. (5)'s n / N over the decision that just ended (and restart
+        its count); 0 with "step", where the task paid it step by step."""
+        if self.bonus_per == "step":
+            return 0.0
+        start, now = self._dtg_start, self.env.task.state.dtg  # the remaining classes' distances
+        self._dtg_start = dict(now)
+        classes = list(start)
+        if not classes:
+            return 0.0
+        return rewards.decision_bonus([start[c] for c in classes], [now.get(c, start[c]) for c in classes],
+                                      [c not in now for c in classes], process_bonus=self.process_bonus)
 
     def _low_level_step(self) -> None:
         self.timestep = self.env.step(self.nav.plan(self.timestep))
@@ -158,11 +182,13 @@ class DecisionEnv(gymnasium.Env):
                 info = {"steps": last.steps, "success": bool(stats["success"]), "found": len(stats["found_steps"]),
                         "k": int(stats["k"]), "timesteps": int(stats["timesteps"]), "path_length": p, "g": g,
                         "g_spl": float(stats["success"]) * g / max(g, p, 1e-9)}
-                return self.observation(last), last.reward, last.terminated, last.truncated, info
+                reward = last.reward + self._decision_bonus()
+                return self.observation(last), reward, last.terminated, last.truncated, info
             request = self.nav.observe(self.timestep)
             if request is not None:
                 self.request = request
-                return self.observation(request), request.reward, False, False, {"steps": request.steps}
+                reward = request.reward + self._decision_bonus()
+                return self.observation(request), reward, False, False, {"steps": request.steps}
 
     def close(self):
         for env in self._envs.values():

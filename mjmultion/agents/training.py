@@ -71,6 +71,7 @@ class TrainConfig:
     centre: str = "robot"  # ViewConfig.centre: the view's local window on the robot or on the action's window
     reward_scale: float = 1.0  # rewards are multiplied by this before they are stored
     process_bonus: float = 1.0  # TaskOptions.process_bonus: the weight of eq. (5)'s n / N (SAM's reward only)
+    bonus_per: str = "step"  # DecisionEnv.bonus_per: n / N paid at each step (the paper's) or once per decision
     target_entropy: float | None = None  # SAC's temperature target (None: -|A| = -2)
     anchor_weight: float = 0.0  # SACConfig.anchor_weight: the actor pulled toward the action 0 (off)
     log_std_max: float = 2.0  # SACConfig.log_std_bounds' upper end (DrQ's 2); 0 keeps std <= 1 before the tanh
@@ -113,6 +114,12 @@ class TrainConfig:
         TaskOptions(process_bonus=self.process_bonus).validate()  # the task's own check of the number
         if self.process_bonus != 1.0 and self.agent != "sam":
             raise ValueError(f"process_bonus weighs a term of SAM's reward; {self.agent} has none")
+        from mjmultion.agents.decision import BONUS_PER
+
+        if self.bonus_per not in BONUS_PER:
+            raise ValueError(f"unknown bonus_per {self.bonus_per!r}; choose one of {', '.join(BONUS_PER)}")
+        if self.bonus_per != "step" and self.agent != "sam":
+            raise ValueError(f"bonus_per moves a term of SAM's reward; {self.agent} has none")
         if self.target_entropy is not None and not math.isfinite(self.target_entropy):
             raise ValueError(f"target_entropy must be a finite number or None, not {self.target_entropy}")
         if not self.utd > 0:
@@ -146,7 +153,7 @@ def make_env(config: TrainConfig, seed: int, teacher: str | None):
 
     return DecisionEnv(list_scenes("train"), ks=config.ks, split="train", reward=config.agent,
                        view=config.view(), seed=seed, fresh=config.fresh, max_steps=config.max_steps,
-                       teacher=teacher, process_bonus=config.process_bonus)
+                       teacher=teacher, process_bonus=config.process_bonus, bonus_per=config.bonus_per)
 
 
 def heldout_eval(make_agent, n: int, max_steps: int | None = None, psm: bool = False) -> dict:

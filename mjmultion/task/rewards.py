@@ -82,6 +82,21 @@ def sam_reward_terms(dtg_prev, dtg_now, found, *, r_subgoal: float = R_SUBGOAL,
             "cnr": float(cnr), "total": float(total)}
 
 
+def decision_bonus(dtg_prev, dtg_now, found, *, alpha_process: float = ALPHA_PROCESS,
+                   process_bonus: float = 1.0) -> float:
+    """Eq. (5)'s n / N paid once per long-term goal instead of at every step (an ablation, the
+    learner's ``bonus_per="decision"``): alpha_process * process_bonus * n / N, where N is the number
+    of classes remaining at the decision's start (``dtg_prev``, their distances then) and n those of
+    them found during the decision (``found``) or nearer at its end (``dtg_now``; a found class's
+    entry is not read). At most alpha_process per decision, less than the step cost of the decision's
+    25 steps, so it no longer pays for moving; it still pays for nearing more classes at once.
+    """
+    prev, now = _pair(dtg_prev, dtg_now)
+    hit = _found(found, prev.shape)
+    n = int(np.count_nonzero(hit | (prev - now > DECREASE_TOL)))
+    return float(alpha_process) * float(process_bonus) * n / prev.size
+
+
 def sam_reward(dtg_prev, dtg_now, found, *, r_subgoal: float = R_SUBGOAL,
                alpha_process: float = ALPHA_PROCESS, cnr: float = CNR, process_bonus: float = 1.0) -> float:
     """SAM's reward for one step (eq. 1); see ``sam_reward_terms`` for the parts."""
