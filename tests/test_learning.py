@@ -550,6 +550,10 @@ def test_the_ablation_table_pairs_each_run_with_the_baseline_on_the_same_episode
     for bad in ("3-2", "-1", "a-b", ""):
         with pytest.raises(SystemExit):
             ablations.main([str(ev), "--episodes", bad])
+    with open(ev / "episodes.csv", "a") as f:  # a paired agent (--pair sam:psm) is named by its run and its leader
+        f.write("".join(f"psm@sam,{k},S,{i},1,0.3,\n" for k in (2, 3) for i in range(3)))
+    row = next(line for line in ablations.table([ev], "frontier", reference).splitlines() if "order" in line)
+    assert row.startswith("| psm (in sam_reach33's order) | - | - | 6 |") and "-10.0 ± 0.0" in row
     with pytest.raises(SystemExit, match="no agent named 'oracle'"):
         ablations.table([ev], "oracle", reference)
     with pytest.raises(SystemExit, match="not an evaluation directory"):

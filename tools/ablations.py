@@ -6,7 +6,8 @@
 Each argument is an evaluation directory (`tools/evaluate.py --out`, for instance on the train split,
 whose episode files training never draws from). One row per agent in it; a learned agent is named by
 the run its policy file came from (the directory of ``--policy sam=runs/NAME/policy.pt``) and shows
-that run's settings that differ from ``--reference`` (the shipped SAM's config by default).
+that run's settings that differ from ``--reference`` (the shipped SAM's config by default); a paired
+agent's rows (``--pair sam:psm``: ``psm@sam``) are named by B's run, in A's run's order.
 
 Besides success and G-SPL per k, each row gives the paired difference in G-SPL to ``--baseline`` on
 the episodes both ran (the same scene, k and episode index, so the same targets and start): its
@@ -59,8 +60,12 @@ def read_rows(directory: Path, episodes: tuple[int, int] | None = None) -> list[
                                                          "g_spl": float(row["g_spl"])}
     rows = []
     for agent, episodes in by_agent.items():
-        policy = Path(policies[agent]["path"]) if agent in policies else None
-        name, config, decisions = trained_with(policy) if policy else (agent, None, "-")
+        base, _, leader = agent.partition("@")  # 'B@A': B run in the order A found the classes (--pair A:B)
+        policy = Path(policies[base]["path"]) if base in policies else None
+        name, config, decisions = trained_with(policy) if policy else (base, None, "-")
+        if leader:
+            lead = Path(policies[leader]["path"]) if leader in policies else None
+            name = f"{name} (in {trained_with(lead)[0] if lead else leader}'s order)"
         row = {"name": name, "agent": agent, "config": config, "decisions": decisions, "episodes": episodes}
         if policy is not None and _is_null(policy):
             row["settings"] = (f"no learning: the action (0, 0) always (goal={config['goal']}, "
