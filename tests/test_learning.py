@@ -554,6 +554,15 @@ def test_the_ablation_table_pairs_each_run_with_the_baseline_on_the_same_episode
         f.write("".join(f"psm@sam,{k},S,{i},1,0.3,\n" for k in (2, 3) for i in range(3)))
     row = next(line for line in ablations.table([ev], "frontier", reference).splitlines() if "order" in line)
     assert row.startswith("| psm (in sam_reach33's order) | - | - | 6 |") and "-10.0 ± 0.0" in row
+    more = tmp_path / "val_more"  # the same run's other episodes elsewhere: one row over both
+    more.mkdir()
+    (more / "config.json").write_text((ev / "config.json").read_text())
+    (more / "episodes.csv").write_text(head + "sam,2,S,3,1,0.5,\nsam,2,S,0,0,0.0,\n")
+    text = ablations.table([ev, more], "frontier", reference)
+    assert text.count("| sam_reach33 |") == 1
+    row = next(line for line in text.splitlines() if line.startswith("| sam_reach33"))
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert cells[3] == "8" and cells[-2] == "+11.0 ± 0.4"  # episode 3 added; episode 0 stays the first directory's
     with pytest.raises(SystemExit, match="no agent named 'oracle'"):
         ablations.table([ev], "oracle", reference)
     with pytest.raises(SystemExit, match="not an evaluation directory"):

@@ -7,7 +7,9 @@ Each argument is an evaluation directory (`tools/evaluate.py --out`, for instanc
 whose episode files training never draws from). One row per agent in it; a learned agent is named by
 the run its policy file came from (the directory of ``--policy sam=runs/NAME/policy.pt``) and shows
 that run's settings that differ from ``--reference`` (the shipped SAM's config by default); a paired
-agent's rows (``--pair sam:psm``: ``psm@sam``) are named by B's run, in A's run's order.
+agent's rows (``--pair sam:psm``: ``psm@sam``) are named by B's run, in A's run's order. An agent
+or run found in several directories is one row over all their episodes (the first directory's
+where they share one).
 
 Besides success and G-SPL per k, each row gives the paired difference in G-SPL to ``--baseline`` on
 the episodes both ran (the same scene, k and episode index, so the same targets and start): its
@@ -135,7 +137,13 @@ def per_k(episodes: dict, k: int, measure: str) -> str:
 
 def table(directories: list[Path], baseline: str, reference: dict,
           episodes: tuple[int, int] | None = None) -> str:
-    rows = [r for d in directories for r in read_rows(d, episodes)]
+    rows: list[dict] = []
+    for r in (r for d in directories for r in read_rows(d, episodes)):
+        same = next((o for o in rows if o["name"] == r["name"]), None)
+        if same is None:
+            rows.append(r)
+        else:  # the same agent or run in several directories: one row over all their episodes
+            same["episodes"] = {**r["episodes"], **same["episodes"]}
     base = next((r for r in rows if r["name"] == baseline), None)
     if base is None:
         raise SystemExit(f"ablations.py: error: no agent named {baseline!r} in {', '.join(map(str, directories))}")
