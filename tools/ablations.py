@@ -42,9 +42,9 @@ def episode_range(text: str) -> tuple[int, int]:
     return a, b
 
 
-def read_rows(directory: Path, episodes: tuple[int, int] | None = None) -> list[dict]:
+def read_rows(directory: Path, indices: tuple[int, int] | None = None) -> list[dict]:
     """The agents of one evaluation directory: name, run directory (or None) and episodes by key
-    (only those whose index lies in ``episodes``, inclusive, if given)."""
+    (only those whose index lies in ``indices``, inclusive, if given)."""
     config_path, episodes_path = directory / "config.json", directory / "episodes.csv"
     for path in (config_path, episodes_path):
         if not path.is_file():
@@ -56,7 +56,7 @@ def read_rows(directory: Path, episodes: tuple[int, int] | None = None) -> list[
             if row["error"]:
                 continue
             key = (row["scene"], int(row["k"]), int(row["episode"]))
-            if episodes is not None and not episodes[0] <= key[2] <= episodes[1]:
+            if indices is not None and not indices[0] <= key[2] <= indices[1]:
                 continue
             by_agent.setdefault(row["agent"], {})[key] = {"success": float(row["success"]),
                                                          "g_spl": float(row["g_spl"])}
@@ -137,13 +137,13 @@ def per_k(episodes: dict, k: int, measure: str) -> str:
 
 def table(directories: list[Path], baseline: str, reference: dict,
           episodes: tuple[int, int] | None = None) -> str:
-    rows: list[dict] = []
+    by_name: dict[str, dict] = {}  # the same agent or run in several directories: one row over all their episodes
     for r in (r for d in directories for r in read_rows(d, episodes)):
-        same = next((o for o in rows if o["name"] == r["name"]), None)
-        if same is None:
-            rows.append(r)
-        else:  # the same agent or run in several directories: one row over all their episodes
-            same["episodes"] = {**r["episodes"], **same["episodes"]}
+        if r["name"] in by_name:
+            by_name[r["name"]]["episodes"] = {**r["episodes"], **by_name[r["name"]]["episodes"]}
+        else:
+            by_name[r["name"]] = r
+    rows = list(by_name.values())
     base = next((r for r in rows if r["name"] == baseline), None)
     if base is None:
         raise SystemExit(f"ablations.py: error: no agent named {baseline!r} in {', '.join(map(str, directories))}")

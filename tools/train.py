@@ -27,6 +27,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 def main(argv=None) -> int:
     from mjmultion.agents.base import LEARNED_AGENTS
+    from mjmultion.agents.decision import BONUS_PER
     from mjmultion.agents.sac import ARCH_STRIDES
     from mjmultion.agents.training import PRIORS, TrainConfig, TrainingError, train
     from mjmultion.agents.view import CENTRES, GOAL_MODES
@@ -58,7 +59,7 @@ def main(argv=None) -> int:
     ap.add_argument("--process-bonus", type=float, default=d.process_bonus,
                     help="weight of eq. (5)'s n/N in SAM's reward (default 1, the paper's; 0: without it, "
                          "an ablation: n/N pays every step that nears any remaining class)")
-    ap.add_argument("--bonus-per", default=d.bonus_per, choices=("step", "decision"),
+    ap.add_argument("--bonus-per", default=d.bonus_per, choices=BONUS_PER,
                     help="where SAM's n/N is paid: at each low-level step (default, the paper's) or once per "
                          "long-term goal, over the classes remaining at its start (an ablation)")
     ap.add_argument("--target-entropy", type=float, default=d.target_entropy,

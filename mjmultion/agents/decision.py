@@ -151,9 +151,7 @@ class DecisionEnv(gymnasium.Env):
             return 0.0
         start, now = self._dtg_start, self.env.task.state.dtg  # the remaining classes' distances
         self._dtg_start = dict(now)
-        classes = list(start)
-        if not classes:
-            return 0.0
+        classes = list(start)  # never empty: a decision is only asked for while classes remain
         return rewards.decision_bonus([start[c] for c in classes], [now.get(c, start[c]) for c in classes],
                                       [c not in now for c in classes], process_bonus=self.process_bonus)
 
