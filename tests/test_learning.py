@@ -392,6 +392,11 @@ def test_a_tiny_training_run_checkpoints_logs_and_resumes(tmp_path):
     assert cv2.imread(str(tmp_path / "c.png")).shape[1] > 800
     row = (tmp_path / "t.md").read_text().splitlines()[2]
     assert row.startswith("| run | sam |") and "| 16 |" in row and "view_size=24" in row
+    # --x decisions: the same curves against the decisions each point was logged at
+    logged = [r for r in csv.DictReader(open(out / "scalars.csv")) if r["tag"] == "losses/critic_loss"]
+    assert plot.read_scalars(out, "decisions")["losses/critic_loss"][0] == [float(r["decisions"]) for r in logged]
+    assert plot.read_scalars(out)["losses/critic_loss"][0] == [float(r["train_hours"]) for r in logged]
+    assert plot.main([str(out), "--out", str(tmp_path / "d.png"), "--x", "decisions"]) == 0
 
 
 
@@ -567,6 +572,33 @@ def test_the_ablation_table_pairs_each_run_with_the_baseline_on_the_same_episode
         ablations.table([ev], "oracle", reference)
     with pytest.raises(SystemExit, match="not an evaluation directory"):
         ablations.table([tmp_path / "runs"], "frontier", reference)
+
+
+def test_a_replaced_shipped_policy_keeps_its_name_and_settings_in_the_ablation_table(tmp_path):
+    """ship_policy.py keeps the .json of the policy it replaces; an evaluation that ran the old file
+    (its recorded sha256) is then named for it, not for the policy shipped now."""
+    ship, ablations = _tool("ship_policy"), _tool("ablations")
+    shipped = tmp_path / "policies"
+    shipped.mkdir()
+    dest = shipped / "sam.pt"
+
+    def doc(decisions, goal):
+        return json.dumps({"agent": "sam", "config": {**TrainConfig().to_dict(), "goal": goal},
+                           "trained": {"decisions": decisions}})
+
+    dest.write_bytes(b"old policy")
+    (shipped / "sam.json").write_text(doc(3000, "residual"))
+    old = ship.sha16(dest)
+    kept = ship.archive(dest, shipped / "sam.json", shipped / "previous")
+    assert kept == shipped / "previous" / f"sam_{old}.json" and json.loads(kept.read_text())["sha256"] == old
+    dest.write_bytes(b"new policy")  # what ship_policy.py then copies over it
+    (shipped / "sam.json").write_text(doc(5423, "blob"))
+    now = ablations.trained_with(dest, ship.sha16(dest))
+    assert now[0] == "sam (shipped)" and now[1]["goal"] == "blob" and now[2] == "5423"
+    name, config, decisions = ablations.trained_with(dest, old)
+    assert (name, config["goal"], decisions) == ("sam (shipped earlier)", "residual", "3000")
+    assert ablations.trained_with(dest, "0" * 16) == (f"sam (shipped earlier, sha256 {'0' * 16})", None, "?")
+    assert ship.archive(shipped / "psm.pt", shipped / "psm.json", shipped / "previous") is None  # nothing shipped yet
 
 
 def test_the_null_policy_always_answers_the_window_centre(tmp_path):

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import hashlib
 import json
 import math
 import sys
@@ -64,10 +65,11 @@ def read_rows(directory: Path, indices: tuple[int, int] | None = None) -> list[d
     for agent, episodes in by_agent.items():
         base, _, leader = agent.partition("@")  # 'B@A': B run in the order A found the classes (--pair A:B)
         policy = Path(policies[base]["path"]) if base in policies else None
-        name, config, decisions = trained_with(policy) if policy else (base, None, "-")
+        name, config, decisions = trained_with(policy, policies[base].get("sha256")) if policy else (base, None, "-")
         if leader:
             lead = Path(policies[leader]["path"]) if leader in policies else None
-            name = f"{name} (in {trained_with(lead)[0] if lead else leader}'s order)"
+            lead_name = trained_with(lead, policies[leader].get("sha256"))[0] if lead else leader
+            name = f"{name} (in {lead_name}'s order)"
         row = {"name": name, "agent": agent, "config": config, "decisions": decisions, "episodes": episodes}
         if policy is not None and _is_null(policy):
             row["settings"] = (f"no learning: the action (0, 0) always (goal={config['goal']}, "
@@ -86,9 +88,11 @@ def _is_null(policy: Path) -> bool:
     return bool(torch.load(policy, map_location="cpu", weights_only=True).get("meta", {}).get("null"))
 
 
-def trained_with(policy: Path) -> tuple[str, dict | None, str]:
+def trained_with(policy: Path, sha: str | None = None) -> tuple[str, dict | None, str]:
     """(name, training config, decisions) of a policy file: a run's policy.pt (named by the run) or a
-    shipped one (assets/policies/NAME.pt with its NAME.json)."""
+    shipped one (assets/policies/NAME.pt with its NAME.json). ``sha``: what the evaluation recorded of
+    the file it ran; where a shipped file has been replaced since, the policy is the one shipped
+    earlier, documented in assets/policies/previous/NAME_SHA.json."""
     run, shipped = policy.parent, policy.with_suffix(".json")
     if (run / "config.json").is_file():
         decisions = "?"
@@ -103,6 +107,12 @@ def trained_with(policy: Path) -> tuple[str, dict | None, str]:
             decisions = logged[-1]["decisions"] if logged else "?"
         return run.name, json.loads((run / "config.json").read_text()), decisions
     if shipped.is_file():
+        if sha and policy.is_file() and hashlib.sha256(policy.read_bytes()).hexdigest()[:16] != sha:
+            earlier = policy.parent / "previous" / f"{policy.stem}_{sha}.json"
+            if not earlier.is_file():
+                return f"{policy.stem} (shipped earlier, sha256 {sha})", None, "?"
+            doc = json.loads(earlier.read_text())
+            return f"{policy.stem} (shipped earlier)", doc["config"], str(doc["trained"]["decisions"])
         doc = json.loads(shipped.read_text())
         return f"{policy.stem} (shipped)", doc["config"], str(doc["trained"]["decisions"])
     return str(policy), None, "?"

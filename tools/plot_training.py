@@ -1,10 +1,11 @@
 """Training curves from run directories (their scalars.csv), as PNG.
 
     python tools/plot_training.py runs/sam [runs/psm runs/msemexp] --out docs/training/curves.png
-        [--frontier] [--table docs/training/runs.md]
+        [--frontier] [--table docs/training/runs.md] [--x decisions]
 
 One column per measure: held-out success and G-SPL (eval/) and training-episode success (charts/)
-against training hours, one line per run (named by its agent), critic loss below. --frontier
+against training hours (--x decisions: against the decisions trained on, the budget's unit, for
+runs whose hours are not comparable), one line per run (named by its agent), critic loss below. --frontier
 draws the frontier explorer on the same held-out episodes as a horizontal line (run once, kept
 in OUT's folder as frontier_heldout.json with the episodes it ran); --untrained the first run's
 networks as initialised (its seed and config, no update), where learning starts from
@@ -25,8 +26,11 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 
-def read_scalars(run: Path) -> dict:
-    """tag -> (hours, value) lists."""
+X_COLUMNS = {"hours": ("train_hours", "training hours"), "decisions": ("decisions", "decisions trained on")}
+
+
+def read_scalars(run: Path, x: str = "hours") -> dict:
+    """tag -> (x, value) lists, x the run's training hours or its decisions."""
     path = run / "scalars.csv"
     if not path.is_file():
         raise SystemExit(f"plot_training.py: error: {run} has no scalars.csv (not a training run directory)")
@@ -34,7 +38,7 @@ def read_scalars(run: Path) -> dict:
     with open(path, newline="") as f:
         for row in csv.DictReader(f):
             h, v = out[row["tag"]]
-            h.append(float(row["train_hours"]))
+            h.append(float(row[X_COLUMNS[x][0]]))
             v.append(float(row["value"]))
     return out
 
@@ -100,6 +104,8 @@ def main(argv=None) -> int:
     ap.add_argument("--untrained", action="store_true",
                     help="draw the first run's networks as initialised (no update) on the same episodes")
     ap.add_argument("--table", default=None, help="also write a markdown table of the runs here")
+    ap.add_argument("--x", choices=sorted(X_COLUMNS), default="hours",
+                    help="the curves' x axis: training hours (default) or decisions trained on")
     args = ap.parse_args(argv)
     import matplotlib
 
@@ -107,7 +113,7 @@ def main(argv=None) -> int:
     import matplotlib.pyplot as plt
 
     runs = [Path(r) for r in args.runs]
-    data = {r: read_scalars(r) for r in runs}
+    data = {r: read_scalars(r, args.x) for r in runs}
     names = {r: json.loads((r / "config.json").read_text())["agent"] for r in runs}
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -129,7 +135,7 @@ def main(argv=None) -> int:
         if start is not None and tag in ("eval/success", "eval/g_spl"):
             ax.axhline(start[tag.split("/")[1]], color="grey", ls=":", lw=1, label="untrained (same episodes)")
         ax.set_title(title)
-        ax.set_xlabel("training hours")
+        ax.set_xlabel(X_COLUMNS[args.x][1])
         ax.grid(alpha=0.3)
         if tag.startswith("eval/") or tag.startswith("charts/"):
             ax.set_ylim(-0.02, 1.02)

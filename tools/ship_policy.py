@@ -3,13 +3,17 @@
     python tools/ship_policy.py runs/sam [--frontier]
 
 Writes assets/policies/<agent>.pt (checked by loading it back; at most 20 MB), <agent>.json (the
-run's config, its counts at the checkpoint: decisions, env steps, updates, training hours) and
-<agent>_curves.png (tools/plot_training.py of the run).
+run's config, its counts at the checkpoint: decisions, env steps, updates, training hours, and the
+file's sha256) and <agent>_curves.png (tools/plot_training.py of the run). The .json of a policy it
+replaces is kept as assets/policies/previous/<agent>_<sha256>.json (the first 16 hex digits, as an
+evaluation's config.json records them), so that evaluations of the policy shipped before still say
+what it was (tools/ablations.py reads it).
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import shutil
 import sys
@@ -20,8 +24,24 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 MAX_BYTES = 20 * 2 ** 20
 
 
+def sha16(path: Path) -> str:
+    """The first 16 hex digits of a file's sha256 (what an evaluation's config.json records)."""
+    return hashlib.sha256(path.read_bytes()).hexdigest()[:16]
+
+
+def archive(dest: Path, doc: Path, previous: Path) -> Path | None:
+    """Keep the .json of the shipped policy `dest` (about to be replaced) as previous/<agent>_<sha>.json."""
+    if not (dest.is_file() and doc.is_file()):
+        return None
+    sha = sha16(dest)
+    kept = previous / f"{dest.stem}_{sha}.json"
+    previous.mkdir(parents=True, exist_ok=True)
+    kept.write_text(json.dumps({**json.loads(doc.read_text()), "sha256": sha}, indent=1) + "\n")
+    return kept
+
+
 def main(argv=None) -> int:
-    from mjmultion.agents.learned import POLICY_DIR, load_policy
+    from mjmultion.agents.learned import POLICY_DIR, PREVIOUS_DIR, load_policy
 
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run", help="training run directory")
@@ -37,10 +57,14 @@ def main(argv=None) -> int:
         return 2
     POLICY_DIR.mkdir(parents=True, exist_ok=True)
     dest = POLICY_DIR / f"{agent}.pt"
+    if dest.is_file() and sha16(dest) != sha16(run / "policy.pt"):
+        kept = archive(dest, dest.with_suffix(".json"), PREVIOUS_DIR)
+        if kept:
+            print(f"the policy it replaces is documented in {kept}")
     shutil.copyfile(run / "policy.pt", dest)
     load_policy(dest, agent)
     meta = {"agent": agent, "run": run.name, "config": config, "trained": policy.meta,
-            "bytes": size}
+            "bytes": size, "sha256": sha16(dest)}
     (POLICY_DIR / f"{agent}.json").write_text(json.dumps(meta, indent=1) + "\n")
     import plot_training
 

@@ -23,6 +23,7 @@ from mjmultion.mapping.semantic_map import NUM_CHANNELS, MapConfig
 POLICY_FORMAT = "mjmultion-policy"
 POLICY_VERSION = 1
 POLICY_DIR = Path(__file__).resolve().parents[2] / "assets" / "policies"
+PREVIOUS_DIR = POLICY_DIR / "previous"  # the .json of each policy shipped before (tools/ship_policy.py)
 
 
 class PolicyError(ValueError):
