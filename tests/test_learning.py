@@ -580,6 +580,8 @@ def test_the_ablation_table_pairs_each_run_with_the_baseline_on_the_same_episode
 def test_a_replaced_shipped_policy_keeps_its_name_and_settings_in_the_ablation_table(tmp_path):
     """ship_policy.py keeps the .json of the policy it replaces; an evaluation that ran the old file
     (its recorded sha256) is then named for it, not for the policy shipped now."""
+    from mjmultion.agents.learned import policy_sha
+
     ship, ablations = _tool("ship_policy"), _tool("ablations")
     shipped = tmp_path / "policies"
     shipped.mkdir()
@@ -591,12 +593,12 @@ def test_a_replaced_shipped_policy_keeps_its_name_and_settings_in_the_ablation_t
 
     dest.write_bytes(b"old policy")
     (shipped / "sam.json").write_text(doc(3000, "residual"))
-    old = ship.sha16(dest)
+    old = policy_sha(dest)
     kept = ship.archive(dest, shipped / "sam.json", shipped / "previous")
     assert kept == shipped / "previous" / f"sam_{old}.json" and json.loads(kept.read_text())["sha256"] == old
     dest.write_bytes(b"new policy")  # what ship_policy.py then copies over it
     (shipped / "sam.json").write_text(doc(5423, "blob"))
-    now = ablations.trained_with(dest, ship.sha16(dest))
+    now = ablations.trained_with(dest, policy_sha(dest))
     assert now[0] == "sam (shipped)" and now[1]["goal"] == "blob" and now[2] == "5423"
     name, config, decisions = ablations.trained_with(dest, old)
     assert (name, config["goal"], decisions) == ("sam (shipped earlier)", "residual", "3000")

@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import hashlib
 import json
 import math
 import sys
@@ -107,8 +106,10 @@ def trained_with(policy: Path, sha: str | None = None) -> tuple[str, dict | None
             decisions = logged[-1]["decisions"] if logged else "?"
         return run.name, json.loads((run / "config.json").read_text()), decisions
     if shipped.is_file():
-        if sha and policy.is_file() and hashlib.sha256(policy.read_bytes()).hexdigest()[:16] != sha:
-            earlier = policy.parent / "previous" / f"{policy.stem}_{sha}.json"
+        from mjmultion.agents.learned import PREVIOUS_DIR, policy_sha
+
+        if sha and policy.is_file() and policy_sha(policy) != sha:
+            earlier = policy.parent / PREVIOUS_DIR.name / f"{policy.stem}_{sha}.json"
             if not earlier.is_file():
                 return f"{policy.stem} (shipped earlier, sha256 {sha})", None, "?"
             doc = json.loads(earlier.read_text())

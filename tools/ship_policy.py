@@ -13,7 +13,6 @@ what it was (tools/ablations.py reads it).
 from __future__ import annotations
 
 import argparse
-import hashlib
 import json
 import shutil
 import sys
@@ -24,16 +23,13 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 MAX_BYTES = 20 * 2 ** 20
 
 
-def sha16(path: Path) -> str:
-    """The first 16 hex digits of a file's sha256 (what an evaluation's config.json records)."""
-    return hashlib.sha256(path.read_bytes()).hexdigest()[:16]
-
-
 def archive(dest: Path, doc: Path, previous: Path) -> Path | None:
     """Keep the .json of the shipped policy `dest` (about to be replaced) as previous/<agent>_<sha>.json."""
+    from mjmultion.agents.learned import policy_sha
+
     if not (dest.is_file() and doc.is_file()):
         return None
-    sha = sha16(dest)
+    sha = policy_sha(dest)
     kept = previous / f"{dest.stem}_{sha}.json"
     previous.mkdir(parents=True, exist_ok=True)
     kept.write_text(json.dumps({**json.loads(doc.read_text()), "sha256": sha}, indent=1) + "\n")
@@ -41,7 +37,7 @@ def archive(dest: Path, doc: Path, previous: Path) -> Path | None:
 
 
 def main(argv=None) -> int:
-    from mjmultion.agents.learned import POLICY_DIR, PREVIOUS_DIR, load_policy
+    from mjmultion.agents.learned import POLICY_DIR, PREVIOUS_DIR, load_policy, policy_sha
 
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run", help="training run directory")
@@ -57,14 +53,15 @@ def main(argv=None) -> int:
         return 2
     POLICY_DIR.mkdir(parents=True, exist_ok=True)
     dest = POLICY_DIR / f"{agent}.pt"
-    if dest.is_file() and sha16(dest) != sha16(run / "policy.pt"):
+    sha = policy_sha(run / "policy.pt")
+    if dest.is_file() and policy_sha(dest) != sha:
         kept = archive(dest, dest.with_suffix(".json"), PREVIOUS_DIR)
         if kept:
             print(f"the policy it replaces is documented in {kept}")
     shutil.copyfile(run / "policy.pt", dest)
     load_policy(dest, agent)
     meta = {"agent": agent, "run": run.name, "config": config, "trained": policy.meta,
-            "bytes": size, "sha256": sha16(dest)}
+            "bytes": size, "sha256": sha}
     (POLICY_DIR / f"{agent}.json").write_text(json.dumps(meta, indent=1) + "\n")
     import plot_training
 

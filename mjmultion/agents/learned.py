@@ -9,6 +9,7 @@ damaged, of another agent or of another map layout, naming the file and what was
 
 from __future__ import annotations
 
+import hashlib
 import os
 from pathlib import Path
 
@@ -24,6 +25,12 @@ POLICY_FORMAT = "mjmultion-policy"
 POLICY_VERSION = 1
 POLICY_DIR = Path(__file__).resolve().parents[2] / "assets" / "policies"
 PREVIOUS_DIR = POLICY_DIR / "previous"  # the .json of each policy shipped before (tools/ship_policy.py)
+
+
+def policy_sha(path: Path) -> str:
+    """The first 16 hex digits of a policy file's sha256: what an evaluation's config.json records of
+    the file its rows ran, and what names a replaced shipped policy in PREVIOUS_DIR."""
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]
 
 
 class PolicyError(ValueError):

@@ -150,7 +150,7 @@ def policy_records(names: Iterable[str], policies: Mapping | None, factories: di
     one) before any episode runs; returns config.json's records {name: {path, sha256}} and adds a
     `PolicyAgent` factory for each given file."""
     from mjmultion.agents.base import LEARNED_AGENTS
-    from mjmultion.agents.learned import PolicyError, default_policy_path, load_policy
+    from mjmultion.agents.learned import PolicyError, default_policy_path, load_policy, policy_sha
 
     policies = dict(policies or {})
     for name in policies:
@@ -165,7 +165,7 @@ def policy_records(names: Iterable[str], policies: Mapping | None, factories: di
             load_policy(path, name)
         except PolicyError as err:
             raise EvaluationError(str(err)) from None
-        records[name] = {"path": str(path), "sha256": hashlib.sha256(path.read_bytes()).hexdigest()[:16]}
+        records[name] = {"path": str(path), "sha256": policy_sha(path)}
         if name in policies:
             factories[name] = PolicyAgent(name, str(path))
     return records
