@@ -606,6 +606,16 @@ def test_a_replaced_shipped_policy_keeps_its_name_and_settings_in_the_ablation_t
     assert ship.archive(shipped / "psm.pt", shipped / "psm.json", shipped / "previous") is None  # nothing shipped yet
 
 
+def test_ship_policy_refuses_a_name_of_another_agent(tmp_path, capsys):
+    """A sam run may ship as sam.pt or beside it (sam_3h.pt), never as another agent's file."""
+    assert _tool("null_policy").main(["--out", str(tmp_path / "null")]) == 0
+    ship = _tool("ship_policy")
+    for name in ("psm", "psm_3h", "sam_", "sam_3h.pt", "samx"):
+        with pytest.raises(SystemExit):
+            ship.main([str(tmp_path / "null"), "--name", name])
+        assert "--name must be 'sam' or begin with 'sam_'" in capsys.readouterr().err
+
+
 def test_the_null_policy_always_answers_the_window_centre(tmp_path):
     null = _tool("null_policy")
     assert null.main(["--out", str(tmp_path / "null"), "--reach", "0.5"]) == 0
