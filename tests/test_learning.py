@@ -334,7 +334,7 @@ def test_the_decision_bonus_is_paid_once_per_decision_from_real_distances():
         DecisionEnv([TRAIN_SCENE], bonus_per="episode")
     with pytest.raises(ValueError, match="psm's reward has none"):
         DecisionEnv([TRAIN_SCENE], reward="psm", bonus_per="decision")
-    with pytest.raises(ValueError, match="msemexp has none"):
+    with pytest.raises(ValueError, match="msemexp.s reward has none"):
         TrainConfig(agent="msemexp", bonus_per="decision").validate()
     per_decision.close(), without.close()
 

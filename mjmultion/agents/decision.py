@@ -46,6 +46,14 @@ BONUS_PER = ("step", "decision")  # where eq. (5)'s n / N is paid: each low-leve
 MAX_ENVS = 4  # compiled scenes kept per process
 
 
+def check_bonus_per(bonus_per: str, reward: str) -> None:
+    """Refuse an unknown bonus_per, or one other than "step" for a reward without eq. (5)'s n / N."""
+    if bonus_per not in BONUS_PER:
+        raise ValueError(f"unknown bonus_per {bonus_per!r}; choose one of {', '.join(BONUS_PER)}")
+    if bonus_per != "step" and reward != "sam":
+        raise ValueError(f"bonus_per moves eq. (5)'s n / N of SAM's reward; {reward}'s reward has none")
+
+
 class DecisionEnv(gymnasium.Env):
     metadata = {"render_modes": []}
 
@@ -64,10 +72,7 @@ class DecisionEnv(gymnasium.Env):
             raise ValueError(f"fresh is a probability in [0, 1], got {fresh!r}")
         if reward not in REWARDS:
             raise ValueError(f"unknown reward {reward!r}; choose one of {', '.join(REWARDS)}")
-        if bonus_per not in BONUS_PER:
-            raise ValueError(f"unknown bonus_per {bonus_per!r}; choose one of {', '.join(BONUS_PER)}")
-        if bonus_per != "step" and reward != "sam":
-            raise ValueError(f"bonus_per moves eq. (5)'s n / N of SAM's reward; {reward}'s reward has none")
+        check_bonus_per(bonus_per, reward)
         self.scenes, self.ks, self.split, self.reward = list(scenes), tuple(ks), split, reward
         self.fresh, self.fresh_seeds, self.max_steps = float(fresh), fresh_seeds, max_steps
         self.size, self.process_bonus, self.bonus_per = (width, height), process_bonus, bonus_per

@@ -114,12 +114,9 @@ class TrainConfig:
         TaskOptions(process_bonus=self.process_bonus).validate()  # the task's own check of the number
         if self.process_bonus != 1.0 and self.agent != "sam":
             raise ValueError(f"process_bonus weighs a term of SAM's reward; {self.agent} has none")
-        from mjmultion.agents.decision import BONUS_PER
+        from mjmultion.agents.decision import check_bonus_per
 
-        if self.bonus_per not in BONUS_PER:
-            raise ValueError(f"unknown bonus_per {self.bonus_per!r}; choose one of {', '.join(BONUS_PER)}")
-        if self.bonus_per != "step" and self.agent != "sam":
-            raise ValueError(f"bonus_per moves a term of SAM's reward; {self.agent} has none")
+        check_bonus_per(self.bonus_per, self.agent)  # the agent names its reward (make_env)
         if self.target_entropy is not None and not math.isfinite(self.target_entropy):
             raise ValueError(f"target_entropy must be a finite number or None, not {self.target_entropy}")
         if not self.utd > 0:
