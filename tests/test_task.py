@@ -92,8 +92,10 @@ def _steps_with_distances(env, actions):
 
 
 def test_reward_matches_the_paper_from_ground_truth_distances():
-    for ts, before, after, found in _steps_with_distances(_env(k=3, episode=0), (1, 1, 2, 1, 1, 3, 1)):
+    env = _env(k=3, episode=0)
+    for ts, before, after, found in _steps_with_distances(env, (1, 1, 2, 1, 1, 3, 1)):
         assert ts.reward == pytest.approx(rewards.sam_reward(before, after, found))
+        assert env.task.state.reward_terms == pytest.approx(rewards.sam_reward_terms(before, after, found))
 
 
 def test_the_process_bonus_option_weighs_eq5s_n_over_N():

@@ -43,45 +43,43 @@ def main(argv=None) -> int:
     if args.agent == "psm":
         ap.error("psm is rewarded by its own sequence; this tool splits SAM's reward for agents that run without one")
 
-    terms: list[dict] = []
+    terms: list[dict] = []  # the parts of each step's reward, as the task computed them
+    paid: list[float] = []  # the task's own rewards, to check that every step's parts were recorded
 
-    def recording(prev, cur, found, **kw):  # the task's call of eq. (1), with its parts kept
-        t = rewards.sam_reward_terms(prev, cur, found, **kw)
+    def record(env, ts):
+        if ts.first():  # the reset, before any step
+            return
+        t = env.task.state.reward_terms or {"subgoal": 0.0, "n": 0, "N": 1, "d_t": 0.0, "cnr": 0.0}  # {}: nothing left
         bonus = rewards.ALPHA_PROCESS * (t["n"] / t["N"] if t["n"] > 0 else 0.0)
         terms.append({"subgoal": t["subgoal"], "bonus": bonus, "progress": rewards.ALPHA_PROCESS * t["d_t"],
                       "cnr": t["cnr"], "n": t["n"]})
-        return t["total"]
+        paid.append(ts.reward or 0.0)
 
-    original, rewards.sam_reward = rewards.sam_reward, recording
     total = dict.fromkeys(PARTS, 0.0)
     counts = {"steps": 0, "forward": 0, "bonus_steps": 0, "episodes": 0}
-    try:
-        for scene in scenes:
-            for i in range(args.episodes):
-                env = multion.load(scene, k=args.k, split=args.split, episode=i, reward="sam")
-                terms.clear()
-                paid = []  # the task's own rewards, to check that every step's parts were recorded
-                result, traj = run_episode(env, make_agent(args.agent, seed=args.seed),
-                                           on_step=lambda ts, agent, traj, paid=paid: paid.append(ts.reward or 0.0))
-                env.close()
-                sums = {p: sum(t[p] for t in terms) for p in PARTS}
-                if abs(sum(paid) - sum(sums.values())) > 1e-6 or len(terms) != len(traj.actions):
-                    raise SystemExit(f"reward_terms.py: error: the parts ({sum(sums.values()):.6f} over {len(terms)} "
-                                     f"steps) do not add up to the task's reward ({sum(paid):.6f} over "
-                                     f"{len(traj.actions)} steps) in {scene} episode {i}")
-                forward = sum(a == int(Action.MOVE_FORWARD) for a in traj.actions)
-                bonus_steps = sum(t["n"] > 0 for t in terms)
-                print(f"{scene:12s} {args.k}-ON ep {i}: {len(terms):4d} steps ({forward} forward, {bonus_steps} "
-                      f"with the n/N bonus), success {result.success:.0f}: " +
-                      ", ".join(f"{p} {sums[p]:+.2f}" for p in PARTS) + f", return {sum(sums.values()):+.2f}")
-                for p in PARTS:
-                    total[p] += sums[p]
-                counts["steps"] += len(terms)
-                counts["forward"] += forward
-                counts["bonus_steps"] += bonus_steps
-                counts["episodes"] += 1
-    finally:
-        rewards.sam_reward = original
+    for scene in scenes:
+        for i in range(args.episodes):
+            env = multion.load(scene, k=args.k, split=args.split, episode=i, reward="sam")
+            terms.clear(), paid.clear()
+            result, traj = run_episode(env, make_agent(args.agent, seed=args.seed),
+                                       on_step=lambda ts, agent, traj, env=env: record(env, ts))
+            env.close()
+            sums = {p: sum(t[p] for t in terms) for p in PARTS}
+            if abs(sum(paid) - sum(sums.values())) > 1e-6 or len(terms) != len(traj.actions):
+                raise SystemExit(f"reward_terms.py: error: the parts ({sum(sums.values()):.6f} over {len(terms)} "
+                                 f"steps) do not add up to the task's reward ({sum(paid):.6f} over "
+                                 f"{len(traj.actions)} steps) in {scene} episode {i}")
+            forward = sum(a == int(Action.MOVE_FORWARD) for a in traj.actions)
+            bonus_steps = sum(t["n"] > 0 for t in terms)
+            print(f"{scene:12s} {args.k}-ON ep {i}: {len(terms):4d} steps ({forward} forward, {bonus_steps} "
+                  f"with the n/N bonus), success {result.success:.0f}: " +
+                  ", ".join(f"{p} {sums[p]:+.2f}" for p in PARTS) + f", return {sum(sums.values()):+.2f}")
+            for p in PARTS:
+                total[p] += sums[p]
+            counts["steps"] += len(terms)
+            counts["forward"] += forward
+            counts["bonus_steps"] += bonus_steps
+            counts["episodes"] += 1
     n = counts["episodes"]
     print(f"mean over {n} episodes of {args.agent}: {counts['steps'] / n:.0f} steps, {counts['forward'] / n:.0f} "
           f"forward, {counts['bonus_steps'] / n:.0f} with the n/N bonus; " +

@@ -122,6 +122,7 @@ class EpisodeState:
     collisions: int = 0
     dtg: dict[str, float] = field(default_factory=dict)
     reward: float = 0.0
+    reward_terms: dict = field(default_factory=dict)  # the last step's reward in parts (SAM's), else {}
     stopped: bool = False
     displacement: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
@@ -234,11 +235,13 @@ class MultiONTask(base.Task):
         now = self._dtg(before)
         prev = np.array([s.dtg[c] for c in before])
         cur = np.array([now[c] for c in before])
+        s.reward_terms = {}
         if not before:
             s.reward = 0.0
         elif self.options.reward == "sam":
-            s.reward = rewards.sam_reward(prev, cur, np.array([c in new for c in before]),
-                                          process_bonus=self.options.process_bonus)
+            s.reward_terms = rewards.sam_reward_terms(prev, cur, np.array([c in new for c in before]),
+                                                      process_bonus=self.options.process_bonus)
+            s.reward = s.reward_terms["total"]
         elif self.options.reward == "msemexp":
             s.reward = rewards.msemexp_reward(prev, cur)
         else:
