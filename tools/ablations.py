@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import functools
 import json
 import math
 import sys
@@ -80,11 +81,20 @@ def read_rows(directory: Path, indices: tuple[int, int] | None = None) -> list[d
 
 def _is_null(policy: Path) -> bool:
     """Whether a policy file is `tools/null_policy.py`'s (its meta says so)."""
-    if not policy.is_file():
-        return False
+    return policy.is_file() and bool(_meta(policy).get("null"))
+
+
+def _meta(policy: Path) -> dict:
+    """A policy file's meta (what training wrote in it), read once per file version."""
+    stat = policy.stat()
+    return _read_meta(policy.resolve(), stat.st_mtime_ns, stat.st_size)
+
+
+@functools.lru_cache(maxsize=None)
+def _read_meta(policy: Path, mtime_ns: int, size: int) -> dict:
     import torch
 
-    return bool(torch.load(policy, map_location="cpu", weights_only=True).get("meta", {}).get("null"))
+    return torch.load(policy, map_location="cpu", weights_only=True).get("meta", {})
 
 
 def trained_with(policy: Path, sha: str | None = None) -> tuple[str, dict | None, str]:
@@ -96,10 +106,7 @@ def trained_with(policy: Path, sha: str | None = None) -> tuple[str, dict | None
     if (run / "config.json").is_file():
         decisions = "?"
         if policy.is_file():  # the count the policy was written at (scalars.csv's last row may be older)
-            import torch
-
-            decisions = str(torch.load(policy, map_location="cpu", weights_only=True).get("meta", {})
-                            .get("decisions", "?"))
+            decisions = str(_meta(policy).get("decisions", "?"))
         if decisions == "?" and (run / "scalars.csv").is_file():
             with open(run / "scalars.csv", newline="") as f:
                 logged = list(csv.DictReader(f))
