@@ -505,6 +505,20 @@ def test_the_shipped_policies_load_and_share_everything_but_the_reward():
     assert max(decisions) <= 1.01 * min(decisions)  # runs stopped by a signal: within 1% of one budget
 
 
+def test_the_3h_sam_is_the_shipped_sams_run_trained_on_to_3_hours():
+    """assets/policies/sam_3h.pt: the shipped SAM's config and seed, trained on (--resume) to the issue's
+    3 hours of training time; loaded with make_agent("sam", policy=...)."""
+    from mjmultion.agents.learned import POLICY_DIR, default_policy_path
+
+    path = POLICY_DIR / "sam_3h.pt"
+    assert path.is_file() and path.stat().st_size <= 20 * 2 ** 20
+    doc, sam = (json.loads(p.with_suffix(".json").read_text()) for p in (path, default_policy_path("sam")))
+    assert doc["agent"] == "sam" and doc["config"] == sam["config"]
+    assert doc["trained"]["decisions"] > 2 * sam["trained"]["decisions"] and doc["trained"]["train_hours"] < 3.001
+    agent = make_agent("sam", seed=0, policy=path)
+    assert agent.source.policy.meta["decisions"] == doc["trained"]["decisions"]
+
+
 def test_make_agent_loads_the_shipped_sam_policy_and_acts_with_it():
     from mjmultion.agents.learned import default_policy_path
 
