@@ -568,6 +568,13 @@ def test_the_ablation_table_pairs_each_run_with_the_baseline_on_the_same_episode
                if line.startswith("| sam_reach33"))
     cells = [c.strip() for c in row.strip("|").split("|")]
     assert cells[3] == "4" and cells[-1] == "4" and cells[-2] == "+11.5 ± 0.3"  # episodes 1 and 2 only: 11, 12
+    text = ablations.table([ev], "frontier", reference, k=3)  # --k 3: the 3-ON episodes only, one k's columns
+    row = next(line for line in text.splitlines() if line.startswith("| sam_reach33"))
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert "G-SPL 3-ON" in text and "2-ON" not in text
+    assert cells[3] == "3" and cells[-1] == "3" and cells[-2] == "+11.0 ± 0.6"  # 10, 11, 12: s.d. 1, s.e. 0.58
+    with pytest.raises(SystemExit, match="no agent named 'frontier'"):
+        ablations.table([ev], "frontier", reference, k=4)  # nothing ran 4-ON
     assert ablations.episode_range("2-3") == (2, 3) and ablations.episode_range("4") == (4, 4)
     for bad in ("3-2", "-1", "a-b", ""):
         with pytest.raises(SystemExit):

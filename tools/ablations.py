@@ -1,7 +1,7 @@
 """The ablation table: training runs judged on the same validation episodes, paired with a baseline.
 
     python tools/ablations.py runs/val_base runs/val_sam_reach33 ... [--baseline frontier]
-        [--reference assets/policies/sam.json] [--episodes FIRST-LAST] [--out docs/training/ablations.md]
+        [--reference assets/policies/sam.json] [--episodes FIRST-LAST] [--k K] [--out docs/training/ablations.md]
 
 Each argument is an evaluation directory (`tools/evaluate.py --out`, for instance on the train split,
 whose episode files training never draws from). One row per agent in it; a learned agent is named by
@@ -17,7 +17,8 @@ mean and standard error over those episodes, and how many episodes that is. A ro
 difference is within two standard errors of 0 has not been shown to differ from the baseline.
 
 ``--episodes FIRST-LAST`` keeps only the episodes of those indices (inclusive) of each scene and k:
-for instance episodes no recipe was chosen on, to confirm a choice made on the others.
+for instance episodes no recipe was chosen on, to confirm a choice made on the others. ``--k K``
+keeps only the K-ON episodes, for the paired difference at one k.
 """
 
 from __future__ import annotations
@@ -43,9 +44,9 @@ def episode_range(text: str) -> tuple[int, int]:
     return a, b
 
 
-def read_rows(directory: Path, indices: tuple[int, int] | None = None) -> list[dict]:
+def read_rows(directory: Path, indices: tuple[int, int] | None = None, k: int | None = None) -> list[dict]:
     """The agents of one evaluation directory: name, run directory (or None) and episodes by key
-    (only those whose index lies in ``indices``, inclusive, if given)."""
+    (only those whose index lies in ``indices``, inclusive, and of ``k`` targets, if given)."""
     config_path, episodes_path = directory / "config.json", directory / "episodes.csv"
     for path in (config_path, episodes_path):
         if not path.is_file():
@@ -57,7 +58,7 @@ def read_rows(directory: Path, indices: tuple[int, int] | None = None) -> list[d
             if row["error"]:
                 continue
             key = (row["scene"], int(row["k"]), int(row["episode"]))
-            if indices is not None and not indices[0] <= key[2] <= indices[1]:
+            if (indices is not None and not indices[0] <= key[2] <= indices[1]) or k not in (None, key[1]):
                 continue
             by_agent.setdefault(row["agent"], {})[key] = {"success": float(row["success"]),
                                                          "g_spl": float(row["g_spl"])}
@@ -154,18 +155,18 @@ def per_k(episodes: dict, k: int, measure: str) -> str:
 
 
 def table(directories: list[Path], baseline: str, reference: dict,
-          episodes: tuple[int, int] | None = None) -> str:
+          episodes: tuple[int, int] | None = None, k: int | None = None) -> str:
     by_name: dict[str, dict] = {}  # the same agent or run in several directories: one row over all their episodes
-    for r in (r for d in directories for r in read_rows(d, episodes)):
+    for r in (r for d in directories for r in read_rows(d, episodes, k)):
         if r["name"] in by_name:
             by_name[r["name"]]["episodes"] = {**r["episodes"], **by_name[r["name"]]["episodes"]}
         else:
             by_name[r["name"]] = r
-    rows = list(by_name.values())
+    rows = [r for r in by_name.values() if r["episodes"]]  # --k: an agent not run at that k has no row
     base = next((r for r in rows if r["name"] == baseline), None)
     if base is None:
         raise SystemExit(f"ablations.py: error: no agent named {baseline!r} in {', '.join(map(str, directories))}")
-    ks = sorted({k for r in rows for (_, k, _) in r["episodes"]})
+    ks = sorted({kk for r in rows for (_, kk, _) in r["episodes"]})
     head = (["run", "settings (differing from the reference)", "decisions", "episodes"]
             + [f"success {k}-ON" for k in ks] + [f"G-SPL {k}-ON" for k in ks]
             + [f"G-SPL minus {baseline} (paired, ± s.e.)", "paired episodes"])
@@ -193,6 +194,7 @@ def main(argv=None) -> int:
                     "compared with (default: the shipped SAM)")
     ap.add_argument("--episodes", type=episode_range, metavar="FIRST-LAST",
                     help="only the episodes of these indices (inclusive) of each scene and k (default: all)")
+    ap.add_argument("--k", type=int, help="only the K-ON episodes (default: all)")
     ap.add_argument("--out", type=Path, help="also write the table here (markdown)")
     args = ap.parse_args(argv)
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
@@ -200,7 +202,7 @@ def main(argv=None) -> int:
         ap.error(f"--reference {args.reference} does not exist")
     ref = json.loads(args.reference.read_text())
     ref = ref.get("config", ref)
-    text = table(args.evaluations, args.baseline, ref, args.episodes)
+    text = table(args.evaluations, args.baseline, ref, args.episodes, args.k)
     if args.out:
         args.out.parent.mkdir(parents=True, exist_ok=True)
         args.out.write_text(text)
