@@ -49,7 +49,7 @@ def main(argv=None) -> int:
     def record(env, ts):
         if ts.first():  # the reset, before any step
             return
-        t = env.task.state.reward_terms or {"subgoal": 0.0, "n": 0, "N": 1, "d_t": 0.0, "cnr": 0.0}  # {}: nothing left
+        t = env.task.state.reward_terms  # every step has classes left: the episode ends when none are
         bonus = rewards.ALPHA_PROCESS * (t["n"] / t["N"] if t["n"] > 0 else 0.0)
         terms.append({"subgoal": t["subgoal"], "bonus": bonus, "progress": rewards.ALPHA_PROCESS * t["d_t"],
                       "cnr": t["cnr"], "n": t["n"]})
@@ -60,7 +60,8 @@ def main(argv=None) -> int:
     for scene in scenes:
         for i in range(args.episodes):
             env = multion.load(scene, k=args.k, split=args.split, episode=i, reward="sam")
-            terms.clear(), paid.clear()
+            terms.clear()
+            paid.clear()
             result, traj = run_episode(env, make_agent(args.agent, seed=args.seed),
                                        on_step=lambda ts, agent, traj, env=env: record(env, ts))
             env.close()
