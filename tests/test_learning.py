@@ -20,7 +20,7 @@ from mjmultion.agents.decision import DecisionEnv
 from mjmultion.agents.learned import PolicyError, load_policy, save_policy
 from mjmultion.agents.sac import SAC, NStep, ReplayBuffer, SACConfig
 from mjmultion.agents.training import TrainConfig, Trainer, TrainingError, train
-from mjmultion.agents.view import GoalDecoder, ViewConfig, policy_view
+from mjmultion.agents.view import TRUTH_SIZE, GoalDecoder, ViewConfig, policy_view, truth_view
 from mjmultion.evaluation.runner import run_episode
 from mjmultion.geometry import GridSpec
 from mjmultion.mapping.semantic_map import EXPLORED, NUM_CHANNELS, OBSTACLES
@@ -57,6 +57,38 @@ def test_policy_view_pools_the_local_window_and_the_whole_map():
         ViewConfig(size=50)
     with pytest.raises(ValueError, match="goal parameterisation 'nearest'"):
         ViewConfig(goal="nearest")
+
+
+def test_the_truth_label_lies_in_the_views_two_frames():
+    masks = np.zeros((catalog.NUM_CLASSES, 680, 680), np.uint8)
+    masks[2, 340 + 100, 340 - 60] = 1  # class 3, 5 m up and 3 m left of the robot
+    masks[5, 5, 670] = 1  # class 6 in a far corner: only on the whole map
+    req = _request(np.zeros((NUM_CHANNELS, 680, 680), np.uint8))
+    t = truth_view(masks, req.map.grid, (0.0, 0.0, 0.0), ViewConfig(size=48))
+    assert t.shape == (2 * catalog.NUM_CLASSES, TRUTH_SIZE, TRUTH_SIZE) and t.dtype == np.uint8
+    assert np.argwhere(t[:16]).tolist() == [[2, (120 + 100) // 20, (120 - 60) // 20]]  # window pooled by 5, then 4
+    f, off = 15, (15 * 48 - 680) // 2  # the whole map padded to 720 and pooled by 15, then 4
+    assert np.argwhere(t[16:]).tolist() == [[2, (440 + off) // 60, (280 + off) // 60], [5, (5 + off) // 60,
+                                                                                         (670 + off) // 60]]
+    with pytest.raises(ValueError, match="multiple"):
+        truth_view(masks, req.map.grid, (0.0, 0.0, 0.0), ViewConfig(size=40))
+    with pytest.raises(ValueError, match="view_size must be a multiple of 12"):
+        TrainConfig(aux_weight=1.0, view_size=40).validate()
+
+
+def test_a_decision_env_with_truth_labels_where_the_scenes_classes_are():
+    env = DecisionEnv("Ashford", ks=(2,), view=ViewConfig(size=48, goal="blob", centre="action"), seed=3, truth=True)
+    try:
+        obs, _ = env.reset()
+        assert env.observation_space.contains(obs)
+        present = {catalog.class_id(c) - 1 for c in env.env.task.geo.classes()}
+        whole = obs["truth"][16:].reshape(16, -1).any(1)
+        assert set(np.flatnonzero(whole)) == present  # every class of the scene, and only those
+        assert obs["truth"][:16].any()  # the window holds something
+        obs, *_ = env.step(np.zeros(2, np.float32))
+        assert np.array_equal(obs["truth"][16:].reshape(16, -1).any(1), whole)  # the whole map's frame is fixed
+    finally:
+        env.close()
 
 
 def test_the_decoder_puts_the_point_in_the_local_window_and_snaps_to_frontiers():
@@ -161,7 +193,7 @@ def test_n_step_folding_discounts_by_steps_and_stops_at_a_real_end():
     v = np.zeros((1, 1, 1), np.uint8)
     t = np.zeros(16, np.float32)
     assert fold.push(v, t, [0, 0], 1.0, 25, v, t, False, False) == []
-    (_, _, _, ret, disc, _, _), = fold.push(v, t, [0, 0], 2.0, 50, v + 1, t, False, False)
+    (_, _, _, ret, disc, _, _, _), = fold.push(v, t, [0, 0], 2.0, 50, v + 1, t, False, False)
     assert ret == pytest.approx(1.0 + g * 2.0) and disc == pytest.approx(g ** 3)
     out = fold.push(v, t, [0, 0], 4.0, 25, v + 2, t, True, False)  # terminated: flush, no bootstrap
     assert [o[3] for o in out] == pytest.approx([2.0 + g ** 2 * 4.0, 4.0]) and [o[4] for o in out] == [0.0, 0.0]
@@ -238,6 +270,29 @@ def test_replay_buffer_budget_wraps_and_round_trips():
     assert batch["view"].shape == (3, 8, 8, 4) and batch["reward"].shape == (3, 1)
     with pytest.raises(ValueError, match="holds no transition"):
         ReplayBuffer((4, 8, 8), budget=10)
+
+
+def test_the_auxiliary_loss_learns_the_truth_and_stays_out_of_the_policy():
+    rng = np.random.default_rng(0)
+    cfg = SACConfig(view_size=24, hidden_dim=32, batch_size=16, aux_weight=1.0)
+    sac = SAC(cfg, seed=0)
+    buf = ReplayBuffer((40, 24, 24), truth_shape=cfg.truth_shape)
+    for i in range(16):
+        v = (rng.random((40, 24, 24)) < 0.1).astype(np.uint8)
+        truth = np.zeros(cfg.truth_shape, np.uint8)
+        truth[i % 4, 3, 3] = 1  # a label the view does not show: the loss must fit it
+        buf.add(v, catalog.multi_hot([i % 4 + 1]), [0, 0], 0.0, 0.99, v, catalog.multi_hot([i % 4 + 1]), truth)
+    with pytest.raises(ValueError, match="keeps a truth label"):
+        buf.add(v, np.zeros(16), [0, 0], 0.0, 0.99, v, np.zeros(16))
+    batch = buf.sample(16, rng)
+    assert batch["truth"].shape == (16, *cfg.truth_shape)
+    losses = [sac.update(batch)["aux_loss"] for _ in range(60)]
+    assert losses[-1] < 0.5 * losses[0]
+    assert not any("aux" in k for k in sac.policy_state()["conv"]) and "aux" not in str(sac.policy_state().keys())
+    assert "aux_loss" not in SAC(SACConfig(view_size=24, hidden_dim=32), seed=0).update(
+        {k: v for k, v in batch.items() if k != "truth"})
+    with pytest.raises(ValueError, match="aux_weight must be a number >= 0"):
+        SACConfig(aux_weight=-1.0)
 
 
 def test_policy_files_round_trip_and_bad_files_are_refused(tmp_path):
@@ -398,6 +453,23 @@ def test_a_tiny_training_run_checkpoints_logs_and_resumes(tmp_path):
     assert plot.read_scalars(out)["losses/critic_loss"][0] == [float(r["train_hours"]) for r in logged]
     assert plot.main([str(out), "--out", str(tmp_path / "d.png"), "--x", "decisions"]) == 0
 
+
+
+def test_a_run_with_the_auxiliary_loss_keeps_its_labels_across_a_resume(tmp_path):
+    from mjmultion.agents.training import read_chunk
+
+    out = tmp_path / "aux"
+    cfg = TrainConfig(**{**TINY, "aux_weight": 1.0})
+    train(out, cfg, steps=12, progress=False)
+    chunk = read_chunk(out / "replay" / "online_00000.npz")
+    assert chunk["truth"].shape[1:] == (32, TRUTH_SIZE, TRUTH_SIZE) and chunk["truth"].any()
+    assert len(chunk["truth"]) == len(chunk["view"])
+    tags = {row["tag"] for row in csv.DictReader(open(out / "scalars.csv"))}
+    assert "losses/aux_loss" in tags
+    again = Trainer(out, cfg, resume=True)
+    assert again.online.size == len(chunk["view"]) and np.array_equal(again.online.truth[:again.online.size],
+                                                                       chunk["truth"])
+    assert train(out, cfg, steps=14, resume=True, progress=False)["decisions"] == 14
 
 
 def test_reward_scale_scales_the_stored_rewards_and_the_entropy_target_reaches_sac(tmp_path):

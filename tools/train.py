@@ -70,6 +70,10 @@ def main(argv=None) -> int:
     ap.add_argument("--anchor-weight", type=float, default=d.anchor_weight,
                     help="pull the actor's mean toward the action 0, the explorer's choice with --goal residual "
                          "or blob (TD3+BC's form; 0.4 is its alpha 2.5; default 0: off)")
+    ap.add_argument("--aux-weight", type=float, default=d.aux_weight,
+                    help="weight of an auxiliary loss: the critic's features predict where each class lies "
+                         "(ground truth of the train apartments, a label only; the policy never sees it; "
+                         "default 0: off)")
     ap.add_argument("--log-std-max", type=float, default=d.log_std_max,
                     help="upper bound of the actor's log-std before the tanh (default 2, DrQ's: samples of "
                          "std e^2 saturate at the window's edges; 0 keeps std <= 1)")
@@ -108,6 +112,7 @@ def main(argv=None) -> int:
                              goal=args.goal, reach=args.reach, centre=args.centre, reward_scale=args.reward_scale,
                              process_bonus=args.process_bonus, bonus_per=args.bonus_per,
                              target_entropy=args.target_entropy, anchor_weight=args.anchor_weight,
+                             aux_weight=args.aux_weight,
                              log_std_max=args.log_std_max,
                              view_size=args.view_size, arch=args.arch,
                              hidden_dim=args.hidden,

@@ -13,6 +13,9 @@ episode ends. It returns:
   ablation) the task pays eq. (5)'s n / N at no step and the decision gains it once instead, over
   the classes remaining at its start (`rewards.decision_bonus`);
 - ``terminated`` (all targets found, or a stop) and ``truncated`` (the step limit);
+- with ``truth=True``, the observation also holds ``"truth"``: uint8 (32, 12, 12), where each class
+  is (`view.truth_view`, ground truth), the label of the learner's auxiliary loss. The policy never
+  acts on it (`Policy` and `SAC.act` take the map and the targets only);
 - ``info``: ``steps`` (low-level steps of this decision), and at the episode's end flat numbers
   for logging: ``success``, ``found``, ``k``, ``timesteps``, ``path_length``, ``g``, ``g_spl``.
 
@@ -35,7 +38,7 @@ from gymnasium import spaces
 from mjmultion import catalog
 from mjmultion.agents.base import GoalRequest, SourceBase
 from mjmultion.agents.modular import ModularNavigator
-from mjmultion.agents.view import GoalDecoder, ViewConfig
+from mjmultion.agents.view import TRUTH_SIZE, GoalDecoder, ViewConfig, class_masks, policy_view, truth_view
 from mjmultion.evaluation.runner import start_episode
 from mjmultion.task import rewards
 from mjmultion.task.episodes import generate_scene_episodes
@@ -61,7 +64,7 @@ class DecisionEnv(gymnasium.Env):
                  view: ViewConfig | dict | None = None, seed: int = 0, fresh: float = 0.0,
                  fresh_seeds: tuple[int, int] = (100_000, 1_000_000), max_steps: int | None = None,
                  width: int = 160, height: int = 120, teacher: str | None = None, process_bonus: float = 1.0,
-                 bonus_per: str = "step"):
+                 bonus_per: str = "step", truth: bool = False):
         import mjmultion  # noqa: F401 - registers the scenes' loader
 
         if isinstance(scenes, str):
@@ -77,10 +80,13 @@ class DecisionEnv(gymnasium.Env):
         self.fresh, self.fresh_seeds, self.max_steps = float(fresh), fresh_seeds, max_steps
         self.size, self.process_bonus, self.bonus_per = (width, height), process_bonus, bonus_per
         self.view = view if isinstance(view, ViewConfig) else ViewConfig(**(view or {}))
-        s = self.view.size
-        self.observation_space = spaces.Dict({
-            "map": spaces.Box(0, 1, (self.view.channels, s, s), np.uint8),
-            "targets": spaces.Box(0.0, 1.0, (catalog.NUM_CLASSES,), np.float32)})
+        s, self.truth = self.view.size, bool(truth)
+        spaces_ = {"map": spaces.Box(0, 1, (self.view.channels, s, s), np.uint8),
+                   "targets": spaces.Box(0.0, 1.0, (catalog.NUM_CLASSES,), np.float32)}
+        if self.truth:
+            t = TRUTH_SIZE
+            spaces_["truth"] = spaces.Box(0, 1, (2 * catalog.NUM_CLASSES, t, t), np.uint8)
+        self.observation_space = spaces.Dict(spaces_)
         self.action_space = spaces.Box(-1.0, 1.0, (2,), np.float32)
         self._rng = np.random.default_rng(seed)
         self._envs: OrderedDict = OrderedDict()
@@ -89,6 +95,7 @@ class DecisionEnv(gymnasium.Env):
         self.teacher = _teacher(teacher)
         self.env, self.timestep, self.request = None, None, None
         self._dtg_start: dict = {}  # the remaining classes' distances when the pending decision was asked for
+        self._masks = None  # the episode's `class_masks` (with truth=True)
 
     # ---- environments ------------------------------------------------------------------------
     def _scene(self) -> str:
@@ -115,7 +122,13 @@ class DecisionEnv(gymnasium.Env):
 
     # ---- Gymnasium ---------------------------------------------------------------------------
     def observation(self, request: GoalRequest) -> dict:
-        return {"map": self.decoder.view(request), "targets": request.targets.copy()}
+        origin = self.decoder.view_origin(request)
+        obs = {"map": policy_view(request.map, request.pose, self.view, origin), "targets": request.targets.copy()}
+        if self.truth:
+            if self._masks is None:
+                self._masks = class_masks(self.env.task.geo, request.map.grid)
+            obs["truth"] = truth_view(self._masks, request.map.grid, request.pose, self.view, origin)
+        return obs
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
@@ -135,7 +148,7 @@ class DecisionEnv(gymnasium.Env):
         task = env.task
         episode = generate_scene_episodes(task.scene, task.geo, k, 1, self._rng)[0]
         task.set_episode(episode)  # PSM: the episode's target order is the sequence
-        self.env = env
+        self.env, self._masks = env, None
         self.timestep, info = start_episode(env, self.nav)
         if self.teacher is not None:
             self.teacher.reset(info, self._rng, task.ground_truth() if self.teacher.privileged else None)

@@ -16,6 +16,12 @@ The paper's networks (section III-B):
   w * mean|Q| * |tanh(mean)|^2, TD3+BC's form (Fujimoto and Gu 2021; its alpha 2.5 is w = 0.4) with
   the action 0 as the behaviour. The mean |Q| of the batch (no gradient) makes w independent of the
   reward's scale. Only the mean is pulled: the samples keep the spread the entropy target asks for.
+- ``aux_weight`` w > 0 (0 by default, off) adds an auxiliary loss to the critic's: from the critic's
+  50 features, a linear layer predicts where each of the 16 classes lies (`view.truth_view`: the
+  ground-truth success regions, 12 x 12 in each of the view's two frames), w times the mean binary
+  cross-entropy. It only shapes the convs and the critic's head (the critic's optimiser): the
+  policy still acts on the map and the targets alone, and a shipped policy holds no part of it.
+  The label is not shifted with the view's augmentation (at most 4 of 48 cells: one label cell).
 
 A transition is one decision; its reward is the task reward summed over its steps, and its
 discount is gamma ** (n / 25) for the n low-level steps it (and, with n-step returns, the decisions
@@ -61,12 +67,16 @@ class SACConfig:
     log_std_bounds: tuple = (-10.0, 2.0)
     target_entropy: float | None = None  # None: SAC's -|A|
     anchor_weight: float = 0.0  # behaviour regularisation toward the action 0 (see `SAC.update`)
+    aux_weight: float = 0.0  # the auxiliary loss that predicts where the classes are (see above)
+    truth_shape: tuple = (32, 12, 12)  # its label, `view.truth_view`
 
     def __post_init__(self):
         if self.arch not in ARCH_STRIDES:
             raise ValueError(f"unknown arch {self.arch!r}; choose one of {', '.join(ARCH_STRIDES)}")
-        if not (self.anchor_weight >= 0 and math.isfinite(self.anchor_weight)):
-            raise ValueError(f"anchor_weight must be a number >= 0, not {self.anchor_weight}")
+        for name in ("anchor_weight", "aux_weight"):
+            v = getattr(self, name)
+            if not (v >= 0 and math.isfinite(v)):
+                raise ValueError(f"{name} must be a number >= 0, not {v}")
         lo, hi = self.log_std_bounds
         if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
             raise ValueError(f"log_std_bounds must be two finite numbers, low < high, not {self.log_std_bounds}")
@@ -135,9 +145,14 @@ class Critic(nn.Module):
         self.head = Head(conv_dim, cfg)
         inp = cfg.feature_dim + cfg.num_targets + cfg.action_dim
         self.q1, self.q2 = _mlp(inp, cfg.hidden_dim, 1), _mlp(inp, cfg.hidden_dim, 1)
+        self.aux = nn.Linear(cfg.feature_dim, int(np.prod(cfg.truth_shape))) if cfg.aux_weight > 0 else None
 
-    def forward(self, conv: torch.Tensor, targets: torch.Tensor, action: torch.Tensor):
-        x = torch.cat([self.head(conv), targets, action], 1)
+    def forward(self, conv: torch.Tensor, targets: torch.Tensor, action: torch.Tensor, truth: bool = False):
+        """Q1, Q2 (and with truth=True the logits of where the classes are, flat)."""
+        h = self.head(conv)
+        x = torch.cat([h, targets, action], 1)
+        if truth:
+            return self.q1(x), self.q2(x), self.aux(h)
         return self.q1(x), self.q2(x)
 
 
@@ -231,12 +246,18 @@ class SAC(nn.Module):
                 target_q = target_q + (torch.min(q1, q2) - self.alpha.detach() * log_prob) / cfg.target_augs
             target_q = reward + discount * target_q
         conv = self.conv(to_input(random_shift(batch["view"], cfg.pad, rng)))
-        q1, q2 = self.critic(conv, targets, action)
+        aux = cfg.aux_weight > 0
+        q1, q2, *logits = self.critic(conv, targets, action, truth=aux)
         critic_loss = F.mse_loss(q1, target_q) + F.mse_loss(q2, target_q)
-        self.critic_opt.zero_grad(set_to_none=True)
-        critic_loss.backward()
-        self.critic_opt.step()
         out = {"critic_loss": float(critic_loss.detach()), "q": float(q1.detach().mean())}
+        loss = critic_loss
+        if aux:
+            aux_loss = F.binary_cross_entropy_with_logits(logits[0], batch["truth"].flatten(1).float())
+            loss = loss + cfg.aux_weight * aux_loss
+            out["aux_loss"] = float(aux_loss.detach())
+        self.critic_opt.zero_grad(set_to_none=True)
+        loss.backward()
+        self.critic_opt.step()
         self.updates += 1
         if self.updates % cfg.actor_update_every == 0:
             conv = conv.detach()  # the actor never trains the convs
@@ -293,8 +314,9 @@ class ReplayBuffer:
     the OS (np.zeros), so memory grows with what is stored. Oldest transitions are overwritten."""
 
     def __init__(self, view_shape: tuple, num_targets: int = 16, action_dim: int = 2, capacity: int = 100_000,
-                 budget: int = 4 * 2 ** 30):
+                 budget: int = 4 * 2 ** 30, truth_shape: tuple | None = None):
         per = 2 * int(np.prod(view_shape)) + 2 * num_targets * 4 + action_dim * 4 + 8
+        per += int(np.prod(truth_shape)) if truth_shape else 0
         self.capacity = int(min(capacity, budget // per))
         if self.capacity < 1:
             raise ValueError(f"a memory budget of {budget} bytes holds no transition of {per} bytes")
@@ -306,11 +328,19 @@ class ReplayBuffer:
         self.action = np.zeros((n, action_dim), np.float32)
         self.reward = np.zeros((n, 1), np.float32)
         self.discount = np.zeros((n, 1), np.float32)
+        self.truth = np.zeros((n, *truth_shape), np.uint8) if truth_shape else None  # the view's label
+        self.fields = self.FIELDS + (("truth",) if truth_shape else ())
         self.size, self.pos = 0, 0
 
-    def add(self, view, targets, action, reward, discount, next_view, next_targets) -> None:
-        """One transition; views as the environment gives them, (C, S, S)."""
+    def add(self, view, targets, action, reward, discount, next_view, next_targets, truth=None) -> None:
+        """One transition; views as the environment gives them, (C, S, S); the view's truth
+        (`view.truth_view`) when the buffer keeps it."""
         i = self.pos
+        if (truth is None) != (self.truth is None):
+            raise ValueError("this buffer keeps a truth label per transition" if truth is None
+                             else "this buffer keeps no truth label")
+        if truth is not None:
+            self.truth[i] = truth
         self.view[i], self.targets[i], self.action[i] = view.transpose(1, 2, 0), targets, action
         self.reward[i], self.discount[i] = reward, discount
         self.next_view[i], self.next_targets[i] = next_view.transpose(1, 2, 0), next_targets
@@ -322,19 +352,19 @@ class ReplayBuffer:
             raise ValueError("the replay buffer is empty")
         idx = rng.integers(0, self.size, n)
         batch = {"view": self.view[idx], "next_view": self.next_view[idx]}  # uint8, augmented in `SAC.update`
-        for name in ("targets", "next_targets", "action", "reward", "discount"):
+        for name in ("targets", "next_targets", "action", "reward", "discount") + self.fields[7:]:  # truth: uint8
             batch[name] = torch.from_numpy(getattr(self, name)[idx])
         return batch
 
     def state(self) -> dict:
         k = self.size
-        return {"size": k, "pos": self.pos, **{name: getattr(self, name)[:k].copy() for name in self.FIELDS}}
+        return {"size": k, "pos": self.pos, **{name: getattr(self, name)[:k].copy() for name in self.fields}}
 
     def load(self, state: dict) -> None:
         k = int(state["size"])
         if k > self.capacity:
             raise ValueError(f"a saved buffer of {k} transitions does not fit a capacity of {self.capacity}")
-        for name in self.FIELDS:
+        for name in self.fields:
             getattr(self, name)[:k] = state[name]
         self.size, self.pos = k, int(state["pos"]) % self.capacity
 
@@ -350,25 +380,27 @@ def concat_batches(a: dict, b: dict) -> dict:
 class NStep:
     """Folds consecutive decisions of one environment into n-step transitions.
 
-    Each decision's (view, targets, action, reward, steps, terminal); `push` returns the transitions
-    that are complete: the oldest decision with the next n rewards discounted by gamma ** (steps / 25)."""
+    Each decision's (view, targets, action, reward, steps, terminal, and the view's truth label or
+    None); `push` returns the transitions that are complete: the oldest decision with the next n
+    rewards discounted by gamma ** (steps / 25), as `ReplayBuffer.add`'s arguments."""
 
     n: int
     gamma: float
     interval: int = 25
     pending: list = field(default_factory=list)
 
-    def push(self, view, targets, action, reward, steps, next_view, next_targets, terminated, truncated) -> list:
-        self.pending.append((view, targets, action, float(reward), int(steps)))
+    def push(self, view, targets, action, reward, steps, next_view, next_targets, terminated, truncated,
+             truth=None) -> list:
+        self.pending.append((view, targets, action, float(reward), int(steps), truth))
         out = []
         end = terminated or truncated
         while self.pending and (len(self.pending) >= self.n or end):
             ret, disc = 0.0, 1.0
-            for (_, _, _, r, s) in self.pending[:self.n]:
+            for (_, _, _, r, s, _) in self.pending[:self.n]:
                 ret += disc * r
                 disc *= self.gamma ** (s / self.interval)
             v, t, a = self.pending[0][:3]
-            out.append((v, t, a, ret, 0.0 if terminated else disc, next_view, next_targets))
+            out.append((v, t, a, ret, 0.0 if terminated else disc, next_view, next_targets, self.pending[0][5]))
             self.pending.pop(0)
             if not end:
                 break

@@ -74,6 +74,7 @@ class TrainConfig:
     bonus_per: str = "step"  # DecisionEnv.bonus_per: n / N paid at each step (the paper's) or once per decision
     target_entropy: float | None = None  # SAC's temperature target (None: -|A| = -2)
     anchor_weight: float = 0.0  # SACConfig.anchor_weight: the actor pulled toward the action 0 (off)
+    aux_weight: float = 0.0  # SACConfig.aux_weight: the critic's features predict where the classes are (off)
     log_std_max: float = 2.0  # SACConfig.log_std_bounds' upper end (DrQ's 2); 0 keeps std <= 1 before the tanh
     view_size: int = 48
     arch: str = "cpu"
@@ -121,6 +122,11 @@ class TrainConfig:
             raise ValueError(f"target_entropy must be a finite number or None, not {self.target_entropy}")
         if not self.utd > 0:
             raise ValueError(f"utd must be > 0, not {self.utd}")
+        from mjmultion.agents.view import TRUTH_SIZE
+
+        if self.aux_weight > 0 and self.view_size % TRUTH_SIZE:
+            raise ValueError(f"the auxiliary loss predicts {TRUTH_SIZE} x {TRUTH_SIZE} cells: view_size must be a "
+                             f"multiple of {TRUTH_SIZE}, not {self.view_size}")
         self.view()
         self.sac()
 
@@ -130,7 +136,8 @@ class TrainConfig:
     def sac(self) -> SACConfig:
         return SACConfig(arch=self.arch, view_size=self.view_size, hidden_dim=self.hidden_dim,
                          batch_size=self.batch_size, discount=self.discount, target_entropy=self.target_entropy,
-                         anchor_weight=self.anchor_weight, log_std_bounds=(-10.0, self.log_std_max))
+                         anchor_weight=self.anchor_weight, log_std_bounds=(-10.0, self.log_std_max),
+                         aux_weight=self.aux_weight)
 
     def to_dict(self) -> dict:
         d = asdict(self)
@@ -150,7 +157,8 @@ def make_env(config: TrainConfig, seed: int, teacher: str | None):
 
     return DecisionEnv(list_scenes("train"), ks=config.ks, split="train", reward=config.agent,
                        view=config.view(), seed=seed, fresh=config.fresh, max_steps=config.max_steps,
-                       teacher=teacher, process_bonus=config.process_bonus, bonus_per=config.bonus_per)
+                       teacher=teacher, process_bonus=config.process_bonus, bonus_per=config.bonus_per,
+                       truth=config.aux_weight > 0)
 
 
 def heldout_eval(make_agent, n: int, max_steps: int | None = None, psm: bool = False) -> dict:
@@ -197,8 +205,9 @@ class Trainer:
         self.sac = SAC(config.sac(), seed=config.seed)
         shape = (config.view().channels, config.view_size, config.view_size)
         budget = int(config.buffer_gb * 2 ** 30)
-        self.online = ReplayBuffer(shape, budget=budget // (2 if config.prior != "none" else 1))
-        self.prior = ReplayBuffer(shape, budget=budget // 2) if config.prior != "none" else None
+        truth = config.sac().truth_shape if config.aux_weight > 0 else None
+        self.online = ReplayBuffer(shape, budget=budget // (2 if config.prior != "none" else 1), truth_shape=truth)
+        self.prior = ReplayBuffer(shape, budget=budget // 2, truth_shape=truth) if config.prior != "none" else None
         self.rng = np.random.default_rng([config.seed, 1])
         self.count = {"decisions": 0, "env_steps": 0, "updates": 0, "episodes": 0, "train_seconds": 0.0,
                       "chunks_online": 0, "chunks_prior": 0, "starts": 0}
@@ -373,8 +382,9 @@ class Trainer:
                     src = info["final_info"] if end else info
                     c["env_steps"] += int(src["steps"][i])
                     r = float(reward[i]) * cfg.reward_scale
+                    truth = obs["truth"][i] if "truth" in obs else None
                     for t in folds[i].push(obs["map"][i], obs["targets"][i], actions[i], r, src["steps"][i],
-                                           nv["map"], nv["targets"], bool(terminated[i]), bool(truncated[i])):
+                                           nv["map"], nv["targets"], bool(terminated[i]), bool(truncated[i]), truth):
                         (self.prior if kind == "prior" else self.online).add(*t)
                         self._new[kind].append(t)
                     if end:
@@ -429,24 +439,34 @@ def train(out, config: TrainConfig, hours: float | None = None, steps: int | Non
 
 # ---- replay chunks: bit-packed views (their values are 0/1) ------------------------------------
 def _save_chunk(path: Path, transitions: list) -> None:
-    view, targets, action, reward, discount, next_view, next_targets = (np.stack(x) for x in zip(*transitions))
+    """Transitions (`NStep.push`'s) as one .npz, the views (and truth labels, when kept) bit-packed."""
+    view, targets, action, reward, discount, next_view, next_targets = (np.stack(x) for x in
+                                                                        list(zip(*transitions))[:7])
     for v in (view, next_view):
         if v.max(initial=0) > 1:
             raise TrainingError("views hold values above 1: they cannot be bit-packed")
+    extra = {}
+    if transitions[0][7] is not None:
+        truth = np.stack([t[7] for t in transitions])
+        extra = {"truth_shape": np.array(truth.shape), "truth": np.packbits(truth)}
     tmp = path.with_name(path.name + ".tmp.npz")
     np.savez(tmp, shape=np.array(view.shape), view=np.packbits(view), next_view=np.packbits(next_view),
-             targets=targets, action=action, reward=reward, discount=discount, next_targets=next_targets)
+             targets=targets, action=action, reward=reward, discount=discount, next_targets=next_targets, **extra)
     os.replace(tmp, path)
 
 
 def read_chunk(path: Path) -> dict:
-    """One replay chunk (`_save_chunk`) as arrays: the views unpacked to uint8 (N, C, S, S)."""
+    """One replay chunk (`_save_chunk`) as arrays: the views unpacked to uint8 (N, C, S, S), the truth
+    labels (None where the run kept none) to (N, 32, 12, 12)."""
     with np.load(path) as z:
         shape = tuple(int(v) for v in z["shape"])
-        count = int(np.prod(shape))
         chunk = {name: z[name] for name in ("targets", "action", "reward", "discount", "next_targets")}
         for name in ("view", "next_view"):
-            chunk[name] = np.unpackbits(z[name], count=count).reshape(shape)
+            chunk[name] = np.unpackbits(z[name], count=int(np.prod(shape))).reshape(shape)
+        chunk["truth"] = None
+        if "truth" in z:
+            t_shape = tuple(int(v) for v in z["truth_shape"])
+            chunk["truth"] = np.unpackbits(z["truth"], count=int(np.prod(t_shape))).reshape(t_shape)
     return chunk
 
 
@@ -456,4 +476,4 @@ def _load_chunk(path: Path, buf: ReplayBuffer) -> None:
     c = read_chunk(path)
     for i in range(len(c["view"])):
         buf.add(c["view"][i], c["targets"][i], c["action"][i], c["reward"][i], c["discount"][i], c["next_view"][i],
-                c["next_targets"][i])
+                c["next_targets"][i], None if c["truth"] is None else c["truth"][i])

@@ -33,6 +33,10 @@ and "blob" the explorer's choice) instead of on the robot (``"robot"``, the defa
 action and the view share one frame: without it the network must find the anchor itself to know
 where an action leads. The robot stays visible in its current-location channel.
 
+`truth_view` is a training label, never an input: where each class's success region lies (ground
+truth), in the view's two frames, pooled to 12 x 12; the learner's auxiliary loss predicts it from
+the critic's features (`SACConfig.aux_weight`).
+
 ``reach`` (0, 1] scales the action before it is placed in the window: 1 spans the whole window
 (+-6 m), 1/3 only +-2 m around the window's centre. A small reach keeps a saturated actor near the
 nearest frontier (the "capped residual" of the README's ablations).
@@ -52,6 +56,7 @@ GOAL_MODES = ("point", "frontier", "residual", "blob")
 CENTRES = ("robot", "action")
 SNAP_RADIUS = 10  # cells (0.5 m) of frontier around the snapped cell
 DEAD_RADIUS = 1.0  # m, as FrontierSource
+TRUTH_SIZE = 12  # cells a side of each stack of `truth_view` (1 m cells in the window, about 3 m on the whole map)
 
 
 @dataclass(frozen=True)
@@ -91,26 +96,54 @@ def _max_pool(a: np.ndarray, f: int) -> np.ndarray:
     return rows.reshape(c, h // f, w // f, f).max(axis=3)
 
 
-def _window_origin(snapshot: MapSnapshot, pose, local_size: int) -> tuple[int, int]:
-    row, col = (int(v) for v in snapshot.grid.to_cell(float(pose[0]), float(pose[1])))
+def _window_origin(grid, pose, local_size: int) -> tuple[int, int]:
+    row, col = (int(v) for v in grid.to_cell(float(pose[0]), float(pose[1])))
     return row - local_size // 2, col - local_size // 2
+
+
+def _stacks(channels: np.ndarray, grid, pose, config: ViewConfig, origin: tuple[int, int] | None) -> np.ndarray:
+    """Any (C, M, M) stack on the map grid as the view sees it: the pooled local window, then the
+    pooled whole map, (2C, size, size)."""
+    c, m = channels.shape[0], grid.rows
+    s, L = config.size, config.local_size
+    r0, c0 = _window_origin(grid, pose, L) if origin is None else origin
+    local = np.zeros((c, L, L), dtype=np.uint8)
+    ra, rb, ca, cb = max(r0, 0), min(r0 + L, m), max(c0, 0), min(c0 + L, m)
+    if ra < rb and ca < cb:
+        local[:, ra - r0:rb - r0, ca - c0:cb - c0] = channels[:, ra:rb, ca:cb]
+    f = math.ceil(m / s)
+    padded = np.zeros((c, f * s, f * s), dtype=np.uint8)
+    off = (f * s - m) // 2
+    padded[:, off:off + m, off:off + m] = channels
+    return np.concatenate([_max_pool(local, L // s), _max_pool(padded, f)])
 
 
 def policy_view(snapshot: MapSnapshot, pose, config: ViewConfig, origin: tuple[int, int] | None = None) -> np.ndarray:
     """uint8 (2 * NUM_CHANNELS, size, size): the pooled local window (its top-left cell `origin`,
     by default centred on the robot), then the pooled whole map."""
-    ch, m = snapshot.channels, snapshot.grid.rows
-    s, L = config.size, config.local_size
-    r0, c0 = _window_origin(snapshot, pose, L) if origin is None else origin
-    local = np.zeros((NUM_CHANNELS, L, L), dtype=np.uint8)
-    ra, rb, ca, cb = max(r0, 0), min(r0 + L, m), max(c0, 0), min(c0 + L, m)
-    if ra < rb and ca < cb:
-        local[:, ra - r0:rb - r0, ca - c0:cb - c0] = ch[:, ra:rb, ca:cb]
-    f = math.ceil(m / s)
-    padded = np.zeros((NUM_CHANNELS, f * s, f * s), dtype=np.uint8)
-    off = (f * s - m) // 2
-    padded[:, off:off + m, off:off + m] = ch
-    return np.concatenate([_max_pool(local, L // s), _max_pool(padded, f)])
+    return _stacks(snapshot.channels, snapshot.grid, pose, config, origin)
+
+
+def class_masks(geo, grid) -> np.ndarray:
+    """uint8 (16, M, M): each catalogue class's ground-truth success region (`Geodesics.class_region`)
+    on the map grid; 0 for the classes the scene lacks. Privileged: a training label only."""
+    from mjmultion import catalog
+    from mjmultion.agents.baselines import TruthOnMap
+
+    on_map = TruthOnMap(geo, grid)
+    masks = np.zeros((catalog.NUM_CLASSES, grid.rows, grid.cols), dtype=np.uint8)
+    for name in geo.classes():
+        masks[catalog.class_id(name) - 1] = on_map.on_map(geo.class_region(name))
+    return masks
+
+
+def truth_view(masks: np.ndarray, grid, pose, config: ViewConfig, origin: tuple[int, int] | None = None) -> np.ndarray:
+    """uint8 (32, TRUTH_SIZE, TRUTH_SIZE): `class_masks` in the view's two frames (the local window at
+    `origin`, the whole map), max-pooled to TRUTH_SIZE cells a side: where each class is, the label
+    of the auxiliary loss (`SACConfig.aux_weight`)."""
+    if config.size % TRUTH_SIZE:
+        raise ValueError(f"a view of {config.size} cells has no truth of {TRUTH_SIZE} cells: size must be a multiple")
+    return _max_pool(_stacks(masks, grid, pose, config, origin), config.size // TRUTH_SIZE)
 
 
 class GoalDecoder:
@@ -164,14 +197,17 @@ class GoalDecoder:
             here = request.map.grid.to_cell(request.pose[0], request.pose[1])
             r, c = anchors[int(np.argmin((anchors[:, 0] - int(here[0])) ** 2 + (anchors[:, 1] - int(here[1])) ** 2))]
             return int(r) - L // 2, int(c) - L // 2
-        return _window_origin(request.map, request.pose, L)
+        return _window_origin(request.map.grid, request.pose, L)
+
+    def view_origin(self, request: GoalRequest) -> tuple[int, int] | None:
+        """The top-left cell of the view's local window where ``centre`` says (None: on the robot)."""
+        if self.config.centre == "action":
+            return self._origin(request, self._candidates(request)[0])
+        return None
 
     def view(self, request: GoalRequest) -> np.ndarray:
         """The policy's view of a request (`policy_view`), its local window where ``centre`` says."""
-        origin = None
-        if self.config.centre == "action":
-            origin = self._origin(request, self._candidates(request)[0])
-        return policy_view(request.map, request.pose, self.config, origin)
+        return policy_view(request.map, request.pose, self.config, self.view_origin(request))
 
     def decode(self, action, request: GoalRequest) -> np.ndarray:
         """A bool goal mask on the map grid for an action of the policy."""
