@@ -469,7 +469,11 @@ def test_a_run_with_the_auxiliary_loss_keeps_its_labels_across_a_resume(tmp_path
     again = Trainer(out, cfg, resume=True)
     assert again.online.size == len(chunk["view"]) and np.array_equal(again.online.truth[:again.online.size],
                                                                        chunk["truth"])
-    assert train(out, cfg, steps=14, resume=True, progress=False)["decisions"] == 14
+    counts = train(out, cfg, steps=14, resume=True, progress=False)
+    assert counts["decisions"] == 14
+    # a budget of low-level steps: the run stops at the first decision that reaches it
+    again = train(out, cfg, env_steps=counts["env_steps"] + 1, resume=True, progress=False)
+    assert again["decisions"] == 15 and again["env_steps"] >= counts["env_steps"] + 1
 
 
 def test_reward_scale_scales_the_stored_rewards_and_the_entropy_target_reaches_sac(tmp_path):
@@ -525,6 +529,8 @@ def test_train_tool_explains_itself_and_refuses_bad_input(tmp_path):
     done = _train_tool("--help")
     assert done.returncode == 0 and "--resume" in done.stdout and "sam" in done.stdout
     bad = _train_tool("--agent", "sam", "--steps", "0", "--out", str(tmp_path / "r"))
+    assert bad.returncode == 2 and "must be positive" in bad.stderr
+    bad = _train_tool("--agent", "sam", "--env-steps", "-5", "--out", str(tmp_path / "r"))
     assert bad.returncode == 2 and "must be positive" in bad.stderr
     bad = _train_tool("--agent", "sam", "--steps", "5", "--out", str(tmp_path / "r"), "--prior", "frontier")
     assert bad.returncode == 2 and "prior_decisions >= 1" in bad.stderr

@@ -7,7 +7,7 @@ It trains on the train split's 25 apartments and on fresh procedural ones (k dra
 per episode), never on the test split. The run directory holds config.json, checkpoint.pt
 (replaced atomically every few minutes), policy.pt (what `make_agent(name, policy=...)` loads),
 replay/ (the transitions), scalars.csv and TensorBoard event files (tensorboard --logdir runs).
-A killed run continues with --resume (same config, same counts); --hours / --steps are the
+A killed run continues with --resume (same config, same counts); --hours / --steps / --env-steps are the
 total budget of the run, counted in training time (evaluation excluded).
 --backend ray runs the --workers environments as Ray actors (pip install .[distributed]) on a local
 Ray instance or, with --ray-address HOST:PORT, on the cluster started there by `ray start --head`;
@@ -38,6 +38,8 @@ def main(argv=None) -> int:
     budget = ap.add_mutually_exclusive_group(required=True)
     budget.add_argument("--hours", type=float, help="training time budget of the run (hours)")
     budget.add_argument("--steps", type=int, help="decision budget of the run (one long-term goal each)")
+    budget.add_argument("--env-steps", type=int, help="low-level step budget of the run (to compare goal "
+                                                      "parameterisations whose decisions differ in length)")
     ap.add_argument("--out", required=True, help="run directory (new, or the run to --resume)")
     ap.add_argument("--resume", action="store_true", help="continue the run in --out")
     ap.add_argument("--workers", type=int, default=d.workers, help=f"environment processes (default {d.workers}; "
@@ -101,8 +103,9 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     if args.device == "cuda":
         ap.error("--device cuda: the learner runs on the cpu in this version (it is not the bottleneck here)")
-    if (args.hours is not None and not args.hours > 0) or (args.steps is not None and args.steps < 1):
-        ap.error("the budget (--hours or --steps) must be positive")
+    if ((args.hours is not None and not args.hours > 0) or (args.steps is not None and args.steps < 1)
+            or (args.env_steps is not None and args.env_steps < 1)):
+        ap.error("the budget (--hours, --steps or --env-steps) must be positive")
     def _terminate(signum, frame):  # a kill checkpoints as Ctrl-C does
         raise KeyboardInterrupt
 
@@ -122,7 +125,8 @@ def main(argv=None) -> int:
                              eval_episodes=args.eval_episodes, checkpoint_minutes=args.checkpoint_minutes,
                              threads=args.threads)
         config.validate()
-        counts = train(args.out, config, hours=args.hours, steps=args.steps, resume=args.resume,
+        counts = train(args.out, config, hours=args.hours, steps=args.steps, env_steps=args.env_steps,
+                       resume=args.resume,
                        progress=not args.no_progress, backend=args.backend, ray_address=args.ray_address)
     except (TrainingError, ValueError) as err:
         print(f"train.py: error: {err}", file=sys.stderr)

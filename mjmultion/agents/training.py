@@ -322,13 +322,15 @@ class Trainer:
         return policy_heldout(policy, self.config.eval_episodes, self.config.seed, self.config.max_steps)
 
     def run(self, hours: float | None = None, steps: int | None = None, progress: bool = True,
-            backend: str = "local", ray_address: str | None = None) -> dict:
+            backend: str = "local", ray_address: str | None = None, env_steps: int | None = None) -> dict:
+        """Train until a budget is spent: training hours, decisions (`steps`) or low-level steps
+        (`env_steps`; the decision in flight ends first, so a run stops within one decision past it)."""
         from gymnasium.vector import AsyncVectorEnv, AutoresetMode, SyncVectorEnv
         from torch.utils.tensorboard import SummaryWriter
         from tqdm import tqdm
 
-        if hours is None and steps is None:
-            raise ValueError("give a budget: hours or steps")
+        if hours is None and steps is None and env_steps is None:
+            raise ValueError("give a budget: hours, steps or env_steps")
         cfg, c = self.config, self.count
         if backend not in BACKENDS:
             raise TrainingError(f"unknown backend {backend!r}; backends are {', '.join(BACKENDS)}")
@@ -365,6 +367,7 @@ class Trainer:
 
             def done() -> bool:
                 return ((steps is not None and c["decisions"] >= steps)
+                        or (env_steps is not None and c["env_steps"] >= env_steps)
                         or (hours is not None and c["train_seconds"] >= hours * 3600))
 
             while not done():
@@ -433,8 +436,9 @@ class Trainer:
 
 
 def train(out, config: TrainConfig, hours: float | None = None, steps: int | None = None, resume: bool = False,
-          progress: bool = True, backend: str = "local", ray_address: str | None = None) -> dict:
-    return Trainer(out, config, resume).run(hours, steps, progress, backend, ray_address)
+          progress: bool = True, backend: str = "local", ray_address: str | None = None,
+          env_steps: int | None = None) -> dict:
+    return Trainer(out, config, resume).run(hours, steps, progress, backend, ray_address, env_steps)
 
 
 # ---- replay chunks: bit-packed views (their values are 0/1) ------------------------------------
