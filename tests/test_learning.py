@@ -67,7 +67,7 @@ def test_the_truth_label_lies_in_the_views_two_frames():
     t = truth_view(masks, req.map.grid, (0.0, 0.0, 0.0), ViewConfig(size=48))
     assert t.shape == (2 * catalog.NUM_CLASSES, TRUTH_SIZE, TRUTH_SIZE) and t.dtype == np.uint8
     assert np.argwhere(t[:16]).tolist() == [[2, (120 + 100) // 20, (120 - 60) // 20]]  # window pooled by 5, then 4
-    f, off = 15, (15 * 48 - 680) // 2  # the whole map padded to 720 and pooled by 15, then 4
+    off = (15 * 48 - 680) // 2  # the whole map padded to 720 (off on each side), pooled by 15, then 4
     assert np.argwhere(t[16:]).tolist() == [[2, (440 + off) // 60, (280 + off) // 60], [5, (5 + off) // 60,
                                                                                          (670 + off) // 60]]
     with pytest.raises(ValueError, match="multiple"):
