@@ -38,7 +38,7 @@ from gymnasium import spaces
 from mjmultion import catalog
 from mjmultion.agents.base import GoalRequest, SourceBase
 from mjmultion.agents.modular import ModularNavigator
-from mjmultion.agents.view import TRUTH_SIZE, GoalDecoder, ViewConfig, class_masks, policy_view, truth_view
+from mjmultion.agents.view import TRUTH_SHAPE, GoalDecoder, ViewConfig, class_masks, policy_view, truth_view
 from mjmultion.evaluation.runner import start_episode
 from mjmultion.task import rewards
 from mjmultion.task.episodes import generate_scene_episodes
@@ -84,8 +84,7 @@ class DecisionEnv(gymnasium.Env):
         spaces_ = {"map": spaces.Box(0, 1, (self.view.channels, s, s), np.uint8),
                    "targets": spaces.Box(0.0, 1.0, (catalog.NUM_CLASSES,), np.float32)}
         if self.truth:
-            t = TRUTH_SIZE
-            spaces_["truth"] = spaces.Box(0, 1, (2 * catalog.NUM_CLASSES, t, t), np.uint8)
+            spaces_["truth"] = spaces.Box(0, 1, TRUTH_SHAPE, np.uint8)
         self.observation_space = spaces.Dict(spaces_)
         self.action_space = spaces.Box(-1.0, 1.0, (2,), np.float32)
         self._rng = np.random.default_rng(seed)

@@ -43,6 +43,8 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
+from mjmultion.agents.view import TRUTH_SHAPE
+
 ARCH_STRIDES = {"paper": (1, 1, 1, 1), "cpu": (2, 2, 1, 1)}
 
 
@@ -68,7 +70,7 @@ class SACConfig:
     target_entropy: float | None = None  # None: SAC's -|A|
     anchor_weight: float = 0.0  # behaviour regularisation toward the action 0 (see `SAC.update`)
     aux_weight: float = 0.0  # the auxiliary loss that predicts where the classes are (see above)
-    truth_shape: tuple = (32, 12, 12)  # its label, `view.truth_view`
+    truth_shape: tuple = TRUTH_SHAPE  # its label, `view.truth_view`
 
     def __post_init__(self):
         if self.arch not in ARCH_STRIDES:
@@ -329,7 +331,6 @@ class ReplayBuffer:
         self.reward = np.zeros((n, 1), np.float32)
         self.discount = np.zeros((n, 1), np.float32)
         self.truth = np.zeros((n, *truth_shape), np.uint8) if truth_shape else None  # the view's label
-        self.fields = self.FIELDS + (("truth",) if truth_shape else ())
         self.size, self.pos = 0, 0
 
     def add(self, view, targets, action, reward, discount, next_view, next_targets, truth=None) -> None:
@@ -352,7 +353,7 @@ class ReplayBuffer:
             raise ValueError("the replay buffer is empty")
         idx = rng.integers(0, self.size, n)
         batch = {"view": self.view[idx], "next_view": self.next_view[idx]}  # uint8, augmented in `SAC.update`
-        for name in ("targets", "next_targets", "action", "reward", "discount") + self.fields[7:]:  # truth: uint8
+        for name in (f for f in self.fields if f not in batch):
             batch[name] = torch.from_numpy(getattr(self, name)[idx])
         return batch
 
@@ -369,6 +370,11 @@ class ReplayBuffer:
         self.size, self.pos = k, int(state["pos"]) % self.capacity
 
     FIELDS = ("view", "next_view", "targets", "next_targets", "action", "reward", "discount")
+
+    @property
+    def fields(self) -> tuple:
+        """The arrays this buffer keeps: FIELDS, and "truth" when it keeps labels."""
+        return self.FIELDS + (("truth",) if self.truth is not None else ())
 
 
 def concat_batches(a: dict, b: dict) -> dict:

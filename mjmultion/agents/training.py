@@ -122,11 +122,10 @@ class TrainConfig:
             raise ValueError(f"target_entropy must be a finite number or None, not {self.target_entropy}")
         if not self.utd > 0:
             raise ValueError(f"utd must be > 0, not {self.utd}")
-        from mjmultion.agents.view import TRUTH_SIZE
+        if self.aux_weight > 0:
+            from mjmultion.agents.view import check_truth_size
 
-        if self.aux_weight > 0 and self.view_size % TRUTH_SIZE:
-            raise ValueError(f"the auxiliary loss predicts {TRUTH_SIZE} x {TRUTH_SIZE} cells: view_size must be a "
-                             f"multiple of {TRUTH_SIZE}, not {self.view_size}")
+            check_truth_size(self.view_size)
         self.view()
         self.sac()
 

@@ -50,6 +50,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from mjmultion.agents.base import GoalRequest, MapSnapshot
+from mjmultion.catalog import NUM_CLASSES
 from mjmultion.mapping.semantic_map import NUM_CHANNELS
 
 GOAL_MODES = ("point", "frontier", "residual", "blob")
@@ -57,6 +58,7 @@ CENTRES = ("robot", "action")
 SNAP_RADIUS = 10  # cells (0.5 m) of frontier around the snapped cell
 DEAD_RADIUS = 1.0  # m, as FrontierSource
 TRUTH_SIZE = 12  # cells a side of each stack of `truth_view` (1 m cells in the window, about 3 m on the whole map)
+TRUTH_SHAPE = (2 * NUM_CLASSES, TRUTH_SIZE, TRUTH_SIZE)  # `truth_view`: the classes in the window, then the whole map
 
 
 @dataclass(frozen=True)
@@ -137,12 +139,18 @@ def class_masks(geo, grid) -> np.ndarray:
     return masks
 
 
+def check_truth_size(view_size: int) -> None:
+    """Refuse a view size that `truth_view` cannot pool to TRUTH_SIZE cells."""
+    if view_size % TRUTH_SIZE:
+        raise ValueError(f"the auxiliary loss predicts {TRUTH_SIZE} x {TRUTH_SIZE} cells: view_size must be a "
+                         f"multiple of {TRUTH_SIZE}, not {view_size}")
+
+
 def truth_view(masks: np.ndarray, grid, pose, config: ViewConfig, origin: tuple[int, int] | None = None) -> np.ndarray:
-    """uint8 (32, TRUTH_SIZE, TRUTH_SIZE): `class_masks` in the view's two frames (the local window at
-    `origin`, the whole map), max-pooled to TRUTH_SIZE cells a side: where each class is, the label
-    of the auxiliary loss (`SACConfig.aux_weight`)."""
-    if config.size % TRUTH_SIZE:
-        raise ValueError(f"a view of {config.size} cells has no truth of {TRUTH_SIZE} cells: size must be a multiple")
+    """uint8 TRUTH_SHAPE: `class_masks` in the view's two frames (the local window at `origin`, the
+    whole map), max-pooled to TRUTH_SIZE cells a side: where each class is, the label of the
+    auxiliary loss (`SACConfig.aux_weight`)."""
+    check_truth_size(config.size)
     return _max_pool(_stacks(masks, grid, pose, config, origin), config.size // TRUTH_SIZE)
 
 
