@@ -153,3 +153,57 @@ def test_the_navigator_maps_with_the_camera_of_the_task():
     assert agent.semantic_map.config.camera == env.camera
     while not ts.last():
         ts = env.step(agent.act(ts))
+
+
+def _corridor_request(remaining):
+    """A synthetic 6 x 4 m map: the robot explored a corridor (y < 2 m); an open room west (x < 3 m)
+    and a farther one east lie beyond it, each behind its own frontier blob along y = 2 m."""
+    from mjmultion.agents.base import GoalRequest, MapSnapshot
+    from mjmultion.geometry import GridSpec
+    from mjmultion.mapping.semantic_map import EXPLORED, NUM_CHANNELS, OBSTACLES
+
+    grid = GridSpec(0.0, 0.0, 80, 120)
+    channels = np.zeros((NUM_CHANNELS, 80, 120), dtype=np.uint8)
+    channels[EXPLORED, :40] = 1
+    channels[OBSTACLES, 30:40, 59:61] = 1  # the wall between the rooms splits the frontier in two
+    return GoalRequest(map=MapSnapshot(channels, grid), pose=np.array([2.0, 0.5, 0.0]), remaining=remaining,
+                       found=(), targets=catalog.multi_hot(remaining), step=0, steps=0, reward=0.0)
+
+
+def test_room_oracle_goes_to_the_frontier_of_a_room_that_holds_a_target():
+    from mjmultion.agents.base import GroundTruth
+    from mjmultion.agents.baselines import RoomOracleSource
+
+    rooms = (((0, 0), (6, 0), (6, 2), (0, 2)), frozenset()),  # the corridor
+    rooms += (((0, 2), (3, 2), (3, 4), (0, 4)), frozenset({"chair"})),  # west: nearer the robot
+    rooms += (((3, 2), (6, 2), (6, 4), (3, 4)), frozenset({"bed"})),  # east
+    env = mjmultion.load(SCENE, k=2, episode=0)
+    env.reset()
+    info = env.task.episode_info()
+    explorer = FrontierSource()
+    explorer.reset(info, np.random.default_rng(0))
+    nearest = np.flatnonzero(explorer.choose(_corridor_request(("bed",))).any(axis=0))
+    assert nearest.max() < 60  # the explorer takes the west blob, the nearer one
+    # the room oracle heads east for the bed, west for the chair, and, for a class in no room, to
+    # the nearest blob, as the explorer
+    for remaining, east in ((("bed",), True), (("chair",), False), (("tv",), False)):
+        source = RoomOracleSource()
+        source.reset(info, np.random.default_rng(0), GroundTruth(None, (), rooms=rooms))
+        cols = np.flatnonzero(source.choose(_corridor_request(remaining)).any(axis=0))
+        assert len(cols) > 10 and (cols.min() > 60 if east else cols.max() < 60), remaining
+    source = RoomOracleSource()
+    with pytest.raises(ValueError, match="rooms"):
+        source.reset(info, np.random.default_rng(0), GroundTruth(None, ()))
+
+
+def test_a_scenes_rooms_hold_its_goal_objects():
+    env = mjmultion.load(SCENE, k=2, episode=0)
+    env.reset()
+    rooms = env.task.ground_truth().rooms
+    scene = env.task.scene
+    assert len(rooms) == len(scene.meta["rooms"])
+    assert set().union(*(held for _, held in rooms)) == set(scene.classes())
+    for o in scene.objects:  # each object stands inside the polygon of the room it is listed in
+        (x0, y0), (x1, y1) = np.min(rooms[o["room"]][0], axis=0), np.max(rooms[o["room"]][0], axis=0)
+        assert x0 <= o["position"][0] <= x1 and y0 <= o["position"][1] <= y1
+        assert o["class"] in rooms[o["room"]][1]

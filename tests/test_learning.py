@@ -149,6 +149,26 @@ def test_blob_goals_at_the_action_0_are_the_frontier_explorers_choices():
     env.close()
 
 
+def test_the_room_oracle_teaches_blob_choices_the_policy_can_make():
+    """Prior data from the room oracle: its action decodes to the very blob it chose, whenever the
+    blob lies within the action's reach (the window around the explorer's choice)."""
+    env = DecisionEnv([TRAIN_SCENE], ks=(2,), seed=3, max_steps=150, teacher="room_oracle",
+                      view=ViewConfig(goal="blob", centre="action"))
+    env.reset()
+    same = 0
+    while True:
+        action = env.teacher_action()
+        chosen = env.teacher.choose(env.request)
+        if chosen.sum() > 1 and np.abs(action).max() < 1:  # a blob, within reach
+            assert np.array_equal(env.decoder.decode(action, env.request), chosen)
+            same += 1
+        _, _, term, trunc, _ = env.step(action)
+        if term or trunc:
+            break
+    assert same >= 3
+    env.close()
+
+
 def test_the_view_can_share_the_actions_frame():
     """centre="action": the view's local window is centred where the action 0 leads (the nearest cell
     of the explorer's blob), not on the robot; the whole-map stack is the same."""

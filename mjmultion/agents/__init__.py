@@ -11,11 +11,11 @@ from __future__ import annotations
 import numpy as np
 
 from mjmultion.agents.base import LEARNED_AGENTS
-from mjmultion.agents.baselines import FrontierSource, OracleSource, RandomAgent
+from mjmultion.agents.baselines import FrontierSource, OracleSource, RandomAgent, RoomOracleSource
 from mjmultion.agents.modular import ModularNavigator
 from mjmultion.planning import PlannerConfig
 
-AGENTS = ("random", "frontier", "oracle") + LEARNED_AGENTS
+AGENTS = ("random", "frontier", "oracle", "room_oracle") + LEARNED_AGENTS  # room_oracle: a diagnostic
 _POLICIES: dict = {}  # (path, mtime) -> Policy: evaluation builds an agent per episode
 
 
@@ -52,6 +52,8 @@ def make_agent(name: str, seed: int | None = 0, policy=None, **kwargs):
         return RandomAgent(rng)
     if name == "frontier":
         return ModularNavigator(FrontierSource(), rng=rng, **kwargs)
+    if name == "room_oracle":
+        return ModularNavigator(RoomOracleSource(), rng=rng, **kwargs)
     if name == "oracle":
         # its goals are the success regions themselves: no SemExp dilation, drive in until found;
         # its obstacles are the exact non-navigable cells: no dilation either

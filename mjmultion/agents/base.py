@@ -49,6 +49,7 @@ class GroundTruth:
 
     geodesics: object  # task.geodesics.Geodesics of the scene
     g_order: tuple[str, ...]  # the optimal class order of g
+    rooms: tuple = ()  # (polygon [(x, y), ...], frozenset of the goal classes it holds) per room
 
 
 @dataclass(frozen=True)

@@ -1,4 +1,5 @@
-"""Non-learned agents and goal sources: random (the paper's baseline), frontier, oracle."""
+"""Non-learned agents and goal sources: random (the paper's baseline), frontier, oracle, and the
+room oracle (a diagnostic: what a perfect room-level prior is worth)."""
 
 from __future__ import annotations
 
@@ -92,7 +93,9 @@ class FrontierSource(SourceBase):
         super().reset(info, rng)
         self._dead = None
 
-    def choose(self, request: GoalRequest) -> np.ndarray:
+    def _blobs(self, request: GoalRequest) -> tuple:
+        """(labels, big, dist, free): the live frontier's blobs (`frontier_blobs`), each cell's
+        distance to the robot and the explored free cells."""
         frontier, free = frontier_cells(request)
         dist = robot_distance(request)
         if self._dead is None:
@@ -100,9 +103,16 @@ class FrontierSource(SourceBase):
         self._dead |= frontier & (dist < self.DEAD_RADIUS)
         frontier &= ~self._dead
         comp, big = frontier_blobs(frontier, self.MIN_CELLS)
+        return comp, big, dist, free
+
+    def choose(self, request: GoalRequest) -> np.ndarray:
+        comp, big, dist, free = self._blobs(request)
         best = nearest_blob(comp, big, dist)
         if best is not None:
             return comp == best
+        return self._fallback(free, dist)
+
+    def _fallback(self, free: np.ndarray, dist: np.ndarray) -> np.ndarray:
         # nothing left to explore: a random explored free cell away from the robot
         cells = np.argwhere(free & (dist >= self.DEAD_RADIUS))
         if not len(cells):
@@ -110,6 +120,60 @@ class FrontierSource(SourceBase):
         goal = np.zeros_like(free)
         goal[tuple(cells[int(self.rng.integers(len(cells)))])] = True
         return goal
+
+
+def _majority(ids: np.ndarray) -> int:
+    """The most common room index among cells inside a room (-1: none is)."""
+    ids = ids[ids >= 0]
+    return int(np.bincount(ids).argmax()) if len(ids) else -1
+
+
+class RoomOracleSource(FrontierSource):
+    """A diagnostic, not a baseline to beat: the frontier explorer told which rooms hold each goal
+    class (not where in the room). It measures what a perfect room-level prior is worth.
+
+    It goes to the nearest blob of the live frontier that lies in or leads into a room holding a
+    class still to find; with none, to the nearest blob, as `FrontierSource`. A blob lies in the
+    room most of its cells are in and leads into the room most of the unexplored cells within
+    LEADS_INTO of it are in (the majority, so that a blob ending at a wall does not lead through it).
+    """
+
+    name = "room_oracle"
+    privileged = True
+    LEADS_INTO = 0.25  # m
+
+    def reset(self, info: EpisodeInfo, rng: np.random.Generator, truth: GroundTruth | None = None) -> None:
+        if truth is None or not truth.rooms:
+            raise ValueError("the room oracle needs the episode's ground truth with its rooms (task.ground_truth())")
+        super().reset(info, rng)
+        self.rooms, self._room_map = truth.rooms, None
+
+    def room_map(self, grid: GridSpec) -> np.ndarray:
+        """int16 (rows, cols) on the map grid: each cell's room index, -1 outside every room."""
+        if self._room_map is None:
+            ids = np.full((grid.rows, grid.cols), -1, dtype=np.int16)
+            for i, (polygon, _) in enumerate(self.rooms):
+                xy = np.asarray(polygon, dtype=float)
+                r, c = grid.to_cell(xy[:, 0], xy[:, 1])
+                cv2.fillPoly(ids, [np.stack([c, r], axis=1).astype(np.int32)], i)
+            self._room_map = ids
+        return self._room_map
+
+    def choose(self, request: GoalRequest) -> np.ndarray:
+        comp, big, dist, free = self._blobs(request)
+        rooms = self.room_map(request.map.grid)
+        wanted = [i for i, (_, held) in enumerate(self.rooms) if held & set(request.remaining)]
+        unknown = ~request.map.explored()
+        reach = _disk(max(1, round(self.LEADS_INTO / request.map.grid.res)))
+        promising = np.zeros_like(big)
+        for k in np.flatnonzero(big):
+            blob = comp == k
+            near = cv2.dilate(blob.astype(np.uint8), reach).astype(bool) & unknown
+            promising[k] = bool(np.isin([_majority(rooms[blob]), _majority(rooms[near])], wanted).any())
+        best = nearest_blob(comp, promising, dist) if promising.any() else nearest_blob(comp, big, dist)
+        if best is not None:
+            return comp == best
+        return self._fallback(free, dist)
 
 
 class TruthOnMap:

@@ -44,7 +44,7 @@ from mjmultion.task import rewards
 from mjmultion.task.episodes import generate_scene_episodes
 from mjmultion.task.multion import REWARDS
 
-TEACHERS = ("frontier", "oracle")
+TEACHERS = ("frontier", "oracle", "room_oracle")
 BONUS_PER = ("step", "decision")  # where eq. (5)'s n / N is paid: each low-level step (the paper's) or each decision
 MAX_ENVS = 4  # compiled scenes kept per process
 
@@ -212,10 +212,10 @@ class DecisionEnv(gymnasium.Env):
 
 
 def _teacher(name: str | None):
-    from mjmultion.agents.baselines import FrontierSource, OracleSource
+    from mjmultion.agents.baselines import FrontierSource, OracleSource, RoomOracleSource
 
     if name is None:
         return None
     if name not in TEACHERS:
         raise ValueError(f"unknown teacher {name!r}; teachers are {', '.join(TEACHERS)}")
-    return FrontierSource() if name == "frontier" else OracleSource()
+    return {"frontier": FrontierSource, "oracle": OracleSource, "room_oracle": RoomOracleSource}[name]()

@@ -51,7 +51,7 @@ from mjmultion.agents.sac import SAC, NStep, ReplayBuffer, SACConfig, concat_bat
 from mjmultion.agents.view import ViewConfig
 
 CHECKPOINT, POLICY, CONFIG, SCALARS = "checkpoint.pt", "policy.pt", "config.json", "scalars.csv"
-PRIORS = ("none", "frontier", "oracle")
+PRIORS = ("none", "frontier", "oracle", "room_oracle")
 BACKENDS = ("local", "ray")  # the environment workers: this machine's processes, or Ray actors
 
 
@@ -84,7 +84,7 @@ class TrainConfig:
     n_step: int = 3
     discount: float = 0.99
     seed_decisions: int = 500  # uniform random actions first (without prior data)
-    prior: str = "none"  # teacher of the prior data: none, frontier, oracle
+    prior: str = "none"  # teacher of the prior data: none, frontier, oracle, room_oracle
     prior_decisions: int = 0
     buffer_gb: float = 4.0
     max_steps: int | None = None  # episode step limit (None: the paper's, 600 / 1000)

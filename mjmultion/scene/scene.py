@@ -81,6 +81,14 @@ class Scene:
         """Classes present, in catalogue order."""
         return sorted({o["class"] for o in self.objects}, key=catalog.class_id)
 
+    def room_classes(self) -> tuple:
+        """(polygon [(x, y), ...], frozenset of the goal classes standing in it) per room, in the
+        description's room order. Privileged: what a room-level prior would know."""
+        held = [set() for _ in self.meta["rooms"]]
+        for o in self.objects:
+            held[o["room"]].add(o["class"])
+        return tuple((tuple(tuple(v) for v in r["polygon"]), frozenset(h)) for r, h in zip(self.meta["rooms"], held))
+
     def fingerprint(self) -> str:
         """A hash of the XML and JSON bytes (an evaluation records it to refuse a changed apartment)."""
         h = hashlib.sha1(self.xml_path.read_bytes())

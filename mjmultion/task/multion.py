@@ -305,7 +305,7 @@ class MultiONTask(base.Task):
         """The current episode's privileged `agents.base.GroundTruth` (only for the oracle)."""
         from mjmultion.agents.base import GroundTruth
 
-        return GroundTruth(self.geo, tuple(self.state.episode.g_order))
+        return GroundTruth(self.geo, tuple(self.state.episode.g_order), rooms=self.scene.room_classes())
 
     # ---- bookkeeping for metrics -------------------------------------------------------------
     def episode_stats(self) -> dict:
