@@ -46,12 +46,13 @@ import numpy as np
 import torch
 
 from mjmultion.agents.base import LEARNED_AGENTS
+from mjmultion.agents.decision import TEACHERS
 from mjmultion.agents.learned import save_policy
 from mjmultion.agents.sac import SAC, NStep, ReplayBuffer, SACConfig, concat_batches
 from mjmultion.agents.view import ViewConfig
 
 CHECKPOINT, POLICY, CONFIG, SCALARS = "checkpoint.pt", "policy.pt", "config.json", "scalars.csv"
-PRIORS = ("none", "frontier", "oracle", "room_oracle")
+PRIORS = ("none",) + TEACHERS  # the prior data's teacher: none, or one of DecisionEnv's
 BACKENDS = ("local", "ray")  # the environment workers: this machine's processes, or Ray actors
 
 
@@ -84,7 +85,7 @@ class TrainConfig:
     n_step: int = 3
     discount: float = 0.99
     seed_decisions: int = 500  # uniform random actions first (without prior data)
-    prior: str = "none"  # teacher of the prior data: none, frontier, oracle, room_oracle
+    prior: str = "none"  # teacher of the prior data: one of PRIORS
     prior_decisions: int = 0
     buffer_gb: float = 4.0
     max_steps: int | None = None  # episode step limit (None: the paper's, 600 / 1000)
