@@ -213,7 +213,7 @@ def test_n_step_folding_discounts_by_steps_and_stops_at_a_real_end():
     v = np.zeros((1, 1, 1), np.uint8)
     t = np.zeros(16, np.float32)
     assert fold.push(v, t, [0, 0], 1.0, 25, v, t, False, False) == []
-    (_, _, _, ret, disc, _, _, _), = fold.push(v, t, [0, 0], 2.0, 50, v + 1, t, False, False)
+    (_, _, _, ret, disc, _, _, _, _), = fold.push(v, t, [0, 0], 2.0, 50, v + 1, t, False, False)
     assert ret == pytest.approx(1.0 + g * 2.0) and disc == pytest.approx(g ** 3)
     out = fold.push(v, t, [0, 0], 4.0, 25, v + 2, t, True, False)  # terminated: flush, no bootstrap
     assert [o[3] for o in out] == pytest.approx([2.0 + g ** 2 * 4.0, 4.0]) and [o[4] for o in out] == [0.0, 0.0]
@@ -255,6 +255,39 @@ def test_the_anchor_weight_pulls_the_actor_toward_the_action_0():
     for bad in (-0.1, float("nan")):
         with pytest.raises(ValueError, match="anchor_weight must be"):
             SACConfig(anchor_weight=bad)
+
+
+def test_behaviour_cloning_pulls_the_actor_to_the_label_and_trains_the_convs():
+    """The bandit with every transition labelled with another action: a strong BC term holds the
+    actor's mean near the label, not at a*; and the critic's step moves the convs by BC's gradient."""
+    cfg = SACConfig(arch="paper", in_channels=2, view_size=10, hidden_dim=64, batch_size=64, discount=0.0,
+                    pad=1, lr=3e-3, actor_update_every=1, bc_weight=4.0)
+    sac = SAC(cfg, seed=0)
+    rng = np.random.default_rng(0)
+    best, label = np.array([0.6, -0.4]), np.array([-0.5, 0.5], np.float32)
+    buf = ReplayBuffer((2, 10, 10), capacity=2000, label=True)
+    for _ in range(2000):
+        a = rng.uniform(-1, 1, 2)
+        v = (rng.random((2, 10, 10)) < 0.3).astype(np.uint8)
+        buf.add(v, np.zeros(16), a, -float(np.sum((a - best) ** 2)), 0.0, v, np.zeros(16), label=label)
+    with pytest.raises(ValueError, match="keeps a label label"):
+        buf.add(v, np.zeros(16), a, 0.0, 0.0, v, np.zeros(16))
+    batch = buf.sample(64, rng)
+    assert batch["label"].shape == (64, 2)
+    convs = {}
+    for w in (0.0, 4.0):  # one update from the same start: only BC's gradient tells the two apart
+        twin = SAC(dataclasses.replace(cfg, bc_weight=w), seed=0)
+        twin.rng = np.random.default_rng(1)
+        twin.update(dict(batch))
+        convs[w] = torch.cat([p.detach().flatten() for p in twin.conv.parameters()])
+    assert not torch.allclose(convs[0.0], convs[4.0])
+    for _ in range(400):
+        out = sac.update(buf.sample(64, rng))
+    assert "bc_loss" in out
+    mean = sac.act(v[None], np.zeros((1, 16)), sample=False)[0]
+    assert np.linalg.norm(mean - label) < 0.5 * np.linalg.norm(mean - best)
+    with pytest.raises(ValueError, match="bc_weight must be"):
+        SACConfig(bc_weight=-1.0)
 
 
 def test_the_log_std_bound_caps_the_actors_spread():
@@ -494,6 +527,26 @@ def test_a_run_with_the_auxiliary_loss_keeps_its_labels_across_a_resume(tmp_path
     # a budget of low-level steps: the run stops at the first decision that reaches it
     again = train(out, cfg, env_steps=counts["env_steps"] + 1, resume=True, progress=False)
     assert again["decisions"] == 15 and again["env_steps"] >= counts["env_steps"] + 1
+
+
+def test_behaviour_cloning_labels_every_decision_with_the_teacher_and_keeps_them_across_a_resume(tmp_path):
+    from mjmultion.agents.training import read_chunk
+
+    with pytest.raises(ValueError, match="clones the prior's teacher"):
+        TrainConfig(**{**TINY, "bc_weight": 0.4}).validate()
+    out = tmp_path / "bc"
+    cfg = TrainConfig(**{**TINY, "goal": "blob", "centre": "action", "prior": "room_oracle", "prior_decisions": 6,
+                         "bc_weight": 0.4, "eval_episodes": 0})
+    train(out, cfg, steps=14, progress=False)
+    prior, online = (read_chunk(out / "replay" / f"{kind}_00000.npz") for kind in ("prior", "online"))
+    assert np.array_equal(prior["label"], prior["action"])  # the prior phase acts as the teacher does
+    assert online["label"].shape == (len(online["view"]), 2) and np.abs(online["label"]).max() <= 1
+    assert not np.array_equal(online["label"], online["action"])  # the learner's own actions, labelled
+    tags = {row["tag"] for row in csv.DictReader(open(out / "scalars.csv"))}
+    assert "losses/bc_loss" in tags
+    again = Trainer(out, cfg, resume=True)
+    assert np.array_equal(again.online.label[:again.online.size], online["label"])
+    assert train(out, cfg, steps=16, resume=True, progress=False)["decisions"] == 16
 
 
 def test_reward_scale_scales_the_stored_rewards_and_the_entropy_target_reaches_sac(tmp_path):

@@ -76,6 +76,10 @@ def main(argv=None) -> int:
                     help="weight of an auxiliary loss: the critic's features predict where each class lies "
                          "(ground truth of the train apartments, a label only; the policy never sees it; "
                          "default 0: off)")
+    ap.add_argument("--bc-weight", type=float, default=d.bc_weight,
+                    help="behaviour cloning of the --prior teacher, which then labels every decision, the "
+                         "learner's own included (DAgger; privileged labels in training only; TD3+BC's form, "
+                         "0.4 is its alpha 2.5; default 0: off)")
     ap.add_argument("--log-std-max", type=float, default=d.log_std_max,
                     help="upper bound of the actor's log-std before the tanh (default 2, DrQ's: samples of "
                          "std e^2 saturate at the window's edges; 0 keeps std <= 1)")
@@ -115,7 +119,7 @@ def main(argv=None) -> int:
                              goal=args.goal, reach=args.reach, centre=args.centre, reward_scale=args.reward_scale,
                              process_bonus=args.process_bonus, bonus_per=args.bonus_per,
                              target_entropy=args.target_entropy, anchor_weight=args.anchor_weight,
-                             aux_weight=args.aux_weight,
+                             aux_weight=args.aux_weight, bc_weight=args.bc_weight,
                              log_std_max=args.log_std_max,
                              view_size=args.view_size, arch=args.arch,
                              hidden_dim=args.hidden,

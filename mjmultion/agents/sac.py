@@ -22,6 +22,12 @@ The paper's networks (section III-B):
   cross-entropy. It only shapes the convs and the critic's head (the critic's optimiser): the
   policy still acts on the map and the targets alone, and a shipped policy holds no part of it.
   The label is not shifted with the view's augmentation (at most 4 of 48 cells: one label cell).
+- ``bc_weight`` w > 0 (0 by default, off) adds behaviour cloning toward a teacher's action stored
+  with each transition (``batch["label"]``; DAgger when the teacher labels the learner's own
+  states, `training.TrainConfig.bc_weight`): the actor's loss gains w * mean|Q| * |tanh(mean) -
+  label|^2 (TD3+BC's form, as the anchor, whose behaviour is the action 0), and the critic's loss
+  gains w * the same squared error through the shared convs (not detached), so that the convs,
+  which only the critic's optimiser updates, learn what the teacher's choice depends on.
 
 A transition is one decision; its reward is the task reward summed over its steps, and its
 discount is gamma ** (n / 25) for the n low-level steps it (and, with n-step returns, the decisions
@@ -70,12 +76,13 @@ class SACConfig:
     target_entropy: float | None = None  # None: SAC's -|A|
     anchor_weight: float = 0.0  # behaviour regularisation toward the action 0 (see `SAC.update`)
     aux_weight: float = 0.0  # the auxiliary loss that predicts where the classes are (see above)
+    bc_weight: float = 0.0  # behaviour cloning toward the stored teacher's action (see above)
     truth_shape: tuple = TRUTH_SHAPE  # its label, `view.truth_view`
 
     def __post_init__(self):
         if self.arch not in ARCH_STRIDES:
             raise ValueError(f"unknown arch {self.arch!r}; choose one of {', '.join(ARCH_STRIDES)}")
-        for name in ("anchor_weight", "aux_weight"):
+        for name in ("anchor_weight", "aux_weight", "bc_weight"):
             v = getattr(self, name)
             if not (v >= 0 and math.isfinite(v)):
                 raise ValueError(f"{name} must be a number >= 0, not {v}")
@@ -257,6 +264,12 @@ class SAC(nn.Module):
             aux_loss = F.binary_cross_entropy_with_logits(logits[0], batch["truth"].flatten(1).float())
             loss = loss + cfg.aux_weight * aux_loss
             out["aux_loss"] = float(aux_loss.detach())
+        bc = cfg.bc_weight > 0
+        if bc:  # the convs learn what the teacher's choice depends on (the actor's own step is below)
+            mu, _ = self.actor(conv, targets)
+            bc_loss = (torch.tanh(mu) - batch["label"]).pow(2).sum(-1).mean()
+            loss = loss + cfg.bc_weight * bc_loss
+            out["bc_loss"] = float(bc_loss.detach())
         self.critic_opt.zero_grad(set_to_none=True)
         loss.backward()
         self.critic_opt.step()
@@ -272,6 +285,9 @@ class SAC(nn.Module):
                 pull = torch.tanh(mu).pow(2).sum(-1).mean()
                 actor_loss = actor_loss + cfg.anchor_weight * q.detach().abs().mean() * pull
                 out["anchor_pull"] = float(pull.detach())
+            if bc:
+                miss = (torch.tanh(mu) - batch["label"]).pow(2).sum(-1).mean()
+                actor_loss = actor_loss + cfg.bc_weight * q.detach().abs().mean() * miss
             self.actor_opt.zero_grad(set_to_none=True)
             actor_loss.backward()
             self.actor_opt.step()
@@ -316,9 +332,9 @@ class ReplayBuffer:
     the OS (np.zeros), so memory grows with what is stored. Oldest transitions are overwritten."""
 
     def __init__(self, view_shape: tuple, num_targets: int = 16, action_dim: int = 2, capacity: int = 100_000,
-                 budget: int = 4 * 2 ** 30, truth_shape: tuple | None = None):
+                 budget: int = 4 * 2 ** 30, truth_shape: tuple | None = None, label: bool = False):
         per = 2 * int(np.prod(view_shape)) + 2 * num_targets * 4 + action_dim * 4 + 8
-        per += int(np.prod(truth_shape)) if truth_shape else 0
+        per += (int(np.prod(truth_shape)) if truth_shape else 0) + (action_dim * 4 if label else 0)
         self.capacity = int(min(capacity, budget // per))
         if self.capacity < 1:
             raise ValueError(f"a memory budget of {budget} bytes holds no transition of {per} bytes")
@@ -331,17 +347,22 @@ class ReplayBuffer:
         self.reward = np.zeros((n, 1), np.float32)
         self.discount = np.zeros((n, 1), np.float32)
         self.truth = np.zeros((n, *truth_shape), np.uint8) if truth_shape else None  # the view's label
+        self.label = np.zeros((n, action_dim), np.float32) if label else None  # the teacher's action
         self.size, self.pos = 0, 0
 
-    def add(self, view, targets, action, reward, discount, next_view, next_targets, truth=None) -> None:
+    def add(self, view, targets, action, reward, discount, next_view, next_targets, truth=None,
+            label=None) -> None:
         """One transition; views as the environment gives them, (C, S, S); the view's truth
-        (`view.truth_view`) when the buffer keeps it."""
+        (`view.truth_view`) and the teacher's action for it when the buffer keeps them."""
         i = self.pos
-        if (truth is None) != (self.truth is None):
-            raise ValueError("this buffer keeps a truth label per transition" if truth is None
-                             else "this buffer keeps no truth label")
+        for name, value in (("truth", truth), ("label", label)):
+            if (value is None) != (getattr(self, name) is None):
+                raise ValueError(f"this buffer keeps a {name} label per transition" if value is None
+                                 else f"this buffer keeps no {name} label")
         if truth is not None:
             self.truth[i] = truth
+        if label is not None:
+            self.label[i] = label
         self.view[i], self.targets[i], self.action[i] = view.transpose(1, 2, 0), targets, action
         self.reward[i], self.discount[i] = reward, discount
         self.next_view[i], self.next_targets[i] = next_view.transpose(1, 2, 0), next_targets
@@ -373,8 +394,8 @@ class ReplayBuffer:
 
     @property
     def fields(self) -> tuple:
-        """The arrays this buffer keeps: FIELDS, and "truth" when it keeps labels."""
-        return self.FIELDS + (("truth",) if self.truth is not None else ())
+        """The arrays this buffer keeps: FIELDS, and "truth" and "label" when it keeps them."""
+        return self.FIELDS + tuple(name for name in ("truth", "label") if getattr(self, name) is not None)
 
 
 def concat_batches(a: dict, b: dict) -> dict:
@@ -386,9 +407,10 @@ def concat_batches(a: dict, b: dict) -> dict:
 class NStep:
     """Folds consecutive decisions of one environment into n-step transitions.
 
-    Each decision's (view, targets, action, reward, steps, terminal, and the view's truth label or
-    None); `push` returns the transitions that are complete: the oldest decision with the next n
-    rewards discounted by gamma ** (steps / 25), as `ReplayBuffer.add`'s arguments."""
+    Each decision's (view, targets, action, reward, steps, terminal, and the view's truth label and
+    the teacher's action, or None); `push` returns the transitions that are complete: the oldest
+    decision with the next n rewards discounted by gamma ** (steps / 25), as `ReplayBuffer.add`'s
+    arguments."""
 
     n: int
     gamma: float
@@ -396,17 +418,17 @@ class NStep:
     pending: list = field(default_factory=list)
 
     def push(self, view, targets, action, reward, steps, next_view, next_targets, terminated, truncated,
-             truth=None) -> list:
-        self.pending.append((view, targets, action, float(reward), int(steps), truth))
+             truth=None, label=None) -> list:
+        self.pending.append((view, targets, action, float(reward), int(steps), truth, label))
         out = []
         end = terminated or truncated
         while self.pending and (len(self.pending) >= self.n or end):
             ret, disc = 0.0, 1.0
-            for (_, _, _, r, s, _) in self.pending[:self.n]:
+            for (_, _, _, r, s, _, _) in self.pending[:self.n]:
                 ret += disc * r
                 disc *= self.gamma ** (s / self.interval)
             v, t, a = self.pending[0][:3]
-            out.append((v, t, a, ret, 0.0 if terminated else disc, next_view, next_targets, self.pending[0][5]))
+            out.append((v, t, a, ret, 0.0 if terminated else disc, next_view, next_targets, *self.pending[0][5:]))
             self.pending.pop(0)
             if not end:
                 break

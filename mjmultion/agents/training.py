@@ -76,6 +76,7 @@ class TrainConfig:
     target_entropy: float | None = None  # SAC's temperature target (None: -|A| = -2)
     anchor_weight: float = 0.0  # SACConfig.anchor_weight: the actor pulled toward the action 0 (off)
     aux_weight: float = 0.0  # SACConfig.aux_weight: the critic's features predict where the classes are (off)
+    bc_weight: float = 0.0  # SACConfig.bc_weight: behaviour cloning of the prior's teacher on every decision (off)
     log_std_max: float = 2.0  # SACConfig.log_std_bounds' upper end (DrQ's 2); 0 keeps std <= 1 before the tanh
     view_size: int = 48
     arch: str = "cpu"
@@ -101,6 +102,8 @@ class TrainConfig:
             raise ValueError(f"unknown prior {self.prior!r}; choose one of {', '.join(PRIORS)}")
         if self.prior != "none" and self.prior_decisions < 1:
             raise ValueError("prior data needs prior_decisions >= 1")
+        if self.bc_weight > 0 and self.prior == "none":
+            raise ValueError("behaviour cloning (bc_weight > 0) clones the prior's teacher: give a prior")
         for name in ("workers", "seed_decisions", "prior_decisions", "eval_episodes"):
             if getattr(self, name) < 0:
                 raise ValueError(f"{name} must be >= 0, not {getattr(self, name)}")
@@ -137,7 +140,7 @@ class TrainConfig:
         return SACConfig(arch=self.arch, view_size=self.view_size, hidden_dim=self.hidden_dim,
                          batch_size=self.batch_size, discount=self.discount, target_entropy=self.target_entropy,
                          anchor_weight=self.anchor_weight, log_std_bounds=(-10.0, self.log_std_max),
-                         aux_weight=self.aux_weight)
+                         aux_weight=self.aux_weight, bc_weight=self.bc_weight)
 
     def to_dict(self) -> dict:
         d = asdict(self)
@@ -206,8 +209,9 @@ class Trainer:
         shape = (config.view().channels, config.view_size, config.view_size)
         budget = int(config.buffer_gb * 2 ** 30)
         truth = config.sac().truth_shape if config.aux_weight > 0 else None
-        self.online = ReplayBuffer(shape, budget=budget // (2 if config.prior != "none" else 1), truth_shape=truth)
-        self.prior = ReplayBuffer(shape, budget=budget // 2, truth_shape=truth) if config.prior != "none" else None
+        keep = {"truth_shape": truth, "label": config.bc_weight > 0}
+        self.online = ReplayBuffer(shape, budget=budget // (2 if config.prior != "none" else 1), **keep)
+        self.prior = ReplayBuffer(shape, budget=budget // 2, **keep) if config.prior != "none" else None
         self.rng = np.random.default_rng([config.seed, 1])
         self.count = {"decisions": 0, "env_steps": 0, "updates": 0, "episodes": 0, "train_seconds": 0.0,
                       "chunks_online": 0, "chunks_prior": 0, "starts": 0}
@@ -284,13 +288,19 @@ class Trainer:
             self.writer.add_scalar(tag, value, self.count["decisions"])
 
     # ---- the loop ----------------------------------------------------------------------------
-    def _actions(self, envs, obs, n: int) -> tuple[np.ndarray, str]:
+    def _actions(self, envs, obs, n: int) -> tuple[np.ndarray, str, np.ndarray | None]:
+        """(actions, the buffer they go to, the teacher's actions as labels or None): with
+        behaviour cloning the teacher labels every decision, the learner's own included (DAgger)."""
         c, cfg = self.count, self.config
+        teacher = None
+        if cfg.prior != "none" and (cfg.bc_weight > 0 or c["decisions"] < cfg.prior_decisions):
+            teacher = np.stack(envs.call("teacher_action")).astype(np.float32)
+        label = teacher if cfg.bc_weight > 0 else None
         if cfg.prior != "none" and c["decisions"] < cfg.prior_decisions:
-            return np.stack(envs.call("teacher_action")).astype(np.float32), "prior"
+            return teacher, "prior", label
         if cfg.prior == "none" and c["decisions"] < cfg.seed_decisions:
-            return self.rng.uniform(-1, 1, (n, 2)).astype(np.float32), "online"
-        return self.sac.act(obs["map"], obs["targets"], sample=True).astype(np.float32), "online"
+            return self.rng.uniform(-1, 1, (n, 2)).astype(np.float32), "online", label
+        return self.sac.act(obs["map"], obs["targets"], sample=True).astype(np.float32), "online", label
 
     def _sample(self) -> dict | None:
         b = self.config.batch_size
@@ -371,7 +381,7 @@ class Trainer:
                         or (hours is not None and c["train_seconds"] >= hours * 3600))
 
             while not done():
-                actions, kind = self._actions(envs, obs, n)
+                actions, kind, labels = self._actions(envs, obs, n)
                 if cfg.workers:
                     envs.step_async(actions)  # the workers run the decisions while the learner updates
                 debt += cfg.utd * n if self.online.size + (self.prior.size if self.prior else 0) else 0.0
@@ -386,8 +396,10 @@ class Trainer:
                     c["env_steps"] += int(src["steps"][i])
                     r = float(reward[i]) * cfg.reward_scale
                     truth = obs["truth"][i] if "truth" in obs else None
+                    label = labels[i] if labels is not None else None
                     for t in folds[i].push(obs["map"][i], obs["targets"][i], actions[i], r, src["steps"][i],
-                                           nv["map"], nv["targets"], bool(terminated[i]), bool(truncated[i]), truth):
+                                           nv["map"], nv["targets"], bool(terminated[i]), bool(truncated[i]), truth,
+                                           label):
                         (self.prior if kind == "prior" else self.online).add(*t)
                         self._new[kind].append(t)
                     if end:
@@ -443,7 +455,8 @@ def train(out, config: TrainConfig, hours: float | None = None, steps: int | Non
 
 # ---- replay chunks: bit-packed views (their values are 0/1) ------------------------------------
 def _save_chunk(path: Path, transitions: list) -> None:
-    """Transitions (`NStep.push`'s) as one .npz, the views (and truth labels, when kept) bit-packed."""
+    """Transitions (`NStep.push`'s) as one .npz, the views (and truth labels, when kept) bit-packed,
+    the teacher's actions (when kept) as they are."""
     view, targets, action, reward, discount, next_view, next_targets = (np.stack(x) for x in
                                                                         list(zip(*transitions))[:7])
     for v in (view, next_view):
@@ -453,6 +466,8 @@ def _save_chunk(path: Path, transitions: list) -> None:
     if transitions[0][7] is not None:
         truth = np.stack([t[7] for t in transitions])
         extra = {"truth_shape": np.array(truth.shape), "truth": np.packbits(truth)}
+    if transitions[0][8] is not None:
+        extra["label"] = np.stack([t[8] for t in transitions])
     tmp = path.with_name(path.name + ".tmp.npz")
     np.savez(tmp, shape=np.array(view.shape), view=np.packbits(view), next_view=np.packbits(next_view),
              targets=targets, action=action, reward=reward, discount=discount, next_targets=next_targets, **extra)
@@ -461,7 +476,7 @@ def _save_chunk(path: Path, transitions: list) -> None:
 
 def read_chunk(path: Path) -> dict:
     """One replay chunk (`_save_chunk`) as arrays: the views unpacked to uint8 (N, C, S, S), the truth
-    labels (None where the run kept none) to (N, 32, 12, 12)."""
+    labels (None where the run kept none) to (N, 32, 12, 12); the teacher's actions (N, 2) or None."""
     with np.load(path) as z:
         shape = tuple(int(v) for v in z["shape"])
         chunk = {name: z[name] for name in ("targets", "action", "reward", "discount", "next_targets")}
@@ -471,6 +486,7 @@ def read_chunk(path: Path) -> dict:
         if "truth" in z:
             t_shape = tuple(int(v) for v in z["truth_shape"])
             chunk["truth"] = np.unpackbits(z["truth"], count=int(np.prod(t_shape))).reshape(t_shape)
+        chunk["label"] = z["label"] if "label" in z else None
     return chunk
 
 
@@ -480,4 +496,4 @@ def _load_chunk(path: Path, buf: ReplayBuffer) -> None:
     c = read_chunk(path)
     for i in range(len(c["view"])):
         buf.add(c["view"][i], c["targets"][i], c["action"][i], c["reward"][i], c["discount"][i], c["next_view"][i],
-                c["next_targets"][i], None if c["truth"] is None else c["truth"][i])
+                c["next_targets"][i], *(None if c[k] is None else c[k][i] for k in ("truth", "label")))
