@@ -547,6 +547,32 @@ def test_behaviour_cloning_labels_every_decision_with_the_teacher_and_keeps_them
     again = Trainer(out, cfg, resume=True)
     assert np.array_equal(again.online.label[:again.online.size], online["label"])
     assert train(out, cfg, steps=16, resume=True, progress=False)["decisions"] == 16
+    # the offline fit of the labels reads them; a run without labels is refused
+    label_fit = _tool("label_fit")
+    assert label_fit.main(["--train", str(out), "--test", str(out), "--epochs", "1"]) == 0
+    plain = tmp_path / "plain"
+    train(plain, TrainConfig(**{**TINY, "eval_episodes": 0}), steps=10, progress=False)
+    with pytest.raises(SystemExit, match="kept no teacher labels"):
+        label_fit.main(["--train", str(plain), "--test", str(out)])
+
+
+def test_the_label_fit_explains_a_label_the_view_shows_and_not_one_it_hides():
+    label_fit = _tool("label_fit")
+    rng = np.random.default_rng(0)
+
+    def data(n, shown):
+        view = (rng.random((n, 40, 24, 24)) < 0.05).astype(np.uint8)
+        side = rng.integers(0, 2, n)
+        view[:, 0, :, :12] = 0
+        if shown:  # a block on the left half of channel 0 where the label points left
+            view[side == 1, 0, 8:16, 2:10] = 1
+        label = np.stack([np.where(side == 1, -0.6, 0.6), np.zeros(n)], 1).astype(np.float32)
+        return {"view": view, "targets": np.zeros((n, 16), np.float32), "label": label}
+
+    shown = label_fit.fit(data(512, True), data(256, True), epochs=8, seed=0)
+    hidden = label_fit.fit(data(512, False), data(256, False), epochs=8, seed=0)
+    assert shown["explained"] > 0.8 and shown["fit"] < 0.2 * shown["zero"]
+    assert hidden["explained"] < 0.1
 
 
 def test_reward_scale_scales_the_stored_rewards_and_the_entropy_target_reaches_sac(tmp_path):
