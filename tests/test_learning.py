@@ -802,6 +802,14 @@ def test_a_replaced_shipped_policy_keeps_its_name_and_settings_in_the_ablation_t
     assert (name, config["goal"], decisions) == ("sam (shipped earlier)", "residual", "3000")
     assert ablations.trained_with(dest, "0" * 16) == (f"sam (shipped earlier, sha256 {'0' * 16})", None, "?")
     assert ship.archive(shipped / "psm.pt", shipped / "psm.json", shipped / "previous") is None  # nothing shipped yet
+    # a run directory removed since its evaluation (a copy of it in docs/): named for the shipped file it matches
+    (shipped / "sam.json").write_text(json.dumps({**json.loads(doc(5423, "blob")), "run": "sam_blobc",
+                                                  "sha256": policy_sha(dest)}))
+    assert ablations.shipped_by_sha(policy_sha(dest), shipped)["run"] == "sam_blobc"
+    assert ablations.shipped_by_sha(old, shipped)["trained"]["decisions"] == 3000
+    assert ablations.shipped_by_sha("0" * 16, shipped) is None
+    real = ablations.shipped_by_sha(json.loads((ablations.ROOT / "assets/policies/sam.json").read_text())["sha256"])
+    assert ablations.trained_with(tmp_path / "gone" / "policy.pt", real["sha256"])[:1] == (real["run"],)
 
 
 def test_ship_policy_refuses_a_name_of_another_agent(tmp_path, capsys):

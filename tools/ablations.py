@@ -31,6 +31,8 @@ import math
 import sys
 from pathlib import Path
 
+ROOT = Path(__file__).resolve().parents[1]
+
 
 def episode_range(text: str) -> tuple[int, int]:
     """'FIRST-LAST' (or 'N') as inclusive episode indices, 0 <= FIRST <= LAST."""
@@ -124,7 +126,19 @@ def trained_with(policy: Path, sha: str | None = None) -> tuple[str, dict | None
             return f"{policy.stem} (shipped earlier)", doc["config"], str(doc["trained"]["decisions"])
         doc = json.loads(shipped.read_text())
         return f"{policy.stem} (shipped)", doc["config"], str(doc["trained"]["decisions"])
+    doc = shipped_by_sha(sha) if sha else None
+    if doc is not None:  # a run directory gone since (a copy of its evaluation in docs/): the shipped file's run
+        return doc["run"], doc["config"], str(doc["trained"]["decisions"])
     return str(policy), None, "?"
+
+
+def shipped_by_sha(sha: str, policies: Path = ROOT / "assets" / "policies") -> dict | None:
+    """The document (NAME.json) of the shipped policy, current or earlier, whose file has this sha256."""
+    for path in sorted(policies.glob("*.json")) + sorted(policies.glob("previous/*.json")):
+        doc = json.loads(path.read_text())
+        if doc.get("sha256") == sha:
+            return doc
+    return None
 
 
 def settings(config: dict | None, reference: dict) -> str:
@@ -189,7 +203,7 @@ def main(argv=None) -> int:
                                  formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
     ap.add_argument("evaluations", nargs="+", type=Path, help="evaluation directories (tools/evaluate.py --out)")
     ap.add_argument("--baseline", default="frontier", help="the agent (or run name) every row is paired with")
-    ap.add_argument("--reference", type=Path, default=Path(__file__).resolve().parents[1] / "assets" / "policies"
+    ap.add_argument("--reference", type=Path, default=ROOT / "assets" / "policies"
                     / "sam.json", help="a shipped policy's .json (or a run's config.json) whose settings rows are "
                     "compared with (default: the shipped SAM)")
     ap.add_argument("--episodes", type=episode_range, metavar="FIRST-LAST",
@@ -197,7 +211,7 @@ def main(argv=None) -> int:
     ap.add_argument("--k", type=int, help="only the K-ON episodes (default: all)")
     ap.add_argument("--out", type=Path, help="also write the table here (markdown)")
     args = ap.parse_args(argv)
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+    sys.path.insert(0, str(ROOT))
     if not args.reference.is_file():
         ap.error(f"--reference {args.reference} does not exist")
     ref = json.loads(args.reference.read_text())
