@@ -696,6 +696,21 @@ def test_the_3h_sam_is_the_shipped_sams_run_trained_on_to_3_hours():
     assert agent.source.policy.meta["decisions"] == doc["trained"]["decisions"]
 
 
+def test_the_bc_sam_is_the_shipped_sams_recipe_with_the_room_oracles_labels():
+    """assets/policies/sam_bc.pt: the shipped SAM's config and budget but for the teacher (the room
+    oracle) and behaviour cloning of its choices (--bc-weight); loaded with make_agent("sam", policy=...)."""
+    from mjmultion.agents.learned import POLICY_DIR, default_policy_path
+
+    path = POLICY_DIR / "sam_bc.pt"
+    assert path.is_file() and path.stat().st_size <= 20 * 2 ** 20
+    doc, sam = (json.loads(p.with_suffix(".json").read_text()) for p in (path, default_policy_path("sam")))
+    changed = {k: (sam["config"].get(k, 0.0), v) for k, v in doc["config"].items() if sam["config"].get(k, 0.0) != v}
+    assert changed == {"prior": ("oracle", "room_oracle"), "bc_weight": (0.0, 4.0)}
+    assert doc["trained"]["decisions"] == sam["trained"]["decisions"]
+    agent = make_agent("sam", seed=0, policy=path)
+    assert agent.source.policy.meta["decisions"] == doc["trained"]["decisions"]
+
+
 def test_make_agent_loads_the_shipped_sam_policy_and_acts_with_it():
     from mjmultion.agents.learned import default_policy_path
 
