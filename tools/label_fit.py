@@ -46,7 +46,7 @@ def load_labelled(runs: list[Path], kinds: tuple[str, ...]) -> dict:
 def fit(train: dict, test: dict, epochs: int, seed: int, batch: int = 128, lr: float = 1e-3) -> dict:
     import torch
 
-    from mjmultion.agents.sac import Actor, Convs, SACConfig, random_shift, to_input
+    from mjmultion.agents.sac import Actor, Convs, SACConfig, random_shift, squared_miss, to_input
 
     torch.manual_seed(seed)
     rng = np.random.default_rng(seed)
@@ -61,7 +61,7 @@ def fit(train: dict, test: dict, epochs: int, seed: int, batch: int = 128, lr: f
     for _ in range(epochs):
         for idx in np.array_split(rng.permutation(n), max(1, n // batch)):
             mu, _ = actor(conv(to_input(random_shift(views[idx], cfg.pad, rng))), targets[idx])
-            loss = (torch.tanh(mu) - label[idx]).pow(2).sum(-1).mean()
+            loss = squared_miss(mu, label[idx])
             opt.zero_grad()
             loss.backward()
             opt.step()

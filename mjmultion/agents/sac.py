@@ -174,6 +174,11 @@ def sample_tanh_gaussian(mu: torch.Tensor, std: torch.Tensor):
     return a, log_prob
 
 
+def squared_miss(mu: torch.Tensor, behaviour: torch.Tensor | float = 0.0) -> torch.Tensor:
+    """The batch mean of |tanh(mu) - behaviour|^2: the anchor's pull (behaviour 0) and the BC error."""
+    return (torch.tanh(mu) - behaviour).pow(2).sum(-1).mean()
+
+
 def random_shift(views: np.ndarray, pad: int, rng: np.random.Generator) -> np.ndarray:
     """DrQ's augmentation on uint8 (B, S, S, C) views: pad by repeating the edge, crop back at a
     random integer offset per sample. Returns float32 (B, S, S, C), ready for `to_input`."""
@@ -267,7 +272,7 @@ class SAC(nn.Module):
         bc = cfg.bc_weight > 0
         if bc:  # the convs learn what the teacher's choice depends on (the actor's own step is below)
             mu, _ = self.actor(conv, targets)
-            bc_loss = (torch.tanh(mu) - batch["label"]).pow(2).sum(-1).mean()
+            bc_loss = squared_miss(mu, batch["label"])
             loss = loss + cfg.bc_weight * bc_loss
             out["bc_loss"] = float(bc_loss.detach())
         self.critic_opt.zero_grad(set_to_none=True)
@@ -282,11 +287,11 @@ class SAC(nn.Module):
             q = torch.min(q1, q2)
             actor_loss = (self.alpha.detach() * log_prob - q).mean()
             if cfg.anchor_weight > 0:
-                pull = torch.tanh(mu).pow(2).sum(-1).mean()
+                pull = squared_miss(mu)
                 actor_loss = actor_loss + cfg.anchor_weight * q.detach().abs().mean() * pull
                 out["anchor_pull"] = float(pull.detach())
             if bc:
-                miss = (torch.tanh(mu) - batch["label"]).pow(2).sum(-1).mean()
+                miss = squared_miss(mu, batch["label"])
                 actor_loss = actor_loss + cfg.bc_weight * q.detach().abs().mean() * miss
             self.actor_opt.zero_grad(set_to_none=True)
             actor_loss.backward()
