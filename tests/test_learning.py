@@ -290,6 +290,35 @@ def test_behaviour_cloning_pulls_the_actor_to_the_label_and_trains_the_convs():
         SACConfig(bc_weight=-1.0)
 
 
+def test_behaviour_cloning_on_a_batch_of_labelled_states_of_its_own():
+    """Given a bc_batch (a LabelBuffer's), BC pulls the actor to its labels, not to the transitions' own."""
+    from mjmultion.agents.sac import LabelBuffer
+
+    cfg = SACConfig(arch="paper", in_channels=2, view_size=10, hidden_dim=64, batch_size=64, discount=0.0,
+                    pad=1, lr=3e-3, actor_update_every=1, bc_weight=4.0)
+    sac = SAC(cfg, seed=0)
+    rng = np.random.default_rng(0)
+    best, stored, cloned = np.array([0.6, -0.4]), np.array([0.5, 0.5], np.float32), np.array([-0.5, -0.5], np.float32)
+    buf, labels = ReplayBuffer((2, 10, 10), capacity=1000, label=True), LabelBuffer((2, 10, 10), capacity=500)
+    for _ in range(1000):
+        a = rng.uniform(-1, 1, 2)
+        v = (rng.random((2, 10, 10)) < 0.3).astype(np.uint8)
+        buf.add(v, np.zeros(16), a, -float(np.sum((a - best) ** 2)), 0.0, v, np.zeros(16), label=stored)
+        labels.add(v, np.zeros(16), cloned)
+    assert labels.size == labels.capacity == 500 and labels.pos == 0  # the oldest overwritten
+    bc = labels.sample(64, rng)
+    assert bc["view"].shape == (64, 10, 10, 2) and bc["label"].shape == (64, 2)
+    for _ in range(300):
+        out = sac.update(buf.sample(64, rng), labels.sample(64, rng))
+    assert "bc_loss" in out
+    mean = sac.act(v[None], np.zeros((1, 16)), sample=False)[0]
+    assert np.linalg.norm(mean - cloned) < 0.5 * min(np.linalg.norm(mean - stored), np.linalg.norm(mean - best))
+    with pytest.raises(ValueError, match="holds no labelled state"):
+        LabelBuffer((40, 48, 48), budget=100)
+    with pytest.raises(ValueError, match="the label buffer is empty"):
+        LabelBuffer((2, 10, 10), capacity=4).sample(1, rng)
+
+
 def test_the_log_std_bound_caps_the_actors_spread():
     """DrQ's soft bound: with a high end of 0 the std before the tanh stays <= 1 however large the MLP's output."""
     cfg = SACConfig(arch="paper", in_channels=2, view_size=10, hidden_dim=64, log_std_bounds=(-10.0, 0.0))
@@ -529,6 +558,35 @@ def test_a_run_with_the_auxiliary_loss_keeps_its_labels_across_a_resume(tmp_path
     assert again["decisions"] == 15 and again["env_steps"] >= counts["env_steps"] + 1
 
 
+def test_labels_between_decisions_leave_the_episode_as_it_was():
+    """The teacher labels every 3rd step on the way to a goal; the run takes the same steps, views and
+    rewards as one without labels, and the teacher's choices at the decisions are the same."""
+    view = ViewConfig(size=48, goal="blob", centre="action")
+    envs = [DecisionEnv("Ashford", ks=(2,), view=view, seed=5, teacher="room_oracle", label_every=m, max_steps=60)
+            for m in (0, 3)]
+    obs = [e.reset(seed=5)[0] for e in envs]
+    assert np.array_equal(obs[0]["map"], obs[1]["map"])
+    rng, kept = np.random.default_rng(0), []
+    for _ in range(8):
+        assert np.array_equal(envs[0].teacher_action(), envs[1].teacher_action())
+        a = rng.uniform(-1, 1, 2).astype(np.float32)
+        (o0, r0, t0, u0, i0), (o1, r1, t1, u1, i1) = (e.step(a) for e in envs)
+        assert np.array_equal(o0["map"], o1["map"]) and r0 == r1 and i0["steps"] == i1["steps"]
+        labels = envs[1].take_labels()
+        assert len(labels) <= i1["steps"] // 3 and envs[1].take_labels() == [] and envs[0].take_labels() == []
+        kept += labels
+        if t0 or u0:
+            break
+    assert kept, "no state between decisions was labelled"
+    for v, targets, label in kept:
+        assert v.shape == o1["map"].shape and v.dtype == np.uint8 and targets.shape == (16,)
+        assert label.shape == (2,) and np.abs(label).max() <= 1
+    assert len({label.tobytes() for _, _, label in kept}) > 1
+    for bad, teacher in ((-1, "room_oracle"), (3, None)):
+        with pytest.raises(ValueError, match="label_every is a number of steps"):
+            DecisionEnv("Ashford", ks=(2,), view=view, teacher=teacher, label_every=bad)
+
+
 def test_behaviour_cloning_labels_every_decision_with_the_teacher_and_keeps_them_across_a_resume(tmp_path):
     from mjmultion.agents.training import read_chunk
 
@@ -554,6 +612,27 @@ def test_behaviour_cloning_labels_every_decision_with_the_teacher_and_keeps_them
     train(plain, TrainConfig(**{**TINY, "eval_episodes": 0}), steps=10, progress=False)
     with pytest.raises(SystemExit, match="kept no teacher labels"):
         label_fit.main(["--train", str(plain), "--test", str(out)])
+
+
+def test_labels_between_decisions_go_to_a_label_buffer_that_survives_a_resume(tmp_path):
+    from mjmultion.agents.training import read_chunk, read_label_chunk
+
+    with pytest.raises(ValueError, match="needs behaviour cloning"):
+        TrainConfig(**{**TINY, "prior": "room_oracle", "prior_decisions": 6, "label_every": 4}).validate()
+    out = tmp_path / "dense"
+    cfg = TrainConfig(**{**TINY, "goal": "blob", "centre": "action", "prior": "room_oracle", "prior_decisions": 6,
+                         "bc_weight": 0.4, "label_every": 4, "eval_episodes": 0})
+    counts = train(out, cfg, steps=14, progress=False)
+    labels = read_label_chunk(out / "replay" / "labels_00000.npz")
+    online, prior = (read_chunk(out / "replay" / f"{kind}_00000.npz") for kind in ("online", "prior"))
+    assert len(labels["view"]) > counts["decisions"]  # each decision's state and those between
+    assert labels["view"].shape[1:] == online["view"].shape[1:] and np.abs(labels["label"]).max() <= 1
+    assert np.array_equal(labels["view"][0], prior["view"][0]) and np.array_equal(labels["label"][0], prior["label"][0])
+    assert "losses/bc_loss" in {row["tag"] for row in csv.DictReader(open(out / "scalars.csv"))}
+    again = Trainer(out, cfg, resume=True)
+    assert again.labels.size == len(labels["view"])
+    assert np.array_equal(again.labels.label[:again.labels.size], labels["label"])
+    assert train(out, cfg, steps=16, resume=True, progress=False)["decisions"] == 16
 
 
 def test_the_label_fit_explains_a_label_the_view_shows_and_not_one_it_hides():

@@ -80,6 +80,10 @@ def main(argv=None) -> int:
                     help="behaviour cloning of the --prior teacher, which then labels every decision, the "
                          "learner's own included (DAgger; privileged labels in training only; TD3+BC's form, "
                          "0.4 is its alpha 2.5; default 0: off)")
+    ap.add_argument("--label-every", type=int, default=d.label_every,
+                    help="with --bc-weight, the teacher also labels the states between decisions, every M-th "
+                         "low-level step on the way to a long-term goal (more labelled states for no rendering; "
+                         "kept in replay/labels_*.npz, half the --buffer-gb; default 0: off)")
     ap.add_argument("--log-std-max", type=float, default=d.log_std_max,
                     help="upper bound of the actor's log-std before the tanh (default 2, DrQ's: samples of "
                          "std e^2 saturate at the window's edges; 0 keeps std <= 1)")
@@ -120,6 +124,7 @@ def main(argv=None) -> int:
                              process_bonus=args.process_bonus, bonus_per=args.bonus_per,
                              target_entropy=args.target_entropy, anchor_weight=args.anchor_weight,
                              aux_weight=args.aux_weight, bc_weight=args.bc_weight,
+                             label_every=args.label_every,
                              log_std_max=args.log_std_max,
                              view_size=args.view_size, arch=args.arch,
                              hidden_dim=args.hidden,

@@ -19,6 +19,15 @@ episode ends. It returns:
 - ``info``: ``steps`` (low-level steps of this decision), and at the episode's end flat numbers
   for logging: ``success``, ``found``, ``k``, ``timesteps``, ``path_length``, ``g``, ``g_spl``.
 
+With a ``teacher`` (a goal source, privileged or not), `teacher_action` gives its choice for the
+pending decision as an action. With ``label_every`` m > 0 the teacher also labels the states between
+decisions: every m-th low-level step of a decision on which the robot heads for its long-term goal
+(not while it confirms a mapped target, where no decision is asked for), the view a decision would
+get there and the teacher's action for it are kept, and `take_labels` hands them over. Those
+labels leave the episode as it was: the decoder's and the teacher's state (the dropped frontier
+cells, the generator) are copied for them, so that a run with labels takes the same steps as one
+without (more labelled states for behaviour cloning, `sac.SACConfig.bc_weight`, for no rendering).
+
 Scenes: each reset draws one from ``scenes`` (names of the split, apartment paths or
 ``procedural:SEED``) or, with probability ``fresh``, a new procedural apartment
 ``procedural:<seed>`` from ``fresh_seeds``; k is drawn from ``ks``; the episode is drawn by the
@@ -29,6 +38,7 @@ a few at a time. Under ``gymnasium.vector.AsyncVectorEnv`` each process has its 
 
 from __future__ import annotations
 
+import copy
 from collections import OrderedDict
 
 import gymnasium
@@ -64,7 +74,7 @@ class DecisionEnv(gymnasium.Env):
                  view: ViewConfig | dict | None = None, seed: int = 0, fresh: float = 0.0,
                  fresh_seeds: tuple[int, int] = (100_000, 1_000_000), max_steps: int | None = None,
                  width: int = 160, height: int = 120, teacher: str | None = None, process_bonus: float = 1.0,
-                 bonus_per: str = "step", truth: bool = False):
+                 bonus_per: str = "step", truth: bool = False, label_every: int = 0):
         import mjmultion  # noqa: F401 - registers the scenes' loader
 
         if isinstance(scenes, str):
@@ -76,6 +86,9 @@ class DecisionEnv(gymnasium.Env):
         if reward not in REWARDS:
             raise ValueError(f"unknown reward {reward!r}; choose one of {', '.join(REWARDS)}")
         check_bonus_per(bonus_per, reward)
+        if label_every < 0 or (label_every and teacher is None):
+            raise ValueError(f"label_every is a number of steps >= 0, given with a teacher; got {label_every!r}"
+                             + ("" if teacher is not None else " and no teacher"))
         self.scenes, self.ks, self.split, self.reward = list(scenes), tuple(ks), split, reward
         self.fresh, self.fresh_seeds, self.max_steps = float(fresh), fresh_seeds, max_steps
         self.size, self.process_bonus, self.bonus_per = (width, height), process_bonus, bonus_per
@@ -92,6 +105,7 @@ class DecisionEnv(gymnasium.Env):
         self.nav = ModularNavigator(SourceBase(), name=reward, rng=self._rng)
         self.decoder = GoalDecoder(self.view)
         self.teacher = _teacher(teacher)
+        self.label_every, self._labelled = int(label_every), []
         self.env, self.timestep, self.request = None, None, None
         self._dtg_start: dict = {}  # the remaining classes' distances when the pending decision was asked for
         self._masks = None  # the episode's `class_masks` (with truth=True)
@@ -183,12 +197,28 @@ class DecisionEnv(gymnasium.Env):
             raise RuntimeError("the episode is over (or never started): call reset()")
         return self.decoder.encode(self.teacher.choose(self.request), self.request)
 
+    def _label_here(self) -> None:
+        """Keep the view a decision would get now and the teacher's action for it, leaving the
+        decoder, the teacher and the generators as they were."""
+        request = self.nav.snapshot(self.timestep)
+        decoder, teacher = _detached(self.decoder), _detached(self.teacher)
+        view = policy_view(request.map, request.pose, self.view, decoder.view_origin(request))
+        self._labelled.append((view, request.targets.copy(), decoder.encode(teacher.choose(request), request)))
+
+    def take_labels(self) -> list:
+        """The states the teacher labelled between decisions since the last call (``label_every``):
+        (view uint8 (40, S, S), targets (16,), the teacher's action (2,)) each, oldest first."""
+        out, self._labelled = self._labelled, []
+        return out
+
     def step(self, action):
         if self.request is None:
             raise RuntimeError("the episode is over (or never started): call reset()")
         self.nav.set_goal(self.decoder.decode(action, self.request))
+        steps = 0
         while True:
             self._low_level_step()
+            steps += 1
             if self.timestep.last():
                 self.request = None
                 last = self.nav.finish(self.timestep)
@@ -204,11 +234,24 @@ class DecisionEnv(gymnasium.Env):
                 self.request = request
                 reward = request.reward + self._decision_bonus()
                 return self.observation(request), reward, False, False, {"steps": request.steps}
+            if self.label_every and steps % self.label_every == 0 and self.nav.heading_to_goal:
+                self._label_here()
 
     def close(self):
         for env in self._envs.values():
             env.close()
         self._envs.clear()
+
+
+def _detached(obj):
+    """A shallow copy with its own per-episode state: the frontier cells it dropped (``_dead``, grown
+    in place at each choice) and its generator; the rest (ground truth, caches) is shared, unchanged."""
+    twin = copy.copy(obj)
+    if getattr(obj, "_dead", None) is not None:
+        twin._dead = obj._dead.copy()
+    if getattr(obj, "rng", None) is not None:
+        twin.rng = copy.deepcopy(obj.rng)
+    return twin
 
 
 def _teacher(name: str | None):

@@ -77,15 +77,25 @@ class ModularNavigator:
 
     def request(self, timestep, terminated: bool = False, truncated: bool = False) -> GoalRequest:
         """A frozen snapshot for the goal source; it carries (and clears) the reward since the last one."""
+        req = self.snapshot(timestep, terminated, truncated)
+        self._reward, self._request_step = 0.0, self._step
+        return req
+
+    @property
+    def heading_to_goal(self) -> bool:
+        """Whether the robot is on its way to a long-term goal (not confirming a mapped target)."""
+        return self.goal_kind == "ltg"
+
+    def snapshot(self, timestep, terminated: bool = False, truncated: bool = False) -> GoalRequest:
+        """The request a decision now would get, leaving the navigator as it is (`request` without
+        clearing the reward and the steps since the last request)."""
         obs = timestep.observation
         remaining = remaining_classes(timestep, self.info)
         found = tuple(catalog.class_name(i + 1) for i in np.flatnonzero(obs["found"] > 0.5))
         snapshot = MapSnapshot(self.semantic_map.map.astype(np.uint8), self.semantic_map.grid)
-        req = GoalRequest(snapshot, np.array(obs["pose"], dtype=np.float64), tuple(remaining), found,
-                          catalog.multi_hot(remaining), self._step, self._step - self._request_step,
-                          self._reward, terminated, truncated)
-        self._reward, self._request_step = 0.0, self._step
-        return req
+        return GoalRequest(snapshot, np.array(obs["pose"], dtype=np.float64), tuple(remaining), found,
+                           catalog.multi_hot(remaining), self._step, self._step - self._request_step,
+                           self._reward, terminated, truncated)
 
     def _confirm_goal(self, remaining, pose) -> tuple[np.ndarray, str] | None:
         """The mapped instance (connected blob) of a remaining class nearest to the robot."""

@@ -27,7 +27,10 @@ The paper's networks (section III-B):
   states, `training.TrainConfig.bc_weight`): the actor's loss gains w * mean|Q| * |tanh(mean) -
   label|^2 (TD3+BC's form, as the anchor, whose behaviour is the action 0), and the critic's loss
   gains w * the same squared error through the shared convs (not detached), so that the convs,
-  which only the critic's optimiser updates, learn what the teacher's choice depends on.
+  which only the critic's optimiser updates, learn what the teacher's choice depends on. Given a
+  ``bc_batch`` (labelled states of their own, `LabelBuffer`: the teacher's labels between decisions
+  too), `update` computes both BC terms on it, through its own augmented views, instead of on the
+  transitions' labels; the Q that scales the actor's term is still the transitions' batch's.
 
 A transition is one decision; its reward is the task reward summed over its steps, and its
 discount is gamma ** (n / 25) for the n low-level steps it (and, with n-step returns, the decisions
@@ -243,10 +246,11 @@ class SAC(nn.Module):
         ((B, 16)): a sample of the policy (training) or its mean (evaluation)."""
         return act(self.conv, self.actor, view, targets, sample, self.generator)
 
-    def update(self, batch: dict) -> dict:
+    def update(self, batch: dict, bc_batch: dict | None = None) -> dict:
         """One SAC step on a batch (the replay buffer's `sample`): critic, then every
         `actor_update_every` updates the actor and temperature, every `target_update_every` the
-        target networks. Returns the losses as floats."""
+        target networks. Behaviour cloning on ``bc_batch`` (`LabelBuffer.sample`) when given, else on
+        the batch's labels. Returns the losses as floats."""
         cfg, rng = self.cfg, self.rng
         targets, next_targets = batch["targets"], batch["next_targets"]
         action, reward, discount = batch["action"], batch["reward"], batch["discount"]
@@ -271,8 +275,13 @@ class SAC(nn.Module):
             out["aux_loss"] = float(aux_loss.detach())
         bc = cfg.bc_weight > 0
         if bc:  # the convs learn what the teacher's choice depends on (the actor's own step is below)
-            mu, _ = self.actor(conv, targets)
-            bc_loss = squared_miss(mu, batch["label"])
+            if bc_batch is None:
+                bc_conv, bc_targets, label = conv, targets, batch["label"]
+            else:
+                bc_conv = self.conv(to_input(random_shift(bc_batch["view"], cfg.pad, rng)))
+                bc_targets, label = bc_batch["targets"], bc_batch["label"]
+            mu, _ = self.actor(bc_conv, bc_targets)
+            bc_loss = squared_miss(mu, label)
             loss = loss + cfg.bc_weight * bc_loss
             out["bc_loss"] = float(bc_loss.detach())
         self.critic_opt.zero_grad(set_to_none=True)
@@ -291,7 +300,9 @@ class SAC(nn.Module):
                 actor_loss = actor_loss + cfg.anchor_weight * q.detach().abs().mean() * pull
                 out["anchor_pull"] = float(pull.detach())
             if bc:
-                miss = squared_miss(mu, batch["label"])
+                if bc_batch is not None:
+                    mu, _ = self.actor(bc_conv.detach(), bc_targets)
+                miss = squared_miss(mu, label)
                 actor_loss = actor_loss + cfg.bc_weight * q.detach().abs().mean() * miss
             self.actor_opt.zero_grad(set_to_none=True)
             actor_loss.backward()
@@ -401,6 +412,40 @@ class ReplayBuffer:
     def fields(self) -> tuple:
         """The arrays this buffer keeps: FIELDS, and "truth" and "label" when it keeps them."""
         return self.FIELDS + tuple(name for name in ("truth", "label") if getattr(self, name) is not None)
+
+
+class LabelBuffer:
+    """States a teacher labelled, for behaviour cloning alone: the view (uint8, channels last, as
+    `ReplayBuffer` keeps it), the targets and the teacher's action, within a memory budget (bytes);
+    the oldest are overwritten."""
+
+    FIELDS = ("view", "targets", "label")
+
+    def __init__(self, view_shape: tuple, num_targets: int = 16, action_dim: int = 2, capacity: int = 1_000_000,
+                 budget: int = 2 * 2 ** 30):
+        per = int(np.prod(view_shape)) + num_targets * 4 + action_dim * 4
+        self.capacity = int(min(capacity, budget // per))
+        if self.capacity < 1:
+            raise ValueError(f"a memory budget of {budget} bytes holds no labelled state of {per} bytes")
+        n, (c, h, w) = self.capacity, view_shape
+        self.view = np.zeros((n, h, w, c), np.uint8)
+        self.targets = np.zeros((n, num_targets), np.float32)
+        self.label = np.zeros((n, action_dim), np.float32)
+        self.size, self.pos = 0, 0
+
+    def add(self, view, targets, label) -> None:
+        """One labelled state; the view as the environment gives it, (C, S, S)."""
+        i = self.pos
+        self.view[i], self.targets[i], self.label[i] = view.transpose(1, 2, 0), targets, label
+        self.pos = (i + 1) % self.capacity
+        self.size = min(self.size + 1, self.capacity)
+
+    def sample(self, n: int, rng: np.random.Generator) -> dict:
+        if self.size == 0:
+            raise ValueError("the label buffer is empty")
+        idx = rng.integers(0, self.size, n)
+        return {"view": self.view[idx], "targets": torch.from_numpy(self.targets[idx]),
+                "label": torch.from_numpy(self.label[idx])}
 
 
 def concat_batches(a: dict, b: dict) -> dict:

@@ -18,7 +18,10 @@ The run directory:
 - ``config.json``: the `TrainConfig`; a resume with another config is refused;
 - ``checkpoint.pt``: learner, optimisers, counters and generators, replaced atomically (temporary
   file + rename) every ``checkpoint_minutes``; ``policy.pt``: its acting part (`agents.learned`);
-- ``replay/``: the transitions, appended in chunks at each checkpoint (views bit-packed);
+- ``replay/``: the transitions, appended in chunks at each checkpoint (views bit-packed); with
+  ``label_every``, also ``labels_*.npz``: the states the teacher labelled (each decision's and those
+  between decisions, `DecisionEnv.label_every`), kept in a `LabelBuffer` of half the memory budget
+  on which the behaviour-cloning terms are computed;
 - ``scalars.csv`` (wall time, training hours, decisions, env steps, tag, value) and TensorBoard
   event files with the same tags: ``losses/*``, ``charts/*`` (training episodes), ``eval/*``
   (the deterministic policy on held-out episodes of the train split's episode files).
@@ -48,7 +51,7 @@ import torch
 from mjmultion.agents.base import LEARNED_AGENTS
 from mjmultion.agents.decision import TEACHERS
 from mjmultion.agents.learned import save_policy
-from mjmultion.agents.sac import SAC, NStep, ReplayBuffer, SACConfig, concat_batches
+from mjmultion.agents.sac import SAC, LabelBuffer, NStep, ReplayBuffer, SACConfig, concat_batches
 from mjmultion.agents.view import ViewConfig
 
 CHECKPOINT, POLICY, CONFIG, SCALARS = "checkpoint.pt", "policy.pt", "config.json", "scalars.csv"
@@ -77,6 +80,7 @@ class TrainConfig:
     anchor_weight: float = 0.0  # SACConfig.anchor_weight: the actor pulled toward the action 0 (off)
     aux_weight: float = 0.0  # SACConfig.aux_weight: the critic's features predict where the classes are (off)
     bc_weight: float = 0.0  # SACConfig.bc_weight: behaviour cloning of the prior's teacher on every decision (off)
+    label_every: int = 0  # DecisionEnv.label_every: with BC, the teacher also labels every m-th step between decisions
     log_std_max: float = 2.0  # SACConfig.log_std_bounds' upper end (DrQ's 2); 0 keeps std <= 1 before the tanh
     view_size: int = 48
     arch: str = "cpu"
@@ -104,6 +108,9 @@ class TrainConfig:
             raise ValueError("prior data needs prior_decisions >= 1")
         if self.bc_weight > 0 and self.prior == "none":
             raise ValueError("behaviour cloning (bc_weight > 0) clones the prior's teacher: give a prior")
+        if self.label_every < 0 or (self.label_every and not self.bc_weight > 0):
+            raise ValueError(f"label_every (steps between the teacher's labels) must be >= 0 and needs behaviour "
+                             f"cloning (bc_weight > 0), got label_every={self.label_every}, bc_weight={self.bc_weight}")
         for name in ("workers", "seed_decisions", "prior_decisions", "eval_episodes"):
             if getattr(self, name) < 0:
                 raise ValueError(f"{name} must be >= 0, not {getattr(self, name)}")
@@ -161,7 +168,7 @@ def make_env(config: TrainConfig, seed: int, teacher: str | None):
     return DecisionEnv(list_scenes("train"), ks=config.ks, split="train", reward=config.agent,
                        view=config.view(), seed=seed, fresh=config.fresh, max_steps=config.max_steps,
                        teacher=teacher, process_bonus=config.process_bonus, bonus_per=config.bonus_per,
-                       truth=config.aux_weight > 0)
+                       truth=config.aux_weight > 0, label_every=config.label_every)
 
 
 def heldout_eval(make_agent, n: int, max_steps: int | None = None, psm: bool = False) -> dict:
@@ -210,12 +217,14 @@ class Trainer:
         budget = int(config.buffer_gb * 2 ** 30)
         truth = config.sac().truth_shape if config.aux_weight > 0 else None
         keep = {"truth_shape": truth, "label": config.bc_weight > 0}
+        self.labels = LabelBuffer(shape, budget=budget // 2) if config.label_every else None  # half the budget
+        budget -= budget // 2 if self.labels is not None else 0
         self.online = ReplayBuffer(shape, budget=budget // (2 if config.prior != "none" else 1), **keep)
         self.prior = ReplayBuffer(shape, budget=budget // 2, **keep) if config.prior != "none" else None
         self.rng = np.random.default_rng([config.seed, 1])
         self.count = {"decisions": 0, "env_steps": 0, "updates": 0, "episodes": 0, "train_seconds": 0.0,
-                      "chunks_online": 0, "chunks_prior": 0, "starts": 0}
-        self._new = {"online": [], "prior": []}  # transitions since the last checkpoint
+                      "chunks_online": 0, "chunks_prior": 0, "chunks_labels": 0, "starts": 0}
+        self._new = {"online": [], "prior": [], "labels": []}  # transitions (labelled states) since the last checkpoint
         self.checkpointed = None
         if resume:
             self._load()
@@ -252,13 +261,16 @@ class Trainer:
         for name, buf in (("online", self.online), ("prior", self.prior)):
             for i in range(self.count[f"chunks_{name}"]):
                 _load_chunk(self.out / "replay" / f"{name}_{i:05d}.npz", buf)
+        for i in range(self.count["chunks_labels"]):
+            _load_label_chunk(self.out / "replay" / f"labels_{i:05d}.npz", self.labels)
         self.checkpointed = path
 
     def checkpoint(self) -> Path:
-        for name in ("online", "prior"):
+        for name in ("online", "prior", "labels"):
             if self._new[name]:
                 i = self.count[f"chunks_{name}"]
-                _save_chunk(self.out / "replay" / f"{name}_{i:05d}.npz", self._new[name])
+                save = _save_label_chunk if name == "labels" else _save_chunk
+                save(self.out / "replay" / f"{name}_{i:05d}.npz", self._new[name])
                 self.count[f"chunks_{name}"] = i + 1
                 self._new[name] = []
         state = {"sac": self.sac.training_state(), "count": dict(self.count), "rng": self.rng.bit_generator.state,
@@ -311,11 +323,15 @@ class Trainer:
         return self.online.sample(b, self.rng) if self.online.size >= b else None
 
     def _update(self, n: int, losses: dict) -> None:
+        b = self.config.batch_size
         for _ in range(n):
             batch = self._sample()
             if batch is None:
                 return
-            out = self.sac.update(batch)
+            if self.labels is not None and self.labels.size >= b:  # BC on the labelled states, not the batch's
+                out = self.sac.update(batch, self.labels.sample(b, self.rng))
+            else:
+                out = self.sac.update(batch)
             self.count["updates"] += 1
             for k, v in out.items():
                 if not math.isfinite(v):
@@ -389,6 +405,7 @@ class Trainer:
                 debt -= int(debt)
                 step = envs.step_wait() if cfg.workers else envs.step(actions)
                 next_obs, reward, terminated, truncated, info = step
+                between = envs.call("take_labels") if self.labels is not None else [[]] * n
                 for i in range(n):
                     end = bool(terminated[i] or truncated[i])
                     nv = info["final_obs"][i] if end else {"map": next_obs["map"][i], "targets": next_obs["targets"][i]}
@@ -397,6 +414,10 @@ class Trainer:
                     r = float(reward[i]) * cfg.reward_scale
                     truth = obs["truth"][i] if "truth" in obs else None
                     label = labels[i] if labels is not None else None
+                    if self.labels is not None:  # the decision's own state, then those the teacher labelled on the way
+                        for item in [(obs["map"][i], obs["targets"][i], label), *between[i]]:
+                            self.labels.add(*item)
+                            self._new["labels"].append(item)
                     for t in folds[i].push(obs["map"][i], obs["targets"][i], actions[i], r, src["steps"][i],
                                            nv["map"], nv["targets"], bool(terminated[i]), bool(truncated[i]), truth,
                                            label):
@@ -488,6 +509,32 @@ def read_chunk(path: Path) -> dict:
             chunk["truth"] = np.unpackbits(z["truth"], count=int(np.prod(t_shape))).reshape(t_shape)
         chunk["label"] = z["label"] if "label" in z else None
     return chunk
+
+
+def _save_label_chunk(path: Path, items: list) -> None:
+    """Labelled states (view, targets, the teacher's action) as one .npz, the views bit-packed."""
+    view, targets, label = (np.stack(x) for x in zip(*items))
+    if view.max(initial=0) > 1:
+        raise TrainingError("views hold values above 1: they cannot be bit-packed")
+    tmp = path.with_name(path.name + ".tmp.npz")
+    np.savez(tmp, shape=np.array(view.shape), view=np.packbits(view), targets=targets, label=label)
+    os.replace(tmp, path)
+
+
+def read_label_chunk(path: Path) -> dict:
+    """One chunk of labelled states (`_save_label_chunk`): view uint8 (N, C, S, S), targets, label."""
+    with np.load(path) as z:
+        shape = tuple(int(v) for v in z["shape"])
+        return {"view": np.unpackbits(z["view"], count=int(np.prod(shape))).reshape(shape),
+                "targets": z["targets"], "label": z["label"]}
+
+
+def _load_label_chunk(path: Path, buf: LabelBuffer) -> None:
+    if not path.is_file():
+        raise TrainingError(f"the checkpoint needs label chunk {path}, which is missing")
+    c = read_label_chunk(path)
+    for i in range(len(c["view"])):
+        buf.add(c["view"][i], c["targets"][i], c["label"][i])
 
 
 def _load_chunk(path: Path, buf: ReplayBuffer) -> None:
