@@ -633,6 +633,9 @@ def test_labels_between_decisions_go_to_a_label_buffer_that_survives_a_resume(tm
     assert again.labels.size == len(labels["view"])
     assert np.array_equal(again.labels.label[:again.labels.size], labels["label"])
     assert train(out, cfg, steps=16, resume=True, progress=False)["decisions"] == 16
+    label_fit = _tool("label_fit")  # the offline fit reads the label chunks with --between
+    assert label_fit.main(["--train", str(out), "--test", str(out), "--epochs", "1", "--between"]) == 0
+    assert len(label_fit.load_labelled([out], ("labels",))["view"]) == Trainer(out, cfg, resume=True).labels.size
 
 
 def test_the_label_fit_explains_a_label_the_view_shows_and_not_one_it_hides():

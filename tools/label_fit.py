@@ -1,6 +1,6 @@
 """Can the policy's view predict the teacher's choice? An offline fit of a run's stored labels.
 
-    python tools/label_fit.py --train runs/sam_bc04 --test runs/sam_bc4 [--epochs 20] [--seed 0]
+    python tools/label_fit.py --train runs/sam_bc04 --test runs/sam_bc4 [--epochs 20] [--seed 0] [--between]
 
 A run trained with ``--bc-weight`` keeps, beside each view in its replay chunks, the action its
 ``--prior`` teacher would have taken there (`training.read_chunk`'s ``label``). This fits the
@@ -17,7 +17,9 @@ and the share of the test labels' variance about the best constant that the fit 
 the room oracle as the teacher, a fit no better than the constant says that the view does not
 show which frontier leads to the rooms that hold the targets, at this amount of data.
 The two sets of runs should not share states: runs with the same seed share their prior phase,
-which is why only the test runs' online chunks are used.
+which is why only the test runs' online chunks are used. ``--between`` fits the ``--train`` runs'
+label chunks instead (a run trained with ``--label-every``: each decision's state and those the
+teacher labelled between decisions).
 """
 
 from __future__ import annotations
@@ -32,10 +34,12 @@ import numpy as np  # noqa: E402
 
 
 def load_labelled(runs: list[Path], kinds: tuple[str, ...]) -> dict:
-    """view (N, C, S, S), targets and label of the runs' replay chunks of those kinds."""
-    from mjmultion.agents.training import read_chunk
+    """view (N, C, S, S), targets and label of the runs' replay chunks of those kinds ("labels": the
+    label chunks of a run trained with --label-every)."""
+    from mjmultion.agents.training import read_chunk, read_label_chunk
 
-    chunks = [read_chunk(p) for run in runs for kind in kinds for p in sorted((run / "replay").glob(f"{kind}_*.npz"))]
+    chunks = [(read_label_chunk if kind == "labels" else read_chunk)(p) for run in runs for kind in kinds
+              for p in sorted((run / "replay").glob(f"{kind}_*.npz"))]
     if not chunks:
         raise SystemExit(f"label_fit.py: error: no {' or '.join(kinds)} replay chunk in {', '.join(map(str, runs))}")
     if any(c["label"] is None for c in chunks):
@@ -83,13 +87,16 @@ def main(argv=None) -> int:
     ap.add_argument("--test", nargs="+", type=Path, required=True, help="runs whose online labels measure the fit")
     ap.add_argument("--epochs", type=int, default=20)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--between", action="store_true",
+                    help="fit the --train runs' label chunks (--label-every: the states between decisions too)")
     args = ap.parse_args(argv)
     if args.epochs < 1:
         ap.error("--epochs must be >= 1")
-    train = load_labelled(args.train, ("online", "prior"))
+    train = load_labelled(args.train, ("labels",) if args.between else ("online", "prior"))
     test = load_labelled(args.test, ("online",))
     out = fit(train, test, args.epochs, args.seed)
-    print(f"train {len(train['label'])} labelled decisions, test {len(test['label'])}; "
+    print(f"train {len(train['label'])} labelled {'states' if args.between else 'decisions'}, "
+          f"test {len(test['label'])} decisions; "
           f"test labels away from the action 0: {100 * (np.linalg.norm(test['label'], axis=1) > 0.02).mean():.0f}%")
     print(f"mean squared error per decision: fit {out['fit']:.4f}, action 0 {out['zero']:.4f}, "
           f"best constant {out['constant']:.4f}; the fit explains {100 * out['explained']:.1f}% of the variance")
