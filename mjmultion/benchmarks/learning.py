@@ -3,7 +3,8 @@
 - ``sac_update_ms``: one full update (critic, actor, temperature; the actor and temperature
   update every second step in DrQ, here every step is timed with both) at batch 128 with 2 torch
   threads, the CPU default networks; ``sac_update_ms_paper``: the same with ``arch="paper"``
-  (stride 1 everywhere), fewer repeats.
+  (stride 1 everywhere), fewer repeats; ``sac_update_ms_bc_labels``: the CPU default with behaviour
+  cloning on a batch of labelled states of its own (``--bc-weight`` with ``--label-every``).
 - ``train_decisions_per_hour``, ``train_env_steps_per_s``: a short `training.train` run with the
   default workers and config (frontier prior data first), in a temporary
   directory.
@@ -24,20 +25,24 @@ import torch
 
 
 def _update_ms(cfg, repeats: int) -> float:
-    from mjmultion.agents.sac import SAC, ReplayBuffer
+    from mjmultion.agents.sac import SAC, LabelBuffer, ReplayBuffer
 
     sac = SAC(dataclasses.replace(cfg, actor_update_every=1), seed=0)  # the full update at every call
-    buf = ReplayBuffer((cfg.in_channels, cfg.view_size, cfg.view_size), capacity=512)
+    shape = (cfg.in_channels, cfg.view_size, cfg.view_size)
+    bc = cfg.bc_weight > 0
+    buf, labels = ReplayBuffer(shape, capacity=512, label=bc), LabelBuffer(shape, capacity=512)
     rng = np.random.default_rng(0)
     for i in range(256):
-        v = (rng.random((cfg.in_channels, cfg.view_size, cfg.view_size)) < 0.1).astype(np.uint8)
+        v = (rng.random(shape) < 0.1).astype(np.uint8)
         buf.add(v, np.eye(16, dtype=np.float32)[i % 6], rng.uniform(-1, 1, 2), rng.normal(), 0.97, v,
-                np.eye(16, dtype=np.float32)[i % 6])
+                np.eye(16, dtype=np.float32)[i % 6], label=rng.uniform(-1, 1, 2) if bc else None)
+        labels.add(v, np.eye(16, dtype=np.float32)[i % 6], rng.uniform(-1, 1, 2))
     times = []
     for i in range(repeats + 2):
         batch = buf.sample(128, rng)
+        bc_batch = labels.sample(128, rng) if bc else None
         t = time.perf_counter()
-        sac.update(batch)
+        sac.update(batch, bc_batch)
         if i >= 2:
             times.append(time.perf_counter() - t)
     return round(1e3 * statistics.median(times), 1)
@@ -53,6 +58,7 @@ def bench_sac(quick: bool = False) -> dict:
                "sac_update_batch": 128}
         if not quick:
             out["sac_update_ms_paper"] = _update_ms(SACConfig(arch="paper"), 3)
+            out["sac_update_ms_bc_labels"] = _update_ms(SACConfig(bc_weight=4.0), 10)
     finally:
         torch.set_num_threads(threads)
     return out
