@@ -26,7 +26,7 @@ decisions: every m-th low-level step of a decision on which the robot heads for 
 get there and the teacher's action for it are kept, and `take_labels` hands them over. Those
 labels leave the episode as it was: the decoder's and the teacher's state (the dropped frontier
 cells, the generator) are copied for them, so that a run with labels takes the same steps as one
-without (more labelled states for behaviour cloning, `sac.SACConfig.bc_weight`, for no rendering).
+without (more labelled states for behaviour cloning, `sac.SACConfig.bc_weight`, for no extra rendering).
 
 Scenes: each reset draws one from ``scenes`` (names of the split, apartment paths or
 ``procedural:SEED``) or, with probability ``fresh``, a new procedural apartment
