@@ -82,7 +82,7 @@ def main(argv=None) -> int:
                          "0.4 is its alpha 2.5; default 0: off)")
     ap.add_argument("--label-every", type=int, default=d.label_every,
                     help="with --bc-weight, the teacher also labels the states between decisions, every M-th "
-                         "low-level step on the way to a long-term goal (more labelled states for no rendering; "
+                         "low-level step on the way to a long-term goal (more labelled states for no extra rendering; "
                          "kept in replay/labels_*.npz, half the --buffer-gb; default 0: off)")
     ap.add_argument("--log-std-max", type=float, default=d.log_std_max,
                     help="upper bound of the actor's log-std before the tanh (default 2, DrQ's: samples of "

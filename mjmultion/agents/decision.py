@@ -202,8 +202,8 @@ class DecisionEnv(gymnasium.Env):
         decoder, the teacher and the generators as they were."""
         request = self.nav.snapshot(self.timestep)
         decoder, teacher = _detached(self.decoder), _detached(self.teacher)
-        view = policy_view(request.map, request.pose, self.view, decoder.view_origin(request))
-        self._labelled.append((view, request.targets.copy(), decoder.encode(teacher.choose(request), request)))
+        self._labelled.append((decoder.view(request), request.targets.copy(),
+                               decoder.encode(teacher.choose(request), request)))
 
     def take_labels(self) -> list:
         """The states the teacher labelled between decisions since the last call (``label_every``):

@@ -475,38 +475,48 @@ def train(out, config: TrainConfig, hours: float | None = None, steps: int | Non
 
 
 # ---- replay chunks: bit-packed views (their values are 0/1) ------------------------------------
+def _check_binary(*views: np.ndarray) -> None:
+    for v in views:
+        if v.max(initial=0) > 1:
+            raise TrainingError("views hold values above 1: they cannot be bit-packed")
+
+
+def _write_npz(path: Path, **arrays) -> None:
+    """np.savez to a temporary file, then renamed: a chunk on disk is whole or absent."""
+    tmp = path.with_name(path.name + ".tmp.npz")
+    np.savez(tmp, **arrays)
+    os.replace(tmp, path)
+
+
+def _unpack(bits: np.ndarray, shape) -> np.ndarray:
+    shape = tuple(int(v) for v in shape)
+    return np.unpackbits(bits, count=int(np.prod(shape))).reshape(shape)
+
+
 def _save_chunk(path: Path, transitions: list) -> None:
     """Transitions (`NStep.push`'s) as one .npz, the views (and truth labels, when kept) bit-packed,
     the teacher's actions (when kept) as they are."""
     view, targets, action, reward, discount, next_view, next_targets = (np.stack(x) for x in
                                                                         list(zip(*transitions))[:7])
-    for v in (view, next_view):
-        if v.max(initial=0) > 1:
-            raise TrainingError("views hold values above 1: they cannot be bit-packed")
+    _check_binary(view, next_view)
     extra = {}
     if transitions[0][7] is not None:
         truth = np.stack([t[7] for t in transitions])
         extra = {"truth_shape": np.array(truth.shape), "truth": np.packbits(truth)}
     if transitions[0][8] is not None:
         extra["label"] = np.stack([t[8] for t in transitions])
-    tmp = path.with_name(path.name + ".tmp.npz")
-    np.savez(tmp, shape=np.array(view.shape), view=np.packbits(view), next_view=np.packbits(next_view),
-             targets=targets, action=action, reward=reward, discount=discount, next_targets=next_targets, **extra)
-    os.replace(tmp, path)
+    _write_npz(path, shape=np.array(view.shape), view=np.packbits(view), next_view=np.packbits(next_view),
+               targets=targets, action=action, reward=reward, discount=discount, next_targets=next_targets, **extra)
 
 
 def read_chunk(path: Path) -> dict:
     """One replay chunk (`_save_chunk`) as arrays: the views unpacked to uint8 (N, C, S, S), the truth
     labels (None where the run kept none) to (N, 32, 12, 12); the teacher's actions (N, 2) or None."""
     with np.load(path) as z:
-        shape = tuple(int(v) for v in z["shape"])
         chunk = {name: z[name] for name in ("targets", "action", "reward", "discount", "next_targets")}
         for name in ("view", "next_view"):
-            chunk[name] = np.unpackbits(z[name], count=int(np.prod(shape))).reshape(shape)
-        chunk["truth"] = None
-        if "truth" in z:
-            t_shape = tuple(int(v) for v in z["truth_shape"])
-            chunk["truth"] = np.unpackbits(z["truth"], count=int(np.prod(t_shape))).reshape(t_shape)
+            chunk[name] = _unpack(z[name], z["shape"])
+        chunk["truth"] = _unpack(z["truth"], z["truth_shape"]) if "truth" in z else None
         chunk["label"] = z["label"] if "label" in z else None
     return chunk
 
@@ -514,19 +524,14 @@ def read_chunk(path: Path) -> dict:
 def _save_label_chunk(path: Path, items: list) -> None:
     """Labelled states (view, targets, the teacher's action) as one .npz, the views bit-packed."""
     view, targets, label = (np.stack(x) for x in zip(*items))
-    if view.max(initial=0) > 1:
-        raise TrainingError("views hold values above 1: they cannot be bit-packed")
-    tmp = path.with_name(path.name + ".tmp.npz")
-    np.savez(tmp, shape=np.array(view.shape), view=np.packbits(view), targets=targets, label=label)
-    os.replace(tmp, path)
+    _check_binary(view)
+    _write_npz(path, shape=np.array(view.shape), view=np.packbits(view), targets=targets, label=label)
 
 
 def read_label_chunk(path: Path) -> dict:
     """One chunk of labelled states (`_save_label_chunk`): view uint8 (N, C, S, S), targets, label."""
     with np.load(path) as z:
-        shape = tuple(int(v) for v in z["shape"])
-        return {"view": np.unpackbits(z["view"], count=int(np.prod(shape))).reshape(shape),
-                "targets": z["targets"], "label": z["label"]}
+        return {"view": _unpack(z["view"], z["shape"]), "targets": z["targets"], "label": z["label"]}
 
 
 def _load_label_chunk(path: Path, buf: LabelBuffer) -> None:
