@@ -201,6 +201,27 @@ def to_input(views: np.ndarray) -> torch.Tensor:
     return torch.from_numpy(np.ascontiguousarray(views, dtype=np.float32)).permute(0, 3, 1, 2)
 
 
+def imitate(conv: Convs, actor: Actor, view: np.ndarray, targets: np.ndarray, label: np.ndarray, epochs: int,
+            rng: np.random.Generator, batch: int = 128, lr: float = 1e-3, pad: int = 4) -> float:
+    """Behaviour cloning alone: the convs and the actor fitted to labels by the mean squared error of
+    tanh(mean), with random shifts, for ``epochs`` passes over uint8 (N, S, S, C) views (channels
+    last, as the buffers keep them), (N, 16) targets and (N, 2) labels, in minibatches drawn by
+    ``rng`` with an Adam of their own. Returns the last pass's mean loss."""
+    opt = torch.optim.Adam(list(conv.parameters()) + list(actor.parameters()), lr=lr)
+    label, targets = torch.as_tensor(label).float(), torch.as_tensor(targets).float()
+    n, losses = len(view), []
+    for _ in range(epochs):
+        losses = []
+        for idx in np.array_split(rng.permutation(n), max(1, n // batch)):
+            mu, _ = actor(conv(to_input(random_shift(view[idx], pad, rng))), targets[idx])
+            loss = squared_miss(mu, label[idx])
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            losses.append(float(loss.detach()))
+    return float(np.mean(losses)) if losses else float("nan")
+
+
 @torch.no_grad()
 def act(conv: Convs, actor: Actor, view: np.ndarray, targets: np.ndarray, sample: bool,
         generator: torch.Generator) -> np.ndarray:
@@ -319,6 +340,15 @@ class SAC(nn.Module):
                     for p, tp in zip(net.parameters(), tgt.parameters()):
                         tp.lerp_(p, cfg.critic_tau)
         return out
+
+    def pretrain(self, view: np.ndarray, targets: np.ndarray, label: np.ndarray, epochs: int) -> float:
+        """Behaviour cloning alone of the convs and the actor on labelled states (`imitate`, with this
+        learner's generator), then the target convs set to the new ones (the critic's heads are kept).
+        Returns the last epoch's mean squared error."""
+        loss = imitate(self.conv, self.actor, view, targets, label, epochs, self.rng, self.cfg.batch_size,
+                       self.cfg.lr, self.cfg.pad)
+        self.conv_target.load_state_dict(self.conv.state_dict())
+        return loss
 
     # ---- checkpoints ---------------------------------------------------------------------------
     def training_state(self) -> dict:
