@@ -6,6 +6,7 @@ from __future__ import annotations
 import csv
 import dataclasses
 import json
+import math
 import re
 
 import numpy as np
@@ -317,6 +318,24 @@ def test_behaviour_cloning_on_a_batch_of_labelled_states_of_its_own():
         LabelBuffer((40, 48, 48), budget=100)
     with pytest.raises(ValueError, match="the label buffer is empty"):
         LabelBuffer((2, 10, 10), capacity=4).sample(1, rng)
+
+
+def test_pretraining_fits_the_actor_to_labels_the_view_shows_and_resets_the_target_convs():
+    """SAC.pretrain: behaviour cloning alone moves the actor's mean to a label that depends on the
+    view (a block on one side), and leaves the target convs equal to the convs."""
+    cfg = SACConfig(arch="paper", in_channels=2, view_size=10, hidden_dim=64, batch_size=32, pad=1)
+    sac = SAC(cfg, seed=0)
+    rng = np.random.default_rng(0)
+    side = rng.integers(0, 2, 256)
+    view = (rng.random((256, 10, 10, 2)) < 0.05).astype(np.uint8)
+    view[side == 1, 2:8, 1:4, 0] = 1
+    label = np.stack([np.where(side == 1, -0.6, 0.6), np.zeros(256)], 1).astype(np.float32)
+    loss = sac.pretrain(view, np.zeros((256, 16), np.float32), label, epochs=30)
+    assert loss < 0.05
+    mean = sac.act(view[:64].transpose(0, 3, 1, 2), np.zeros((64, 16)), sample=False)
+    assert np.abs(mean - label[:64]).max() < 0.3
+    for p, tp in zip(sac.conv.parameters(), sac.conv_target.parameters()):
+        assert torch.equal(p, tp)
 
 
 def test_the_log_std_bound_caps_the_actors_spread():
@@ -635,7 +654,52 @@ def test_labels_between_decisions_go_to_a_label_buffer_that_survives_a_resume(tm
     assert train(out, cfg, steps=16, resume=True, progress=False)["decisions"] == 16
     label_fit = _tool("label_fit")  # the offline fit reads the label chunks with --between
     assert label_fit.main(["--train", str(out), "--test", str(out), "--epochs", "1", "--between"]) == 0
-    assert len(label_fit.load_labelled([out], ("labels",))["view"]) == Trainer(out, cfg, resume=True).labels.size
+    n = Trainer(out, cfg, resume=True).labels.size
+    assert len(label_fit.load_labelled([out], ("labels",))["view"]) == n
+    # a run with label chunks is fitted on them without --between; --save writes the fit as a policy
+    # file that acts as the fit predicts, and --policy scores such a file
+    from mjmultion.agents.learned import load_policy
+
+    assert len(label_fit.load_training([out], between=False)["view"]) == n
+    saved = tmp_path / "fit.pt"
+    assert label_fit.main(["--train", str(out), "--test", str(out), "--epochs", "1", "--save", str(saved)]) == 0
+    policy = load_policy(saved, "sam")
+    assert policy.view == cfg.view() and policy.meta["labelled_states"] == n
+    test = label_fit.load_labelled([out], ("online",))
+    conv, actor, _ = label_fit.train_actor(label_fit.load_training([out], False), epochs=1, seed=0)
+    assert np.allclose(label_fit.policy_predictions(saved, test), label_fit.predict(conv, actor, test), atol=1e-5)
+    assert label_fit.main(["--policy", str(saved), "--test", str(out)]) == 0
+    with pytest.raises(SystemExit):
+        label_fit.main(["--policy", str(saved), "--test", str(out), "--save", str(tmp_path / "again.pt")])
+
+
+def test_a_run_can_collect_its_prior_phase_without_updates_then_pretrain_on_its_labels(tmp_path):
+    base = {**TINY, "goal": "blob", "centre": "action", "prior": "room_oracle", "prior_decisions": 6,
+            "bc_weight": 0.4, "label_every": 4, "eval_episodes": 0}
+    for bad, match in (({"bc_batch": 0}, "bc_batch"), ({"bc_batch": 4, "label_every": 0}, "bc_batch"),
+                       ({"pretrain_epochs": -1}, "pretrain_epochs"), ({"pretrain_epochs": 2, "bc_weight": 0.0, "label_every": 0},
+                                                                      "pretrain_epochs"),
+                       ({"prior_utd": -1.0}, "prior_utd"), ({"prior_utd": float("nan")}, "prior_utd")):
+        with pytest.raises(ValueError, match=match):
+            TrainConfig(**{**base, **bad}).validate()
+    with pytest.raises(ValueError, match="prior_utd"):
+        TrainConfig(**{**TINY, "prior_utd": 0.0}).validate()
+    out = tmp_path / "pre"
+    cfg = TrainConfig(**{**base, "prior_utd": 0.0, "pretrain_epochs": 2, "bc_batch": 4})
+    counts = train(out, cfg, steps=6, progress=False)  # the prior phase only: no update, no pretraining yet
+    assert counts["updates"] == 0 and counts["pretrained"] == 0
+    before = Trainer(out, cfg, resume=True)
+    labelled = before.labels.size
+    counts = train(out, cfg, steps=8, resume=True, progress=False)
+    assert counts["pretrained"] == 1 and 0 < counts["updates"] <= 2  # utd 1 after the prior phase
+    rows = list(csv.DictReader(open(out / "scalars.csv")))
+    pre = [r for r in rows if r["tag"] == "losses/pretrain_loss"]
+    assert len(pre) == 1 and int(pre[0]["decisions"]) == 6 and math.isfinite(float(pre[0]["value"]))
+    after = Trainer(out, cfg, resume=True)
+    assert after.count["pretrained"] == 1 and after.labels.size > labelled
+    moved = [not torch.equal(a, b) for a, b in zip(before.sac.actor.parameters(), after.sac.actor.parameters())]
+    assert any(moved)
+    assert train(out, cfg, steps=9, resume=True, progress=False)["pretrained"] == 1  # once only
 
 
 def test_the_label_fit_explains_a_label_the_view_shows_and_not_one_it_hides():
@@ -654,6 +718,7 @@ def test_the_label_fit_explains_a_label_the_view_shows_and_not_one_it_hides():
     shown = label_fit.fit(data(512, True), data(256, True), epochs=8, seed=0)
     hidden = label_fit.fit(data(512, False), data(256, False), epochs=8, seed=0)
     assert shown["explained"] > 0.8 and shown["fit"] < 0.2 * shown["zero"]
+    assert shown["teacher_departs"] == 1.0 and shown["departs_with"] > 0.9 and shown["nearer_with"] > 0.9
     assert hidden["explained"] < 0.1
 
 

@@ -84,6 +84,13 @@ def main(argv=None) -> int:
                     help="with --bc-weight, the teacher also labels the states between decisions, every M-th "
                          "low-level step on the way to a long-term goal (more labelled states for no extra rendering; "
                          "kept in replay/labels_*.npz, half the --buffer-gb; default 0: off)")
+    ap.add_argument("--bc-batch", type=int, default=d.bc_batch,
+                    help="with --label-every, labelled states behind each behaviour-cloning term (default: the "
+                         "batch size, 128); fewer reuse each label less often")
+    ap.add_argument("--pretrain-epochs", type=int, default=d.pretrain_epochs,
+                    help="with --bc-weight, when the prior phase ends: behaviour cloning alone of the convs and "
+                         "the actor on every labelled state so far, this many passes, before reinforcement "
+                         "learning goes on (part of the budget; default 0: off)")
     ap.add_argument("--log-std-max", type=float, default=d.log_std_max,
                     help="upper bound of the actor's log-std before the tanh (default 2, DrQ's: samples of "
                          "std e^2 saturate at the window's edges; 0 keeps std <= 1)")
@@ -96,6 +103,8 @@ def main(argv=None) -> int:
     ap.add_argument("--prior", default=d.prior, choices=PRIORS, help="teacher of prior data (default none)")
     ap.add_argument("--prior-decisions", type=int, default=d.prior_decisions,
                     help="decisions of prior data collected first (part of the budget)")
+    ap.add_argument("--prior-utd", type=float, default=d.prior_utd,
+                    help="updates per decision during the prior phase (default: --utd; 0: collect only)")
     ap.add_argument("--fresh", type=float, default=d.fresh,
                     help=f"share of episodes on new procedural apartments (default {d.fresh})")
     ap.add_argument("--buffer-gb", type=float, default=d.buffer_gb, help=f"replay memory (default {d.buffer_gb})")
@@ -124,7 +133,8 @@ def main(argv=None) -> int:
                              process_bonus=args.process_bonus, bonus_per=args.bonus_per,
                              target_entropy=args.target_entropy, anchor_weight=args.anchor_weight,
                              aux_weight=args.aux_weight, bc_weight=args.bc_weight,
-                             label_every=args.label_every,
+                             label_every=args.label_every, bc_batch=args.bc_batch,
+                             pretrain_epochs=args.pretrain_epochs, prior_utd=args.prior_utd,
                              log_std_max=args.log_std_max,
                              view_size=args.view_size, arch=args.arch,
                              hidden_dim=args.hidden,

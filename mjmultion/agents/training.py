@@ -11,7 +11,10 @@ actions (a teacher's during the prior phase, uniform ones during the seed phase,
 the policy), the workers run them while the learner does its updates (`utd` per decision), and
 the finished decisions go through the n-step folding (`sac.NStep`) into the replay buffer
 (teacher transitions into a buffer of their own, sampled half and half with the online one as
-RLPD does).
+RLPD does). ``prior_utd`` sets the updates per decision of the prior phase apart (0: the workers
+collect it alone); with ``pretrain_epochs`` the learner, when the prior phase ends, first fits its
+convs and actor to every labelled state so far by behaviour cloning alone (`SAC.pretrain`), within
+the run's budget; ``bc_batch`` is the size of the label batch behind each behaviour-cloning term.
 
 The run directory:
 
@@ -81,6 +84,8 @@ class TrainConfig:
     aux_weight: float = 0.0  # SACConfig.aux_weight: the critic's features predict where the classes are (off)
     bc_weight: float = 0.0  # SACConfig.bc_weight: behaviour cloning of the prior's teacher on every decision (off)
     label_every: int = 0  # DecisionEnv.label_every: with BC, the teacher also labels every m-th step between decisions
+    bc_batch: int | None = None  # labelled states behind each BC term with label_every (None: batch_size)
+    pretrain_epochs: int = 0  # with BC, when the prior phase ends: BC alone of the convs and actor, this many passes
     log_std_max: float = 2.0  # SACConfig.log_std_bounds' upper end (DrQ's 2); 0 keeps std <= 1 before the tanh
     view_size: int = 48
     arch: str = "cpu"
@@ -92,6 +97,7 @@ class TrainConfig:
     seed_decisions: int = 500  # uniform random actions first (without prior data)
     prior: str = "none"  # teacher of the prior data: one of PRIORS
     prior_decisions: int = 0
+    prior_utd: float | None = None  # learner updates per decision during the prior phase (None: utd; 0: none)
     buffer_gb: float = 4.0
     max_steps: int | None = None  # episode step limit (None: the paper's, 600 / 1000)
     eval_minutes: float = 30.0
@@ -111,6 +117,18 @@ class TrainConfig:
         if self.label_every < 0 or (self.label_every and not self.bc_weight > 0):
             raise ValueError(f"label_every (steps between the teacher's labels) must be >= 0 and needs behaviour "
                              f"cloning (bc_weight > 0), got label_every={self.label_every}, bc_weight={self.bc_weight}")
+        if self.bc_batch is not None and (self.bc_batch < 1 or not self.label_every):
+            raise ValueError(f"bc_batch (labelled states per behaviour-cloning term) must be >= 1 and needs "
+                             f"label_every (a buffer of labelled states), got bc_batch={self.bc_batch}, "
+                             f"label_every={self.label_every}")
+        if self.pretrain_epochs < 0 or (self.pretrain_epochs and not (self.bc_weight > 0 and self.prior_decisions)):
+            raise ValueError(f"pretrain_epochs (passes of behaviour cloning over the labelled states when the prior "
+                             f"phase ends) must be >= 0 and needs bc_weight > 0 and prior decisions, got "
+                             f"pretrain_epochs={self.pretrain_epochs}")
+        if self.prior_utd is not None and (not (self.prior_utd >= 0 and math.isfinite(self.prior_utd))
+                                           or self.prior == "none"):
+            raise ValueError(f"prior_utd (updates per decision of the prior phase) must be a number >= 0 and needs "
+                             f"a prior, got prior_utd={self.prior_utd}, prior={self.prior!r}")
         for name in ("workers", "seed_decisions", "prior_decisions", "eval_episodes"):
             if getattr(self, name) < 0:
                 raise ValueError(f"{name} must be >= 0, not {getattr(self, name)}")
@@ -223,7 +241,7 @@ class Trainer:
         self.prior = ReplayBuffer(shape, budget=budget // 2, **keep) if config.prior != "none" else None
         self.rng = np.random.default_rng([config.seed, 1])
         self.count = {"decisions": 0, "env_steps": 0, "updates": 0, "episodes": 0, "train_seconds": 0.0,
-                      "chunks_online": 0, "chunks_prior": 0, "chunks_labels": 0, "starts": 0}
+                      "chunks_online": 0, "chunks_prior": 0, "chunks_labels": 0, "starts": 0, "pretrained": 0}
         self._new = {"online": [], "prior": [], "labels": []}  # transitions (labelled states) since the last checkpoint
         self.checkpointed = None
         if resume:
@@ -328,8 +346,9 @@ class Trainer:
             batch = self._sample()
             if batch is None:
                 return
-            if self.labels is not None and self.labels.size >= b:  # BC on the labelled states, not the batch's
-                out = self.sac.update(batch, self.labels.sample(b, self.rng))
+            bc_b = self.config.bc_batch or b
+            if self.labels is not None and self.labels.size >= bc_b:  # BC on the labelled states, not the batch's
+                out = self.sac.update(batch, self.labels.sample(bc_b, self.rng))
             else:
                 out = self.sac.update(batch)
             self.count["updates"] += 1
@@ -339,6 +358,22 @@ class Trainer:
                     raise TrainingError(f"{k} is {v} at update {self.count['updates']} (decision "
                                         f"{self.count['decisions']}); the last good checkpoint is {last}")
                 losses.setdefault(k, []).append(v)
+
+    def pretrain(self) -> float:
+        """Behaviour cloning alone (`SAC.pretrain`) on every labelled state so far: the label buffer's
+        with label_every, else the prior buffer's transitions'. Returns the last pass's mean error."""
+        buf = self.labels if self.labels is not None else self.prior
+        n = buf.size
+        if n == 0:
+            raise TrainingError("nothing to pretrain on: no labelled state was collected in the prior phase")
+        threads = torch.get_num_threads()
+        torch.set_num_threads(max(threads, self.config.workers))  # the workers wait: their cores are free
+        try:
+            loss = self.sac.pretrain(buf.view[:n], buf.targets[:n], buf.label[:n], self.config.pretrain_epochs)
+        finally:
+            torch.set_num_threads(threads)
+        self.count["pretrained"] = 1
+        return loss
 
     def evaluate(self) -> dict:
         """The deterministic policy on the held-out episodes; success and G-SPL."""
@@ -397,10 +432,18 @@ class Trainer:
                         or (hours is not None and c["train_seconds"] >= hours * 3600))
 
             while not done():
+                in_prior = cfg.prior != "none" and c["decisions"] < cfg.prior_decisions
+                if cfg.pretrain_epochs and not in_prior and not c["pretrained"]:  # the prior phase has ended
+                    t = time.monotonic()
+                    self.log("losses/pretrain_loss", self.pretrain())
+                    self.log("charts/pretrain_minutes", (time.monotonic() - t) / 60)
+                    self.checkpoint()
+                    last_ckpt = time.monotonic()
                 actions, kind, labels = self._actions(envs, obs, n)
                 if cfg.workers:
                     envs.step_async(actions)  # the workers run the decisions while the learner updates
-                debt += cfg.utd * n if self.online.size + (self.prior.size if self.prior else 0) else 0.0
+                rate = cfg.prior_utd if in_prior and cfg.prior_utd is not None else cfg.utd
+                debt += rate * n if self.online.size + (self.prior.size if self.prior else 0) else 0.0
                 self._update(int(debt), losses)
                 debt -= int(debt)
                 step = envs.step_wait() if cfg.workers else envs.step(actions)
