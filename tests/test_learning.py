@@ -241,6 +241,20 @@ def _bandit(anchor_weight: float = 0.0) -> tuple[np.ndarray, float, dict, np.nda
     return best, first, out, sac.act(np.zeros((1, 2, 10, 10), np.uint8), np.zeros((1, 16)), sample=False)[0]
 
 
+def test_random_shift_crops_the_edge_padded_view_at_the_drawn_offset():
+    from mjmultion.agents.sac import random_shift
+
+    rng = np.random.default_rng(0)
+    views = (rng.random((9, 10, 12, 3)) < 0.5).astype(np.uint8)
+    out = random_shift(views, 2, np.random.default_rng(1))
+    off = np.random.default_rng(1).integers(0, 5, (9, 2))  # the same draw
+    padded = np.pad(views, ((0, 0), (2, 2), (2, 2), (0, 0)), mode="edge")
+    for i in range(9):
+        assert np.array_equal(out[i], padded[i, off[i, 0]:off[i, 0] + 10, off[i, 1]:off[i, 1] + 12])
+    assert out.dtype == np.float32 and not np.array_equal(out, views)
+    assert np.array_equal(random_shift(views, 0, rng), views)
+
+
 def test_sac_learns_a_one_step_bandit():
     """Reward -|a - a*|^2 with discount 0: the critic fits it and the actor's mean moves to a*."""
     best, first, out, mean = _bandit()
