@@ -170,6 +170,34 @@ def test_the_room_oracle_teaches_blob_choices_the_policy_can_make():
     env.close()
 
 
+def test_the_candidates_are_every_blob_the_decoder_can_choose_the_explorers_first():
+    """On a real apartment: each candidate decodes to its own whole blob, the first to the frontier
+    explorer's choice; the room oracle's action is one of them whenever it chose a blob in reach."""
+    env = DecisionEnv([TRAIN_SCENE], ks=(2,), seed=3, max_steps=150, teacher="room_oracle",
+                      view=ViewConfig(goal="blob", centre="action"), candidates=True, label_every=5)
+    env.reset()
+    seen = 0
+    while True:
+        cands = env.candidate_actions()
+        action = env.teacher_action()
+        if len(cands):
+            assert np.abs(cands[0]).max() < 0.02  # the window's centre: the explorer's blob
+            blobs = [env.decoder.decode(c, env.request) for c in cands if np.abs(c).max() < 1]
+            assert all(not np.array_equal(a, b) for i, a in enumerate(blobs) for b in blobs[i + 1:])
+            if env.teacher.choose(env.request).sum() > 1 and np.abs(action).max() < 1:
+                assert np.linalg.norm(cands - action, axis=1).min() < 1e-6
+                seen += 1
+        _, _, term, trunc, _ = env.step(action)
+        labels = env.take_labels()
+        assert all(len(item) == 4 and item[3].shape[1:] == (2,) for item in labels)
+        if term or trunc:
+            break
+    assert seen >= 3
+    with pytest.raises(ValueError, match="goal='blob'"):
+        DecisionEnv([TRAIN_SCENE], ks=(2,), teacher="room_oracle", candidates=True)
+    env.close()
+
+
 def test_the_view_can_share_the_actions_frame():
     """centre="action": the view's local window is centred where the action 0 leads (the nearest cell
     of the explorer's blob), not on the robot; the whole-map stack is the same."""
@@ -714,6 +742,36 @@ def test_a_run_can_collect_its_prior_phase_without_updates_then_pretrain_on_its_
     moved = [not torch.equal(a, b) for a, b in zip(before.sac.actor.parameters(), after.sac.actor.parameters())]
     assert any(moved)
     assert train(out, cfg, steps=9, resume=True, progress=False)["pretrained"] == 1  # once only
+
+
+def test_a_teachers_collection_keeps_the_candidates_and_the_scorer_fits_them(tmp_path):
+    from mjmultion.agents.training import MAX_CANDIDATES, read_label_chunk
+
+    collect = _tool("collect_labels")
+    out = tmp_path / "labels"
+    count = collect.collect(out, "room_oracle", decisions=6, workers=0, label_every=4, seed=0, fresh=0.0, chunk=4,
+                            ks=(2,), progress=False)
+    chunks = sorted((out / "replay").glob("labels_*.npz"))
+    assert count["decisions"] == 6 and count["chunks"] == len(chunks) == 2
+    data = [read_label_chunk(p) for p in chunks]
+    assert sum(len(d["label"]) for d in data) == count["labelled_states"] > 6  # between the decisions too
+    cands = np.concatenate([d["candidates"] for d in data])
+    assert cands.shape[1:] == (MAX_CANDIDATES, 2) and np.isnan(cands[:, -1]).all()
+    assert np.nanmax(np.abs(cands[:, 0])) < 0.02  # the explorer's blob first, in every state with one
+    label_fit = _tool("label_fit")
+    choice = label_fit.teacher_choice(np.concatenate([d["label"] for d in data]), cands)
+    assert (choice >= 0).mean() > 0.5
+    saved = tmp_path / "scorer.pt"
+    assert label_fit.main(["--train", str(out), "--test", str(out), "--scorer", "--epochs", "1",
+                           "--save", str(saved)]) == 0
+    assert load_policy(saved, "sam").view == ViewConfig(goal="blob", centre="action")
+    with pytest.raises(SystemExit, match="already holds"):
+        collect.collect(out, "room_oracle", 2, 0, 0, 0, 0.0, 2, progress=False)
+    with pytest.raises(SystemExit):
+        collect.main(["--teacher", "room_oracle", "--decisions", "0", "--out", str(tmp_path / "x")])
+    r = label_fit.choice_report(np.array([0, 1, 2, 1, -1]), np.array([0, 1, 0, 2, -1]))
+    assert r["states"] == 4 and r["agree"] == 0.5 and r["right"] == 0.25 and r["wrong_stay"] == 0.25
+    assert r["wrong_other"] == 0.25 and r["caught"] == 0.5
 
 
 def test_the_label_fit_explains_a_label_the_view_shows_and_not_one_it_hides():

@@ -52,7 +52,11 @@ def load_labelled(runs: list[Path], kinds: tuple[str, ...]) -> dict:
         raise SystemExit(f"label_fit.py: error: no {' or '.join(kinds)} replay chunk in {', '.join(map(str, runs))}")
     if any(c["label"] is None for c in chunks):
         raise SystemExit("label_fit.py: error: a run kept no teacher labels (it was not trained with --bc-weight)")
-    return {k: np.concatenate([c[k] for c in chunks]) for k in ("view", "targets", "label")}
+    out = {k: np.concatenate([c[k] for c in chunks]) for k in ("view", "targets", "label")}
+    if all(c.get("candidates") is not None for c in chunks):  # tools/collect_labels.py's chunks
+        out["candidates"] = np.concatenate([c["candidates"] for c in chunks])
+    out["chunk"] = np.concatenate([np.full(len(c["label"]), i) for i, c in enumerate(chunks)])
+    return out
 
 
 def load_training(runs: list[Path], between: bool) -> dict:
@@ -60,7 +64,8 @@ def load_training(runs: list[Path], between: bool) -> dict:
     included) where it has them or ``between`` asks for them, else its replay chunks (online and prior)."""
     parts = [load_labelled([run], ("labels",) if between or any((run / "replay").glob("labels_*.npz"))
                            else ("online", "prior")) for run in runs]
-    return {k: np.concatenate([p[k] for p in parts]) for k in ("view", "targets", "label")}
+    keys = ("view", "targets", "label", "chunk") + (("candidates",) if all("candidates" in p for p in parts) else ())
+    return {k: np.concatenate([p[k] for p in parts]) for k in keys}
 
 
 def train_actor(train: dict, epochs: int, seed: int, batch: int = 128, lr: float = 1e-3) -> tuple:
@@ -107,19 +112,28 @@ def save_fit(path: Path, conv, actor, cfg, runs: list[Path], meta: dict) -> Path
     from mjmultion.agents.sac import SAC
     from mjmultion.agents.training import TrainConfig
 
-    configs = [TrainConfig.from_dict(json.loads((run / "config.json").read_text())) for run in runs]
-    views, agents = {json.dumps(c.view().to_dict()) for c in configs}, {c.agent for c in configs}
+    from mjmultion.agents.view import ViewConfig
+
+    def settings(run: Path) -> tuple[str, ViewConfig]:
+        d = json.loads((run / "config.json").read_text())
+        if "view" in d:  # a collection (tools/collect_labels.py)
+            return d["agent"], ViewConfig(**d["view"])
+        c = TrainConfig.from_dict(d)
+        return c.agent, c.view()
+
+    found = [settings(run) for run in runs]
+    views, agents = {json.dumps(v.to_dict()) for _, v in found}, {a for a, _ in found}
     if len(views) > 1 or len(agents) > 1:
         raise SystemExit(f"label_fit.py: error: --save needs runs of one agent and one view; "
                          f"{', '.join(map(str, runs))} have agents {sorted(agents)} and {len(views)} views")
-    view = configs[0].view()
+    view = found[0][1]
     if (view.channels, view.size) != (cfg.in_channels, cfg.view_size):
         raise SystemExit(f"label_fit.py: error: the runs' view ({view.channels} x {view.size}) is not the "
                          f"labelled states' ({cfg.in_channels} x {cfg.view_size})")
     sac = SAC(cfg)
     sac.conv.load_state_dict(conv.state_dict())
     sac.actor.load_state_dict(actor.state_dict())
-    return save_policy(path, sac, configs[0].agent, view, meta={**meta, "fitted_on": [str(r) for r in runs]})
+    return save_policy(path, sac, found[0][0], view, meta={**meta, "fitted_on": [str(r) for r in runs]})
 
 
 AGREE, DEPART = 0.02, 0.1  # |action| at most AGREE: the explorer's blob; above DEPART (0.6 m): away from it
@@ -150,6 +164,111 @@ def policy_predictions(path: Path, test: dict) -> np.ndarray:
     return np.stack([policy.act(v, t) for v, t in zip(test["view"], test["targets"])])
 
 
+# ---- the scorer: which blob, as a choice among the candidates ----------------------------------
+def teacher_choice(label: np.ndarray, candidates: np.ndarray) -> np.ndarray:
+    """int (N,): the index of the candidate the teacher chose (its label, within AGREE), -1 where
+    its goal was no candidate (no blob left: the teacher's fallback)."""
+    d = np.linalg.norm(candidates - label[:, None], axis=2)
+    d[np.isnan(d)] = np.inf
+    best = d.argmin(1)
+    return np.where(d[np.arange(len(d)), best] <= AGREE, best, -1)
+
+
+class Scorer:
+    """The critic's shape as a classifier: the convs, a head to 50 features, and an MLP of the
+    features, the targets and one candidate's action to that candidate's logit."""
+
+    def __init__(self, in_channels: int, view_size: int, seed: int):
+        import torch
+
+        from mjmultion.agents.sac import Convs, Head, SACConfig, _mlp
+
+        torch.manual_seed(seed)
+        self.cfg = SACConfig(in_channels=in_channels, view_size=view_size)
+        self.conv = Convs(self.cfg)
+        self.head = Head(self.conv.out_dim, self.cfg)
+        self.mlp = _mlp(self.cfg.feature_dim + self.cfg.num_targets + self.cfg.action_dim, self.cfg.hidden_dim, 1)
+
+    def parameters(self):
+        return [*self.conv.parameters(), *self.head.parameters(), *self.mlp.parameters()]
+
+    def logits(self, views: np.ndarray, targets, candidates):
+        """(B, K) logits for float32 (B, S, S, C) views; NaN candidates get -inf."""
+        import torch
+
+        from mjmultion.agents.sac import to_input
+
+        h = self.head(self.conv(to_input(views)))
+        cands = torch.as_tensor(candidates).float()
+        valid = ~torch.isnan(cands[..., 0])
+        k = cands.shape[1]
+        x = torch.cat([h[:, None].expand(-1, k, -1), torch.as_tensor(targets).float()[:, None].expand(-1, k, -1),
+                       torch.nan_to_num(cands)], 2)
+        return self.mlp(x).squeeze(2).masked_fill(~valid, float("-inf"))
+
+    def fit(self, data: dict, epochs: int, rng: np.random.Generator, batch: int = 128, lr: float = 1e-3) -> None:
+        """Softmax cross-entropy of the teacher's choice among the candidates, with random shifts."""
+        import torch
+        import torch.nn.functional as F
+
+        from mjmultion.agents.sac import random_shift
+
+        choice = teacher_choice(data["label"], data["candidates"])
+        keep = np.flatnonzero(choice >= 0)
+        views = data["view"].transpose(0, 2, 3, 1)
+        opt = torch.optim.Adam(self.parameters(), lr=lr)
+        for _ in range(epochs):
+            for idx in np.array_split(rng.permutation(keep), max(1, len(keep) // batch)):
+                logits = self.logits(random_shift(views[idx], self.cfg.pad, rng), data["targets"][idx],
+                                     data["candidates"][idx])
+                loss = F.cross_entropy(logits, torch.from_numpy(choice[idx]))
+                opt.zero_grad()
+                loss.backward()
+                opt.step()
+
+    def choose(self, data: dict) -> np.ndarray:
+        """int (N,): the candidate of the highest logit (-1 with none)."""
+        import torch
+
+        out = []
+        with torch.no_grad():
+            for i in range(0, len(data["view"]), 256):
+                v = data["view"][i:i + 256].transpose(0, 2, 3, 1).astype(np.float32)
+                logits = self.logits(v, data["targets"][i:i + 256], data["candidates"][i:i + 256])
+                best = logits.argmax(1).numpy()
+                out.append(np.where(torch.isinf(logits).all(1).numpy(), -1, best))
+        return np.concatenate(out)
+
+
+def choice_report(choice: np.ndarray, teacher: np.ndarray) -> dict:
+    """How a choice among the candidates (0: the explorer's) meets the teacher's, on the states
+    where the teacher chose a candidate: agreement, and of the choice's departures from the
+    explorer those that are the teacher's (right) and those where the teacher kept to it (wrong)."""
+    ok = teacher >= 0
+    choice, teacher = choice[ok], teacher[ok]
+    departs = choice > 0
+    return {"states": int(ok.sum()), "agree": float((choice == teacher).mean()),
+            "explorer_agrees": float((teacher == 0).mean()), "departs": float(departs.mean()),
+            "right": float((departs & (choice == teacher)).mean()),
+            "wrong_stay": float((departs & (teacher == 0)).mean()),
+            "wrong_other": float((departs & (teacher > 0) & (choice != teacher)).mean()),
+            "caught": float(((choice == teacher) & (teacher > 0)).sum() / max(1, (teacher > 0).sum()))}
+
+
+def cross_fitted_choices(train: dict, epochs: int, seed: int) -> np.ndarray:
+    """The scorer's choice on every training state from a scorer that never saw that state's chunk
+    (two folds, even and odd chunks), so that the choice is what the view predicts, not a memory."""
+    choice = np.full(len(train["label"]), -1)
+    fold = train["chunk"] % 2
+    for f in (0, 1):
+        part = {k: v[fold != f] for k, v in train.items()}
+        other = {k: v[fold == f] for k, v in train.items()}
+        scorer = Scorer(train["view"].shape[1], train["view"].shape[2], seed + f)
+        scorer.fit(part, epochs, np.random.default_rng([seed, f]))
+        choice[fold == f] = scorer.choose(other)
+    return choice
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     source = ap.add_mutually_exclusive_group(required=True)
@@ -160,13 +279,18 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--save", type=Path, help="write the fitted network as a policy file (tools/evaluate.py "
                     "--policy sam=FILE): imitation alone, a diagnostic, not a trained SAM")
+    ap.add_argument("--scorer", action="store_true",
+                    help="fit a choice among the candidate blobs (runs of tools/collect_labels.py) instead of a "
+                         "point; with --save, the actor is fitted to the choices of scorers that never saw the state")
     ap.add_argument("--between", action="store_true",
                     help="fit the --train runs' label chunks (--label-every: the states between decisions too)")
     args = ap.parse_args(argv)
     if args.epochs < 1:
         ap.error("--epochs must be >= 1")
-    if args.policy is not None and (args.between or args.save):
-        ap.error("--between and --save are for a fit of --train runs; a --policy is not fitted")
+    if args.policy is not None and (args.between or args.save or args.scorer):
+        ap.error("--between, --save and --scorer are for a fit of --train runs; a --policy is not fitted")
+    if args.scorer:
+        return main_scorer(args)
     test = load_labelled(args.test, ("online",))
     if args.policy is not None:
         out = score(policy_predictions(args.policy, test), test["label"], test["label"].mean(0))
@@ -188,6 +312,45 @@ def main(argv=None) -> int:
           f"decisions; there the fit departs (|action| > {DEPART}) on {100 * out['departs_with']:.0f}% and lies "
           f"nearer the label than the action 0 on {100 * out['nearer_with']:.0f}%; elsewhere it departs on "
           f"{100 * out['departs_alone']:.0f}%")
+    return 0
+
+
+def _print_choices(what: str, r: dict) -> None:
+    print(f"{what}: agrees with the teacher on {100 * r['agree']:.1f}% of {r['states']} states (the explorer's blob: "
+          f"{100 * r['explorer_agrees']:.1f}%); departs from the explorer's blob on {100 * r['departs']:.1f}%: "
+          f"to the teacher's {100 * r['right']:.1f}%, where the teacher kept to it {100 * r['wrong_stay']:.1f}%, "
+          f"elsewhere {100 * r['wrong_other']:.1f}%; catches {100 * r['caught']:.1f}% of the teacher's departures")
+
+
+def main_scorer(args) -> int:
+    """--scorer: the choice among the candidates, fitted and measured; with --save, an actor fitted to
+    cross-fitted choices, as a policy file."""
+    train = load_training(args.train, between=True)
+    test = load_labelled(args.test, ("labels",))
+    if "candidates" not in train or "candidates" not in test:
+        raise SystemExit("label_fit.py: error: --scorer needs runs of tools/collect_labels.py (label chunks with "
+                         "the candidates' actions)")
+    teacher = teacher_choice(test["label"], test["candidates"])
+    scorer = Scorer(train["view"].shape[1], train["view"].shape[2], args.seed)
+    scorer.fit(train, args.epochs, np.random.default_rng(args.seed))
+    print(f"train {len(train['label'])} labelled states, test {len(test['label'])}")
+    _print_choices("the scorer", choice_report(scorer.choose(test), teacher))
+    if args.save is not None:
+        choice = cross_fitted_choices(train, args.epochs, args.seed)
+        rows = np.arange(len(choice))
+        label = np.where((choice >= 0)[:, None], np.nan_to_num(train["candidates"][rows, np.maximum(choice, 0)]),
+                         train["label"]).astype(np.float32)
+        conv, actor, cfg = train_actor({**train, "label": label}, args.epochs, args.seed)
+        pred = predict(conv, actor, test)
+        d = np.linalg.norm(test["candidates"] - pred[:, None], axis=2)
+        d[np.isnan(d)] = np.inf
+        nearest = np.where(np.isinf(d).all(1), -1, d.argmin(1))  # the candidate its point lies nearest
+        report = choice_report(nearest, teacher)
+        _print_choices("the actor fitted to the cross-fitted choices (its point's nearest candidate)", report)
+        save_fit(args.save, conv, actor, cfg, args.train,
+                 {"labelled_states": len(train["label"]), "epochs": args.epochs, "seed": args.seed,
+                  "test": [str(r) for r in args.test], "scorer": True, "agree": report["agree"]})
+        print(f"wrote {args.save}")
     return 0
 
 

@@ -74,7 +74,7 @@ class DecisionEnv(gymnasium.Env):
                  view: ViewConfig | dict | None = None, seed: int = 0, fresh: float = 0.0,
                  fresh_seeds: tuple[int, int] = (100_000, 1_000_000), max_steps: int | None = None,
                  width: int = 160, height: int = 120, teacher: str | None = None, process_bonus: float = 1.0,
-                 bonus_per: str = "step", truth: bool = False, label_every: int = 0):
+                 bonus_per: str = "step", truth: bool = False, label_every: int = 0, candidates: bool = False):
         import mjmultion  # noqa: F401 - registers the scenes' loader
 
         if isinstance(scenes, str):
@@ -105,7 +105,9 @@ class DecisionEnv(gymnasium.Env):
         self.nav = ModularNavigator(SourceBase(), name=reward, rng=self._rng)
         self.decoder = GoalDecoder(self.view)
         self.teacher = _teacher(teacher)
-        self.label_every, self._labelled = int(label_every), []
+        if candidates and (teacher is None or self.view.goal != "blob"):
+            raise ValueError("candidates (the blobs a label chooses among) need a teacher and goal='blob'")
+        self.label_every, self._labelled, self.candidates = int(label_every), [], bool(candidates)
         self.env, self.timestep, self.request = None, None, None
         self._dtg_start: dict = {}  # the remaining classes' distances when the pending decision was asked for
         self._masks = None  # the episode's `class_masks` (with truth=True)
@@ -197,17 +199,26 @@ class DecisionEnv(gymnasium.Env):
             raise RuntimeError("the episode is over (or never started): call reset()")
         return self.decoder.encode(self.teacher.choose(self.request), self.request)
 
+    def candidate_actions(self) -> np.ndarray:
+        """The actions of the live blobs the pending decision chooses among (`GoalDecoder.candidates`:
+        nearest first, the explorer's choice), float32 (K, 2)."""
+        if self.request is None:
+            raise RuntimeError("the episode is over (or never started): call reset()")
+        return self.decoder.candidates(self.request)
+
     def _label_here(self) -> None:
-        """Keep the view a decision would get now and the teacher's action for it, leaving the
-        decoder, the teacher and the generators as they were."""
+        """Keep the view a decision would get now and the teacher's action for it (with
+        ``candidates``, also the actions of the blobs it chose among), leaving the decoder, the
+        teacher and the generators as they were."""
         request = self.nav.snapshot(self.timestep)
         decoder, teacher = _detached(self.decoder), _detached(self.teacher)
-        self._labelled.append((decoder.view(request), request.targets.copy(),
-                               decoder.encode(teacher.choose(request), request)))
+        item = (decoder.view(request), request.targets.copy(), decoder.encode(teacher.choose(request), request))
+        self._labelled.append(item + (decoder.candidates(request),) if self.candidates else item)
 
     def take_labels(self) -> list:
         """The states the teacher labelled between decisions since the last call (``label_every``):
-        (view uint8 (40, S, S), targets (16,), the teacher's action (2,)) each, oldest first."""
+        (view uint8 (40, S, S), targets (16,), the teacher's action (2,)) each, oldest first; with
+        ``candidates``, each with the candidates' actions (K, 2) as well."""
         out, self._labelled = self._labelled, []
         return out
 

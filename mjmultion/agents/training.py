@@ -564,17 +564,30 @@ def read_chunk(path: Path) -> dict:
     return chunk
 
 
+MAX_CANDIDATES = 32  # blobs kept per labelled state (the nearest), the rest of the row NaN
+
+
 def _save_label_chunk(path: Path, items: list) -> None:
-    """Labelled states (view, targets, the teacher's action) as one .npz, the views bit-packed."""
-    view, targets, label = (np.stack(x) for x in zip(*items))
+    """Labelled states (view, targets, the teacher's action[, the candidates' actions (K, 2)]) as one
+    .npz, the views bit-packed; candidates padded with NaN to MAX_CANDIDATES rows."""
+    view, targets, label = (np.stack([item[i] for item in items]) for i in range(3))
     _check_binary(view)
-    _write_npz(path, shape=np.array(view.shape), view=np.packbits(view), targets=targets, label=label)
+    extra = {}
+    if len(items[0]) > 3:
+        cands = np.full((len(items), MAX_CANDIDATES, 2), np.nan, np.float32)
+        for i, item in enumerate(items):
+            k = min(len(item[3]), MAX_CANDIDATES)
+            cands[i, :k] = item[3][:k]
+        extra["candidates"] = cands
+    _write_npz(path, shape=np.array(view.shape), view=np.packbits(view), targets=targets, label=label, **extra)
 
 
 def read_label_chunk(path: Path) -> dict:
-    """One chunk of labelled states (`_save_label_chunk`): view uint8 (N, C, S, S), targets, label."""
+    """One chunk of labelled states (`_save_label_chunk`): view uint8 (N, C, S, S), targets, label, and
+    candidates (N, MAX_CANDIDATES, 2), NaN-padded, or None where none were kept."""
     with np.load(path) as z:
-        return {"view": _unpack(z["view"], z["shape"]), "targets": z["targets"], "label": z["label"]}
+        return {"view": _unpack(z["view"], z["shape"]), "targets": z["targets"], "label": z["label"],
+                "candidates": z["candidates"] if "candidates" in z else None}
 
 
 def _load_label_chunk(path: Path, buf: LabelBuffer) -> None:

@@ -246,7 +246,28 @@ class GoalDecoder:
             raise ValueError("an empty goal mask has no action")
         here = request.map.grid.to_cell(request.pose[0], request.pose[1])
         k = int(np.argmin((cells[:, 0] - int(here[0])) ** 2 + (cells[:, 1] - int(here[1])) ** 2))
-        L = self.config.local_size
-        r0, c0 = self._origin(request, self._candidates(request)[0])
-        a = np.array([(cells[k][1] - c0) / (L - 1) * 2 - 1, (cells[k][0] - r0) / (L - 1) * 2 - 1]) / self.config.reach
+        return self._actions(cells[k:k + 1], self._origin(request, self._candidates(request)[0]))[0]
+
+    def _actions(self, cells: np.ndarray, origin: tuple[int, int]) -> np.ndarray:
+        """float32 (N, 2): the actions whose points are these (row, col) map cells, brought to the
+        action's reach."""
+        L, (r0, c0) = self.config.local_size, origin
+        a = np.stack([(cells[:, 1] - c0) / (L - 1) * 2 - 1, (cells[:, 0] - r0) / (L - 1) * 2 - 1], 1) / self.config.reach
         return np.clip(a, -1.0, 1.0).astype(np.float32)
+
+    def candidates(self, request: GoalRequest) -> np.ndarray:
+        """float32 (K, 2): the actions of every live blob the decoder can choose ("blob" goals), each
+        blob as `encode` gives it (its cell nearest to the robot), nearest blob first, so that the
+        first is the frontier explorer's choice; (0, 2) with no blob left."""
+        if self.config.goal != "blob":
+            raise ValueError(f"candidates are the frontier blobs of goal='blob', not goal={self.config.goal!r}")
+        anchors, snaps, _, comp = self._candidates(request)
+        if snaps is None:
+            return np.zeros((0, 2), np.float32)
+        here = request.map.grid.to_cell(request.pose[0], request.pose[1])
+        d = (snaps[:, 0] - int(here[0])) ** 2 + (snaps[:, 1] - int(here[1])) ** 2
+        labels = comp[snaps[:, 0], snaps[:, 1]]
+        order = np.lexsort((d, labels))  # by blob, then by distance: each blob's nearest cell first
+        first = order[np.r_[True, labels[order][1:] != labels[order][:-1]]]
+        first = first[np.argsort(d[first], kind="stable")]  # nearest blob first
+        return self._actions(snaps[first], self._origin(request, anchors))
