@@ -283,6 +283,63 @@ def test_random_shift_crops_the_edge_padded_view_at_the_drawn_offset():
     assert np.array_equal(random_shift(views, 0, rng), views)
 
 
+def test_a_shifted_point_stays_on_its_mark_in_the_shifted_view():
+    """shift_points moves an action with its view (shift_by): the cell a point marks before the
+    shift is the cell it marks after it."""
+    from mjmultion.agents.sac import shift_by, shift_points
+
+    view_cfg, rng = ViewConfig(goal="blob", centre="action"), np.random.default_rng(0)
+    per = view_cfg.local_size // view_cfg.size
+
+    def point(r, c):  # the action whose point is the centre of view cell (r, c) of the local window
+        return np.array([(c * per + per // 2) / (view_cfg.local_size - 1) * 2 - 1,
+                         (r * per + per // 2) / (view_cfg.local_size - 1) * 2 - 1], np.float32)
+
+    for _ in range(30):
+        r, c = rng.integers(6, 42, 2)
+        view = np.zeros((1, 48, 48, 1), np.uint8)
+        view[0, r, c, 0] = 1
+        off = rng.integers(0, 9, (1, 2))
+        rr, cc = np.argwhere(shift_by(view, off, 4)[0, :, :, 0] > 0)[0]
+        assert np.allclose(shift_points(point(r, c)[None], off, 4, view_cfg.cell)[0], point(rr, cc), atol=1e-5)
+
+
+def test_labels_that_move_with_their_views_are_fitted_closer():
+    """A label marking a block's place in the view: moved with the shifted view (cell), the fit
+    finds the place; left put, as DrQ leaves its actions, it is fitted through the shift's noise.
+    In SAC, action_cell moves the batch's actions and labels with the views the same way."""
+    from mjmultion.agents.sac import Actor, Convs, imitate, shift_points
+
+    rng = np.random.default_rng(0)
+    cell = 0.1  # a view cell in action units, for this 16-cell view
+
+    def data(n):
+        r, c = rng.integers(3, 13, (2, n))
+        views = np.zeros((n, 16, 16, 1), np.uint8)
+        views[np.arange(n), r, c, 0] = 1
+        return views, np.stack([(c - 7.5) * cell, (r - 7.5) * cell], 1).astype(np.float32)
+
+    (views, label), (tv, tl) = data(1024), data(256)
+    errs = {}
+    for name, c in (("moved", cell), ("put", None)):
+        cfg = SACConfig(arch="paper", in_channels=1, view_size=16, hidden_dim=64, pad=3)
+        torch.manual_seed(0)
+        conv, actor = Convs(cfg), Actor(Convs(cfg).out_dim, cfg)
+        imitate(conv, actor, views, np.zeros((1024, 16)), label, 25, np.random.default_rng(1), 64, 1e-3, 3, c)
+        with torch.no_grad():
+            pred = torch.tanh(actor(conv(torch.from_numpy(tv).float().permute(0, 3, 1, 2)), torch.zeros(256, 16))[0])
+        errs[name] = float(((pred.numpy() - tl) ** 2).sum(1).mean())
+    assert errs["moved"] < 0.7 * errs["put"]
+    sac = SAC(SACConfig(arch="paper", in_channels=1, view_size=16, pad=3, action_cell=cell))
+    sac.rng = np.random.default_rng(2)
+    shifted, action, moved, zero = sac._shifted(views[:8], torch.from_numpy(label[:8]), torch.from_numpy(label[:8]))
+    off = np.random.default_rng(2).integers(0, 7, (8, 2))
+    assert np.allclose(action.numpy(), shift_points(label[:8], off, 3, cell)) and torch.equal(action, moved)
+    assert np.allclose(zero.numpy(), shift_points(np.zeros((8, 2), np.float32), off, 3, cell))
+    assert TrainConfig(shift_actions=True).sac().action_cell == ViewConfig().cell > 0
+    assert TrainConfig().sac().action_cell == 0.0
+
+
 def test_sac_learns_a_one_step_bandit():
     """Reward -|a - a*|^2 with discount 0: the critic fits it and the actor's mean moves to a*."""
     best, first, out, mean = _bandit()
@@ -762,9 +819,17 @@ def test_a_teachers_collection_keeps_the_candidates_and_the_scorer_fits_them(tmp
     choice = label_fit.teacher_choice(np.concatenate([d["label"] for d in data]), cands)
     assert (choice >= 0).mean() > 0.5
     saved = tmp_path / "scorer.pt"
-    assert label_fit.main(["--train", str(out), "--test", str(out), "--scorer", "--epochs", "1",
+    assert label_fit.main(["--train", str(out), "--test", str(out), "--scorer", "mlp", "--epochs", "1",
                            "--save", str(saved)]) == 0
     assert load_policy(saved, "sam").view == ViewConfig(goal="blob", centre="action")
+    assert label_fit.main(["--train", str(out), "--test", str(out), "--scorer", "spatial", "--epochs", "1"]) == 0
+    spatial = label_fit.SpatialScorer(40, 48, 0, ViewConfig().cell)  # a candidate's logit is its cell's score
+    views, cands = np.zeros((1, 48, 48, 40), np.float32), np.array([[[-1.0, -1.0], [1.0, 1.0], [np.nan, np.nan]]])
+    with torch.no_grad():
+        logits = spatial.logits(views, np.zeros((1, 16)), cands)
+        score = spatial.net(torch.zeros(1, 56, 48, 48))[0, 0]
+    assert torch.allclose(logits[0, :2], torch.stack([score[0, 0], score[47, 47]]) + spatial.rank_bias[:2])
+    assert torch.isinf(logits[0, 2])
     with pytest.raises(SystemExit, match="already holds"):
         collect.collect(out, "room_oracle", 2, 0, 0, 0, 0.0, 2, progress=False)
     with pytest.raises(SystemExit):

@@ -68,7 +68,8 @@ def load_training(runs: list[Path], between: bool) -> dict:
     return {k: np.concatenate([p[k] for p in parts]) for k in keys}
 
 
-def train_actor(train: dict, epochs: int, seed: int, batch: int = 128, lr: float = 1e-3) -> tuple:
+def train_actor(train: dict, epochs: int, seed: int, batch: int = 128, lr: float = 1e-3,
+                cell: float | None = None) -> tuple:
     """(convs, actor, SACConfig): the actor's network fitted to the labels (`sac.imitate`: mean
     squared error of its mean through tanh, with DrQ's random shift)."""
     import torch
@@ -81,7 +82,7 @@ def train_actor(train: dict, epochs: int, seed: int, batch: int = 128, lr: float
     conv = Convs(cfg)
     actor = Actor(conv.out_dim, cfg)
     views = train["view"].transpose(0, 2, 3, 1)  # channels last, as the replay buffer keeps them
-    imitate(conv, actor, views, train["targets"], train["label"], epochs, rng, batch, lr, cfg.pad)
+    imitate(conv, actor, views, train["targets"], train["label"], epochs, rng, batch, lr, cfg.pad, cell)
     return conv, actor, cfg
 
 
@@ -102,6 +103,24 @@ def fit(train: dict, test: dict, epochs: int, seed: int, batch: int = 128, lr: f
     return score(predict(conv, actor, test), test["label"], train["label"].mean(0))
 
 
+def run_settings(run: Path) -> tuple:
+    """(agent, ViewConfig) of a training run or of a collection (tools/collect_labels.py)."""
+    import json
+
+    from mjmultion.agents.training import TrainConfig
+    from mjmultion.agents.view import ViewConfig
+
+    d = json.loads((run / "config.json").read_text())
+    if "view" in d:  # a collection
+        return d["agent"], ViewConfig(**d["view"])
+    c = TrainConfig.from_dict(d)
+    return c.agent, c.view()
+
+
+def run_view(run: Path):
+    return run_settings(run)[1]
+
+
 def save_fit(path: Path, conv, actor, cfg, runs: list[Path], meta: dict) -> Path:
     """The fitted network as a policy file (`learned.save_policy`) with the view and agent of the
     runs whose labels it fitted, which must agree; the critic in the file's learner is untrained
@@ -110,18 +129,8 @@ def save_fit(path: Path, conv, actor, cfg, runs: list[Path], meta: dict) -> Path
 
     from mjmultion.agents.learned import save_policy
     from mjmultion.agents.sac import SAC
-    from mjmultion.agents.training import TrainConfig
 
-    from mjmultion.agents.view import ViewConfig
-
-    def settings(run: Path) -> tuple[str, ViewConfig]:
-        d = json.loads((run / "config.json").read_text())
-        if "view" in d:  # a collection (tools/collect_labels.py)
-            return d["agent"], ViewConfig(**d["view"])
-        c = TrainConfig.from_dict(d)
-        return c.agent, c.view()
-
-    found = [settings(run) for run in runs]
+    found = [run_settings(run) for run in runs]
     views, agents = {json.dumps(v.to_dict()) for _, v in found}, {a for a, _ in found}
     if len(views) > 1 or len(agents) > 1:
         raise SystemExit(f"label_fit.py: error: --save needs runs of one agent and one view; "
@@ -174,23 +183,28 @@ def teacher_choice(label: np.ndarray, candidates: np.ndarray) -> np.ndarray:
     return np.where(d[np.arange(len(d)), best] <= AGREE, best, -1)
 
 
+MAX_RANK = 32  # training.MAX_CANDIDATES
+
+
 class Scorer:
     """The critic's shape as a classifier: the convs, a head to 50 features, and an MLP of the
-    features, the targets and one candidate's action to that candidate's logit."""
+    features, the targets and one candidate's action to that candidate's logit, plus a learned bias
+    per rank (the candidates come nearest first: rank 0 is the explorer's blob)."""
 
-    def __init__(self, in_channels: int, view_size: int, seed: int):
+    def __init__(self, in_channels: int, view_size: int, seed: int, cell: float):
         import torch
 
         from mjmultion.agents.sac import Convs, Head, SACConfig, _mlp
 
         torch.manual_seed(seed)
-        self.cfg = SACConfig(in_channels=in_channels, view_size=view_size)
+        self.cfg, self.cell = SACConfig(in_channels=in_channels, view_size=view_size), cell
         self.conv = Convs(self.cfg)
         self.head = Head(self.conv.out_dim, self.cfg)
         self.mlp = _mlp(self.cfg.feature_dim + self.cfg.num_targets + self.cfg.action_dim, self.cfg.hidden_dim, 1)
+        self.rank_bias = torch.nn.Parameter(torch.zeros(MAX_RANK))
 
     def parameters(self):
-        return [*self.conv.parameters(), *self.head.parameters(), *self.mlp.parameters()]
+        return [*self.conv.parameters(), *self.head.parameters(), *self.mlp.parameters(), self.rank_bias]
 
     def logits(self, views: np.ndarray, targets, candidates):
         """(B, K) logits for float32 (B, S, S, C) views; NaN candidates get -inf."""
@@ -204,14 +218,14 @@ class Scorer:
         k = cands.shape[1]
         x = torch.cat([h[:, None].expand(-1, k, -1), torch.as_tensor(targets).float()[:, None].expand(-1, k, -1),
                        torch.nan_to_num(cands)], 2)
-        return self.mlp(x).squeeze(2).masked_fill(~valid, float("-inf"))
+        return (self.mlp(x).squeeze(2) + self.rank_bias[:k]).masked_fill(~valid, float("-inf"))
 
     def fit(self, data: dict, epochs: int, rng: np.random.Generator, batch: int = 128, lr: float = 1e-3) -> None:
         """Softmax cross-entropy of the teacher's choice among the candidates, with random shifts."""
         import torch
         import torch.nn.functional as F
 
-        from mjmultion.agents.sac import random_shift
+        from mjmultion.agents.sac import shift_by, shift_points
 
         choice = teacher_choice(data["label"], data["candidates"])
         keep = np.flatnonzero(choice >= 0)
@@ -219,8 +233,9 @@ class Scorer:
         opt = torch.optim.Adam(self.parameters(), lr=lr)
         for _ in range(epochs):
             for idx in np.array_split(rng.permutation(keep), max(1, len(keep) // batch)):
-                logits = self.logits(random_shift(views[idx], self.cfg.pad, rng), data["targets"][idx],
-                                     data["candidates"][idx])
+                off = rng.integers(0, 2 * self.cfg.pad + 1, (len(idx), 2))  # the candidates move with the view
+                logits = self.logits(shift_by(views[idx], off, self.cfg.pad), data["targets"][idx],
+                                     shift_points(data["candidates"][idx], off, self.cfg.pad, self.cell))
                 loss = F.cross_entropy(logits, torch.from_numpy(choice[idx]))
                 opt.zero_grad()
                 loss.backward()
@@ -240,6 +255,49 @@ class Scorer:
         return np.concatenate(out)
 
 
+class SpatialScorer(Scorer):
+    """A score map over the view's local window, read at each candidate's cell: stride-1 convs with
+    dilations 1, 2, 4, 8 (31 cells, about 8 m, seen by each score) over the view's 40 channels and
+    the targets as 16 constant channels, then a 1 x 1 conv to one score per cell. Equivariant to
+    where a blob lies in the window, as the MLP over pooled features is not."""
+
+    def __init__(self, in_channels: int, view_size: int, seed: int, cell: float):
+        import torch
+        from torch import nn
+
+        from mjmultion.agents.sac import SACConfig
+
+        torch.manual_seed(seed)
+        self.cfg, self.cell, self.size = SACConfig(in_channels=in_channels, view_size=view_size), cell, view_size
+        layers, c = [], in_channels + self.cfg.num_targets
+        for d in (1, 2, 4, 8):
+            layers += [nn.Conv2d(c, 32, 3, padding=d, dilation=d), nn.ReLU(inplace=True)]
+            c = 32
+        self.net = nn.Sequential(*layers, nn.Conv2d(32, 1, 1))
+        self.rank_bias = torch.nn.Parameter(torch.zeros(MAX_RANK))
+
+    def parameters(self):
+        return [*self.net.parameters(), self.rank_bias]
+
+    def logits(self, views: np.ndarray, targets, candidates):
+        import torch
+
+        from mjmultion.agents.sac import to_input
+
+        x = to_input(views)
+        t = torch.as_tensor(targets).float()[:, :, None, None].expand(-1, -1, x.shape[2], x.shape[3])
+        score = self.net(torch.cat([x, t], 1)).flatten(1)  # (B, S * S)
+        cands = torch.as_tensor(candidates).float()
+        valid = ~torch.isnan(cands[..., 0])
+        # an action's view cell: its point (a + 1) / 2 of the window, in cells of 1 / cell action units
+        rc = torch.clamp(((torch.nan_to_num(cands) + 1) / self.cell).floor().long(), 0, self.size - 1)
+        idx = rc[..., 1] * self.size + rc[..., 0]
+        return (score.gather(1, idx) + self.rank_bias[:idx.shape[1]]).masked_fill(~valid, float("-inf"))
+
+
+SCORERS = {"mlp": Scorer, "spatial": SpatialScorer}
+
+
 def choice_report(choice: np.ndarray, teacher: np.ndarray) -> dict:
     """How a choice among the candidates (0: the explorer's) meets the teacher's, on the states
     where the teacher chose a candidate: agreement, and of the choice's departures from the
@@ -255,7 +313,7 @@ def choice_report(choice: np.ndarray, teacher: np.ndarray) -> dict:
             "caught": float(((choice == teacher) & (teacher > 0)).sum() / max(1, (teacher > 0).sum()))}
 
 
-def cross_fitted_choices(train: dict, epochs: int, seed: int) -> np.ndarray:
+def cross_fitted_choices(train: dict, epochs: int, seed: int, cell: float, kind: str = "mlp") -> np.ndarray:
     """The scorer's choice on every training state from a scorer that never saw that state's chunk
     (two folds, even and odd chunks), so that the choice is what the view predicts, not a memory."""
     choice = np.full(len(train["label"]), -1)
@@ -263,7 +321,7 @@ def cross_fitted_choices(train: dict, epochs: int, seed: int) -> np.ndarray:
     for f in (0, 1):
         part = {k: v[fold != f] for k, v in train.items()}
         other = {k: v[fold == f] for k, v in train.items()}
-        scorer = Scorer(train["view"].shape[1], train["view"].shape[2], seed + f)
+        scorer = SCORERS[kind](train["view"].shape[1], train["view"].shape[2], seed + f, cell)
         scorer.fit(part, epochs, np.random.default_rng([seed, f]))
         choice[fold == f] = scorer.choose(other)
     return choice
@@ -279,9 +337,13 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--save", type=Path, help="write the fitted network as a policy file (tools/evaluate.py "
                     "--policy sam=FILE): imitation alone, a diagnostic, not a trained SAM")
-    ap.add_argument("--scorer", action="store_true",
+    ap.add_argument("--scorer", choices=("mlp", "spatial"),
                     help="fit a choice among the candidate blobs (runs of tools/collect_labels.py) instead of a "
-                         "point; with --save, the actor is fitted to the choices of scorers that never saw the state")
+                         "point: mlp, the critic's shape, or spatial, a score map over the window; with --save, the "
+                         "actor is fitted to the choices of scorers that never saw the state")
+    ap.add_argument("--shift-labels", action="store_true",
+                    help="move each label with its randomly shifted view (its point is in the view's window); "
+                         "by default labels stay put, as DrQ's actions do")
     ap.add_argument("--between", action="store_true",
                     help="fit the --train runs' label chunks (--label-every: the states between decisions too)")
     args = ap.parse_args(argv)
@@ -297,7 +359,8 @@ def main(argv=None) -> int:
         print(f"policy {args.policy}, test {len(test['label'])} decisions")
     else:
         train = load_training(args.train, args.between)
-        conv, actor, cfg = train_actor(train, args.epochs, args.seed)
+        cell = run_view(args.train[0]).cell if args.shift_labels else None
+        conv, actor, cfg = train_actor(train, args.epochs, args.seed, cell=cell)
         out = score(predict(conv, actor, test), test["label"], train["label"].mean(0))
         if args.save is not None:
             save_fit(args.save, conv, actor, cfg, args.train,
@@ -331,16 +394,17 @@ def main_scorer(args) -> int:
         raise SystemExit("label_fit.py: error: --scorer needs runs of tools/collect_labels.py (label chunks with "
                          "the candidates' actions)")
     teacher = teacher_choice(test["label"], test["candidates"])
-    scorer = Scorer(train["view"].shape[1], train["view"].shape[2], args.seed)
+    cell = run_view(args.train[0]).cell
+    scorer = SCORERS[args.scorer](train["view"].shape[1], train["view"].shape[2], args.seed, cell)
     scorer.fit(train, args.epochs, np.random.default_rng(args.seed))
     print(f"train {len(train['label'])} labelled states, test {len(test['label'])}")
-    _print_choices("the scorer", choice_report(scorer.choose(test), teacher))
+    _print_choices(f"the {args.scorer} scorer", choice_report(scorer.choose(test), teacher))
     if args.save is not None:
-        choice = cross_fitted_choices(train, args.epochs, args.seed)
+        choice = cross_fitted_choices(train, args.epochs, args.seed, cell, args.scorer)
         rows = np.arange(len(choice))
         label = np.where((choice >= 0)[:, None], np.nan_to_num(train["candidates"][rows, np.maximum(choice, 0)]),
                          train["label"]).astype(np.float32)
-        conv, actor, cfg = train_actor({**train, "label": label}, args.epochs, args.seed)
+        conv, actor, cfg = train_actor({**train, "label": label}, args.epochs, args.seed, cell=cell)
         pred = predict(conv, actor, test)
         d = np.linalg.norm(test["candidates"] - pred[:, None], axis=2)
         d[np.isnan(d)] = np.inf

@@ -91,6 +91,9 @@ def main(argv=None) -> int:
                     help="with --bc-weight, when the prior phase ends: behaviour cloning alone of the convs and "
                          "the actor on every labelled state so far, this many passes, before reinforcement "
                          "learning goes on (part of the budget; default 0: off)")
+    ap.add_argument("--shift-actions", action="store_true",
+                    help="move the actions and labels with their randomly shifted views (they are points of the "
+                         "view's window; DrQ's actions stay put, the default)")
     ap.add_argument("--log-std-max", type=float, default=d.log_std_max,
                     help="upper bound of the actor's log-std before the tanh (default 2, DrQ's: samples of "
                          "std e^2 saturate at the window's edges; 0 keeps std <= 1)")
@@ -135,6 +138,7 @@ def main(argv=None) -> int:
                              aux_weight=args.aux_weight, bc_weight=args.bc_weight,
                              label_every=args.label_every, bc_batch=args.bc_batch,
                              pretrain_epochs=args.pretrain_epochs, prior_utd=args.prior_utd,
+                             shift_actions=args.shift_actions,
                              log_std_max=args.log_std_max,
                              view_size=args.view_size, arch=args.arch,
                              hidden_dim=args.hidden,

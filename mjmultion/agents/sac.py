@@ -31,6 +31,10 @@ The paper's networks (section III-B):
   ``bc_batch`` (labelled states of their own, `LabelBuffer`: the teacher's labels between decisions
   too), `update` computes both BC terms on it, through its own augmented views, instead of on the
   transitions' labels; the Q that scales the actor's term is still the transitions' batch's.
+- ``action_cell`` c > 0 (0 by default, DrQ's) moves the actions, the labels and the anchor's action
+  0 with their randomly shifted views: they are points of the view's local window, so a shift of
+  the view by d cells moves them by d * c in action units (`shift_points`); DrQ's own actions
+  (torques) have no place in the image and stay put.
 
 A transition is one decision; its reward is the task reward summed over its steps, and its
 discount is gamma ** (n / 25) for the n low-level steps it (and, with n-step returns, the decisions
@@ -80,12 +84,13 @@ class SACConfig:
     anchor_weight: float = 0.0  # behaviour regularisation toward the action 0 (see `SAC.update`)
     aux_weight: float = 0.0  # the auxiliary loss that predicts where the classes are (see above)
     bc_weight: float = 0.0  # behaviour cloning toward the stored teacher's action (see above)
+    action_cell: float = 0.0  # > 0: actions and labels move with their shifted views, a view cell being this (see above)
     truth_shape: tuple = TRUTH_SHAPE  # its label, `view.truth_view`
 
     def __post_init__(self):
         if self.arch not in ARCH_STRIDES:
             raise ValueError(f"unknown arch {self.arch!r}; choose one of {', '.join(ARCH_STRIDES)}")
-        for name in ("anchor_weight", "aux_weight", "bc_weight"):
+        for name in ("anchor_weight", "aux_weight", "bc_weight", "action_cell"):
             v = getattr(self, name)
             if not (v >= 0 and math.isfinite(v)):
                 raise ValueError(f"{name} must be a number >= 0, not {v}")
@@ -185,10 +190,23 @@ def squared_miss(mu: torch.Tensor, behaviour: torch.Tensor | float = 0.0) -> tor
 def random_shift(views: np.ndarray, pad: int, rng: np.random.Generator) -> np.ndarray:
     """DrQ's augmentation on uint8 (B, S, S, C) views: pad by repeating the edge, crop back at a
     random integer offset per sample. Returns float32 (B, S, S, C), ready for `to_input`."""
-    n, h, w, _ = views.shape
     if pad == 0:
         return views.astype(np.float32)
-    off = rng.integers(0, 2 * pad + 1, (n, 2))
+    return shift_by(views, rng.integers(0, 2 * pad + 1, (len(views), 2)), pad)
+
+
+def shift_points(points: np.ndarray, off: np.ndarray, pad: int, cell: float) -> np.ndarray:
+    """Actions (B, ..., 2: x for columns, y for rows) moved with their views by `shift_by`'s offsets:
+    a view cell is ``cell`` action units; the result is brought back into [-1, 1]."""
+    d = (off[:, ::-1] - pad) * cell  # (B, 2): the content moves by pad - off cells, x from the columns
+    d = d.reshape((len(off),) + (1,) * (points.ndim - 2) + (2,))
+    return np.clip(points - d, -1.0, 1.0).astype(np.float32)
+
+
+def shift_by(views: np.ndarray, off: np.ndarray, pad: int) -> np.ndarray:
+    """`random_shift` at given offsets (B, 2) in [0, 2 pad]: the content at row r, column c moves to
+    row r + pad - off[0], column c + pad - off[1], the edges held."""
+    n, h, w, _ = views.shape
     # the padded view's row off + r is the view's row off + r - pad, held at the edges: one gather
     # of every sample's rows and columns (3x faster here than padding, then cropping each sample)
     rows = np.clip(np.arange(h) + off[:, :1] - pad, 0, h - 1)
@@ -204,19 +222,27 @@ def to_input(views: np.ndarray) -> torch.Tensor:
 
 
 def imitate(conv: Convs, actor: Actor, view: np.ndarray, targets: np.ndarray, label: np.ndarray, epochs: int,
-            rng: np.random.Generator, batch: int = 128, lr: float = 1e-3, pad: int = 4) -> float:
+            rng: np.random.Generator, batch: int = 128, lr: float = 1e-3, pad: int = 4,
+            cell: float | None = None) -> float:
     """Behaviour cloning alone: the convs and the actor fitted to labels by the mean squared error of
     tanh(mean), with random shifts, for ``epochs`` passes over uint8 (N, S, S, C) views (channels
     last, as the buffers keep them), (N, 16) targets and (N, 2) labels, in minibatches drawn by
-    ``rng`` with an Adam of their own. Returns the last pass's mean loss."""
+    ``rng`` with an Adam of their own. With ``cell`` (a view cell in action units) the labels, which
+    are points of the view's local window, move with their shifted views (`shift_points`); without,
+    they stay put, as DrQ's actions do. Returns the last pass's mean loss."""
     opt = torch.optim.Adam(list(conv.parameters()) + list(actor.parameters()), lr=lr)
     label, targets = torch.as_tensor(label).float(), torch.as_tensor(targets).float()
     n, losses = len(view), []
     for _ in range(epochs):
         losses = []
         for idx in np.array_split(rng.permutation(n), max(1, n // batch)):
-            mu, _ = actor(conv(to_input(random_shift(view[idx], pad, rng))), targets[idx])
-            loss = squared_miss(mu, label[idx])
+            if cell is None:
+                shifted, y = random_shift(view[idx], pad, rng), label[idx]
+            else:
+                off = rng.integers(0, 2 * pad + 1, (len(idx), 2))
+                shifted, y = shift_by(view[idx], off, pad), torch.from_numpy(shift_points(label[idx].numpy(), off, pad, cell))
+            mu, _ = actor(conv(to_input(shifted)), targets[idx])
+            loss = squared_miss(mu, y)
             opt.zero_grad()
             loss.backward()
             opt.step()
@@ -286,7 +312,8 @@ class SAC(nn.Module):
                 q1, q2 = self.critic_target(self.conv_target(nv), next_targets, next_action)
                 target_q = target_q + (torch.min(q1, q2) - self.alpha.detach() * log_prob) / cfg.target_augs
             target_q = reward + discount * target_q
-        conv = self.conv(to_input(random_shift(batch["view"], cfg.pad, rng)))
+        view, action, label, anchor = self._shifted(batch["view"], action, batch.get("label"))
+        conv = self.conv(to_input(view))
         aux = cfg.aux_weight > 0
         q1, q2, *logits = self.critic(conv, targets, action, truth=aux)
         critic_loss = F.mse_loss(q1, target_q) + F.mse_loss(q2, target_q)
@@ -299,10 +326,10 @@ class SAC(nn.Module):
         bc = cfg.bc_weight > 0
         if bc:  # the convs learn what the teacher's choice depends on (the actor's own step is below)
             if bc_batch is None:
-                bc_conv, bc_targets, label = conv, targets, batch["label"]
+                bc_conv, bc_targets = conv, targets
             else:
-                bc_conv = self.conv(to_input(random_shift(bc_batch["view"], cfg.pad, rng)))
-                bc_targets, label = bc_batch["targets"], bc_batch["label"]
+                bc_view, _, label, _ = self._shifted(bc_batch["view"], None, bc_batch["label"])
+                bc_conv, bc_targets = self.conv(to_input(bc_view)), bc_batch["targets"]
             mu, _ = self.actor(bc_conv, bc_targets)
             bc_loss = squared_miss(mu, label)
             loss = loss + cfg.bc_weight * bc_loss
@@ -319,7 +346,7 @@ class SAC(nn.Module):
             q = torch.min(q1, q2)
             actor_loss = (self.alpha.detach() * log_prob - q).mean()
             if cfg.anchor_weight > 0:
-                pull = squared_miss(mu)
+                pull = squared_miss(mu, anchor)
                 actor_loss = actor_loss + cfg.anchor_weight * q.detach().abs().mean() * pull
                 out["anchor_pull"] = float(pull.detach())
             if bc:
@@ -342,6 +369,23 @@ class SAC(nn.Module):
                     for p, tp in zip(net.parameters(), tgt.parameters()):
                         tp.lerp_(p, cfg.critic_tau)
         return out
+
+    def _shifted(self, views: np.ndarray, action, label) -> tuple:
+        """(float views, action, label, the anchor's action 0) after DrQ's random shift of the views:
+        with ``action_cell`` the actions, the labels and the action 0 move with them; without, they
+        stay as they are (and the action 0 is 0)."""
+        cfg = self.cfg
+        if cfg.action_cell <= 0 or cfg.pad == 0:
+            return random_shift(views, cfg.pad, self.rng), action, label, 0.0
+        off = self.rng.integers(0, 2 * cfg.pad + 1, (len(views), 2))
+
+        def move(points):
+            if points is None:
+                return None
+            return torch.from_numpy(shift_points(np.asarray(points, np.float32), off, cfg.pad, cfg.action_cell))
+
+        zero = np.zeros((len(views), cfg.action_dim), np.float32)
+        return shift_by(views, off, cfg.pad), move(action), move(label), move(zero)
 
     def pretrain(self, view: np.ndarray, targets: np.ndarray, label: np.ndarray, epochs: int) -> float:
         """Behaviour cloning alone of the convs and the actor on labelled states (`imitate`, with this

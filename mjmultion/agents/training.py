@@ -86,6 +86,7 @@ class TrainConfig:
     label_every: int = 0  # DecisionEnv.label_every: with BC, the teacher also labels every m-th step between decisions
     bc_batch: int | None = None  # labelled states behind each BC term with label_every (None: batch_size)
     pretrain_epochs: int = 0  # with BC, when the prior phase ends: BC alone of the convs and actor, this many passes
+    shift_actions: bool = False  # SACConfig.action_cell: actions and labels move with their randomly shifted views
     log_std_max: float = 2.0  # SACConfig.log_std_bounds' upper end (DrQ's 2); 0 keeps std <= 1 before the tanh
     view_size: int = 48
     arch: str = "cpu"
@@ -165,7 +166,8 @@ class TrainConfig:
         return SACConfig(arch=self.arch, view_size=self.view_size, hidden_dim=self.hidden_dim,
                          batch_size=self.batch_size, discount=self.discount, target_entropy=self.target_entropy,
                          anchor_weight=self.anchor_weight, log_std_bounds=(-10.0, self.log_std_max),
-                         aux_weight=self.aux_weight, bc_weight=self.bc_weight)
+                         aux_weight=self.aux_weight, bc_weight=self.bc_weight,
+                         action_cell=self.view().cell if self.shift_actions else 0.0)
 
     def to_dict(self) -> dict:
         d = asdict(self)

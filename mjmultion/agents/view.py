@@ -87,6 +87,11 @@ class ViewConfig:
     def channels(self) -> int:
         return 2 * NUM_CHANNELS
 
+    @property
+    def cell(self) -> float:
+        """One cell of the view's local window in action units (`GoalDecoder.decode`'s scale)."""
+        return (self.local_size // self.size) * 2 / (self.local_size - 1) / self.reach
+
     def to_dict(self) -> dict:
         return asdict(self)
 
