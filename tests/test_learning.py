@@ -776,8 +776,8 @@ def test_a_run_can_collect_its_prior_phase_without_updates_then_pretrain_on_its_
     base = {**TINY, "goal": "blob", "centre": "action", "prior": "room_oracle", "prior_decisions": 6,
             "bc_weight": 0.4, "label_every": 4, "eval_episodes": 0}
     for bad, match in (({"bc_batch": 0}, "bc_batch"), ({"bc_batch": 4, "label_every": 0}, "bc_batch"),
-                       ({"pretrain_epochs": -1}, "pretrain_epochs"), ({"pretrain_epochs": 2, "bc_weight": 0.0, "label_every": 0},
-                                                                      "pretrain_epochs"),
+                       ({"pretrain_epochs": -1}, "pretrain_epochs"),
+                       ({"pretrain_epochs": 2, "bc_weight": 0.0, "label_every": 0}, "pretrain_epochs"),
                        ({"prior_utd": -1.0}, "prior_utd"), ({"prior_utd": float("nan")}, "prior_utd")):
         with pytest.raises(ValueError, match=match):
             TrainConfig(**{**base, **bad}).validate()

@@ -84,7 +84,7 @@ class SACConfig:
     anchor_weight: float = 0.0  # behaviour regularisation toward the action 0 (see `SAC.update`)
     aux_weight: float = 0.0  # the auxiliary loss that predicts where the classes are (see above)
     bc_weight: float = 0.0  # behaviour cloning toward the stored teacher's action (see above)
-    action_cell: float = 0.0  # > 0: actions and labels move with their shifted views, a view cell being this (see above)
+    action_cell: float = 0.0  # > 0: actions and labels move with their shifted views, a view cell this (see above)
     truth_shape: tuple = TRUTH_SHAPE  # its label, `view.truth_view`
 
     def __post_init__(self):
@@ -240,7 +240,8 @@ def imitate(conv: Convs, actor: Actor, view: np.ndarray, targets: np.ndarray, la
                 shifted, y = random_shift(view[idx], pad, rng), label[idx]
             else:
                 off = rng.integers(0, 2 * pad + 1, (len(idx), 2))
-                shifted, y = shift_by(view[idx], off, pad), torch.from_numpy(shift_points(label[idx].numpy(), off, pad, cell))
+                shifted = shift_by(view[idx], off, pad)
+                y = torch.from_numpy(shift_points(label[idx].numpy(), off, pad, cell))
             mu, _ = actor(conv(to_input(shifted)), targets[idx])
             loss = squared_miss(mu, y)
             opt.zero_grad()

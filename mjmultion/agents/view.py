@@ -257,7 +257,8 @@ class GoalDecoder:
         """float32 (N, 2): the actions whose points are these (row, col) map cells, brought to the
         action's reach."""
         L, (r0, c0) = self.config.local_size, origin
-        a = np.stack([(cells[:, 1] - c0) / (L - 1) * 2 - 1, (cells[:, 0] - r0) / (L - 1) * 2 - 1], 1) / self.config.reach
+        a = np.stack([(cells[:, 1] - c0) / (L - 1) * 2 - 1, (cells[:, 0] - r0) / (L - 1) * 2 - 1], 1)
+        a = a / self.config.reach
         return np.clip(a, -1.0, 1.0).astype(np.float32)
 
     def candidates(self, request: GoalRequest) -> np.ndarray:
