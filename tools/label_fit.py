@@ -225,7 +225,7 @@ class Scorer:
         import torch
         import torch.nn.functional as F
 
-        from mjmultion.agents.sac import shift_by, shift_points
+        from mjmultion.agents.sac import random_shift_moving
 
         choice = teacher_choice(data["label"], data["candidates"])
         keep = np.flatnonzero(choice >= 0)
@@ -233,9 +233,9 @@ class Scorer:
         opt = torch.optim.Adam(self.parameters(), lr=lr)
         for _ in range(epochs):
             for idx in np.array_split(rng.permutation(keep), max(1, len(keep) // batch)):
-                off = rng.integers(0, 2 * self.cfg.pad + 1, (len(idx), 2))  # the candidates move with the view
-                logits = self.logits(shift_by(views[idx], off, self.cfg.pad), data["targets"][idx],
-                                     shift_points(data["candidates"][idx], off, self.cfg.pad, self.cell))
+                shifted, cands = random_shift_moving(views[idx], self.cfg.pad, rng, self.cell,  # the candidates
+                                                     data["candidates"][idx])  # move with the view
+                logits = self.logits(shifted, data["targets"][idx], cands)
                 loss = F.cross_entropy(logits, torch.from_numpy(choice[idx]))
                 opt.zero_grad()
                 loss.backward()

@@ -190,9 +190,19 @@ def squared_miss(mu: torch.Tensor, behaviour: torch.Tensor | float = 0.0) -> tor
 def random_shift(views: np.ndarray, pad: int, rng: np.random.Generator) -> np.ndarray:
     """DrQ's augmentation on uint8 (B, S, S, C) views: pad by repeating the edge, crop back at a
     random integer offset per sample. Returns float32 (B, S, S, C), ready for `to_input`."""
+    return random_shift_moving(views, pad, rng, 0.0)[0]
+
+
+def random_shift_moving(views: np.ndarray, pad: int, rng: np.random.Generator, cell: float, *points) -> tuple:
+    """`random_shift`, and with ``cell`` > 0 (a view cell in action units) the points, each a
+    (B, ..., 2) array of actions or None, moved with their views (`shift_points`, as float32 arrays);
+    with ``cell`` 0 they stay as they are, as DrQ's actions do. Returns (float32 views, *points)."""
     if pad == 0:
-        return views.astype(np.float32)
-    return shift_by(views, rng.integers(0, 2 * pad + 1, (len(views), 2)), pad)
+        return (views.astype(np.float32), *points)
+    off = rng.integers(0, 2 * pad + 1, (len(views), 2))
+    if cell > 0:
+        points = tuple(None if p is None else shift_points(np.asarray(p, np.float32), off, pad, cell) for p in points)
+    return (shift_by(views, off, pad), *points)
 
 
 def shift_points(points: np.ndarray, off: np.ndarray, pad: int, cell: float) -> np.ndarray:
@@ -236,14 +246,9 @@ def imitate(conv: Convs, actor: Actor, view: np.ndarray, targets: np.ndarray, la
     for _ in range(epochs):
         losses = []
         for idx in np.array_split(rng.permutation(n), max(1, n // batch)):
-            if cell is None:
-                shifted, y = random_shift(view[idx], pad, rng), label[idx]
-            else:
-                off = rng.integers(0, 2 * pad + 1, (len(idx), 2))
-                shifted = shift_by(view[idx], off, pad)
-                y = torch.from_numpy(shift_points(label[idx].numpy(), off, pad, cell))
+            shifted, y = random_shift_moving(view[idx], pad, rng, cell or 0.0, label[idx].numpy())
             mu, _ = actor(conv(to_input(shifted)), targets[idx])
-            loss = squared_miss(mu, y)
+            loss = squared_miss(mu, torch.from_numpy(y))
             opt.zero_grad()
             loss.backward()
             opt.step()
@@ -373,20 +378,13 @@ class SAC(nn.Module):
 
     def _shifted(self, views: np.ndarray, action, label) -> tuple:
         """(float views, action, label, the anchor's action 0) after DrQ's random shift of the views:
-        with ``action_cell`` the actions, the labels and the action 0 move with them; without, they
-        stay as they are (and the action 0 is 0)."""
+        with ``action_cell`` the actions, the labels and the action 0 move with them
+        (`random_shift_moving`); without, they stay as they are (and the action 0 is 0)."""
         cfg = self.cfg
-        if cfg.action_cell <= 0 or cfg.pad == 0:
-            return random_shift(views, cfg.pad, self.rng), action, label, 0.0
-        off = self.rng.integers(0, 2 * cfg.pad + 1, (len(views), 2))
-
-        def move(points):
-            if points is None:
-                return None
-            return torch.from_numpy(shift_points(np.asarray(points, np.float32), off, cfg.pad, cfg.action_cell))
-
-        zero = np.zeros((len(views), cfg.action_dim), np.float32)
-        return shift_by(views, off, cfg.pad), move(action), move(label), move(zero)
+        zero = np.zeros((len(views), cfg.action_dim), np.float32) if cfg.action_cell > 0 else None
+        views, *moved = random_shift_moving(views, cfg.pad, self.rng, cfg.action_cell, action, label, zero)
+        action, label, zero = (None if p is None else torch.as_tensor(p) for p in moved)
+        return views, action, label, 0.0 if zero is None else zero
 
     def pretrain(self, view: np.ndarray, targets: np.ndarray, label: np.ndarray, epochs: int) -> float:
         """Behaviour cloning alone of the convs and the actor on labelled states (`imitate`, with this
