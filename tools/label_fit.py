@@ -86,15 +86,27 @@ def train_actor(train: dict, epochs: int, seed: int, batch: int = 128, lr: float
     return conv, actor, cfg
 
 
+def in_batches(fn, data: dict, *keys: str, size: int = 256) -> np.ndarray:
+    """``fn(views, *data[keys])`` over slices of ``size`` states (the views channels last, float32),
+    concatenated."""
+    out = []
+    for i in range(0, len(data["view"]), size):
+        views = data["view"][i:i + size].transpose(0, 2, 3, 1).astype(np.float32)
+        out.append(fn(views, *(data[k][i:i + size] for k in keys)))
+    return np.concatenate(out)
+
+
 def predict(conv, actor, data: dict) -> np.ndarray:
+    """The fitted actor's deterministic actions (tanh of the mean) on the states."""
     import torch
 
     from mjmultion.agents.sac import to_input
 
+    def actions(views, targets):
+        return torch.tanh(actor(conv(to_input(views)), torch.from_numpy(targets).float())[0]).numpy()
+
     with torch.no_grad():
-        return torch.cat([torch.tanh(actor(conv(to_input(data["view"][i:i + 256].transpose(0, 2, 3, 1))),
-                                           torch.from_numpy(data["targets"][i:i + 256]).float())[0])
-                          for i in range(0, len(data["view"]), 256)]).numpy()
+        return in_batches(actions, data, "targets")
 
 
 def fit(train: dict, test: dict, epochs: int, seed: int, batch: int = 128, lr: float = 1e-3) -> dict:
@@ -245,14 +257,12 @@ class Scorer:
         """int (N,): the candidate of the highest logit (-1 with none)."""
         import torch
 
-        out = []
+        def best(views, targets, candidates):
+            logits = self.logits(views, targets, candidates)
+            return np.where(torch.isinf(logits).all(1).numpy(), -1, logits.argmax(1).numpy())
+
         with torch.no_grad():
-            for i in range(0, len(data["view"]), 256):
-                v = data["view"][i:i + 256].transpose(0, 2, 3, 1).astype(np.float32)
-                logits = self.logits(v, data["targets"][i:i + 256], data["candidates"][i:i + 256])
-                best = logits.argmax(1).numpy()
-                out.append(np.where(torch.isinf(logits).all(1).numpy(), -1, best))
-        return np.concatenate(out)
+            return in_batches(best, data, "targets", "candidates")
 
 
 class SpatialScorer(Scorer):
