@@ -652,6 +652,14 @@ def test_a_tiny_training_run_checkpoints_logs_and_resumes(tmp_path):
     assert plot.read_scalars(out, "decisions")["losses/critic_loss"][0] == [float(r["decisions"]) for r in logged]
     assert plot.read_scalars(out)["losses/critic_loss"][0] == [float(r["train_hours"]) for r in logged]
     assert plot.main([str(out), "--out", str(tmp_path / "d.png"), "--x", "decisions"]) == 0
+    # held-out evaluations follow the training time across resumes: a run whose last evaluation lies
+    # more than eval_minutes of training back evaluates at its first decision after a resume
+    trainer = Trainer(out, cfg, resume=True)
+    assert trainer.count["eval_seconds"] == trainer.count["train_seconds"]  # the last sitting ended with one
+    trainer.count["eval_seconds"] -= cfg.eval_minutes * 60 + 1
+    trainer.run(steps=18, progress=False)
+    evals = [int(r["decisions"]) for r in csv.DictReader(open(out / "scalars.csv")) if r["tag"] == "eval/success"]
+    assert evals[-2:] == [17, 18]
 
 
 

@@ -243,7 +243,8 @@ class Trainer:
         self.prior = ReplayBuffer(shape, budget=budget // 2, **keep) if config.prior != "none" else None
         self.rng = np.random.default_rng([config.seed, 1])
         self.count = {"decisions": 0, "env_steps": 0, "updates": 0, "episodes": 0, "train_seconds": 0.0,
-                      "chunks_online": 0, "chunks_prior": 0, "chunks_labels": 0, "starts": 0, "pretrained": 0}
+                      "chunks_online": 0, "chunks_prior": 0, "chunks_labels": 0, "starts": 0, "pretrained": 0,
+                      "eval_seconds": 0.0}  # the training time of the last held-out evaluation
         self._new = {"online": [], "prior": [], "labels": []}  # transitions (labelled states) since the last checkpoint
         self.checkpointed = None
         if resume:
@@ -277,6 +278,8 @@ class Trainer:
         state = torch.load(path, map_location="cpu", weights_only=False)
         self.sac.load_training_state(state["sac"])
         self.count.update(state["count"])
+        if "eval_seconds" not in state["count"]:  # a checkpoint from before it was kept: count from here
+            self.count["eval_seconds"] = self.count["train_seconds"]
         self.rng.bit_generator.state = state["rng"]
         for name, buf in (("online", self.online), ("prior", self.prior)):
             for i in range(self.count[f"chunks_{name}"]):
@@ -425,7 +428,7 @@ class Trainer:
             obs, _ = envs.reset()
             start = time.monotonic()
             base_seconds = c["train_seconds"]
-            last_ckpt = last_eval = last_log = time.monotonic()
+            last_ckpt = last_log = time.monotonic()
             losses, episodes, debt = {}, [], 0.0
 
             def done() -> bool:
@@ -487,12 +490,14 @@ class Trainer:
                     bar.set_postfix(ep=c["episodes"], upd=c["updates"],
                                     succ=f"{np.mean([e['success'] for e in episodes]):.2f}" if episodes else "-")
                     losses, episodes, last_log = {}, [], now
-                if cfg.eval_episodes and (now - last_eval > cfg.eval_minutes * 60 or done()):
+                # every eval_minutes of training time, counted across resumes (a run paused more
+                # often than that still evaluates)
+                if cfg.eval_episodes and (c["train_seconds"] - c["eval_seconds"] > cfg.eval_minutes * 60 or done()):
                     t = time.monotonic()
                     for k, v in self.evaluate().items():
                         self.log(f"eval/{k}", v)
                     start += time.monotonic() - t  # evaluation time is not training time
-                    last_eval = time.monotonic()
+                    c["eval_seconds"] = c["train_seconds"]
                 if now - last_ckpt > cfg.checkpoint_minutes * 60 or done():
                     self.checkpoint()
                     last_ckpt = time.monotonic()
