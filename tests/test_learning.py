@@ -651,6 +651,7 @@ def test_a_tiny_training_run_checkpoints_logs_and_resumes(tmp_path):
     logged = [r for r in csv.DictReader(open(out / "scalars.csv")) if r["tag"] == "losses/critic_loss"]
     assert plot.read_scalars(out, "decisions")["losses/critic_loss"][0] == [float(r["decisions"]) for r in logged]
     assert plot.read_scalars(out)["losses/critic_loss"][0] == [float(r["train_hours"]) for r in logged]
+    assert plot.read_scalars(out, "env_steps")["losses/critic_loss"][0] == [float(r["env_steps"]) for r in logged]
     assert plot.main([str(out), "--out", str(tmp_path / "d.png"), "--x", "decisions"]) == 0
     # held-out evaluations follow the training time across resumes: a run whose last evaluation lies
     # more than eval_minutes of training back evaluates at its first decision after a resume

@@ -1,11 +1,13 @@
 """Training curves from run directories (their scalars.csv), as PNG.
 
     python tools/plot_training.py runs/sam [runs/psm runs/msemexp] --out docs/training/curves.png
-        [--frontier] [--table docs/training/runs.md] [--x decisions]
+        [--frontier] [--table docs/training/runs.md] [--x decisions|env_steps]
 
 One column per measure: held-out success and G-SPL (eval/) and training-episode success (charts/)
 against training hours (--x decisions: against the decisions trained on, the budget's unit, for
-runs whose hours are not comparable), one line per run (named by its agent), critic loss below. --frontier
+runs whose hours are not comparable; --x env_steps: against the low-level steps, the unit of an
+--env-steps budget, for goal parameterisations whose decisions differ in length), one line per
+run (named by its agent), critic loss below. --frontier
 draws the frontier explorer on the same held-out episodes as a horizontal line (run once, kept
 in OUT's folder as frontier_heldout.json with the episodes it ran); --untrained the first run's
 networks as initialised (its seed and config, no update), where learning starts from
@@ -26,11 +28,12 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 
-X_COLUMNS = {"hours": ("train_hours", "training hours"), "decisions": ("decisions", "decisions trained on")}
+X_COLUMNS = {"hours": ("train_hours", "training hours"), "decisions": ("decisions", "decisions trained on"),
+             "env_steps": ("env_steps", "environment steps trained on")}
 
 
 def read_scalars(run: Path, x: str = "hours") -> dict:
-    """tag -> (x, value) lists, x the run's training hours or its decisions."""
+    """tag -> (x, value) lists, x the run's training hours, its decisions or its env steps (`X_COLUMNS`)."""
     path = run / "scalars.csv"
     if not path.is_file():
         raise SystemExit(f"plot_training.py: error: {run} has no scalars.csv (not a training run directory)")
@@ -105,7 +108,7 @@ def main(argv=None) -> int:
                     help="draw the first run's networks as initialised (no update) on the same episodes")
     ap.add_argument("--table", default=None, help="also write a markdown table of the runs here")
     ap.add_argument("--x", choices=sorted(X_COLUMNS), default="hours",
-                    help="the curves' x axis: training hours (default) or decisions trained on")
+                    help="the curves' x axis: training hours (default), decisions or env steps trained on")
     args = ap.parse_args(argv)
     import matplotlib
 
