@@ -1004,6 +1004,23 @@ def test_the_bc_sam_is_the_shipped_sams_recipe_with_the_room_oracles_labels():
     assert agent.source.policy.meta["decisions"] == doc["trained"]["decisions"]
 
 
+def test_the_point_goal_sam_is_the_shipped_sams_recipe_with_the_papers_goal():
+    """assets/policies/sam_point.pt: the shipped SAM's config but for the paper's point goal, given the
+    shipped SAM's env steps as its budget; loaded with make_agent("sam", policy=...) with its own view."""
+    from mjmultion.agents.learned import POLICY_DIR, default_policy_path
+
+    path = POLICY_DIR / "sam_point.pt"
+    assert path.is_file() and path.stat().st_size <= 20 * 2 ** 20
+    doc, sam = (json.loads(p.with_suffix(".json").read_text()) for p in (path, default_policy_path("sam")))
+    base = {**TrainConfig().to_dict(), **sam["config"]}  # settings added since sam.pt shipped: their defaults
+    changed = {k: (base[k], v) for k, v in doc["config"].items() if base[k] != v}
+    assert changed == {"goal": ("blob", "point")}
+    assert sam["trained"]["env_steps"] <= doc["trained"]["env_steps"] < sam["trained"]["env_steps"] + 100
+    agent = make_agent("sam", seed=0, policy=path)
+    assert agent.source.policy.meta["decisions"] == doc["trained"]["decisions"]
+    assert agent.source.policy.view.goal == "point"
+
+
 def test_make_agent_loads_the_shipped_sam_policy_and_acts_with_it():
     from mjmultion.agents.learned import default_policy_path
 
