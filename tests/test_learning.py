@@ -975,49 +975,43 @@ def test_the_shipped_policies_load_and_share_everything_but_the_reward():
     assert max(decisions) <= 1.01 * min(decisions)  # runs stopped by a signal: within 1% of one budget
 
 
+def _beside_the_shipped_sam(name: str):
+    """A policy shipped beside sam.pt: its .json, sam.json and the settings in which its config differs
+    from sam.pt's (settings added since sam.pt shipped count at their defaults), after checking that
+    the file is there, within 20 MB, and loads with make_agent("sam", policy=...) at its own count."""
+    from mjmultion.agents.learned import POLICY_DIR, default_policy_path
+
+    path = POLICY_DIR / f"{name}.pt"
+    assert path.is_file() and path.stat().st_size <= 20 * 2 ** 20
+    doc, sam = (json.loads(p.with_suffix(".json").read_text()) for p in (path, default_policy_path("sam")))
+    agent = make_agent("sam", seed=0, policy=path)
+    assert agent.source.policy.meta["decisions"] == doc["trained"]["decisions"]
+    base = {**TrainConfig().to_dict(), **sam["config"]}
+    return doc, sam, {k: (base[k], v) for k, v in doc["config"].items() if base[k] != v}, agent
+
+
 def test_the_3h_sam_is_the_shipped_sams_run_trained_on_to_3_hours():
     """assets/policies/sam_3h.pt: the shipped SAM's config and seed, trained on (--resume) to the issue's
     3 hours of training time; loaded with make_agent("sam", policy=...)."""
-    from mjmultion.agents.learned import POLICY_DIR, default_policy_path
-
-    path = POLICY_DIR / "sam_3h.pt"
-    assert path.is_file() and path.stat().st_size <= 20 * 2 ** 20
-    doc, sam = (json.loads(p.with_suffix(".json").read_text()) for p in (path, default_policy_path("sam")))
+    doc, sam, _, _ = _beside_the_shipped_sam("sam_3h")
     assert doc["agent"] == "sam" and doc["config"] == sam["config"]
     assert doc["trained"]["decisions"] > 2 * sam["trained"]["decisions"] and doc["trained"]["train_hours"] < 3.001
-    agent = make_agent("sam", seed=0, policy=path)
-    assert agent.source.policy.meta["decisions"] == doc["trained"]["decisions"]
 
 
 def test_the_bc_sam_is_the_shipped_sams_recipe_with_the_room_oracles_labels():
     """assets/policies/sam_bc.pt: the shipped SAM's config and budget but for the teacher (the room
     oracle) and behaviour cloning of its choices (--bc-weight); loaded with make_agent("sam", policy=...)."""
-    from mjmultion.agents.learned import POLICY_DIR, default_policy_path
-
-    path = POLICY_DIR / "sam_bc.pt"
-    assert path.is_file() and path.stat().st_size <= 20 * 2 ** 20
-    doc, sam = (json.loads(p.with_suffix(".json").read_text()) for p in (path, default_policy_path("sam")))
-    changed = {k: (sam["config"].get(k, 0.0), v) for k, v in doc["config"].items() if sam["config"].get(k, 0.0) != v}
+    doc, sam, changed, _ = _beside_the_shipped_sam("sam_bc")
     assert changed == {"prior": ("oracle", "room_oracle"), "bc_weight": (0.0, 4.0)}
     assert doc["trained"]["decisions"] == sam["trained"]["decisions"]
-    agent = make_agent("sam", seed=0, policy=path)
-    assert agent.source.policy.meta["decisions"] == doc["trained"]["decisions"]
 
 
 def test_the_point_goal_sam_is_the_shipped_sams_recipe_with_the_papers_goal():
     """assets/policies/sam_point.pt: the shipped SAM's config but for the paper's point goal, given the
     shipped SAM's env steps as its budget; loaded with make_agent("sam", policy=...) with its own view."""
-    from mjmultion.agents.learned import POLICY_DIR, default_policy_path
-
-    path = POLICY_DIR / "sam_point.pt"
-    assert path.is_file() and path.stat().st_size <= 20 * 2 ** 20
-    doc, sam = (json.loads(p.with_suffix(".json").read_text()) for p in (path, default_policy_path("sam")))
-    base = {**TrainConfig().to_dict(), **sam["config"]}  # settings added since sam.pt shipped: their defaults
-    changed = {k: (base[k], v) for k, v in doc["config"].items() if base[k] != v}
+    doc, sam, changed, agent = _beside_the_shipped_sam("sam_point")
     assert changed == {"goal": ("blob", "point")}
     assert sam["trained"]["env_steps"] <= doc["trained"]["env_steps"] < sam["trained"]["env_steps"] + 100
-    agent = make_agent("sam", seed=0, policy=path)
-    assert agent.source.policy.meta["decisions"] == doc["trained"]["decisions"]
     assert agent.source.policy.view.goal == "point"
 
 
