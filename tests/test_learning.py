@@ -1094,6 +1094,46 @@ def test_the_ablation_table_pairs_each_run_with_the_baseline_on_the_same_episode
         ablations.table([tmp_path / "runs"], "frontier", reference)
 
 
+def test_the_breakdown_splits_a_paired_g_spl_difference_by_path_length_and_find(tmp_path):
+    breakdown = _tool("breakdown")
+    head = "agent,k,scene,episode,success,g,g_spl,found_order,found_steps,extra,error\n"
+
+    def row(agent, i, g_spl, steps, order):
+        found = json.dumps(dict(zip(order, steps))).replace('"', '""')
+        extra = json.dumps({"g_order": ["a", "b"], "collisions": i}).replace('"', '""')
+        order = json.dumps(order).replace('"', '""')
+        return f'{agent},2,S,{i},1,{2.0 + i},{g_spl},"{order}","{found}","{extra}",\n'
+
+    lines = [row("x", i, 0.5 + 0.1 * (i % 3), [10, 30], ["a", "b"]) for i in range(6)]
+    lines += [row("y", i, 0.5, [20, 30], ["b", "a"]) for i in range(6)]
+    lines += ["y,2,S,9,,,,,,,RuntimeError: boom\n"]  # an error row is left out
+    ev = tmp_path / "ev"
+    ev.mkdir()
+    (ev / "episodes.csv").write_text(head + "".join(lines))
+    text = breakdown.breakdown(breakdown.read_episodes(ev, "x"), breakdown.read_episodes(ev, "y"), ("x", "y"))
+    assert text.startswith("6 paired episodes; G-SPL of x minus y: +10.0 ± 3.7 points")  # 0, 10, 20 twice
+    assert "| short: 2.0-3.0 | 2 | +5.0 ± 5.0 |" in text and "| long: 6.0-7.0 | 2 | +15.0 ± 5.0 |" in text
+    assert "| first | 6 | 10.0 | 20.0 | -10.0 ± 0.0 |" in text  # x finds a at 10, y b at 20; both the other at 30
+    assert "| 2 (after 1) | 6 | 20.0 | 10.0 | +10.0 ± 0.0 |" in text
+    assert "| x | 100% | 2.5 |" in text and "| y | 0% | 2.5 |" in text
+    with pytest.raises(SystemExit, match="no agent 'z' in .*; it has x, y"):
+        breakdown.read_episodes(ev, "z")
+    with pytest.raises(SystemExit, match="share 0 episodes"):
+        breakdown.breakdown(breakdown.read_episodes(ev, "x"), breakdown.read_episodes(ev, "x", k=3), ("x", "x"))
+    for bad in ("nodir", ":x", f"{ev}:"):
+        with pytest.raises(SystemExit):
+            breakdown.main([bad, f"{ev}:y"])
+    # the shipped evaluation: the overall difference is the ablation table's paired one on the same episodes
+    from pathlib import Path
+
+    docs = Path(__file__).resolve().parents[1] / "docs" / "eval"
+    a, b = breakdown.read_episodes(docs, "sam", k=2), breakdown.read_episodes(docs, "frontier", k=2)
+    mean, se, n = _tool("ablations").paired({k: {"g_spl": float(r["g_spl"])} for k, r in a.items()},
+                                             {k: {"g_spl": float(r["g_spl"])} for k, r in b.items()})
+    first = breakdown.breakdown(a, b, ("sam", "frontier")).splitlines()[0]
+    assert first == f"{n} paired episodes; G-SPL of sam minus frontier: {mean:+.1f} ± {se:.1f} points" and n == 200
+
+
 def test_a_replaced_shipped_policy_keeps_its_name_and_settings_in_the_ablation_table(tmp_path):
     """ship_policy.py keeps the .json of the policy it replaces; an evaluation that ran the old file
     (its recorded sha256) is then named for it, not for the policy shipped now."""
