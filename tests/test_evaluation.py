@@ -273,3 +273,57 @@ def test_rollout_cli_writes_files(tmp_path):
     assert p.returncode == 0, p.stderr
     for name in ("rollout.mp4", "trajectory.png", "metrics.json"):
         assert name in p.stdout and (tmp_path / name).is_file()
+
+
+def test_merging_evaluations_copies_their_rows_into_one_and_refuses_what_does_not_fit(base_eval, tmp_path):
+    import shutil
+
+    from mjmultion.evaluation.merge import merge
+
+    out, _ = base_eval  # random and random@random
+    other = tmp_path / "other"
+    evaluate(other, ["greedy"], ks=[2], scenes=["Cedarvale"], episodes_per_scene=2, max_steps=STEPS,
+             agent_factories={"greedy": greedy_factory}, progress=False)
+    merged = tmp_path / "merged"
+    counts = merge(merged, [(out, ["random", "random@random"]), (other, ["greedy"])], gallery=False)
+    assert counts == {"random": 8, "random@random": 8, "greedy": 2, "kept": 0, "errors": 0}
+    assert _rowset(read_rows(merged)) == _rowset(read_rows(out)) | _rowset(read_rows(other))
+    summary = json.loads((merged / "summary.json").read_text())
+    assert summary["greedy"]["2"]["episodes"] == 2 and summary["random"]["3"]["episodes"] == 4
+    assert "random vs random@random" in (merged / "tables.md").read_text()
+    assert merge(merged, [(other, ["greedy"])], gallery=False) == {"kept": 2, "errors": 0}  # again: nothing new
+
+    def refused(sources, message, into=None):
+        target = into or tmp_path / "refused"
+        with pytest.raises(EvaluationError, match=message):
+            merge(target, sources, gallery=False)
+        assert into is not None or not target.exists()  # a refused merge leaves no new directory
+
+    refused([(out, ["frontier"])], "has no rows of agent 'frontier'; it has random, random@random")
+    refused([(out, ["random@random"])], "random@random's sequences are random's found orders: copy random's rows")
+    refused([(tmp_path, ["random"])], "is not an evaluation directory")
+    longer = tmp_path / "longer"
+    evaluate(longer, ["random"], ks=[2], scenes=["Cedarvale"], episodes_per_scene=1, max_steps=STEPS + 1,
+             progress=False)
+    refused([(out, ["random"]), (longer, ["random"])], "other settings")
+    changed = tmp_path / "changed"  # the same episodes with another result: not mixed in
+    shutil.copytree(other, changed)
+    text = (changed / "episodes.csv").read_text().splitlines()
+    row = text[1].split(",")
+    row[COLUMNS.index("timesteps")] = str(int(row[COLUMNS.index("timesteps")]) - 1)
+    (changed / "episodes.csv").write_text("\n".join([text[0], ",".join(row)] + text[2:]) + "\n")
+    refused([(changed, ["greedy"])], "already holds another row", into=merged)
+    refused([(other, ["greedy"]), (changed, ["greedy"])], "hold different rows")
+    for directory, sha in ((other, "aaaa"), (changed, "bbbb")):  # one learned agent's rows from two policy files
+        config = json.loads((directory / "config.json").read_text())
+        config["policies"] = {"greedy": {"path": f"{sha}.pt", "sha256": sha}}
+        (directory / "config.json").write_text(json.dumps(config))
+    refused([(other, ["greedy"]), (changed, ["greedy"])], "not the same policy's")
+    assert merge(merged, [(other, ["greedy"])], gallery=False) == {"kept": 2, "errors": 0}  # records aaaa
+    refused([(changed, ["greedy"])], "ran agent greedy with policy aaaa.pt", into=merged)
+    p = _cli("merge_evals.py", str(tmp_path / "m"), f"{out}:")
+    assert p.returncode == 2 and "must be DIR:AGENT" in p.stderr and "Traceback" not in p.stderr
+    p = _cli("merge_evals.py", str(tmp_path / "m"), f"{out}:oracle")
+    assert p.returncode == 2 and "no rows of agent 'oracle'" in p.stderr and "Traceback" not in p.stderr
+    p = _cli("merge_evals.py", str(tmp_path / "m"), f"{out}:random,random@random", "--no-gallery")
+    assert p.returncode == 0 and "rows added: 8 of random, 8 of random@random; 0 already there kept" in p.stdout

@@ -504,8 +504,6 @@ def evaluate(out: Path | str, agents: Sequence[str] = (), ks: Sequence[int] = (2
 def _run(store: ResultStore, settings: Settings, factories: Mapping, jobs: list[Job], pairs: list, scenes, split,
          workers: int, progress: bool, write_tables: bool, notes: list[str], policies: Mapping, backend: str,
          ray_address: str | None) -> dict:
-    from mjmultion.evaluation import tables
-
     out = store.out
     records = scene_records(scenes, split)
     store.check_scenes(records)
@@ -608,7 +606,16 @@ def _run(store: ResultStore, settings: Settings, factories: Mapping, jobs: list[
     if others:
         print(f"note: {SUMMARY_NAME} and {TABLES_NAME} cover all {len(store.rows)} episodes in {out}, "
               f"{others} of them from earlier requests (other agents, k, scenes or episodes)", file=sys.stderr)
-    results = [row_result(r) for r in store.rows]
+    return write_outputs(out, store.rows, settings, write_tables, quiet=not progress)
+
+
+def write_outputs(out: Path, rows: Sequence[Mapping], settings: Settings, write_tables: bool = True,
+                  quiet: bool = False, gallery: bool = True) -> dict:
+    """summary.json, and with ``write_tables`` tables.md and report.html (with its gallery of replayed
+    episodes or not), of an evaluation's rows."""
+    from mjmultion.evaluation import tables
+
+    results = [row_result(r) for r in rows]
     summary = tables.summary(results)
     _write_json(Path(out) / SUMMARY_NAME, summary)
     if write_tables:
@@ -616,7 +623,7 @@ def _run(store: ResultStore, settings: Settings, factories: Mapping, jobs: list[
         (Path(out) / TABLES_NAME).write_text(tables.tables_markdown(results, run_limits, settings.to_config()))
         from mjmultion.evaluation.report import write_report  # report.html: tables, plots, a gallery of episodes
 
-        write_report(out, quiet=not progress)
+        write_report(out, gallery=gallery, quiet=quiet)
     return summary
 
 
