@@ -1015,6 +1015,24 @@ def test_the_point_goal_sam_is_the_shipped_sams_recipe_with_the_papers_goal():
     assert agent.source.policy.view.goal == "point"
 
 
+@pytest.mark.parametrize("name", ["msemexp_point"])
+def test_the_point_goal_psm_and_msemexp_are_the_point_goal_sams_recipe_and_budget_but_the_reward(name):
+    """assets/policies/msemexp_point.pt and psm_point.pt: sam_point.pt's config and env-step budget but
+    for the agent (its reward; bonus_per is SAM's alone); loaded with make_agent(agent, policy=...)."""
+    from mjmultion.agents.learned import POLICY_DIR
+
+    agent = name.split("_")[0]
+    path = POLICY_DIR / f"{name}.pt"
+    assert path.is_file() and path.stat().st_size <= 20 * 2 ** 20
+    doc, sam = (json.loads((POLICY_DIR / f"{n}.json").read_text()) for n in (name, "sam_point"))
+    policy = make_agent(agent, seed=0, policy=path).source.policy
+    assert policy.meta["decisions"] == doc["trained"]["decisions"] and policy.view.goal == "point"
+    mine, theirs = ({**TrainConfig().to_dict(), **d["config"]} for d in (doc, sam))
+    assert {k: (theirs[k], v) for k, v in mine.items() if theirs[k] != v} == {
+        "agent": ("sam", agent), "bonus_per": ("decision", "step")}
+    assert abs(doc["trained"]["env_steps"] - sam["trained"]["env_steps"]) < 100  # one budget, 93,595 env steps
+
+
 def test_make_agent_loads_the_shipped_sam_policy_and_acts_with_it():
     from mjmultion.agents.learned import default_policy_path
 
