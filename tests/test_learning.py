@@ -1015,7 +1015,7 @@ def test_the_point_goal_sam_is_the_shipped_sams_recipe_with_the_papers_goal():
     assert agent.source.policy.view.goal == "point"
 
 
-@pytest.mark.parametrize("name", ["msemexp_point"])
+@pytest.mark.parametrize("name", ["msemexp_point", "psm_point"])
 def test_the_point_goal_psm_and_msemexp_are_the_point_goal_sams_recipe_and_budget_but_the_reward(name):
     """assets/policies/msemexp_point.pt and psm_point.pt: sam_point.pt's config and env-step budget but
     for the agent (its reward; bonus_per is SAM's alone); loaded with make_agent(agent, policy=...)."""
