@@ -975,19 +975,20 @@ def test_the_shipped_policies_load_and_share_everything_but_the_reward():
     assert max(decisions) <= 1.01 * min(decisions)  # runs stopped by a signal: within 1% of one budget
 
 
-def _beside_the_shipped_sam(name: str):
-    """A policy shipped beside sam.pt: its .json, sam.json and the settings in which its config differs
-    from sam.pt's (settings added since sam.pt shipped count at their defaults), after checking that
-    the file is there, within 20 MB, and loads with make_agent("sam", policy=...) at its own count."""
-    from mjmultion.agents.learned import POLICY_DIR, default_policy_path
+def _beside_the_shipped_sam(name: str, reference: str = "sam"):
+    """A policy shipped beside the set (assets/policies/NAME.pt, of the agent NAME begins with): its
+    .json, the reference's (sam.json by default) and the settings in which its config differs from the
+    reference's (settings added since the reference shipped count at their defaults), after checking
+    that the file is there, within 20 MB, and loads with make_agent(agent, policy=...) at its own count."""
+    from mjmultion.agents.learned import POLICY_DIR
 
     path = POLICY_DIR / f"{name}.pt"
     assert path.is_file() and path.stat().st_size <= 20 * 2 ** 20
-    doc, sam = (json.loads(p.with_suffix(".json").read_text()) for p in (path, default_policy_path("sam")))
-    agent = make_agent("sam", seed=0, policy=path)
+    doc, sam = (json.loads((POLICY_DIR / f"{n}.json").read_text()) for n in (name, reference))
+    agent = make_agent(name.split("_")[0], seed=0, policy=path)
     assert agent.source.policy.meta["decisions"] == doc["trained"]["decisions"]
-    base = {**TrainConfig().to_dict(), **sam["config"]}
-    return doc, sam, {k: (base[k], v) for k, v in doc["config"].items() if base[k] != v}, agent
+    mine, base = ({**TrainConfig().to_dict(), **d["config"]} for d in (doc, sam))
+    return doc, sam, {k: (base[k], v) for k, v in mine.items() if base[k] != v}, agent
 
 
 def test_the_3h_sam_is_the_shipped_sams_run_trained_on_to_3_hours():
@@ -1019,17 +1020,9 @@ def test_the_point_goal_sam_is_the_shipped_sams_recipe_with_the_papers_goal():
 def test_the_point_goal_psm_and_msemexp_are_the_point_goal_sams_recipe_and_budget_but_the_reward(name):
     """assets/policies/msemexp_point.pt and psm_point.pt: sam_point.pt's config and env-step budget but
     for the agent (its reward; bonus_per is SAM's alone); loaded with make_agent(agent, policy=...)."""
-    from mjmultion.agents.learned import POLICY_DIR
-
-    agent = name.split("_")[0]
-    path = POLICY_DIR / f"{name}.pt"
-    assert path.is_file() and path.stat().st_size <= 20 * 2 ** 20
-    doc, sam = (json.loads((POLICY_DIR / f"{n}.json").read_text()) for n in (name, "sam_point"))
-    policy = make_agent(agent, seed=0, policy=path).source.policy
-    assert policy.meta["decisions"] == doc["trained"]["decisions"] and policy.view.goal == "point"
-    mine, theirs = ({**TrainConfig().to_dict(), **d["config"]} for d in (doc, sam))
-    assert {k: (theirs[k], v) for k, v in mine.items() if theirs[k] != v} == {
-        "agent": ("sam", agent), "bonus_per": ("decision", "step")}
+    doc, sam, changed, agent = _beside_the_shipped_sam(name, reference="sam_point")
+    assert changed == {"agent": ("sam", name.split("_")[0]), "bonus_per": ("decision", "step")}
+    assert agent.source.policy.view.goal == "point"
     assert abs(doc["trained"]["env_steps"] - sam["trained"]["env_steps"]) < 100  # one budget, 93,595 env steps
 
 

@@ -152,15 +152,28 @@ def settings(config: dict | None, reference: dict) -> str:
     return ", ".join(f"{k}={v}" for k, v in full.items() if ref.get(k) != v) or "(the reference's)"
 
 
+def mean_se(values: list[float]) -> tuple[float, float]:
+    """Mean and standard error of the mean (NaN for fewer than two values)."""
+    if len(values) < 2:
+        return float("nan"), float("nan")
+    mean = sum(values) / len(values)
+    sd = math.sqrt(sum((x - mean) ** 2 for x in values) / (len(values) - 1))
+    return mean, sd / math.sqrt(len(values))
+
+
 def paired(a: dict, b: dict) -> tuple[float, float, int]:
     """Mean and standard error of a's G-SPL minus b's over the episodes both ran (percent)."""
     keys = sorted(set(a) & set(b))
     d = [100 * (a[k]["g_spl"] - b[k]["g_spl"]) for k in keys]
-    if len(d) < 2:
-        return float("nan"), float("nan"), len(d)
-    mean = sum(d) / len(d)
-    sd = math.sqrt(sum((x - mean) ** 2 for x in d) / (len(d) - 1))
-    return mean, sd / math.sqrt(len(d)), len(d)
+    return (*mean_se(d), len(d))
+
+
+def emit(text: str, out: Path | None) -> None:
+    """Print a table, and also write it to ``out`` (markdown) if given."""
+    if out:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(text)
+    print(text, end="")
 
 
 def per_k(episodes: dict, k: int, measure: str) -> str:
@@ -216,11 +229,7 @@ def main(argv=None) -> int:
         ap.error(f"--reference {args.reference} does not exist")
     ref = json.loads(args.reference.read_text())
     ref = ref.get("config", ref)
-    text = table(args.evaluations, args.baseline, ref, args.episodes, args.k)
-    if args.out:
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        args.out.write_text(text)
-    print(text, end="")
+    emit(table(args.evaluations, args.baseline, ref, args.episodes, args.k), args.out)
     return 0
 
 

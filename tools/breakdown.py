@@ -17,11 +17,14 @@ error over the paired episodes:
 from __future__ import annotations
 
 import argparse
-import csv
 import json
-import math
 import sys
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from ablations import emit, mean_se  # noqa: E402  (the paired statistics and output of the ablation table)
 
 
 def agent_dir(text: str) -> tuple[Path, str]:
@@ -35,11 +38,11 @@ def agent_dir(text: str) -> tuple[Path, str]:
 
 def read_episodes(directory: Path, agent: str, k: int | None = None) -> dict:
     """One agent's episodes of an evaluation directory, by (scene, k, episode index)."""
-    path = directory / "episodes.csv"
-    if not path.is_file():
-        raise SystemExit(f"breakdown.py: error: {directory} is not an evaluation directory: it has no episodes.csv")
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
+    from mjmultion.evaluation.store import CSV_NAME, read_rows
+
+    if not (directory / CSV_NAME).is_file():
+        raise SystemExit(f"breakdown.py: error: {directory} is not an evaluation directory: it has no {CSV_NAME}")
+    rows = read_rows(directory)
     agents = sorted({r["agent"] for r in rows})
     if agent not in agents:
         raise SystemExit(f"breakdown.py: error: no agent {agent!r} in {directory}; it has {', '.join(agents)}")
@@ -47,12 +50,12 @@ def read_episodes(directory: Path, agent: str, k: int | None = None) -> dict:
             if r["agent"] == agent and not r["error"] and k in (None, int(r["k"]))}
 
 
-def mean_se(values: list[float]) -> str:
+def difference(values: list[float]) -> str:
+    """A mean difference with its standard error, as the tables show it ('-' for fewer than two)."""
     if len(values) < 2:
         return "-"
-    mean = sum(values) / len(values)
-    sd = math.sqrt(sum((x - mean) ** 2 for x in values) / (len(values) - 1))
-    return f"{mean:+.1f} ± {sd / math.sqrt(len(values)):.1f}"
+    mean, se = mean_se(values)
+    return f"{mean:+.1f} ± {se:.1f}"
 
 
 def find_steps(row: dict) -> list[int]:
@@ -71,7 +74,7 @@ def breakdown(a: dict, b: dict, names: tuple[str, str]) -> str:
         raise SystemExit(f"breakdown.py: error: {A} and {B} share {len(keys)} episodes; at least 3 are needed")
 
     def g_spl(chunk):  # A's G-SPL minus B's, in points, over these episodes
-        return mean_se([100 * (float(a[k]["g_spl"]) - float(b[k]["g_spl"])) for k in chunk])
+        return difference([100 * (float(a[k]["g_spl"]) - float(b[k]["g_spl"])) for k in chunk])
 
     out = [f"{len(keys)} paired episodes; G-SPL of {A} minus {B}: {g_spl(keys)} points", ""]
     out += ["| optimal path g (m) | episodes | G-SPL difference (points, ± s.e.) |", "|---|---|---|"]
@@ -89,7 +92,7 @@ def breakdown(a: dict, b: dict, names: tuple[str, str]) -> str:
         if gaps:
             out.append(f"| {'first' if i == 0 else f'{i + 1} (after {i})'} | {len(gaps)} | "
                        f"{sum(g for g, _ in gaps) / len(gaps):.1f} | {sum(g for _, g in gaps) / len(gaps):.1f} | "
-                       f"{mean_se([float(ga - gb) for ga, gb in gaps])} |")
+                       f"{difference([float(ga - gb) for ga, gb in gaps])} |")
     done = [k for k in keys if a[k]["success"] == "1" and b[k]["success"] == "1"]
     collisions = {n: sum(json.loads(r[k]["extra"] or "{}").get("collisions", 0) for k in keys) / len(keys)
                   for n, r in ((A, a), (B, b))}
@@ -109,11 +112,7 @@ def main(argv=None) -> int:
     ap.add_argument("--out", type=Path, help="also write the tables here (markdown)")
     args = ap.parse_args(argv)
     names = (f"{args.a[1]} ({args.a[0]})", f"{args.b[1]} ({args.b[0]})")
-    text = breakdown(read_episodes(*args.a, args.k), read_episodes(*args.b, args.k), names)
-    if args.out:
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        args.out.write_text(text)
-    print(text, end="")
+    emit(breakdown(read_episodes(*args.a, args.k), read_episodes(*args.b, args.k), names), args.out)
     return 0
 
 
