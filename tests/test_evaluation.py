@@ -163,6 +163,22 @@ def test_pair_rows_follow_a_found_order(tmp_path):
     assert "greedy vs random@greedy" in (out / "tables.md").read_text()
 
 
+def test_table_one_gives_the_paired_difference_over_the_episodes_both_completed():
+    from mjmultion.evaluation.tables import paired_table
+    from mjmultion.task.metrics import EpisodeResult
+
+    def row(agent, i, steps, metres, success=True):
+        return EpisodeResult(agent, 2, "S", str(i), ("chair", "bed"), {}, steps, metres, 5.0, success=success)
+
+    rows = [row("a", 0, 100, 10.0), row("b@a", 0, 150, 14.0), row("a", 1, 120, 12.0), row("b@a", 1, 130, 13.0),
+            row("a", 2, 90, 9.0), row("b@a", 2, 600, 50.0, success=False)]  # not both completed: left out
+    table, n_pairs, n_both, diff = paired_table(rows, "b@a", 2)
+    assert (n_pairs, n_both) == (3, 2) and "| **All** | 2 / 3 | 140.0 | 110.0 | 13.50 | 11.00 |" in table
+    # differences -50 and -10: mean -30, standard error 20; a's 110 steps are 21% fewer than b@a's 140
+    assert diff.startswith("Per episode, a minus b@a: -30.0 ± 20.0 timesteps (-21% of b@a's mean), -2.50 ± 1.50 m")
+    assert paired_table(rows[:2], "b@a", 2)[3] == ""  # one pair: no standard error
+
+
 def test_rerun_runs_nothing_and_resume_reruns_only_missing(base_eval, tmp_path):
     src, summary = base_eval
     out = tmp_path / "copy"

@@ -27,11 +27,13 @@ import argparse
 import csv
 import functools
 import json
-import math
 import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from mjmultion.task.metrics import mean_se  # noqa: E402  (breakdown.py takes it from here too)
 
 
 def episode_range(text: str) -> tuple[int, int]:
@@ -67,10 +69,10 @@ def read_rows(directory: Path, indices: tuple[int, int] | None = None, k: int | 
     rows = []
     for agent, episodes in by_agent.items():
         base, _, leader = agent.partition("@")  # 'B@A': B run in the order A found the classes (--pair A:B)
-        policy = Path(policies[base]["path"]) if base in policies else None
+        policy = _in_repo(policies[base]["path"]) if base in policies else None
         name, config, decisions = trained_with(policy, policies[base].get("sha256")) if policy else (base, None, "-")
         if leader:
-            lead = Path(policies[leader]["path"]) if leader in policies else None
+            lead = _in_repo(policies[leader]["path"]) if leader in policies else None
             lead_name = trained_with(lead, policies[leader].get("sha256"))[0] if lead else leader
             name = f"{name} (in {lead_name}'s order)"
         row = {"name": name, "agent": agent, "config": config, "decisions": decisions, "episodes": episodes}
@@ -80,6 +82,11 @@ def read_rows(directory: Path, indices: tuple[int, int] | None = None, k: int | 
             row["decisions"] = "0"
         rows.append(row)
     return rows
+
+
+def _in_repo(path: str) -> Path:
+    """A recorded policy path: a relative one is the repository's (evaluate records it so)."""
+    return Path(path) if Path(path).is_absolute() else ROOT / path
 
 
 def _is_null(policy: Path) -> bool:
@@ -150,15 +157,6 @@ def settings(config: dict | None, reference: dict) -> str:
     full = {**TrainConfig().to_dict(), **config}
     ref = {**TrainConfig().to_dict(), **reference}
     return ", ".join(f"{k}={v}" for k, v in full.items() if ref.get(k) != v) or "(the reference's)"
-
-
-def mean_se(values: list[float]) -> tuple[float, float]:
-    """Mean and standard error of the mean (NaN for fewer than two values)."""
-    if len(values) < 2:
-        return float("nan"), float("nan")
-    mean = sum(values) / len(values)
-    sd = math.sqrt(sum((x - mean) ** 2 for x in values) / (len(values) - 1))
-    return mean, sd / math.sqrt(len(values))
 
 
 def paired(a: dict, b: dict) -> tuple[float, float, int]:

@@ -165,7 +165,7 @@ def policy_records(names: Iterable[str], policies: Mapping | None, factories: di
             load_policy(path, name)
         except PolicyError as err:
             raise EvaluationError(str(err)) from None
-        records[name] = {"path": str(path), "sha256": policy_sha(path)}
+        records[name] = {"path": recorded_path(path), "sha256": policy_sha(path)}
         if name in policies:
             factories[name] = PolicyAgent(name, str(path))
     return records
@@ -607,6 +607,17 @@ def _run(store: ResultStore, settings: Settings, factories: Mapping, jobs: list[
         print(f"note: {SUMMARY_NAME} and {TABLES_NAME} cover all {len(store.rows)} episodes in {out}, "
               f"{others} of them from earlier requests (other agents, k, scenes or episodes)", file=sys.stderr)
     return write_outputs(out, store.rows, settings, write_tables, quiet=not progress)
+
+
+def recorded_path(path: Path) -> str:
+    """A policy file's path as config.json records it: relative to the repository when it lies inside
+    it (so that a clone elsewhere names the same file), else as given."""
+    from mjmultion.agents.learned import POLICY_DIR
+
+    try:
+        return str(Path(path).resolve().relative_to(POLICY_DIR.parents[1]))
+    except ValueError:
+        return str(path)
 
 
 def write_outputs(out: Path, rows: Sequence[Mapping], settings: Settings, write_tables: bool = True,

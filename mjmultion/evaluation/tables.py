@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
 
-from mjmultion.task.metrics import EpisodeResult, summarize, truncate_result
+from mjmultion.task.metrics import EpisodeResult, mean_se, summarize, truncate_result
 
 PAIR_SEP = "@"
 
@@ -173,10 +173,11 @@ def table_per_scene(results: Sequence[EpisodeResult]) -> list[str]:
 
 
 # ---- Table I ----------------------------------------------------------------------------------------
-def paired_table(results: Sequence[EpisodeResult], paired_agent: str, k: int) -> tuple[list[str], int, int]:
+def paired_table(results: Sequence[EpisodeResult], paired_agent: str, k: int) -> tuple[list[str], int, int, str]:
     """Per scene: mean timesteps / path length of A and B@A over the episodes both completed.
 
-    Returns the table's lines, the number of paired episodes and how many both completed.
+    Returns the table's lines, the number of paired episodes, how many both completed and a
+    sentence with A's paired difference per episode (timesteps, path length; mean ± standard error).
     """
     b_name, a_name = paired_agent.split(PAIR_SEP, 1)
     by_key = {(r.agent, r.k, r.scene, r.episode_id): r for r in results}
@@ -202,7 +203,14 @@ def paired_table(results: Sequence[EpisodeResult], paired_agent: str, k: int) ->
         rows.append([f"**{scene}**" if scene == "All" else scene, f"{len(sel)} / {n_pairs}",
                      _f(mean(b.timesteps for _, b in sel)), _f(mean(a.timesteps for a, _ in sel)),
                      _f(mean(b.path_length for _, b in sel), 2), _f(mean(a.path_length for a, _ in sel), 2)])
-    return _table(header, rows), len(pairs), len(both)
+    steps = mean_se([a.timesteps - b.timesteps for a, b in both])
+    metres = mean_se([a.path_length - b.path_length for a, b in both])
+    share = mean(a.timesteps for a, _ in both) / mean(b.timesteps for _, b in both) - 1 if both else None
+    diff = ("" if len(both) < 2 else
+            f"Per episode, {a_name} minus {paired_agent}: {steps[0]:+.1f} ± {steps[1]:.1f} timesteps "
+            f"({100 * share:+.0f}% of {paired_agent}'s mean), {metres[0]:+.2f} ± {metres[1]:.2f} m of path "
+            "(mean ± standard error over the episodes both completed).")
+    return _table(header, rows), len(pairs), len(both), diff
 
 
 def paper_table_i() -> list[str]:
@@ -256,13 +264,13 @@ def tables_markdown(results: Sequence[EpisodeResult], run_limits: Mapping[int, i
         lines += ["No paired runs in this evaluation (run with `--pair A:B`).", ""]
     for name in paired:
         for k in ks:
-            table, n_pairs, n_both = paired_table(results, name, k)
+            table, n_pairs, n_both, diff = paired_table(results, name, k)
             if not n_pairs:
                 continue
             b_name, a_name = name.split(PAIR_SEP, 1)
             lines += [f"### {k}-ON: {a_name} vs {name}", "",
-                      f"Means over the {n_both} of {n_pairs} paired episodes that both {a_name} and {name} completed.",
-                      ""]
+                      f"Means over the {n_both} of {n_pairs} paired episodes that both {a_name} and {name} "
+                      f"completed. {diff}".rstrip(), ""]
             lines += table + [""]
     lines += ["*The paper's Table I (Gibson; PSM given the order SAM found; not ours):*", ""]
     lines += paper_table_i() + [""]

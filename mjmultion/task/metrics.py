@@ -237,6 +237,15 @@ def truncate_result(result: EpisodeResult, limit: int) -> EpisodeResult:
         d_ordered=result.d_ordered, error=result.error, extra=dict(result.extra))
 
 
+def mean_se(values: Sequence[float]) -> tuple[float, float]:
+    """Mean and standard error of the mean (NaN for fewer than two values): of paired differences."""
+    if len(values) < 2:
+        return float("nan"), float("nan")
+    mean = sum(values) / len(values)
+    sd = math.sqrt(sum((x - mean) ** 2 for x in values) / (len(values) - 1))
+    return mean, sd / math.sqrt(len(values))
+
+
 def summarize(results: Iterable[EpisodeResult]) -> dict:
     """The paper's table entries over a set of episodes.
 
