@@ -900,6 +900,11 @@ def test_evaluate_records_the_policy_files_and_refuses_another_under_the_same_na
     assert [s["episodes"] for s in summary["sam"].values()] == [1]
     recorded = json.loads((out / "config.json").read_text())["policies"]["sam"]
     assert recorded["path"] == str(a) and len(recorded["sha256"]) == 16
+    # a file inside the repository is recorded relative to it, so that another clone names the same file
+    from mjmultion.agents.learned import default_policy_path
+    from mjmultion.evaluation.evaluate import recorded_path
+
+    assert recorded_path(default_policy_path("sam")) == "assets/policies/sam.pt"
     with pytest.raises(EvaluationError, match="another policy"):
         evaluate(out, ["sam"], policies={"sam": str(b)}, **kw)
     with pytest.raises(EvaluationError, match="nope.pt does not exist"):
@@ -956,8 +961,12 @@ def test_an_interrupt_writes_a_checkpoint_first(tmp_path, monkeypatch):
     assert resumed.count["decisions"] == state["count"]["decisions"] and resumed.online.size > 0
 
 
+# the second shipped set's SAM (blob goals), replaced by the point-goal SAM: sam_3h.pt and sam_bc.pt are its recipe
+PREVIOUS_SAM = "previous/sam_c58d415b9e3b9753"
+
+
 def test_the_shipped_policies_load_and_share_everything_but_the_reward():
-    from mjmultion.agents.learned import default_policy_path
+    from mjmultion.agents.learned import POLICY_DIR, default_policy_path
 
     docs = {}
     for agent in ("sam", "psm", "msemexp"):
@@ -966,20 +975,24 @@ def test_the_shipped_policies_load_and_share_everything_but_the_reward():
         policy = load_policy(path, agent)
         docs[agent] = json.loads(path.with_suffix(".json").read_text())
         assert docs[agent]["agent"] == agent and policy.meta["decisions"] == docs[agent]["trained"]["decisions"]
+        assert policy.view.goal == "point"  # the paper's goal
     # the paper's claim is that the reward makes the difference: same settings, seed and budget.
     # bonus_per is part of SAM's reward (where its n / N is paid); PSM and M-SemExp have no n / N.
     reward_keys = {"agent", "bonus_per"}
     configs = [{k: v for k, v in d["config"].items() if k not in reward_keys} for d in docs.values()]
     assert configs[0] == configs[1] == configs[2]
-    decisions = [d["trained"]["decisions"] for d in docs.values()]
-    assert max(decisions) <= 1.01 * min(decisions)  # runs stopped by a signal: within 1% of one budget
+    # one budget in env steps, the previous SAM's 93,595 (a point goal's decisions differ in length
+    # by agent): each run stopped at the first decision that reached it
+    budget = json.loads((POLICY_DIR / f"{PREVIOUS_SAM}.json").read_text())["trained"]["env_steps"]
+    assert all(budget <= d["trained"]["env_steps"] < budget + 100 for d in docs.values())
 
 
 def _beside_the_shipped_sam(name: str, reference: str = "sam"):
-    """A policy shipped beside the set (assets/policies/NAME.pt, of the agent NAME begins with): its
-    .json, the reference's (sam.json by default) and the settings in which its config differs from the
-    reference's (settings added since the reference shipped count at their defaults), after checking
-    that the file is there, within 20 MB, and loads with make_agent(agent, policy=...) at its own count."""
+    """A shipped policy (assets/policies/NAME.pt, of the agent NAME begins with): its .json, the
+    reference's (sam.json by default; "previous/..." for a replaced one) and the settings in which its
+    config differs from the reference's (settings added since the reference shipped count at their
+    defaults), after checking that the file is there, within 20 MB, and loads with
+    make_agent(agent, policy=...) at its own count."""
     from mjmultion.agents.learned import POLICY_DIR
 
     path = POLICY_DIR / f"{name}.pt"
@@ -991,39 +1004,29 @@ def _beside_the_shipped_sam(name: str, reference: str = "sam"):
     return doc, sam, {k: (base[k], v) for k, v in mine.items() if base[k] != v}, agent
 
 
-def test_the_3h_sam_is_the_shipped_sams_run_trained_on_to_3_hours():
-    """assets/policies/sam_3h.pt: the shipped SAM's config and seed, trained on (--resume) to the issue's
-    3 hours of training time; loaded with make_agent("sam", policy=...)."""
-    doc, sam, _, _ = _beside_the_shipped_sam("sam_3h")
+def test_the_3h_sam_is_the_previous_sams_run_trained_on_to_3_hours():
+    """assets/policies/sam_3h.pt: the previous shipped SAM's config and seed, trained on (--resume) to the
+    issue's 3 hours of training time; loaded with make_agent("sam", policy=...)."""
+    doc, sam, _, _ = _beside_the_shipped_sam("sam_3h", reference=PREVIOUS_SAM)
     assert doc["agent"] == "sam" and doc["config"] == sam["config"]
     assert doc["trained"]["decisions"] > 2 * sam["trained"]["decisions"] and doc["trained"]["train_hours"] < 3.001
 
 
-def test_the_bc_sam_is_the_shipped_sams_recipe_with_the_room_oracles_labels():
-    """assets/policies/sam_bc.pt: the shipped SAM's config and budget but for the teacher (the room
-    oracle) and behaviour cloning of its choices (--bc-weight); loaded with make_agent("sam", policy=...)."""
-    doc, sam, changed, _ = _beside_the_shipped_sam("sam_bc")
+def test_the_bc_sam_is_the_previous_sams_recipe_with_the_room_oracles_labels():
+    """assets/policies/sam_bc.pt: the previous shipped SAM's config and budget but for the teacher (the
+    room oracle) and behaviour cloning of its choices (--bc-weight); loaded with make_agent("sam", policy=...)."""
+    doc, sam, changed, _ = _beside_the_shipped_sam("sam_bc", reference=PREVIOUS_SAM)
     assert changed == {"prior": ("oracle", "room_oracle"), "bc_weight": (0.0, 4.0)}
     assert doc["trained"]["decisions"] == sam["trained"]["decisions"]
 
 
-def test_the_point_goal_sam_is_the_shipped_sams_recipe_with_the_papers_goal():
-    """assets/policies/sam_point.pt: the shipped SAM's config but for the paper's point goal, given the
-    shipped SAM's env steps as its budget; loaded with make_agent("sam", policy=...) with its own view."""
-    doc, sam, changed, agent = _beside_the_shipped_sam("sam_point")
-    assert changed == {"goal": ("blob", "point")}
+def test_the_shipped_sam_is_the_previous_sams_recipe_with_the_papers_goal():
+    """assets/policies/sam.pt (the twelfth round's sam_point): the previous shipped SAM's config but for
+    the paper's point goal, given the previous SAM's env steps as its budget; loaded with its own view."""
+    doc, sam, changed, agent = _beside_the_shipped_sam("sam", reference=PREVIOUS_SAM)
+    assert changed == {"goal": ("blob", "point")} and doc["run"] == "sam_point"
     assert sam["trained"]["env_steps"] <= doc["trained"]["env_steps"] < sam["trained"]["env_steps"] + 100
     assert agent.source.policy.view.goal == "point"
-
-
-@pytest.mark.parametrize("name", ["msemexp_point", "psm_point"])
-def test_the_point_goal_psm_and_msemexp_are_the_point_goal_sams_recipe_and_budget_but_the_reward(name):
-    """assets/policies/msemexp_point.pt and psm_point.pt: sam_point.pt's config and env-step budget but
-    for the agent (its reward; bonus_per is SAM's alone); loaded with make_agent(agent, policy=...)."""
-    doc, sam, changed, agent = _beside_the_shipped_sam(name, reference="sam_point")
-    assert changed == {"agent": ("sam", name.split("_")[0]), "bonus_per": ("decision", "step")}
-    assert agent.source.policy.view.goal == "point"
-    assert abs(doc["trained"]["env_steps"] - sam["trained"]["env_steps"]) < 100  # one budget, 93,595 env steps
 
 
 def test_make_agent_loads_the_shipped_sam_policy_and_acts_with_it():
