@@ -222,7 +222,6 @@ def main(argv=None) -> int:
     ap.add_argument("--k", type=int, help="only the K-ON episodes (default: all)")
     ap.add_argument("--out", type=Path, help="also write the table here (markdown)")
     args = ap.parse_args(argv)
-    sys.path.insert(0, str(ROOT))
     if not args.reference.is_file():
         ap.error(f"--reference {args.reference} does not exist")
     ref = json.loads(args.reference.read_text())
