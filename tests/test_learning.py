@@ -1185,6 +1185,20 @@ def test_a_replaced_shipped_policy_keeps_its_name_and_settings_in_the_ablation_t
     assert ablations.trained_with(tmp_path / "gone" / "policy.pt", real["sha256"])[:1] == (real["run"],)
 
 
+def test_ablations_reads_a_relative_policy_path_from_the_repository(tmp_path, monkeypatch):
+    """evaluate records a shipped file as assets/policies/NAME.pt: ablations.py names it the same from
+    any working directory (the repository's file, not one relative to where it runs)."""
+    ablations = _tool("ablations")
+    ev = tmp_path / "ev"
+    ev.mkdir()
+    sha = json.loads((ablations.ROOT / "assets/policies/sam.json").read_text())["sha256"]
+    record = {"path": "assets/policies/sam.pt", "sha256": sha}
+    (ev / "config.json").write_text(json.dumps({"policies": {"sam": record}}))
+    (ev / "episodes.csv").write_text("agent,k,scene,episode,success,g_spl,error\nsam,2,S,0,1,0.5,\n")
+    monkeypatch.chdir(tmp_path)
+    assert [r["name"] for r in ablations.read_rows(ev)] == ["sam (shipped)"]
+
+
 def test_ship_policy_refuses_a_name_of_another_agent(tmp_path, capsys):
     """A sam run may ship as sam.pt or beside it (sam_3h.pt), never as another agent's file."""
     assert _tool("null_policy").main(["--out", str(tmp_path / "null")]) == 0
