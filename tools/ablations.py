@@ -33,7 +33,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from mjmultion.task.metrics import mean_se  # noqa: E402  (breakdown.py takes it from here too)
+from mjmultion.task.metrics import mean_se  # noqa: E402
 
 
 def episode_range(text: str) -> tuple[int, int]:

@@ -24,7 +24,9 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from ablations import emit, mean_se  # noqa: E402  (the paired statistics and output of the ablation table)
+from ablations import emit  # noqa: E402  (the ablation table's output)
+
+from mjmultion.task.metrics import mean_se  # noqa: E402
 
 
 def agent_dir(text: str) -> tuple[Path, str]:

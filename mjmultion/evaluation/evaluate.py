@@ -612,10 +612,10 @@ def _run(store: ResultStore, settings: Settings, factories: Mapping, jobs: list[
 def recorded_path(path: Path) -> str:
     """A policy file's path as config.json records it: relative to the repository when it lies inside
     it (so that a clone elsewhere names the same file), else as given."""
-    from mjmultion.agents.learned import POLICY_DIR
+    from mjmultion.scene.scene import REPO_DIR
 
     try:
-        return str(Path(path).resolve().relative_to(POLICY_DIR.parents[1]))
+        return str(Path(path).resolve().relative_to(REPO_DIR))
     except ValueError:
         return str(path)
 

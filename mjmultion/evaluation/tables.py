@@ -203,13 +203,14 @@ def paired_table(results: Sequence[EpisodeResult], paired_agent: str, k: int) ->
         rows.append([f"**{scene}**" if scene == "All" else scene, f"{len(sel)} / {n_pairs}",
                      _f(mean(b.timesteps for _, b in sel)), _f(mean(a.timesteps for a, _ in sel)),
                      _f(mean(b.path_length for _, b in sel), 2), _f(mean(a.path_length for a, _ in sel), 2)])
-    steps = mean_se([a.timesteps - b.timesteps for a, b in both])
-    metres = mean_se([a.path_length - b.path_length for a, b in both])
-    share = mean(a.timesteps for a, _ in both) / mean(b.timesteps for _, b in both) - 1 if both else None
-    diff = ("" if len(both) < 2 else
-            f"Per episode, {a_name} minus {paired_agent}: {steps[0]:+.1f} ± {steps[1]:.1f} timesteps "
-            f"({100 * share:+.0f}% of {paired_agent}'s mean), {metres[0]:+.2f} ± {metres[1]:.2f} m of path "
-            "(mean ± standard error over the episodes both completed).")
+    diff = ""
+    if len(both) >= 2:  # a standard error needs two
+        steps = mean_se([a.timesteps - b.timesteps for a, b in both])
+        metres = mean_se([a.path_length - b.path_length for a, b in both])
+        share = mean(a.timesteps for a, _ in both) / mean(b.timesteps for _, b in both) - 1
+        diff = (f"Per episode, {a_name} minus {paired_agent}: {steps[0]:+.1f} ± {steps[1]:.1f} timesteps "
+                f"({100 * share:+.0f}% of {paired_agent}'s mean), {metres[0]:+.2f} ± {metres[1]:.2f} m of path "
+                "(mean ± standard error over the episodes both completed).")
     return _table(header, rows), len(pairs), len(both), diff
 
 
