@@ -1,0 +1,74 @@
+"""The shipped policies act exactly as the code that shipped them did: on the fixed views of
+tests/data/policy_actions.npz (a short real rollout of each policy, and seeded random views; made
+by tests/data/make_policy_actions.py before the learner was trimmed) the deterministic and the
+sampled actions, the views built from a real map and the decoded goal cells are identical."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from mjmultion import catalog
+from mjmultion.agents.base import GoalRequest, MapSnapshot
+from mjmultion.agents.learned import default_policy_path, load_policy
+from mjmultion.agents.view import GoalDecoder, policy_view
+from mjmultion.geometry import GridSpec
+
+DATA = Path(__file__).with_name("data") / "policy_actions.npz"
+POLICIES = ("sam", "psm", "msemexp")
+
+
+@pytest.fixture(scope="module")
+def fixture():
+    with np.load(DATA) as z:
+        return {k: z[k] for k in z.files}
+
+
+def _unpack(bits, shape) -> np.ndarray:
+    shape = tuple(int(v) for v in shape)
+    return np.unpackbits(bits, count=int(np.prod(shape))).reshape(shape)
+
+
+@pytest.fixture(autouse=True)
+def one_thread():
+    n = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(n)
+
+
+@pytest.mark.parametrize("name", POLICIES)
+def test_the_shipped_policy_acts_on_fixed_views_exactly_as_before(fixture, name):
+    policy = load_policy(default_policy_path(name), agent=name)
+    views = _unpack(fixture[f"{name}/views"], fixture[f"{name}/views_shape"])
+    targets = fixture[f"{name}/targets"]
+    det = np.stack([policy.act(v, t) for v, t in zip(views, targets)])
+    np.testing.assert_array_equal(det, fixture[f"{name}/actions"])
+    sampled = []
+    for v, t in zip(views, targets):
+        policy.generator.manual_seed(0)
+        sampled.append(policy.act(v, t, sample=True))
+    np.testing.assert_array_equal(np.stack(sampled), fixture[f"{name}/sampled"])
+    assert not np.array_equal(det, np.stack(sampled))  # the samples are not the means: both are checked
+
+
+@pytest.mark.parametrize("name", POLICIES)
+def test_the_shipped_policy_sees_a_real_map_and_decodes_its_goals_as_before(fixture, name):
+    policy = load_policy(default_policy_path(name), agent=name)
+    channels = _unpack(fixture[f"{name}/map"], fixture[f"{name}/map_shape"])
+    x0, y0, rows, cols, res = fixture[f"{name}/grid"]
+    grid = GridSpec(float(x0), float(y0), int(rows), int(cols), float(res))
+    n = int(fixture[f"{name}/decisions"])
+    views = _unpack(fixture[f"{name}/views"], fixture[f"{name}/views_shape"])
+    poses, cells, actions = fixture[f"{name}/poses"], fixture[f"{name}/cells"], fixture[f"{name}/actions"]
+    decoder = GoalDecoder(policy.view)
+    # the last decision's view, rebuilt from its map and pose
+    np.testing.assert_array_equal(policy_view(MapSnapshot(channels, grid), poses[n - 1], policy.view), views[n - 1])
+    for i in range(n):  # every decision's action decoded to the same goal cell (point goals: the grid and pose)
+        request = GoalRequest(MapSnapshot(channels, grid), poses[i], ("bed",), (), catalog.multi_hot(["bed"]), 0, 0, 0.0)
+        assert np.array_equal(decoder.view(request), policy_view(request.map, poses[i], policy.view))
+        goal = decoder.decode(actions[i], request)
+        assert goal.sum() == 1 and tuple(np.argwhere(goal)[0]) == tuple(cells[i])
