@@ -102,6 +102,7 @@ def model_mismatches(meta: dict, model: mujoco.MjModel) -> list[str]:
         if name.startswith(("obj/", "clutter/")):
             bodies[name] = i
     points: dict[int, list[np.ndarray]] = {}  # body id -> its geoms' world points
+    geoms: dict[int, list[int]] = {}  # body id -> its geom ids
     outside = []
     xmin, ymin, xmax, ymax = (float(v) for v in meta["bounds"])
     tol = BOUNDS_TOLERANCE
@@ -109,6 +110,7 @@ def model_mismatches(meta: dict, model: mujoco.MjModel) -> list[str]:
         name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or f"geom {g}"
         if name.startswith(_ROBOT):
             continue
+        geoms.setdefault(int(model.geom_bodyid[g]), []).append(g)
         pts = _geom_points(model, data, g)
         if pts is None:
             continue
@@ -157,6 +159,11 @@ def model_mismatches(meta: dict, model: mujoco.MjModel) -> list[str]:
                 problems.append(f"{where}: position {[round(float(v), 3) for v in pos]} is {d:.3f} m from the "
                                 f"XML body's [{xyz}] (tolerance {POSITION_TOLERANCE} m)")
                 continue
+            missing = _missing_geometry(model, geoms.get(bid, []), collides=prefix == "obj")
+            if missing:
+                problems.append(f"{where}: the XML body has {missing}: the object could not be "
+                                f"{'seen' if 'visible' in missing else 'bumped into'}")
+                continue
             if "size" in rec and points.get(bid):
                 problems += _size_mismatch(where, rec, np.concatenate(points[bid]), data.xpos[bid])
         for name in bodies:
@@ -169,6 +176,18 @@ def model_mismatches(meta: dict, model: mujoco.MjModel) -> list[str]:
             else:
                 problems.append(f"XML body {name!r} is not in the JSON's {key}")
     return problems
+
+
+def _missing_geometry(model: mujoco.MjModel, geom_ids: list[int], collides: bool) -> str:
+    """What a listed object's body lacks: a visible geom (any group but 3, the collision primitives'),
+    and for a catalogue object a colliding one too (rugs, clutter, are only drawn); '' if nothing."""
+    if not geom_ids:
+        return "no geoms at all (no visible geom)"
+    if not any(int(model.geom_group[g]) != 3 for g in geom_ids):
+        return "no visible geom (only collision primitives, group 3)"
+    if collides and not any(model.geom_contype[g] or model.geom_conaffinity[g] for g in geom_ids):
+        return "no colliding geom (contype and conaffinity 0 on all of them)"
+    return ""
 
 
 def _known_class(name: str) -> bool:
