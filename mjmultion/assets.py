@@ -34,10 +34,10 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from mjmultion import asset_clutter, asset_shapes
+from mjmultion import asset_clutter, asset_shapes, paths
 from mjmultion.catalog import CLASSES, UnknownClassError, class_by_name
 
-ASSET_DIR = pathlib.Path(__file__).resolve().parents[1] / "assets" / "furniture"
+ASSET_DIR = paths.FURNITURE_DIR  # assets/furniture of the repository or of the installed package
 INDEX_NAME = "index.json"
 MESH_SUBDIR = "meshes"
 # "floor": lies flat on the floor and has no collision geoms (rugs: the robot drives over them)

@@ -20,7 +20,9 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-TEXTURE_DIR = pathlib.Path(__file__).resolve().parents[1] / "assets" / "textures"
+from mjmultion import paths
+
+TEXTURE_DIR = paths.TEXTURES_DIR  # assets/textures of the repository or of the installed package
 INDEX_NAME = "index.json"
 FAMILIES = ("wood", "tiles", "carpet", "plaster", "marble")
 

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from mjmultion import paths
 from mjmultion.agents.base import EpisodeInfo, GoalRequest, GroundTruth, SourceBase
 from mjmultion.agents.sac import SAC, Actor, Convs, SACConfig, act
 from mjmultion.agents.view import GoalDecoder, ViewConfig
@@ -23,7 +24,7 @@ from mjmultion.mapping.semantic_map import NUM_CHANNELS, MapConfig
 
 POLICY_FORMAT = "mjmultion-policy"
 POLICY_VERSION = 1
-POLICY_DIR = Path(__file__).resolve().parents[2] / "assets" / "policies"
+POLICY_DIR = paths.POLICIES_DIR  # assets/policies of the repository or of the installed package
 PREVIOUS_DIR = POLICY_DIR / "previous"  # the .json of each policy shipped before (tools/ship_policy.py)
 
 

@@ -8,9 +8,10 @@ from pathlib import Path
 
 import mujoco
 
+from mjmultion import paths
 from mjmultion.camera import DEFAULT_CAMERA
 
-ROBOT_XML = Path(__file__).resolve().parents[2] / "assets" / "robot" / "locobot.xml"
+ROBOT_XML = paths.ROBOT_DIR / "locobot.xml"
 PREFIX = "robot/"  # every robot name starts with it: the renderer labels it background (0)
 ROOT_BODY = "base"
 CAMERA = "camera"  # the robot's RGB-D camera (attached as robot/camera)
@@ -19,7 +20,7 @@ CAMERA = "camera"  # the robot's RGB-D camera (attached as robot/camera)
 @lru_cache(maxsize=1)
 def _robot_spec() -> mujoco.MjSpec:
     if not ROBOT_XML.is_file():
-        raise FileNotFoundError(f"robot model {ROBOT_XML} is missing; it ships with the repository")
+        raise FileNotFoundError(f"robot model {ROBOT_XML} is missing; it ships with the package")
     spec = mujoco.MjSpec.from_file(str(ROBOT_XML))
     camera = spec.camera(CAMERA)
     want = DEFAULT_CAMERA.camera_height

@@ -28,12 +28,11 @@ from pathlib import Path
 
 import mujoco
 
-from mjmultion import catalog
+from mjmultion import catalog, paths
 from mjmultion.scene.check import description_problems, model_mismatches
 
-REPO_DIR = Path(__file__).resolve().parents[2]
-SCENES_DIR = REPO_DIR / "scenes"
-DEFAULT_CACHE = REPO_DIR / ".cache"  # as task.geodesics; $MJMULTION_CACHE overrides both
+SCENES_DIR = paths.SCENES_DIR  # the repository's scenes/, or the installed package's (mjmultion.paths)
+DEFAULT_CACHE = paths.DEFAULT_CACHE  # as task.geodesics; $MJMULTION_CACHE overrides both
 SPLITS = ("train", "test")
 PROCEDURAL_PREFIX = "procedural:"
 SHOWN_PROBLEMS = 3  # mismatches named in a refusal (the rest are counted)
@@ -101,7 +100,7 @@ class Scene:
         Scene XMLs name their mesh and texture directories relative to their own directory. When
         such a directory does not resolve from where the XML now lies (a shipped scene copied
         elsewhere, a moved output directory), it is looked up as seen from the shipped scenes'
-        directories, then as the repository's ``assets/<last part>`` (furniture, textures);
+        directories, then as the shipped ``assets/<last part>`` (furniture, textures);
         when none exists the compile error names the scene file.
         """
         try:
@@ -112,7 +111,7 @@ class Scene:
             value = getattr(spec, attr, "") or ""
             if not value or Path(value).is_absolute() or (self.xml_path.parent / value).is_dir():
                 continue
-            candidates = [SCENES_DIR / s / value for s in SPLITS] + [REPO_DIR / "assets" / Path(value).name]
+            candidates = [SCENES_DIR / s / value for s in SPLITS] + [paths.ASSETS_DIR / Path(value).name]
             found = next((c.resolve() for c in candidates if c.is_dir()), None)
             if found is not None:
                 setattr(spec, attr, str(found))
@@ -195,11 +194,12 @@ def procedural_name(seed: int) -> str:
 
 
 def procedural_dir() -> Path:
-    """Where procedural apartments are kept: ``$MJMULTION_CACHE`` (default ``<repo>/.cache``)
+    """Where procedural apartments are kept: ``$MJMULTION_CACHE`` (default `paths.DEFAULT_CACHE`: ``<repo>/.cache``
+    in a checkout, the user's cache folder when installed)
     ``/procedural/v<GENERATOR_VERSION>/proc_<SEED>/proc_<SEED>.{xml,json,png}``."""
     from mjmultion.scene.generate import GENERATOR_VERSION
 
-    root = Path(os.environ.get("MJMULTION_CACHE", DEFAULT_CACHE))
+    root = Path(os.environ.get("MJMULTION_CACHE") or DEFAULT_CACHE)
     return root / "procedural" / f"v{GENERATOR_VERSION}"
 
 

@@ -27,13 +27,13 @@ from pathlib import Path
 
 import numpy as np
 
-from mjmultion import catalog
+from mjmultion import catalog, paths
 from mjmultion.scene import navgrid
-from mjmultion.scene.scene import SCENES_DIR, Scene, list_scenes
+from mjmultion.scene.scene import Scene, list_scenes
 from mjmultion.task.geodesics import Geodesics
 from mjmultion.task.shortest import shortest_visit_all
 
-EPISODES_DIR = SCENES_DIR / "episodes"
+EPISODES_DIR = paths.EPISODES_DIR  # scenes/episodes of the repository or of the installed package
 FORMAT_VERSION = 1
 MIN_START_DTG = 1.5  # metres: no target may be (almost) found at the start
 EASY_DTG = 3.0  # a nearest target closer than this and in line of sight is "easy"

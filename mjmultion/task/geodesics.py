@@ -4,7 +4,7 @@ For every instance of a goal class: its success region (navigable cells within d
 geodesic of its footprint, `navgrid.success_region`) and a distance field (metres,
 scikit-fmm over the navigable cells) from each cell to that region, 0 inside it.
 dtg of a class = min over its instances. Computed once per scene and cached in
-memory and on disk (``$MJMULTION_CACHE``, default ``<repo>/.cache``), keyed by the
+memory and on disk (``$MJMULTION_CACHE``, default `paths.DEFAULT_CACHE`), keyed by the
 scene files' contents, so a changed scene never reads a stale cache.
 """
 
@@ -19,18 +19,18 @@ import mujoco
 import numpy as np
 from scipy import ndimage
 
-from mjmultion import catalog
+from mjmultion import catalog, paths
 from mjmultion.geometry import GridSpec
 from mjmultion.scene import navgrid
 from mjmultion.scene.scene import Scene
 from mjmultion.task.shortest import GridGraph
 
 CACHE_VERSION = 3  # 2: round collision geoms count as obstacles; 3: goal-class instances only
-DEFAULT_CACHE = Path(__file__).resolve().parents[2] / ".cache"
+DEFAULT_CACHE = paths.DEFAULT_CACHE  # <repo>/.cache in a checkout, the user's cache folder when installed
 
 
 def cache_dir() -> Path:
-    return Path(os.environ.get("MJMULTION_CACHE", DEFAULT_CACHE)) / "geodesics"
+    return Path(os.environ.get("MJMULTION_CACHE") or DEFAULT_CACHE) / "geodesics"
 
 
 @dataclass
