@@ -33,7 +33,7 @@ import mjmultion
 from mjmultion import paths
 from mjmultion.agents import make_agent
 from mjmultion.agents.learned import default_policy_path
-from mjmultion.evaluation.plan import recorded_path
+from mjmultion.evaluation.evaluate import recorded_path
 from mjmultion.runner import run_episode
 from mjmultion.task.geodesics import cache_dir
 
