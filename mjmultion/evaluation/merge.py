@@ -8,7 +8,7 @@ of it checked before anything is written:
   limits, frame size) differ from the others' or from the output's;
 - an agent with no rows in the directory named for it;
 - a learned agent whose policy file (sha256, as config.json records it) is not the one the output's
-  rows of that name, or another source's, ran;
+  rows of that name, or another source's, ran; the same for an agent class of one's own (its file's sha256);
 - a paired agent ``B@A`` without ``A``'s rows (its sequences were A's found orders) from the same
   policy in the output, copied beside it or already there;
 - a row for an episode the output already holds with other values (an identical one is kept once);
@@ -24,7 +24,9 @@ import shutil
 from collections.abc import Sequence
 from pathlib import Path
 
+from mjmultion.evaluation.outputs import write_outputs
 from mjmultion.evaluation.store import (
+    CLASSES_KEY,
     CONFIG_NAME,
     POLICIES_KEY,
     SCENES_KEY,
@@ -50,12 +52,10 @@ def merge(out: Path, sources: Sequence[tuple[Path, Sequence[str]]], write_tables
     then rewrite its summary.json, tables.md and report.html (``gallery``: with its replayed episodes);
     returns {agent: rows added}, and under "kept" the rows the output held already and under
     "errors" the error rows not copied."""
-    from mjmultion.evaluation.evaluate import write_outputs
-
     if not sources:
         raise EvaluationError("nothing to copy: name at least one DIR:AGENT")
     settings, _ = _settings(sources[0][0])
-    rows, policies, scenes, skipped = {}, {}, {}, 0
+    rows, policies, classes, scenes, skipped = {}, {}, {}, {}, 0
     for directory, agents in sources:
         have, config = _settings(directory)
         if have != settings:
@@ -67,7 +67,7 @@ def merge(out: Path, sources: Sequence[tuple[Path, Sequence[str]]], write_tables
         finally:
             source.close()
         names = sorted({r["agent"] for r in source_rows})
-        recorded = config.get(POLICIES_KEY, {})
+        recorded, own = config.get(POLICIES_KEY, {}), config.get(CLASSES_KEY, {})
         for agent in agents:
             if agent not in names:
                 raise EvaluationError(f"{directory} has no rows of agent {agent!r}; "
@@ -75,6 +75,8 @@ def merge(out: Path, sources: Sequence[tuple[Path, Sequence[str]]], write_tables
             for name in filter(None, agent.partition("@")[::2]):  # B@A: B's policy and A's
                 if name in recorded:
                     _agree(policies, name, recorded[name], directory, "sha256", "policy")
+                if name in own:
+                    _agree(classes, name, own[name], directory, "sha256", "agent class")
             for row in source_rows:
                 if row["agent"] != agent:
                     continue
@@ -92,6 +94,7 @@ def merge(out: Path, sources: Sequence[tuple[Path, Sequence[str]]], write_tables
     try:
         store.check_scenes(scenes)
         store.check_policies(policies)
+        store.check_classes(classes)
         present = {r["agent"] for r in store.rows} | {key[0] for key in rows}
         for agent in {key[0] for key in rows}:
             leader = agent.partition("@")[2]
@@ -102,7 +105,7 @@ def merge(out: Path, sources: Sequence[tuple[Path, Sequence[str]]], write_tables
             old = store.get(key)
             if old is not None and old != row:
                 raise EvaluationError(f"{out} already holds another row for {key} than {directory}'s")
-        store.open(scenes, policies)
+        store.open(scenes, policies, classes)
         added, kept = {}, 0
         for key, (row, _) in rows.items():
             if store.get(key) is None:

@@ -1,6 +1,6 @@
 """Evaluation episodes on a pool of Ray actors (``evaluate(..., backend="ray")``).
 
-Each actor is one worker process holding an `evaluate.Worker`, so it keeps what the local workers
+Each actor is one worker process holding a `worker.Worker`, so it keeps what the local workers
 keep between episodes: its environments (compiled scene, GL context, geodesics) per (scene, k,
 options) and the episode files. The driver gives each actor one episode at a time and hands every
 row to the same ``record`` as the local backends (episodes.csv as they finish, then the summary).
@@ -29,8 +29,9 @@ import ray
 from ray.exceptions import RayActorError, RayTaskError
 
 from mjmultion.distributed import PROBE_S, ClusterLost, RaySession
-from mjmultion.evaluation.evaluate import Job, Worker, one_line
+from mjmultion.evaluation.plan import Job
 from mjmultion.evaluation.store import EvaluationError, Settings
+from mjmultion.evaluation.worker import Worker, one_line
 
 MAX_ATTEMPTS = 3  # an episode whose actor died this many times is recorded as an error
 

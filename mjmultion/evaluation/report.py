@@ -12,8 +12,10 @@
   so it is the evaluated episode; the report says when a replay does not match its row. A rollout
   already there that matches is reused, so a rerun replays nothing.
 
-Only registered agents (`agents.AGENTS`) are replayed; paired runs (``B@A``) appear in the tables
-and plots but not in the gallery.
+The registered agents (`agents.AGENTS`) and the agent classes of one's own that config.json
+records (``classes``: replayed from the same file, refused if it changed) are replayed; agents
+given as factories through the Python API, and paired runs (``B@A``), appear in the tables and
+plots but not in the gallery.
 """
 
 from __future__ import annotations
@@ -27,7 +29,15 @@ from pathlib import Path
 
 from mjmultion.evaluation import tables
 from mjmultion.evaluation.charts import PALETTE, Chart, nice_max
-from mjmultion.evaluation.store import CONFIG_NAME, CSV_NAME, SUMMARY_NAME, TABLES_NAME, read_rows, row_result
+from mjmultion.evaluation.store import (
+    CLASSES_KEY,
+    CONFIG_NAME,
+    CSV_NAME,
+    SUMMARY_NAME,
+    TABLES_NAME,
+    read_rows,
+    row_result,
+)
 from mjmultion.task.metrics import EpisodeResult, summarize, truncate_result
 
 REPORT_NAME, GALLERY_DIR = "report.html", "gallery"
@@ -87,7 +97,7 @@ def _matches(doc: dict, row: dict) -> bool:
             and r.get("found_steps") == json.loads(row["found_steps"]))
 
 
-def replay(out: Path, row: dict, config: dict, video: bool) -> dict:
+def replay(out: Path, row: dict, config: dict, video: bool, factories: dict | None = None) -> dict:
     """The gallery rollout of one row (reused when one that matches is there): {dir, matches, error, reused}."""
     from mjmultion.evaluation.rollout import METRICS_NAME, VIDEO_NAME, rollout
 
@@ -104,14 +114,17 @@ def replay(out: Path, row: dict, config: dict, video: bool) -> dict:
         rollout(row["agent"], row["scene"], int(row["k"]), split=config.get("split", "test"),
                 episode=int(row["episode"]), seed=int(config.get("seed", 0)), out=where,
                 size=(int(config.get("width", 160)), int(config.get("height", 120))), video=video,
-                max_steps=config.get("max_steps"))
+                max_steps=config.get("max_steps"), agent_factories=factories)
     except Exception as err:  # noqa: BLE001 - the report shows it; the evaluation's results are safe
         return {"dir": where, "matches": False, "error": f"{type(err).__name__}: {err}", "reused": False}
     return {"dir": where, "matches": _matches(json.loads(metrics.read_text()), row), "error": "", "reused": False}
 
 
 def _rollout_command(row: dict, config: dict, where: str) -> str:
-    parts = ["python tools/rollout.py", f"--agent {row['agent']}", f"--scene {row['scene']}", f"--k {row['k']}",
+    own = config.get(CLASSES_KEY, {}).get(row["agent"])
+    flag = "--agent-class" if own and own["kind"] == "agent" else "--goal-source"
+    agent = f"{flag} {row['agent']}={own['path']}:{own['class']}" if own else f"--agent {row['agent']}"
+    parts = ["mjmultion rollout", agent, f"--scene {row['scene']}", f"--k {row['k']}",
              f"--episode {row['episode']}", f"--split {config.get('split', 'test')}", f"--seed {config.get('seed', 0)}",
              f"--size {config.get('width', 160)}x{config.get('height', 120)}"]
     if config.get("max_steps"):
@@ -149,14 +162,16 @@ def _card(out: Path, label: str, row: dict, config: dict, rep: dict | None, reas
 
 def gallery_html(out: Path, rows: Sequence[dict], config: dict, videos: bool, log: Callable[[str], None]) -> str:
     from mjmultion.agents import AGENTS
+    from mjmultion.evaluation.plan import ClassAgent
 
+    own = {name: ClassAgent.from_record(name, rec) for name, rec in config.get(CLASSES_KEY, {}).items()}
     picks = gallery_picks(rows)
     parts, replayed, reused, differ = [], 0, 0, 0
     for agent, chosen in picks.items():
         cards = []
         for label, row in chosen:
-            if agent in AGENTS:
-                rep = replay(out, row, config, videos)
+            if agent in AGENTS or agent in own:
+                rep = replay(out, row, config, videos, {agent: own[agent]} if agent in own else None)
                 reused, replayed = reused + rep["reused"], replayed + (not rep["reused"])
                 differ += not rep["matches"]
                 cards.append(_card(out, label, row, config, rep))

@@ -25,7 +25,9 @@ from pathlib import Path
 import numpy as np
 
 from mjmultion.evaluation import plots
-from mjmultion.evaluation.evaluate import (
+from mjmultion.evaluation.frames import FrameComposer
+from mjmultion.evaluation.plan import (
+    ClassAgent,
     agent_env_options,
     build_agent,
     check_agents,
@@ -33,7 +35,6 @@ from mjmultion.evaluation.evaluate import (
     episode_seed,
     scene_episodes,
 )
-from mjmultion.evaluation.frames import FrameComposer
 from mjmultion.evaluation.store import EvaluationError
 
 VIDEO_NAME, TRAJECTORY_NAME, METRICS_NAME = "rollout.mp4", "trajectory.png", "metrics.json"
@@ -144,7 +145,7 @@ def rollout(agent: str, scene: str, k: int, split: str = "test", episode: int = 
     ``video=False`` no old video is left beside the new metrics.
     """
     import mjmultion
-    from mjmultion.evaluation.runner import run_episode
+    from mjmultion.runner import run_episode
     from mjmultion.scene.scene import load_scene
     from mjmultion.task.episodes import MAX_STREAM_EPISODES, EpisodeError
 
@@ -216,6 +217,9 @@ def rollout(agent: str, scene: str, k: int, split: str = "test", episode: int = 
             "size": f"{width}x{height}", "video": video, "max_steps": max_steps},
         "agent_seed": agent_seed, "files": files, "frames": frames, "wall_s": round(run_s, 3),
     }
+    factory = (agent_factories or {}).get(agent)
+    if isinstance(factory, ClassAgent):  # an agent class of one's own: the file (and its sha256) it ran
+        doc["agent_class"] = factory.record()
     (out / METRICS_NAME).write_text(json.dumps(doc, indent=1, default=_jsonable) + "\n")
     return {"out": str(out), "files": files, "result": result, "trajectory": traj, "frames": frames,
             "wall_s": run_s, "frame_size": composer.frame_size if video else None,

@@ -4,7 +4,9 @@ One row per finished episode, appended at once (flush + fsync); `ResultStore` re
 directory that holds a different evaluation (other settings, a foreign CSV) or other files (a
 rollout's, anything without an evaluation's config.json) rather than mix them. config.json also
 records the scenes without episode files (apartments on disk, procedural ones) with a fingerprint
-of their files (`check_scenes`): a changed apartment is refused, not mixed in.
+of their files (`check_scenes`): a changed apartment is refused, not mixed in; and so are a learned
+agent's policy file (`check_policies`) and the file of an agent class of one's own (`check_classes`),
+by their sha256.
 
 One evaluation at a time: the store holds an OS lock on ``DIR/.lock`` (``flock``, released by
 the kernel however the holder dies) from opening to `close`; a second run into the same
@@ -40,6 +42,7 @@ COLUMNS = ("agent", "k", "scene", "episode", "episode_id", "agent_seed", "succes
 KEY_COLUMNS = ("agent", "k", "scene", "episode")
 SCENES_KEY = "scenes"  # config.json: scenes without episode files -> {name, fingerprint, episodes}
 POLICIES_KEY = "policies"  # config.json: learned agents -> {path, sha256} of the policy file their rows ran
+CLASSES_KEY = "classes"  # config.json: agents of one's own -> {kind, class, path, sha256} of the file their rows ran
 LOCK_NAME = ".lock"  # held (flock) by the evaluation writing into the directory
 
 
@@ -267,19 +270,28 @@ class ResultStore:
                                   f"{old.get('sha256')}); {rec.get('path')} is another policy (sha256 "
                                   f"{rec.get('sha256')}): use another output directory")
 
-    def open(self, scenes: Mapping[str, Mapping] | None = None, policies: Mapping[str, Mapping] | None = None) -> None:
-        """Write config.json (with the records of the scenes without episode files and of the learned
-        agents' policy files) and open the CSV."""
+    def check_classes(self, records: Mapping[str, Mapping]) -> None:
+        """Refuse an agent of one's own whose file is not the one this directory's rows ran (its sha256)."""
+        changed = self._changed(CLASSES_KEY, "sha256", records)
+        if changed:
+            name, old, rec = changed
+            raise EvaluationError(f"{self.out} ran agent {name} from {old.get('path')} (sha256 "
+                                  f"{old.get('sha256')}); {rec.get('path')} now has sha256 {rec.get('sha256')}: the "
+                                  "file changed, and rows of two versions would mix; use another output directory "
+                                  "(or another name: NAME=FILE.py:CLASS)")
+
+    def open(self, scenes: Mapping[str, Mapping] | None = None, policies: Mapping[str, Mapping] | None = None,
+             classes: Mapping[str, Mapping] | None = None) -> None:
+        """Write config.json (with the records of the scenes without episode files, of the learned
+        agents' policy files and of the files of agent classes of one's own) and open the CSV."""
         self.out.mkdir(parents=True, exist_ok=True)
         config = self.settings.to_config()
-        recorded = {**self._recorded(SCENES_KEY), **{k: dict(v) for k, v in (scenes or {}).items()}}
-        used = {**self._recorded(POLICIES_KEY), **{k: dict(v) for k, v in (policies or {}).items()}}
         if self.config_path.exists():
             config = {**json.loads(self.config_path.read_text()), **config}
-        if recorded:
-            config[SCENES_KEY] = dict(sorted(recorded.items()))
-        if used:
-            config[POLICIES_KEY] = dict(sorted(used.items()))
+        for key, new in ((SCENES_KEY, scenes), (POLICIES_KEY, policies), (CLASSES_KEY, classes)):
+            records = {**self._recorded(key), **{k: dict(v) for k, v in (new or {}).items()}}
+            if records:
+                config[key] = dict(sorted(records.items()))
         tmp = self.config_path.with_suffix(".json.tmp")
         tmp.write_text(json.dumps(config, indent=2) + "\n")
         os.replace(tmp, self.config_path)
