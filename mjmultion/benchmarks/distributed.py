@@ -22,7 +22,7 @@ import tempfile
 import time
 
 EPISODES = dict(agents=["frontier"], ks=[2], scenes=["Alderbrook"], episodes_per_scene=8, max_steps=150)
-QUICK_EPISODES = {**EPISODES, "episodes_per_scene": 4, "max_steps": 60}
+QUICK_EPISODES = {**EPISODES, "episodes_per_scene": 2, "max_steps": 40}  # one episode per worker
 WORKERS = 2
 
 
