@@ -1,10 +1,82 @@
-"""What the command-line tools say under --help: the agents, splits, scenes and k that exist, and defaults."""
+"""The `mjmultion` console command: one subcommand per user job, and what every command's --help shows.
+
+    mjmultion --help                 the subcommands, one line each
+    mjmultion SUB --help             a subcommand's options, with their defaults
+    mjmultion SUB [options]          run it (the same as python tools/SUB.py, with dashes as underscores)
+
+Each subcommand is a module ``mjmultion.commands.<name>`` exposing ``main(argv) -> int``, imported
+only when it runs (`COMMANDS`), so that ``mjmultion --help`` answers at once. Its parser uses
+`HelpFormatter` (its module docstring as written, each option's default after its help) and
+`choices_epilog` (the agents, splits, scenes and k that exist).
+"""
 
 from __future__ import annotations
 
 import argparse
+import difflib
+import importlib
 import re
+import sys
 import textwrap
+from typing import NamedTuple
+
+
+class Command(NamedTuple):
+    module: str  # mjmultion.commands.<module>
+    summary: str  # one line for `mjmultion --help`
+    tool: str  # its front end in tools/ (python tools/<tool>.py)
+
+
+COMMANDS: dict[str, Command] = {
+    "demo": Command("demo", "generate an apartment and render RGB / depth / labels from a view in each room", "demo"),
+    "rollout": Command("rollout", "run one episode offscreen: video, trajectory figure and metrics", "rollout"),
+    "evaluate": Command("evaluate", "evaluate agents (built-in or one's own) over a split's episodes: tables, report",
+                        "evaluate"),
+    "train": Command("train", "train a learned long-term-goal policy (SAM, PSM, M-SemExp)", "train"),
+    "report": Command("report", "write (or rewrite) an evaluation's report.html, optionally with videos", "report"),
+    "bench": Command("bench", "measure the speed of rendering, stepping, mapping, planning and learning", "bench"),
+    "generate-scenes": Command("generate_scenes", "generate procedural apartments (or regenerate the shipped ones)",
+                               "generate_scenes"),
+    "generate-episodes": Command("generate_episodes", "generate the shipped episode files of the splits",
+                                 "generate_episodes"),
+    "generate-assets": Command("generate_assets", "generate the furniture meshes and the floor and wall textures",
+                               "generate_assets"),
+    "ship-policy": Command("ship_policy", "ship a trained run's policy into assets/policies with its documents",
+                           "ship_policy"),
+    "merge-evals": Command("merge_evals", "copy agents' rows from evaluation directories into another",
+                           "merge_evals"),
+    "plot-training": Command("plot_training", "plot training runs' curves (and a table of the runs)", "plot_training"),
+    "compare": Command("compare", "paired differences in G-SPL between evaluation rows (the ablation table)",
+                       "ablations"),
+    "breakdown": Command("breakdown", "where one agent's G-SPL edge over another comes from", "breakdown"),
+}
+
+
+def usage() -> str:
+    """What ``mjmultion --help`` prints: the subcommands, one line each."""
+    width = max(map(len, COMMANDS))
+    lines = ["usage: mjmultion SUBCOMMAND [options]   (mjmultion SUBCOMMAND --help: its options and defaults)", "",
+             "Sequence-agnostic multi-object navigation (SAM) on MuJoCo. Subcommands:", ""]
+    lines += [f"  {name:<{width}}  {c.summary}" for name, c in COMMANDS.items()]
+    lines += ["", "Each is also python tools/TOOL.py with the same options (compare: tools/ablations.py)."]
+    return "\n".join(lines) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run ``mjmultion SUBCOMMAND ...``: the subcommand's ``main`` with the rest of the arguments."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if not argv or argv[0] in ("-h", "--help", "help"):
+        (sys.stdout if argv else sys.stderr).write(usage())
+        return 0 if argv else 2
+    name = argv[0].replace("_", "-")
+    if name not in COMMANDS:
+        close = difflib.get_close_matches(name, COMMANDS, n=1)
+        hint = f" (did you mean {close[0]}?)" if close else ""
+        print(f"mjmultion: error: unknown subcommand {argv[0]!r}{hint}; the subcommands are "
+              f"{', '.join(COMMANDS)} (mjmultion --help says what each does)", file=sys.stderr)
+        return 2
+    module = importlib.import_module(f"mjmultion.commands.{COMMANDS[name].module}")
+    return int(module.main(argv[1:]) or 0)
 
 
 class HelpFormatter(argparse.RawDescriptionHelpFormatter):
@@ -49,3 +121,7 @@ def choices_epilog(agents: bool = True, scenes: bool = True, ks: bool = True, ot
         if scenes and other_refs:
             lines.append("  also: an apartment's NAME.xml, or procedural:SEED (episodes drawn from --seed)")
     return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -7,7 +7,6 @@ import csv
 import dataclasses
 import json
 import math
-import re
 
 import numpy as np
 import pytest
@@ -732,13 +731,6 @@ def test_behaviour_cloning_labels_every_decision_with_the_teacher_and_keeps_them
     again = Trainer(out, cfg, resume=True)
     assert np.array_equal(again.online.label[:again.online.size], online["label"])
     assert train(out, cfg, steps=16, resume=True, progress=False)["decisions"] == 16
-    # the offline fit of the labels reads them; a run without labels is refused
-    label_fit = _tool("label_fit")
-    assert label_fit.main(["--train", str(out), "--test", str(out), "--epochs", "1"]) == 0
-    plain = tmp_path / "plain"
-    train(plain, TrainConfig(**{**TINY, "eval_episodes": 0}), steps=10, progress=False)
-    with pytest.raises(SystemExit, match="kept no teacher labels"):
-        label_fit.main(["--train", str(plain), "--test", str(out)])
 
 
 def test_labels_between_decisions_go_to_a_label_buffer_that_survives_a_resume(tmp_path):
@@ -760,25 +752,6 @@ def test_labels_between_decisions_go_to_a_label_buffer_that_survives_a_resume(tm
     assert again.labels.size == len(labels["view"])
     assert np.array_equal(again.labels.label[:again.labels.size], labels["label"])
     assert train(out, cfg, steps=16, resume=True, progress=False)["decisions"] == 16
-    label_fit = _tool("label_fit")  # the offline fit reads the label chunks with --between
-    assert label_fit.main(["--train", str(out), "--test", str(out), "--epochs", "1", "--between"]) == 0
-    n = Trainer(out, cfg, resume=True).labels.size
-    assert len(label_fit.load_labelled([out], ("labels",))["view"]) == n
-    # a run with label chunks is fitted on them without --between; --save writes the fit as a policy
-    # file that acts as the fit predicts, and --policy scores such a file
-    from mjmultion.agents.learned import load_policy
-
-    assert len(label_fit.load_training([out], between=False)["view"]) == n
-    saved = tmp_path / "fit.pt"
-    assert label_fit.main(["--train", str(out), "--test", str(out), "--epochs", "1", "--save", str(saved)]) == 0
-    policy = load_policy(saved, "sam")
-    assert policy.view == cfg.view() and policy.meta["labelled_states"] == n
-    test = label_fit.load_labelled([out], ("online",))
-    conv, actor, _ = label_fit.train_actor(label_fit.load_training([out], False), epochs=1, seed=0)
-    assert np.allclose(label_fit.policy_predictions(saved, test), label_fit.predict(conv, actor, test), atol=1e-5)
-    assert label_fit.main(["--policy", str(saved), "--test", str(out)]) == 0
-    with pytest.raises(SystemExit):
-        label_fit.main(["--policy", str(saved), "--test", str(out), "--save", str(tmp_path / "again.pt")])
 
 
 def test_a_run_can_collect_its_prior_phase_without_updates_then_pretrain_on_its_labels(tmp_path):
@@ -808,64 +781,6 @@ def test_a_run_can_collect_its_prior_phase_without_updates_then_pretrain_on_its_
     moved = [not torch.equal(a, b) for a, b in zip(before.sac.actor.parameters(), after.sac.actor.parameters())]
     assert any(moved)
     assert train(out, cfg, steps=9, resume=True, progress=False)["pretrained"] == 1  # once only
-
-
-def test_a_teachers_collection_keeps_the_candidates_and_the_scorer_fits_them(tmp_path):
-    from mjmultion.agents.training import MAX_CANDIDATES, read_label_chunk
-
-    collect = _tool("collect_labels")
-    out = tmp_path / "labels"
-    count = collect.collect(out, "room_oracle", decisions=6, workers=0, label_every=4, seed=0, fresh=0.0, chunk=4,
-                            ks=(2,), progress=False)
-    chunks = sorted((out / "replay").glob("labels_*.npz"))
-    assert count["decisions"] == 6 and count["chunks"] == len(chunks) == 2
-    data = [read_label_chunk(p) for p in chunks]
-    assert sum(len(d["label"]) for d in data) == count["labelled_states"] > 6  # between the decisions too
-    cands = np.concatenate([d["candidates"] for d in data])
-    assert cands.shape[1:] == (MAX_CANDIDATES, 2) and np.isnan(cands[:, -1]).all()
-    assert np.nanmax(np.abs(cands[:, 0])) < 0.02  # the explorer's blob first, in every state with one
-    label_fit = _tool("label_fit")
-    choice = label_fit.teacher_choice(np.concatenate([d["label"] for d in data]), cands)
-    assert (choice >= 0).mean() > 0.5
-    saved = tmp_path / "scorer.pt"
-    assert label_fit.main(["--train", str(out), "--test", str(out), "--scorer", "mlp", "--epochs", "1",
-                           "--save", str(saved)]) == 0
-    assert load_policy(saved, "sam").view == ViewConfig(goal="blob", centre="action")
-    assert label_fit.main(["--train", str(out), "--test", str(out), "--scorer", "spatial", "--epochs", "1"]) == 0
-    spatial = label_fit.SpatialScorer(40, 48, 0, ViewConfig().cell)  # a candidate's logit is its cell's score
-    views, cands = np.zeros((1, 48, 48, 40), np.float32), np.array([[[-1.0, -1.0], [1.0, 1.0], [np.nan, np.nan]]])
-    with torch.no_grad():
-        logits = spatial.logits(views, np.zeros((1, 16)), cands)
-        score = spatial.net(torch.zeros(1, 56, 48, 48))[0, 0]
-    assert torch.allclose(logits[0, :2], torch.stack([score[0, 0], score[47, 47]]) + spatial.rank_bias[:2])
-    assert torch.isinf(logits[0, 2])
-    with pytest.raises(SystemExit, match="already holds"):
-        collect.collect(out, "room_oracle", 2, 0, 0, 0, 0.0, 2, progress=False)
-    with pytest.raises(SystemExit):
-        collect.main(["--teacher", "room_oracle", "--decisions", "0", "--out", str(tmp_path / "x")])
-    r = label_fit.choice_report(np.array([0, 1, 2, 1, -1]), np.array([0, 1, 0, 2, -1]))
-    assert r["states"] == 4 and r["agree"] == 0.5 and r["right"] == 0.25 and r["wrong_stay"] == 0.25
-    assert r["wrong_other"] == 0.25 and r["caught"] == 0.5
-
-
-def test_the_label_fit_explains_a_label_the_view_shows_and_not_one_it_hides():
-    label_fit = _tool("label_fit")
-    rng = np.random.default_rng(0)
-
-    def data(n, shown):
-        view = (rng.random((n, 40, 24, 24)) < 0.05).astype(np.uint8)
-        side = rng.integers(0, 2, n)
-        view[:, 0, :, :12] = 0
-        if shown:  # a block on the left half of channel 0 where the label points left
-            view[side == 1, 0, 8:16, 2:10] = 1
-        label = np.stack([np.where(side == 1, -0.6, 0.6), np.zeros(n)], 1).astype(np.float32)
-        return {"view": view, "targets": np.zeros((n, 16), np.float32), "label": label}
-
-    shown = label_fit.fit(data(512, True), data(256, True), epochs=8, seed=0)
-    hidden = label_fit.fit(data(512, False), data(256, False), epochs=8, seed=0)
-    assert shown["explained"] > 0.8 and shown["fit"] < 0.2 * shown["zero"]
-    assert shown["teacher_departs"] == 1.0 and shown["departs_with"] > 0.9 and shown["nearer_with"] > 0.9
-    assert hidden["explained"] < 0.1
 
 
 def test_reward_scale_scales_the_stored_rewards_and_the_entropy_target_reaches_sac(tmp_path):
@@ -1041,13 +956,10 @@ def test_make_agent_loads_the_shipped_sam_policy_and_acts_with_it():
 
 
 def _tool(name: str):
-    import importlib.util
-    from pathlib import Path
+    """The module behind tools/NAME.py (mjmultion.commands.*; tools/ablations.py is `mjmultion compare`)."""
+    import importlib
 
-    spec = importlib.util.spec_from_file_location(name, Path(__file__).resolve().parents[1] / "tools" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return importlib.import_module(f"mjmultion.commands.{ {'ablations': 'compare'}.get(name, name) }")
 
 
 def test_the_ablation_table_pairs_each_run_with_the_baseline_on_the_same_episodes(tmp_path):
@@ -1201,43 +1113,10 @@ def test_ablations_reads_a_relative_policy_path_from_the_repository(tmp_path, mo
 
 def test_ship_policy_refuses_a_name_of_another_agent(tmp_path, capsys):
     """A sam run may ship as sam.pt or beside it (sam_3h.pt), never as another agent's file."""
-    assert _tool("null_policy").main(["--out", str(tmp_path / "null")]) == 0
+    (tmp_path / "null").mkdir()  # a sam run's directory: the name is checked before its policy is read
+    (tmp_path / "null" / "config.json").write_text(json.dumps({"agent": "sam"}))
     ship = _tool("ship_policy")
     for name in ("psm", "psm_3h", "sam_", "sam_3h.pt", "samx"):
         with pytest.raises(SystemExit):
             ship.main([str(tmp_path / "null"), "--name", name])
         assert "--name must be 'sam' or begin with 'sam_'" in capsys.readouterr().err
-
-
-def test_the_null_policy_always_answers_the_window_centre(tmp_path):
-    null = _tool("null_policy")
-    assert null.main(["--out", str(tmp_path / "null"), "--reach", "0.5"]) == 0
-    policy = load_policy(tmp_path / "null" / "policy.pt", "sam")
-    assert policy.view.goal == "residual" and policy.view.reach == 0.5
-    rng = np.random.default_rng(0)
-    for _ in range(3):
-        view = rng.integers(0, 2, (2 * NUM_CHANNELS, 48, 48)).astype(np.uint8)
-        assert np.array_equal(policy.act(view, catalog.multi_hot(["bed", "tv"])), [0.0, 0.0])
-    assert json.loads((tmp_path / "null" / "config.json").read_text())["reach"] == 0.5
-    with pytest.raises(SystemExit):
-        null.main(["--out", str(tmp_path / "null")])  # already there
-    ev = tmp_path / "val"  # the ablation table names it for what it is
-    ev.mkdir()
-    (ev / "config.json").write_text(json.dumps({"policies": {"sam": {"path": str(tmp_path / "null" / "policy.pt")}}}))
-    (ev / "episodes.csv").write_text("agent,k,scene,episode,success,g_spl,error\nfrontier,2,S,0,1,0.5,\n"
-                                     "frontier,2,S,1,1,0.5,\nsam,2,S,0,1,0.5,\nsam,2,S,1,1,0.3,\n")
-    row = _tool("ablations").table([ev], "frontier", TrainConfig().to_dict()).splitlines()[-1]
-    assert row.startswith("| null | no learning: the action (0, 0) always (goal=residual, reach=0.5) | 0 | 2 |")
-    assert "-10.0 ± 10.0" in row
-
-
-def test_reward_terms_splits_sams_reward_of_real_episodes_into_parts_that_add_up(capsys):
-    """The oracle's first 2-ON episode in one train home: the parts add up to the task's own rewards (the
-    tool checks it, step count included), two classes pay the sub-goal twice, and the bonus is paid."""
-    assert _tool("reward_terms").main(["--agent", "oracle", "--scenes", "1"]) == 0
-    line = [x for x in capsys.readouterr().out.splitlines() if x.startswith("mean over 1 episodes of oracle")][0]
-    parts = dict(re.findall(r"(subgoal|bonus|progress|cnr|return) ([+-][0-9.]+)", line))
-    assert float(parts["subgoal"]) == 4.0 and float(parts["bonus"]) > 0 and float(parts["cnr"]) < 0
-    total = sum(float(parts[p]) for p in ("subgoal", "bonus", "progress", "cnr"))
-    assert float(parts["return"]) == pytest.approx(total, abs=0.02)
-

@@ -1,40 +1,13 @@
-"""Write (or rewrite) an evaluation directory's report.html: tables, plots and a gallery of episodes.
+"""Write (or rewrite) an evaluation's report.html, optionally with videos.
 
-    python tools/report.py DIR [--videos] [--no-gallery]
-
-tools/evaluate.py writes the report at the end of every run; this remakes it without running
-anything, e.g. with videos of the gallery's episodes (--videos: each is replayed once more with
-its video, under DIR/gallery/). See mjmultion/evaluation/report.py for what the page shows.
+The same as `mjmultion report` (see `mjmultion report --help`).
 """
 
-from __future__ import annotations
-
-import argparse
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-
-
-def main(argv=None) -> int:
-    from mjmultion.cli import HelpFormatter
-
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=HelpFormatter)
-    ap.add_argument("dir", type=Path, help="an evaluation's output directory (tools/evaluate.py --out)")
-    ap.add_argument("--videos", action="store_true", help="also make a video of each gallery episode")
-    ap.add_argument("--no-gallery", action="store_true", help="tables and plots only (replays nothing)")
-    args = ap.parse_args(argv)
-
-    from mjmultion.evaluation.report import write_report
-    from mjmultion.evaluation.store import CONFIG_NAME
-
-    if not (args.dir / CONFIG_NAME).is_file():
-        print(f"error: {args.dir} is not an evaluation's directory (no {CONFIG_NAME}); give tools/evaluate.py's --out",
-              file=sys.stderr)
-        return 2
-    print(f"report: {write_report(args.dir, gallery=not args.no_gallery, videos=args.videos)}")
-    return 0
-
+from mjmultion.commands.report import main  # noqa: E402
 
 if __name__ == "__main__":
     sys.exit(main())

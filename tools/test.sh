@@ -6,5 +6,5 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source tools/setup.sh
 ensure_browser
 ensure_distributed
-.venv/bin/python -m ruff check mjmultion tools tests
+.venv/bin/python -m ruff check mjmultion tools tests examples
 .venv/bin/python -m pytest -q "$@"
