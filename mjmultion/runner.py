@@ -1,16 +1,23 @@
-"""Run one episode of an agent in an environment and score it with the paper's metrics."""
+"""Run one episode of an agent in an environment and score it with the paper's metrics.
+
+The episode runner lies below both `agents` (the decision environment starts its episodes with
+`start_episode`, the trainer evaluates with `run_episode`) and `evaluation`: it needs only the task
+and the `Agent` protocol, which it names for typing alone."""
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from mjmultion.agents.base import Agent
 from mjmultion.task.metrics import EpisodeResult
 from mjmultion.task.multion import MultiONEnvironment
 from mjmultion.task.shortest import ordered_path_length
+
+if TYPE_CHECKING:  # the protocol only: the runner stays below agents/
+    from mjmultion.agents.base import Agent
 
 
 @dataclass

@@ -13,7 +13,7 @@ from mjmultion.agents import AGENTS, make_agent
 from mjmultion.agents.base import LTG_INTERVAL
 from mjmultion.agents.baselines import FrontierSource
 from mjmultion.agents.modular import ModularNavigator
-from mjmultion.evaluation.runner import run_episode, start_episode
+from mjmultion.runner import run_episode, start_episode
 
 SCENE = "Birchwood"
 

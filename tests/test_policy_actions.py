@@ -5,6 +5,8 @@ sampled actions, the views built from a real map and the decoded goal cells are 
 
 from __future__ import annotations
 
+import json
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -13,7 +15,7 @@ import torch
 
 from mjmultion import catalog
 from mjmultion.agents.base import GoalRequest, MapSnapshot
-from mjmultion.agents.learned import default_policy_path, load_policy
+from mjmultion.agents.learned import PolicyError, default_policy_path, load_policy, policy_sha
 from mjmultion.agents.view import GoalDecoder, policy_view
 from mjmultion.geometry import GridSpec
 
@@ -68,7 +70,44 @@ def test_the_shipped_policy_sees_a_real_map_and_decodes_its_goals_as_before(fixt
     # the last decision's view, rebuilt from its map and pose
     np.testing.assert_array_equal(policy_view(MapSnapshot(channels, grid), poses[n - 1], policy.view), views[n - 1])
     for i in range(n):  # every decision's action decoded to the same goal cell (point goals: the grid and pose)
-        request = GoalRequest(MapSnapshot(channels, grid), poses[i], ("bed",), (), catalog.multi_hot(["bed"]), 0, 0, 0.0)
+        request = GoalRequest(MapSnapshot(channels, grid), poses[i], ("bed",), (), catalog.multi_hot(["bed"]),
+                              0, 0, 0.0)
         assert np.array_equal(decoder.view(request), policy_view(request.map, poses[i], policy.view))
         goal = decoder.decode(actions[i], request)
         assert goal.sum() == 1 and tuple(np.argwhere(goal)[0]) == tuple(cells[i])
+
+
+@pytest.mark.parametrize("name", POLICIES)
+def test_the_shipped_policy_files_are_unchanged_and_load_without_a_warning(name):
+    path = default_policy_path(name)
+    record = json.loads(path.with_suffix(".json").read_text())
+    assert path.stat().st_size == record["bytes"] and policy_sha(path) == record["sha256"]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # their retired keys all hold what this version does
+        load_policy(path, agent=name)
+
+
+def _rewritten(tmp_path, section: str, **keys) -> Path:
+    payload = torch.load(default_policy_path("sam"), map_location="cpu", weights_only=True)
+    payload[section] = {**payload[section], **keys}
+    path = tmp_path / "old.pt"
+    torch.save(payload, path)
+    return path
+
+
+def test_an_old_policy_file_with_other_training_options_loads_with_one_warning_naming_them(tmp_path):
+    path = _rewritten(tmp_path, "sac", bc_weight=4.0, anchor_weight=0.0, mystery=1)
+    with pytest.warns(UserWarning) as caught:
+        policy = load_policy(path, agent="sam")
+    assert len(caught) == 1
+    text = str(caught[0].message)
+    assert "sac.bc_weight=4.0" in text and "sac.mystery=1" in text and "anchor_weight" not in text
+    view = np.zeros((policy.view.channels, policy.view.size, policy.view.size), np.uint8)
+    reference = load_policy(default_policy_path("sam"), agent="sam")
+    np.testing.assert_array_equal(policy.act(view, np.ones(16, np.float32)), reference.act(view, np.ones(16, np.float32)))
+
+
+@pytest.mark.parametrize("keys", [{"goal": "blob"}, {"reach": 0.33}])
+def test_an_old_policy_file_that_would_act_otherwise_is_refused(tmp_path, keys):
+    with pytest.raises(PolicyError, match=f"view.{next(iter(keys))}"):
+        load_policy(_rewritten(tmp_path, "view", **keys), agent="sam")

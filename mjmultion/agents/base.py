@@ -147,7 +147,7 @@ class SourceBase:
 
 
 class Agent(Protocol):
-    """Acts on the dm_env timesteps of `mjmultion.load` (`evaluation.runner.run_episode` drives it)."""
+    """Acts on the dm_env timesteps of `mjmultion.load` (`mjmultion.runner.run_episode` drives it)."""
 
     name: str
     privileged: bool

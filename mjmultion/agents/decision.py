@@ -9,24 +9,15 @@ episode ends. It returns:
   targets = the multi-hot of the classes left, PSM: only the current class);
 - the task reward summed, undiscounted, over the low-level steps of the decision (the learner
   discounts a decision of n steps by gamma ** (n / 25), see `agents.sac`); the steps of a confirm
-  stretch belong to the decision that led there. With ``bonus_per="decision"`` (SAM only, an
-  ablation) the task pays eq. (5)'s n / N at no step and the decision gains it once instead, over
+  stretch belong to the decision that led there. With ``bonus_per="decision"`` (SAM only; the
+  shipped SAM's recipe) the task pays eq. (5)'s n / N at no step and the decision gains it once instead, over
   the classes remaining at its start (`rewards.decision_bonus`);
 - ``terminated`` (all targets found, or a stop) and ``truncated`` (the step limit);
-- with ``truth=True``, the observation also holds ``"truth"``: uint8 (32, 12, 12), where each class
-  is (`view.truth_view`, ground truth), the label of the learner's auxiliary loss. The policy never
-  acts on it (`Policy` and `SAC.act` take the map and the targets only);
 - ``info``: ``steps`` (low-level steps of this decision), and at the episode's end flat numbers
   for logging: ``success``, ``found``, ``k``, ``timesteps``, ``path_length``, ``g``, ``g_spl``.
 
 With a ``teacher`` (a goal source, privileged or not), `teacher_action` gives its choice for the
-pending decision as an action. With ``label_every`` m > 0 the teacher also labels the states between
-decisions: every m-th low-level step of a decision on which the robot heads for its long-term goal
-(not while it confirms a mapped target, where no decision is asked for), the view a decision would
-get there and the teacher's action for it are kept, and `take_labels` hands them over. Those
-labels leave the episode as it was: the decoder's and the teacher's state (the dropped frontier
-cells, the generator) are copied for them, so that a run with labels takes the same steps as one
-without (more labelled states for behaviour cloning, `sac.SACConfig.bc_weight`, for no extra rendering).
+pending decision as an action (the learner's prior data).
 
 Scenes: each reset draws one from ``scenes`` (names of the split, apartment paths or
 ``procedural:SEED``) or, with probability ``fresh``, a new procedural apartment
@@ -38,7 +29,6 @@ a few at a time. Under ``gymnasium.vector.AsyncVectorEnv`` each process has its 
 
 from __future__ import annotations
 
-import copy
 from collections import OrderedDict
 
 import gymnasium
@@ -48,8 +38,8 @@ from gymnasium import spaces
 from mjmultion import catalog
 from mjmultion.agents.base import GoalRequest, SourceBase
 from mjmultion.agents.modular import ModularNavigator
-from mjmultion.agents.view import TRUTH_SHAPE, GoalDecoder, ViewConfig, class_masks, policy_view, truth_view
-from mjmultion.evaluation.runner import start_episode
+from mjmultion.agents.view import GoalDecoder, ViewConfig, policy_view
+from mjmultion.runner import start_episode
 from mjmultion.task import rewards
 from mjmultion.task.episodes import generate_scene_episodes
 from mjmultion.task.multion import REWARDS
@@ -74,7 +64,7 @@ class DecisionEnv(gymnasium.Env):
                  view: ViewConfig | dict | None = None, seed: int = 0, fresh: float = 0.0,
                  fresh_seeds: tuple[int, int] = (100_000, 1_000_000), max_steps: int | None = None,
                  width: int = 160, height: int = 120, teacher: str | None = None, process_bonus: float = 1.0,
-                 bonus_per: str = "step", truth: bool = False, label_every: int = 0, candidates: bool = False):
+                 bonus_per: str = "step"):
         import mjmultion  # noqa: F401 - registers the scenes' loader
 
         if isinstance(scenes, str):
@@ -86,31 +76,21 @@ class DecisionEnv(gymnasium.Env):
         if reward not in REWARDS:
             raise ValueError(f"unknown reward {reward!r}; choose one of {', '.join(REWARDS)}")
         check_bonus_per(bonus_per, reward)
-        if label_every < 0 or (label_every and teacher is None):
-            raise ValueError(f"label_every is a number of steps >= 0, given with a teacher; got {label_every!r}"
-                             + ("" if teacher is not None else " and no teacher"))
         self.scenes, self.ks, self.split, self.reward = list(scenes), tuple(ks), split, reward
         self.fresh, self.fresh_seeds, self.max_steps = float(fresh), fresh_seeds, max_steps
         self.size, self.process_bonus, self.bonus_per = (width, height), process_bonus, bonus_per
         self.view = view if isinstance(view, ViewConfig) else ViewConfig(**(view or {}))
-        s, self.truth = self.view.size, bool(truth)
-        spaces_ = {"map": spaces.Box(0, 1, (self.view.channels, s, s), np.uint8),
-                   "targets": spaces.Box(0.0, 1.0, (catalog.NUM_CLASSES,), np.float32)}
-        if self.truth:
-            spaces_["truth"] = spaces.Box(0, 1, TRUTH_SHAPE, np.uint8)
-        self.observation_space = spaces.Dict(spaces_)
+        s = self.view.size
+        self.observation_space = spaces.Dict({"map": spaces.Box(0, 1, (self.view.channels, s, s), np.uint8),
+                                              "targets": spaces.Box(0.0, 1.0, (catalog.NUM_CLASSES,), np.float32)})
         self.action_space = spaces.Box(-1.0, 1.0, (2,), np.float32)
         self._rng = np.random.default_rng(seed)
         self._envs: OrderedDict = OrderedDict()
         self.nav = ModularNavigator(SourceBase(), name=reward, rng=self._rng)
         self.decoder = GoalDecoder(self.view)
         self.teacher = _teacher(teacher)
-        if candidates and (teacher is None or self.view.goal != "blob"):
-            raise ValueError("candidates (the blobs a label chooses among) need a teacher and goal='blob'")
-        self.label_every, self._labelled, self.candidates = int(label_every), [], bool(candidates)
         self.env, self.timestep, self.request = None, None, None
         self._dtg_start: dict = {}  # the remaining classes' distances when the pending decision was asked for
-        self._masks = None  # the episode's `class_masks` (with truth=True)
 
     # ---- environments ------------------------------------------------------------------------
     def _scene(self) -> str:
@@ -137,13 +117,7 @@ class DecisionEnv(gymnasium.Env):
 
     # ---- Gymnasium ---------------------------------------------------------------------------
     def observation(self, request: GoalRequest) -> dict:
-        origin = self.decoder.view_origin(request)
-        obs = {"map": policy_view(request.map, request.pose, self.view, origin), "targets": request.targets.copy()}
-        if self.truth:
-            if self._masks is None:
-                self._masks = class_masks(self.env.task.geo, request.map.grid)
-            obs["truth"] = truth_view(self._masks, request.map.grid, request.pose, self.view, origin)
-        return obs
+        return {"map": policy_view(request.map, request.pose, self.view), "targets": request.targets.copy()}
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
@@ -163,11 +137,10 @@ class DecisionEnv(gymnasium.Env):
         task = env.task
         episode = generate_scene_episodes(task.scene, task.geo, k, 1, self._rng)[0]
         task.set_episode(episode)  # PSM: the episode's target order is the sequence
-        self.env, self._masks = env, None
+        self.env = env
         self.timestep, info = start_episode(env, self.nav)
         if self.teacher is not None:
             self.teacher.reset(info, self._rng, task.ground_truth() if self.teacher.privileged else None)
-        self.decoder.reset()
         self.request = self.nav.observe(self.timestep)
         while self.request is None:  # a target in view at the start: confirm it first
             self._low_level_step()
@@ -199,37 +172,12 @@ class DecisionEnv(gymnasium.Env):
             raise RuntimeError("the episode is over (or never started): call reset()")
         return self.decoder.encode(self.teacher.choose(self.request), self.request)
 
-    def candidate_actions(self) -> np.ndarray:
-        """The actions of the live blobs the pending decision chooses among (`GoalDecoder.candidates`:
-        nearest first, the explorer's choice), float32 (K, 2)."""
-        if self.request is None:
-            raise RuntimeError("the episode is over (or never started): call reset()")
-        return self.decoder.candidates(self.request)
-
-    def _label_here(self) -> None:
-        """Keep the view a decision would get now and the teacher's action for it (with
-        ``candidates``, also the actions of the blobs it chose among), leaving the decoder, the
-        teacher and the generators as they were."""
-        request = self.nav.snapshot(self.timestep)
-        decoder, teacher = _detached(self.decoder), _detached(self.teacher)
-        item = (decoder.view(request), request.targets.copy(), decoder.encode(teacher.choose(request), request))
-        self._labelled.append(item + (decoder.candidates(request),) if self.candidates else item)
-
-    def take_labels(self) -> list:
-        """The states the teacher labelled between decisions since the last call (``label_every``):
-        (view uint8 (40, S, S), targets (16,), the teacher's action (2,)) each, oldest first; with
-        ``candidates``, each with the candidates' actions (K, 2) as well."""
-        out, self._labelled = self._labelled, []
-        return out
-
     def step(self, action):
         if self.request is None:
             raise RuntimeError("the episode is over (or never started): call reset()")
         self.nav.set_goal(self.decoder.decode(action, self.request))
-        steps = 0
         while True:
             self._low_level_step()
-            steps += 1
             if self.timestep.last():
                 self.request = None
                 last = self.nav.finish(self.timestep)
@@ -245,24 +193,11 @@ class DecisionEnv(gymnasium.Env):
                 self.request = request
                 reward = request.reward + self._decision_bonus()
                 return self.observation(request), reward, False, False, {"steps": request.steps}
-            if self.label_every and steps % self.label_every == 0 and self.nav.heading_to_goal:
-                self._label_here()
 
     def close(self):
         for env in self._envs.values():
             env.close()
         self._envs.clear()
-
-
-def _detached(obj):
-    """A shallow copy with its own per-episode state: the frontier cells it dropped (``_dead``, grown
-    in place at each choice) and its generator; the rest (ground truth, caches) is shared, unchanged."""
-    twin = copy.copy(obj)
-    if getattr(obj, "_dead", None) is not None:
-        twin._dead = obj._dead.copy()
-    if getattr(obj, "rng", None) is not None:
-        twin.rng = copy.deepcopy(obj.rng)
-    return twin
 
 
 def _teacher(name: str | None):

@@ -1,16 +1,25 @@
 """Learned goal sources: a trained actor (`agents.sac`) picking long-term goals, and its policy files.
 
 A policy file (``assets/policies/<agent>.pt``, written by `save_policy`) holds the convs and
-the actor of one SAC learner with everything needed to act as it was trained: which agent it is
-(sam, psm, msemexp), the networks' `SACConfig`, the `ViewConfig` (view size, goal
-parameterisation) and the map layout it saw. `load_policy` refuses a file that is missing,
-damaged, of another agent or of another map layout, naming the file and what was expected.
+the actor of one SAC learner (on the CPU, wherever it was trained) with everything needed to act
+as it was trained: which agent it is (sam, psm, msemexp), the networks' `SACConfig`, the
+`ViewConfig` (view size) and the map layout it saw, and metadata (counts, the training config).
+`load_policy` refuses a file that is missing, damaged, of another agent or of another map layout,
+naming the file and what was expected.
+
+Files written by earlier versions carry keys this version no longer knows (`RETIRED`): training
+options that acting never read are dropped, silently where their value is what this code does
+(every shipped policy's), with one warning naming them otherwise; a file whose retired key would
+change how it acts (another goal parameterisation) is refused.
 """
 
 from __future__ import annotations
 
+import copy
+import dataclasses
 import hashlib
 import os
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -38,6 +47,32 @@ class PolicyError(ValueError):
     """A policy file that cannot be used as asked."""
 
 
+# keys of earlier policy files that this version no longer reads, each with the value this code
+# behaves as: ``None``, any value (a key that only meant something beside another retired option)
+RETIRED = {
+    "sac": {"anchor_weight": 0.0, "aux_weight": 0.0, "bc_weight": 0.0, "action_cell": 0.0, "truth_shape": None},
+    "view": {"goal": "point", "reach": 1.0, "centre": None},  # with point goals any centre is the robot
+}
+ACTING = {"view": ("goal", "reach")}  # retired keys that change how a policy acts: another value is refused
+
+
+def _known(section: str, d: dict, cls, path: Path) -> tuple[dict, list[str]]:
+    """The keys of a policy file's section that ``cls`` knows, and the dropped keys worth a warning."""
+    names = {f.name for f in dataclasses.fields(cls)}
+    noted = []
+    for key, value in d.items():
+        if key in names:
+            continue
+        same = RETIRED[section].get(key, "unknown")
+        if key in RETIRED[section] and (same is None or value == same):
+            continue
+        if key in ACTING.get(section, ()):
+            raise PolicyError(f"{path} was trained with {section}.{key}={value!r}, which this version no longer "
+                              f"supports (only {same!r}): use the version that wrote it")
+        noted.append(f"{section}.{key}={value!r}")
+    return {k: v for k, v in d.items() if k in names}, noted
+
+
 def map_layout(config: MapConfig | None = None) -> dict:
     config = config or MapConfig()
     return {"channels": NUM_CHANNELS, "size": config.size, "res": config.res, "local_size": config.local_size}
@@ -63,9 +98,13 @@ class Policy:
         # busy processes (evaluation workers) spin in OpenMP and took 117 ms here. This sets the process's.
         torch.set_num_threads(1)
         self.path, self.agent, self.meta = path, payload["agent"], payload.get("meta", {})
-        cfg = dict(payload["sac"])
+        cfg, noted = _known("sac", payload["sac"], SACConfig, path)
+        view, more = _known("view", payload["view"], ViewConfig, path)
+        if noted + more:
+            warnings.warn(f"{path}: ignoring training options this version no longer has: {', '.join(noted + more)}",
+                          stacklevel=3)
         cfg["log_std_bounds"] = tuple(cfg["log_std_bounds"])
-        self.sac_config, self.view = SACConfig(**cfg), ViewConfig(**payload["view"])
+        self.sac_config, self.view = SACConfig(**cfg), ViewConfig(**view)
         self.conv = Convs(self.sac_config).to(memory_format=torch.channels_last)
         self.actor = Actor(self.conv.out_dim, self.sac_config)
         self.conv.load_state_dict(payload["policy"]["conv"])
@@ -76,10 +115,14 @@ class Policy:
 
     @classmethod
     def from_sac(cls, sac: SAC, agent: str, view: ViewConfig) -> Policy:
-        """The live networks of a learner (no copy), for evaluation during training."""
+        """The networks of a learner, for evaluation during training: the live ones (no copy) on a CPU,
+        a CPU copy of a learner on a GPU (evaluation runs on the CPU)."""
         policy = cls.__new__(cls)
         policy.path, policy.agent, policy.meta = None, agent, {}
-        policy.sac_config, policy.view, policy.conv, policy.actor = sac.cfg, view, sac.conv, sac.actor
+        conv, actor = sac.conv, sac.actor
+        if sac.device.type != "cpu":
+            conv, actor = copy.deepcopy(conv).cpu(), copy.deepcopy(actor).cpu()
+        policy.sac_config, policy.view, policy.conv, policy.actor = sac.cfg, view, conv, actor
         policy.generator = torch.Generator().manual_seed(0)
         return policy
 
@@ -116,7 +159,9 @@ def load_policy(path, agent: str | None = None, map_config: MapConfig | None = N
                           f"this navigator's map is {expected}")
     try:
         return Policy(payload, path)
-    except (KeyError, TypeError, RuntimeError, ValueError) as err:
+    except PolicyError:
+        raise
+    except (KeyError, TypeError, RuntimeError, ValueError, AttributeError) as err:
         raise PolicyError(f"policy file {path} is damaged: {type(err).__name__}: {err}") from None
 
 
@@ -131,7 +176,6 @@ class LearnedSource(SourceBase):
     def reset(self, info: EpisodeInfo, rng: np.random.Generator, truth: GroundTruth | None = None) -> None:
         super().reset(info, rng)
         self.policy.generator.manual_seed(int(rng.integers(2 ** 62)))
-        self.decoder.reset()
 
     def choose(self, request: GoalRequest) -> np.ndarray:
         view = self.decoder.view(request)

@@ -1,4 +1,4 @@
-"""The trainer's environment workers as Ray actors (``tools/train.py --backend ray``).
+"""The trainer's environment workers as Ray actors (``mjmultion train --backend ray``).
 
 `RayVectorEnv(env_fns, address=None)` has the interface of the gymnasium vector environment the
 trainer uses (``AsyncVectorEnv(env_fns, autoreset_mode=AutoresetMode.SAME_STEP)``): ``reset()``,
@@ -25,7 +25,7 @@ import numpy as np
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space, concatenate, create_empty_array, iterate
 
-from mjmultion.agents.training import TrainingError
+from mjmultion.agents.replay import TrainingError
 from mjmultion.distributed import PROBE_S, ClusterLost, connect
 
 RESUME_HINT = "the run's last checkpoint is kept: continue it with --resume"

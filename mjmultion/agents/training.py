@@ -1,39 +1,36 @@
 """Training a learned goal source (SAM, PSM or M-SemExp) with SAC on decision-level environments.
 
-`train(out, config, hours=..., steps=..., resume=...)` runs `config.workers` `DecisionEnv`
-processes (Gymnasium's AsyncVectorEnv, one GL context each) on the train split's apartments and
-on fresh procedural ones, and one learner in this process. The agent only chooses the reward:
-``sam`` eq. (1-5), ``psm`` the pre-sequenced reward (only the current class encoded and rewarded),
-``msemexp`` eq. (6); everything else is held equal.
+`train(out, config, hours=..., steps=..., resume=..., device=...)` runs `config.workers`
+`DecisionEnv` processes (Gymnasium's AsyncVectorEnv, one GL context each) on the train split's
+apartments and on fresh procedural ones, and one learner in this process (on a GPU with
+``device="cuda"``, or ``"auto"`` where torch sees one; the environments and the held-out
+evaluation stay on the CPU). The agent only chooses the reward: ``sam`` eq. (1-5), ``psm`` the
+pre-sequenced reward (only the current class encoded and rewarded), ``msemexp`` eq. (6);
+everything else is held equal. `TrainConfig`'s defaults are the shipped policies' recipe
+(``assets/recipes/<agent>.json``).
 
 Steps are decisions (one long-term goal each, one transition). Each round: the learner picks
-actions (a teacher's during the prior phase, uniform ones during the seed phase, then samples of
-the policy), the workers run them while the learner does its updates (`utd` per decision), and
-the finished decisions go through the n-step folding (`sac.NStep`) into the replay buffer
-(teacher transitions into a buffer of their own, sampled half and half with the online one as
-RLPD does). ``prior_utd`` sets the updates per decision of the prior phase apart (0: the workers
-collect it alone); with ``pretrain_epochs`` the learner, when the prior phase ends, first fits its
-convs and actor to every labelled state so far by behaviour cloning alone (`SAC.pretrain`), within
-the run's budget; ``bc_batch`` is the size of the label batch behind each behaviour-cloning term.
+actions (the prior teacher's during the prior phase, uniform ones during the seed phase when
+there is no prior, then samples of the policy), the workers run them while the learner does its
+updates (`utd` per decision), and the finished decisions go through the n-step folding
+(`replay.NStep`) into the replay buffer (the teacher's transitions into a buffer of their own,
+sampled half and half with the online one as RLPD does).
 
 The run directory:
 
 - ``config.json``: the `TrainConfig`; a resume with another config is refused;
 - ``checkpoint.pt``: learner, optimisers, counters and generators, replaced atomically (temporary
   file + rename) every ``checkpoint_minutes``; ``policy.pt``: its acting part (`agents.learned`);
-- ``replay/``: the transitions, appended in chunks at each checkpoint (views bit-packed); with
-  ``label_every``, also ``labels_*.npz``: the states the teacher labelled (each decision's and those
-  between decisions, `DecisionEnv.label_every`), kept in a `LabelBuffer` of half the memory budget
-  on which the behaviour-cloning terms are computed;
+- ``replay/``: the transitions, appended in chunks at each checkpoint (views bit-packed);
 - ``scalars.csv`` (wall time, training hours, decisions, env steps, tag, value) and TensorBoard
   event files with the same tags: ``losses/*``, ``charts/*`` (training episodes), ``eval/*``
   (the deterministic policy on held-out episodes of the train split's episode files).
 
 `--resume` continues from the checkpoint with the same counts; the workers start new episodes.
-An interrupt (Ctrl-C; SIGTERM through tools/train.py) writes a checkpoint before it stops the run.
+An interrupt (Ctrl-C; SIGTERM through the train command) writes a checkpoint before it stops the run.
 ``run(..., backend="ray")`` runs the workers as Ray actors (`agents.ray_envs.RayVectorEnv`, on a
-local Ray instance or the cluster at ``ray_address``) and the learner here; the backend is not part
-of the config, so a run may be resumed with either.
+local Ray instance or the cluster at ``ray_address``) and the learner here; neither the backend nor
+the device is part of the config, so a run may be resumed with either.
 A NaN in a loss stops the run, naming the update and the last good checkpoint.
 """
 
@@ -44,130 +41,103 @@ import json
 import math
 import os
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, fields
 from functools import partial
 from pathlib import Path
 
 import numpy as np
 import torch
 
+from mjmultion import paths
 from mjmultion.agents.base import LEARNED_AGENTS
 from mjmultion.agents.decision import TEACHERS
 from mjmultion.agents.learned import save_policy
-from mjmultion.agents.sac import SAC, LabelBuffer, NStep, ReplayBuffer, SACConfig, concat_batches
+from mjmultion.agents.replay import NStep, ReplayBuffer, TrainingError, concat_batches, save_chunk
+from mjmultion.agents.sac import SAC, SACConfig
 from mjmultion.agents.view import ViewConfig
+
+__all__ = ["TrainConfig", "Trainer", "TrainingError", "train", "resolve_device", "RECIPES_DIR"]
 
 CHECKPOINT, POLICY, CONFIG, SCALARS = "checkpoint.pt", "policy.pt", "config.json", "scalars.csv"
 PRIORS = ("none",) + TEACHERS  # the prior data's teacher: none, or one of DecisionEnv's
 BACKENDS = ("local", "ray")  # the environment workers: this machine's processes, or Ray actors
-
-
-class TrainingError(RuntimeError):
-    pass
+DEVICES = ("auto", "cpu", "cuda")  # the learner's; auto: cuda where torch sees one
+RECIPES_DIR = paths.ASSETS_DIR / "recipes"  # each shipped policy's TrainConfig and budget (checkout or wheel)
+ANY = object()
+# options of earlier versions (config.json of their runs, the shipped policies' .json), each with the value
+# this version behaves as (ANY: any value, an option that meant nothing with point goals)
+RETIRED = {"goal": "point", "reach": 1.0, "centre": ANY, "anchor_weight": 0.0, "aux_weight": 0.0, "bc_weight": 0.0,
+           "label_every": 0, "bc_batch": None, "pretrain_epochs": 0, "shift_actions": False, "prior_utd": None}
 
 
 @dataclass(frozen=True)
 class TrainConfig:
+    """One training run; the defaults are the shipped policies' recipe (assets/recipes/)."""
+
     agent: str = "sam"
     seed: int = 0
-    workers: int = 2  # DecisionEnv processes (0: one environment in this process)
+    workers: int = 1  # DecisionEnv processes (0: one environment in this process)
     fresh: float = 0.5  # share of episodes on new procedural apartments (the rest: the 25 train scenes)
     ks: tuple = (2, 3)
-    goal: str = "frontier"  # ViewConfig.goal: "point" is the paper's
-    reach: float = 1.0  # ViewConfig.reach: 1 the whole window, 1/3 +-2 m (a capped residual)
-    centre: str = "robot"  # ViewConfig.centre: the view's local window on the robot or on the action's window
     reward_scale: float = 1.0  # rewards are multiplied by this before they are stored
     process_bonus: float = 1.0  # TaskOptions.process_bonus: the weight of eq. (5)'s n / N (SAM's reward only)
-    bonus_per: str = "step"  # DecisionEnv.bonus_per: n / N paid at each step (the paper's) or once per decision
+    bonus_per: str | None = None  # DecisionEnv.bonus_per; None: the recipe's, "decision" for SAM, else "step"
     target_entropy: float | None = None  # SAC's temperature target (None: -|A| = -2)
-    anchor_weight: float = 0.0  # SACConfig.anchor_weight: the actor pulled toward the action 0 (off)
-    aux_weight: float = 0.0  # SACConfig.aux_weight: the critic's features predict where the classes are (off)
-    bc_weight: float = 0.0  # SACConfig.bc_weight: behaviour cloning of the prior's teacher on every decision (off)
-    label_every: int = 0  # DecisionEnv.label_every: with BC, the teacher also labels every m-th step between decisions
-    bc_batch: int | None = None  # labelled states behind each BC term with label_every (None: batch_size)
-    pretrain_epochs: int = 0  # with BC, when the prior phase ends: BC alone of the convs and actor, this many passes
-    shift_actions: bool = False  # SACConfig.action_cell: actions and labels move with their randomly shifted views
-    log_std_max: float = 2.0  # SACConfig.log_std_bounds' upper end (DrQ's 2); 0 keeps std <= 1 before the tanh
+    log_std_max: float = 2.0  # SACConfig.log_std_bounds' upper end (DrQ's 2)
     view_size: int = 48
     arch: str = "cpu"
     hidden_dim: int = 256
     batch_size: int = 128
     utd: float = 1.0  # learner updates per decision collected
     n_step: int = 3
-    discount: float = 0.99
-    seed_decisions: int = 500  # uniform random actions first (without prior data)
-    prior: str = "none"  # teacher of the prior data: one of PRIORS
-    prior_decisions: int = 0
-    prior_utd: float | None = None  # learner updates per decision during the prior phase (None: utd; 0: none)
+    discount: float = 0.99  # SACConfig.discount: gamma per 25 low-level steps
+    seed_decisions: int = 500  # uniform random actions first (only without prior data)
+    prior: str = "oracle"  # teacher of the prior data: one of PRIORS
+    prior_decisions: int = 1000  # the teacher's decisions first (part of the budget)
     buffer_gb: float = 4.0
     max_steps: int | None = None  # episode step limit (None: the paper's, 600 / 1000)
-    eval_minutes: float = 30.0
-    eval_episodes: int = 20  # held-out episodes per evaluation (the first run used 10: too noisy to rank)
+    eval_minutes: float = 20.0
+    eval_episodes: int = 20  # held-out episodes per evaluation
     checkpoint_minutes: float = 5.0
     threads: int = 1  # torch threads of the learner: on 2 cores beside 2 workers, 2 threads oversubscribe
 
+    def __post_init__(self):
+        if self.bonus_per is None:  # frozen: the recipe's value, resolved once
+            object.__setattr__(self, "bonus_per", "decision" if self.agent == "sam" else "step")
+
     def validate(self) -> None:
+        from mjmultion.agents.decision import check_bonus_per
+        from mjmultion.task.multion import TaskOptions
+
         if self.agent not in LEARNED_AGENTS:
             raise ValueError(f"unknown agent {self.agent!r}; learned agents are {', '.join(LEARNED_AGENTS)}")
         if self.prior not in PRIORS:
             raise ValueError(f"unknown prior {self.prior!r}; choose one of {', '.join(PRIORS)}")
         if self.prior != "none" and self.prior_decisions < 1:
-            raise ValueError("prior data needs prior_decisions >= 1")
-        if self.bc_weight > 0 and self.prior == "none":
-            raise ValueError("behaviour cloning (bc_weight > 0) clones the prior's teacher: give a prior")
-        if self.label_every < 0 or (self.label_every and not self.bc_weight > 0):
-            raise ValueError(f"label_every (steps between the teacher's labels) must be >= 0 and needs behaviour "
-                             f"cloning (bc_weight > 0), got label_every={self.label_every}, bc_weight={self.bc_weight}")
-        if self.bc_batch is not None and (self.bc_batch < 1 or not self.label_every):
-            raise ValueError(f"bc_batch (labelled states per behaviour-cloning term) must be >= 1 and needs "
-                             f"label_every (a buffer of labelled states), got bc_batch={self.bc_batch}, "
-                             f"label_every={self.label_every}")
-        if self.pretrain_epochs < 0 or (self.pretrain_epochs and not (self.bc_weight > 0 and self.prior_decisions)):
-            raise ValueError(f"pretrain_epochs (passes of behaviour cloning over the labelled states when the prior "
-                             f"phase ends) must be >= 0 and needs bc_weight > 0 and prior decisions, got "
-                             f"pretrain_epochs={self.pretrain_epochs}")
-        if self.prior_utd is not None and (not (self.prior_utd >= 0 and math.isfinite(self.prior_utd))
-                                           or self.prior == "none"):
-            raise ValueError(f"prior_utd (updates per decision of the prior phase) must be a number >= 0 and needs "
-                             f"a prior, got prior_utd={self.prior_utd}, prior={self.prior!r}")
-        for name in ("workers", "seed_decisions", "prior_decisions", "eval_episodes"):
-            if getattr(self, name) < 0:
-                raise ValueError(f"{name} must be >= 0, not {getattr(self, name)}")
-        for name in ("n_step", "batch_size", "threads"):
-            if getattr(self, name) < 1:
-                raise ValueError(f"{name} must be >= 1, not {getattr(self, name)}")
-        if self.seed < 0:
-            raise ValueError(f"seed must be >= 0, not {self.seed}")
-        if not (self.reward_scale > 0 and math.isfinite(self.reward_scale)):
-            raise ValueError(f"reward_scale must be a positive number, not {self.reward_scale}")
-        from mjmultion.task.multion import TaskOptions
-
+            raise ValueError("prior data needs prior_decisions >= 1 (or prior='none')")
+        for name, low in (("workers", 0), ("seed", 0), ("seed_decisions", 0), ("prior_decisions", 0),
+                          ("eval_episodes", 0), ("n_step", 1), ("batch_size", 1), ("threads", 1)):
+            if getattr(self, name) < low:
+                raise ValueError(f"{name} must be >= {low}, not {getattr(self, name)}")
+        for name in ("reward_scale", "utd", "buffer_gb", "eval_minutes", "checkpoint_minutes"):
+            if not (getattr(self, name) > 0 and math.isfinite(getattr(self, name))):
+                raise ValueError(f"{name} must be a positive number, not {getattr(self, name)}")
         TaskOptions(process_bonus=self.process_bonus).validate()  # the task's own check of the number
         if self.process_bonus != 1.0 and self.agent != "sam":
             raise ValueError(f"process_bonus weighs a term of SAM's reward; {self.agent} has none")
-        from mjmultion.agents.decision import check_bonus_per
-
         check_bonus_per(self.bonus_per, self.agent)  # the agent names its reward (make_env)
         if self.target_entropy is not None and not math.isfinite(self.target_entropy):
             raise ValueError(f"target_entropy must be a finite number or None, not {self.target_entropy}")
-        if not self.utd > 0:
-            raise ValueError(f"utd must be > 0, not {self.utd}")
-        if self.aux_weight > 0:
-            from mjmultion.agents.view import check_truth_size
-
-            check_truth_size(self.view_size)
         self.view()
         self.sac()
 
     def view(self) -> ViewConfig:
-        return ViewConfig(size=self.view_size, goal=self.goal, reach=self.reach, centre=self.centre)
+        return ViewConfig(size=self.view_size)
 
     def sac(self) -> SACConfig:
         return SACConfig(arch=self.arch, view_size=self.view_size, hidden_dim=self.hidden_dim,
                          batch_size=self.batch_size, discount=self.discount, target_entropy=self.target_entropy,
-                         anchor_weight=self.anchor_weight, log_std_bounds=(-10.0, self.log_std_max),
-                         aux_weight=self.aux_weight, bc_weight=self.bc_weight,
-                         action_cell=self.view().cell if self.shift_actions else 0.0)
+                         log_std_bounds=(-10.0, self.log_std_max))
 
     def to_dict(self) -> dict:
         d = asdict(self)
@@ -176,9 +146,66 @@ class TrainConfig:
 
     @classmethod
     def from_dict(cls, d: dict) -> TrainConfig:
-        d = dict(d)
-        d["ks"] = tuple(d["ks"])
-        return cls(**d)
+        """A config from its dict (a recipe, a run's config.json): missing fields take their defaults;
+        options of earlier versions are dropped where their value is what this version does, and
+        refused otherwise; unknown keys are refused."""
+        known = {f.name for f in fields(cls)}
+        out, bad = {}, []
+        for key, value in d.items():
+            if key in known:
+                out[key] = tuple(value) if key == "ks" else value
+            elif key in RETIRED and (RETIRED[key] is ANY or RETIRED[key] == value):
+                continue
+            else:
+                bad.append(f"{key}={value!r}" + (f" (this version only does {RETIRED[key]!r})" if key in RETIRED
+                                                 else " (unknown)"))
+        if bad:
+            raise ValueError(f"not a training option of this version: {', '.join(bad)}; "
+                             f"the options are {', '.join(sorted(known))}")
+        return cls(**out)
+
+    @classmethod
+    def recipe(cls, agent: str) -> TrainConfig:
+        """The shipped policy's recipe (assets/recipes/<agent>.json)."""
+        return read_recipe(RECIPES_DIR / f"{agent}.json")[0]
+
+
+BUDGETS = ("hours", "steps", "env_steps")  # `train`'s budgets
+
+
+def read_recipe(path) -> tuple[TrainConfig, dict]:
+    """A recipe file: a JSON object of `TrainConfig` fields (missing ones take their defaults) and
+    optionally ``"budget"``: {"hours" | "steps" | "env_steps": number}. Returns (config, budget: {} if none)."""
+    path = Path(path)
+    try:
+        d = json.loads(path.read_text())
+    except FileNotFoundError:
+        raise ValueError(f"recipe {path} does not exist (the shipped ones: {RECIPES_DIR})") from None
+    except json.JSONDecodeError as err:
+        raise ValueError(f"recipe {path} is not valid JSON: {err}") from None
+    if not isinstance(d, dict):
+        raise ValueError(f"recipe {path} must hold a JSON object of training options, not {type(d).__name__}")
+    budget = d.pop("budget", {})
+    if (not isinstance(budget, dict) or len(budget) > 1 or any(k not in BUDGETS for k in budget)
+            or not all(isinstance(v, (int, float)) and v > 0 for v in budget.values())):
+        raise ValueError(f"recipe {path}: budget must be one of {', '.join(BUDGETS)} with a positive number, "
+                         f"not {budget!r}")
+    try:
+        return TrainConfig.from_dict(d), budget
+    except (TypeError, ValueError) as err:
+        raise ValueError(f"recipe {path}: {err}") from None
+
+
+def resolve_device(device: str) -> torch.device:
+    """The learner's device: "cpu", "cuda" (refused where torch sees no GPU) or "auto" (cuda where it does)."""
+    if device not in DEVICES:
+        raise TrainingError(f"unknown device {device!r}; choose one of {', '.join(DEVICES)}")
+    if device == "auto":
+        device = "cuda" if torch.cuda.is_available() else "cpu"
+    if device == "cuda" and not torch.cuda.is_available():
+        raise TrainingError("--device cuda: torch sees no CUDA GPU here (a CPU-only torch, or no driver); "
+                            "use --device cpu or auto")
+    return torch.device(device)
 
 
 def make_env(config: TrainConfig, seed: int, teacher: str | None):
@@ -187,15 +214,14 @@ def make_env(config: TrainConfig, seed: int, teacher: str | None):
 
     return DecisionEnv(list_scenes("train"), ks=config.ks, split="train", reward=config.agent,
                        view=config.view(), seed=seed, fresh=config.fresh, max_steps=config.max_steps,
-                       teacher=teacher, process_bonus=config.process_bonus, bonus_per=config.bonus_per,
-                       truth=config.aux_weight > 0, label_every=config.label_every)
+                       teacher=teacher, process_bonus=config.process_bonus, bonus_per=config.bonus_per)
 
 
 def heldout_eval(make_agent, n: int, max_steps: int | None = None, psm: bool = False) -> dict:
     """An agent (``make_agent(i)``, i the episode's index in its file) on the first n held-out episodes
     (`eval_episodes`)."""
     import mjmultion
-    from mjmultion.evaluation.runner import run_episode
+    from mjmultion.runner import run_episode
 
     results = []
     for scene, k, i in eval_episodes(n):
@@ -227,25 +253,22 @@ def eval_episodes(n: int) -> list[tuple[str, int, int]]:
 
 
 class Trainer:
-    def __init__(self, out, config: TrainConfig, resume: bool = False):
+    def __init__(self, out, config: TrainConfig, resume: bool = False, device: str = "auto"):
         config.validate()
         self.out, self.config = Path(out), config
+        self.device = resolve_device(device)
         self._check_dir(resume)
         torch.set_num_threads(config.threads)
-        self.sac = SAC(config.sac(), seed=config.seed)
+        self.sac = SAC(config.sac(), seed=config.seed, device=self.device)
         shape = (config.view().channels, config.view_size, config.view_size)
         budget = int(config.buffer_gb * 2 ** 30)
-        truth = config.sac().truth_shape if config.aux_weight > 0 else None
-        keep = {"truth_shape": truth, "label": config.bc_weight > 0}
-        self.labels = LabelBuffer(shape, budget=budget // 2) if config.label_every else None  # half the budget
-        budget -= budget // 2 if self.labels is not None else 0
-        self.online = ReplayBuffer(shape, budget=budget // (2 if config.prior != "none" else 1), **keep)
-        self.prior = ReplayBuffer(shape, budget=budget // 2, **keep) if config.prior != "none" else None
+        self.online = ReplayBuffer(shape, budget=budget // (2 if config.prior != "none" else 1))
+        self.prior = ReplayBuffer(shape, budget=budget // 2) if config.prior != "none" else None
         self.rng = np.random.default_rng([config.seed, 1])
         self.count = {"decisions": 0, "env_steps": 0, "updates": 0, "episodes": 0, "train_seconds": 0.0,
-                      "chunks_online": 0, "chunks_prior": 0, "chunks_labels": 0, "starts": 0, "pretrained": 0,
+                      "chunks_online": 0, "chunks_prior": 0, "starts": 0,
                       "eval_seconds": 0.0}  # the training time of the last held-out evaluation
-        self._new = {"online": [], "prior": [], "labels": []}  # transitions (labelled states) since the last checkpoint
+        self._new = {"online": [], "prior": []}  # transitions since the last checkpoint
         self.checkpointed = None
         if resume:
             self._load()
@@ -257,7 +280,11 @@ class Trainer:
         if resume:
             if not path.is_file():
                 raise TrainingError(f"nothing to resume in {self.out}: it has no {CONFIG}")
-            saved = {**TrainConfig().to_dict(), **json.loads(path.read_text())}  # a field added since: its default
+            try:
+                saved = TrainConfig.from_dict(json.loads(path.read_text())).to_dict()  # a field added since: default
+            except ValueError as err:
+                raise TrainingError(f"{self.out} holds a run of an earlier version that this one cannot resume: "
+                                    f"{err}") from None
             if saved != self.config.to_dict():
                 diff = {k: (saved.get(k), v) for k, v in self.config.to_dict().items() if saved.get(k) != v}
                 raise TrainingError(f"{self.out} holds a run with another config; refusing to resume it with "
@@ -275,25 +302,20 @@ class Trainer:
         path = self.out / CHECKPOINT
         if not path.is_file():
             return  # killed before its first checkpoint: start again from nothing
-        state = torch.load(path, map_location="cpu", weights_only=False)
+        state = torch.load(path, map_location="cpu", weights_only=False)  # then onto this run's device
         self.sac.load_training_state(state["sac"])
         self.count.update(state["count"])
-        if "eval_seconds" not in state["count"]:  # a checkpoint from before it was kept: count from here
-            self.count["eval_seconds"] = self.count["train_seconds"]
         self.rng.bit_generator.state = state["rng"]
         for name, buf in (("online", self.online), ("prior", self.prior)):
             for i in range(self.count[f"chunks_{name}"]):
-                _load_chunk(self.out / "replay" / f"{name}_{i:05d}.npz", buf)
-        for i in range(self.count["chunks_labels"]):
-            _load_label_chunk(self.out / "replay" / f"labels_{i:05d}.npz", self.labels)
+                buf.load_chunk(self.out / "replay" / f"{name}_{i:05d}.npz")
         self.checkpointed = path
 
     def checkpoint(self) -> Path:
-        for name in ("online", "prior", "labels"):
+        for name in ("online", "prior"):
             if self._new[name]:
                 i = self.count[f"chunks_{name}"]
-                save = _save_label_chunk if name == "labels" else _save_chunk
-                save(self.out / "replay" / f"{name}_{i:05d}.npz", self._new[name])
+                save_chunk(self.out / "replay" / f"{name}_{i:05d}.npz", self._new[name])
                 self.count[f"chunks_{name}"] = i + 1
                 self._new[name] = []
         state = {"sac": self.sac.training_state(), "count": dict(self.count), "rng": self.rng.bit_generator.state,
@@ -305,7 +327,8 @@ class Trainer:
         save_policy(self.out / POLICY, self.sac, self.config.agent, self.config.view(),
                     meta={"decisions": self.count["decisions"], "env_steps": self.count["env_steps"],
                           "updates": self.count["updates"], "episodes": self.count["episodes"],
-                          "train_hours": self.count["train_seconds"] / 3600, "config": self.config.to_dict()})
+                          "train_hours": self.count["train_seconds"] / 3600, "config": self.config.to_dict(),
+                          "device": self.device.type})
         self.checkpointed = path
         return path
 
@@ -323,19 +346,15 @@ class Trainer:
             self.writer.add_scalar(tag, value, self.count["decisions"])
 
     # ---- the loop ----------------------------------------------------------------------------
-    def _actions(self, envs, obs, n: int) -> tuple[np.ndarray, str, np.ndarray | None]:
-        """(actions, the buffer they go to, the teacher's actions as labels or None): with
-        behaviour cloning the teacher labels every decision, the learner's own included (DAgger)."""
+    def _actions(self, envs, obs, n: int) -> tuple[np.ndarray, str]:
+        """(actions, the buffer their transitions go to): the teacher's in the prior phase, uniform
+        ones in the seed phase (without prior data), else samples of the policy."""
         c, cfg = self.count, self.config
-        teacher = None
-        if cfg.prior != "none" and (cfg.bc_weight > 0 or c["decisions"] < cfg.prior_decisions):
-            teacher = np.stack(envs.call("teacher_action")).astype(np.float32)
-        label = teacher if cfg.bc_weight > 0 else None
         if cfg.prior != "none" and c["decisions"] < cfg.prior_decisions:
-            return teacher, "prior", label
+            return np.stack(envs.call("teacher_action")).astype(np.float32), "prior"
         if cfg.prior == "none" and c["decisions"] < cfg.seed_decisions:
-            return self.rng.uniform(-1, 1, (n, 2)).astype(np.float32), "online", label
-        return self.sac.act(obs["map"], obs["targets"], sample=True).astype(np.float32), "online", label
+            return self.rng.uniform(-1, 1, (n, 2)).astype(np.float32), "online"
+        return self.sac.act(obs["map"], obs["targets"], sample=True).astype(np.float32), "online"
 
     def _sample(self) -> dict | None:
         b = self.config.batch_size
@@ -346,16 +365,11 @@ class Trainer:
         return self.online.sample(b, self.rng) if self.online.size >= b else None
 
     def _update(self, n: int, losses: dict) -> None:
-        b = self.config.batch_size
         for _ in range(n):
             batch = self._sample()
             if batch is None:
                 return
-            bc_b = self.config.bc_batch or b
-            if self.labels is not None and self.labels.size >= bc_b:  # BC on the labelled states, not the batch's
-                out = self.sac.update(batch, self.labels.sample(bc_b, self.rng))
-            else:
-                out = self.sac.update(batch)
+            out = self.sac.update(batch)
             self.count["updates"] += 1
             for k, v in out.items():
                 if not math.isfinite(v):
@@ -364,22 +378,6 @@ class Trainer:
                                         f"{self.count['decisions']}); the last good checkpoint is {last}")
                 losses.setdefault(k, []).append(v)
 
-    def pretrain(self) -> float:
-        """Behaviour cloning alone (`SAC.pretrain`) on every labelled state so far: the label buffer's
-        with label_every, else the prior buffer's transitions'. Returns the last pass's mean error."""
-        buf = self.labels if self.labels is not None else self.prior
-        n = buf.size
-        if n == 0:
-            raise TrainingError("nothing to pretrain on: no labelled state was collected in the prior phase")
-        threads = torch.get_num_threads()
-        torch.set_num_threads(max(threads, self.config.workers))  # the workers wait: their cores are free
-        try:
-            loss = self.sac.pretrain(buf.view[:n], buf.targets[:n], buf.label[:n], self.config.pretrain_epochs)
-        finally:
-            torch.set_num_threads(threads)
-        self.count["pretrained"] = 1
-        return loss
-
     def evaluate(self) -> dict:
         """The deterministic policy on the held-out episodes; success and G-SPL."""
         from mjmultion.agents.learned import Policy
@@ -387,11 +385,24 @@ class Trainer:
         policy = Policy.from_sac(self.sac, self.config.agent, self.config.view())
         return policy_heldout(policy, self.config.eval_episodes, self.config.seed, self.config.max_steps)
 
+    def _envs(self, backend: str, ray_address: str | None):
+        from gymnasium.vector import AsyncVectorEnv, AutoresetMode, SyncVectorEnv
+
+        cfg, c = self.config, self.count
+        teacher = cfg.prior if cfg.prior != "none" else None
+        fns = [partial(make_env, cfg, int(np.random.SeedSequence([cfg.seed, c["starts"], i]).generate_state(1)[0]),
+                       teacher) for i in range(max(cfg.workers, 1))]
+        if backend == "ray":
+            from mjmultion.agents.ray_envs import RayVectorEnv
+
+            return RayVectorEnv(fns, address=ray_address)
+        return (AsyncVectorEnv(fns, context="spawn", autoreset_mode=AutoresetMode.SAME_STEP) if cfg.workers
+                else SyncVectorEnv(fns, autoreset_mode=AutoresetMode.SAME_STEP))
+
     def run(self, hours: float | None = None, steps: int | None = None, progress: bool = True,
             backend: str = "local", ray_address: str | None = None, env_steps: int | None = None) -> dict:
         """Train until a budget is spent: training hours, decisions (`steps`) or low-level steps
         (`env_steps`; the decision in flight ends first, so a run stops within one decision past it)."""
-        from gymnasium.vector import AsyncVectorEnv, AutoresetMode, SyncVectorEnv
         from torch.utils.tensorboard import SummaryWriter
         from tqdm import tqdm
 
@@ -410,18 +421,9 @@ class Trainer:
             raise TrainingError("a Ray address is for the ray backend: add --backend ray (or drop --ray-address)")
         self.writer = SummaryWriter(str(self.out), purge_step=c["decisions"] or None)
         c["starts"] += 1
-        teacher = cfg.prior if cfg.prior != "none" else None
         n = max(cfg.workers, 1)
-        fns = [partial(make_env, cfg, int(np.random.SeedSequence([cfg.seed, c["starts"], i]).generate_state(1)[0]),
-                       teacher) for i in range(n)]
-        if backend == "ray":
-            from mjmultion.agents.ray_envs import RayVectorEnv
-
-            envs = RayVectorEnv(fns, address=ray_address)
-        else:
-            envs = (AsyncVectorEnv(fns, context="spawn", autoreset_mode=AutoresetMode.SAME_STEP) if cfg.workers
-                    else SyncVectorEnv(fns, autoreset_mode=AutoresetMode.SAME_STEP))
-        folds = [NStep(cfg.n_step, cfg.discount) for _ in range(n)]
+        envs = self._envs(backend, ray_address)
+        folds = [NStep(cfg.n_step, self.sac.cfg.discount) for _ in range(n)]
         interrupted = False
         bar = tqdm(total=steps, initial=c["decisions"], unit="dec", disable=not progress, dynamic_ncols=True)
         try:
@@ -437,38 +439,22 @@ class Trainer:
                         or (hours is not None and c["train_seconds"] >= hours * 3600))
 
             while not done():
-                in_prior = cfg.prior != "none" and c["decisions"] < cfg.prior_decisions
-                if cfg.pretrain_epochs and not in_prior and not c["pretrained"]:  # the prior phase has ended
-                    t = time.monotonic()
-                    self.log("losses/pretrain_loss", self.pretrain())
-                    self.log("charts/pretrain_minutes", (time.monotonic() - t) / 60)
-                    self.checkpoint()
-                    last_ckpt = time.monotonic()
-                actions, kind, labels = self._actions(envs, obs, n)
+                actions, kind = self._actions(envs, obs, n)
                 if cfg.workers:
                     envs.step_async(actions)  # the workers run the decisions while the learner updates
-                rate = cfg.prior_utd if in_prior and cfg.prior_utd is not None else cfg.utd
-                debt += rate * n if self.online.size + (self.prior.size if self.prior else 0) else 0.0
+                debt += cfg.utd * n if self.online.size + (self.prior.size if self.prior else 0) else 0.0
                 self._update(int(debt), losses)
                 debt -= int(debt)
                 step = envs.step_wait() if cfg.workers else envs.step(actions)
                 next_obs, reward, terminated, truncated, info = step
-                between = envs.call("take_labels") if self.labels is not None else [[]] * n
                 for i in range(n):
                     end = bool(terminated[i] or truncated[i])
                     nv = info["final_obs"][i] if end else {"map": next_obs["map"][i], "targets": next_obs["targets"][i]}
                     src = info["final_info"] if end else info
                     c["env_steps"] += int(src["steps"][i])
-                    r = float(reward[i]) * cfg.reward_scale
-                    truth = obs["truth"][i] if "truth" in obs else None
-                    label = labels[i] if labels is not None else None
-                    if self.labels is not None:  # the decision's own state, then those the teacher labelled on the way
-                        for item in [(obs["map"][i], obs["targets"][i], label), *between[i]]:
-                            self.labels.add(*item)
-                            self._new["labels"].append(item)
-                    for t in folds[i].push(obs["map"][i], obs["targets"][i], actions[i], r, src["steps"][i],
-                                           nv["map"], nv["targets"], bool(terminated[i]), bool(truncated[i]), truth,
-                                           label):
+                    for t in folds[i].push(obs["map"][i], obs["targets"][i], actions[i],
+                                           float(reward[i]) * cfg.reward_scale, src["steps"][i], nv["map"],
+                                           nv["targets"], bool(terminated[i]), bool(truncated[i])):
                         (self.prior if kind == "prior" else self.online).add(*t)
                         self._new[kind].append(t)
                     if end:
@@ -501,7 +487,7 @@ class Trainer:
                 if now - last_ckpt > cfg.checkpoint_minutes * 60 or done():
                     self.checkpoint()
                     last_ckpt = time.monotonic()
-        except KeyboardInterrupt:  # Ctrl-C, or SIGTERM through tools/train.py: keep what was learned
+        except KeyboardInterrupt:  # Ctrl-C, or SIGTERM through the train command: keep what was learned
             interrupted = True
             if c["decisions"]:
                 self.checkpoint()
@@ -520,95 +506,5 @@ class Trainer:
 
 def train(out, config: TrainConfig, hours: float | None = None, steps: int | None = None, resume: bool = False,
           progress: bool = True, backend: str = "local", ray_address: str | None = None,
-          env_steps: int | None = None) -> dict:
-    return Trainer(out, config, resume).run(hours, steps, progress, backend, ray_address, env_steps)
-
-
-# ---- replay chunks: bit-packed views (their values are 0/1) ------------------------------------
-def _check_binary(*views: np.ndarray) -> None:
-    for v in views:
-        if v.max(initial=0) > 1:
-            raise TrainingError("views hold values above 1: they cannot be bit-packed")
-
-
-def _write_npz(path: Path, **arrays) -> None:
-    """np.savez to a temporary file, then renamed: a chunk on disk is whole or absent."""
-    tmp = path.with_name(path.name + ".tmp.npz")
-    np.savez(tmp, **arrays)
-    os.replace(tmp, path)
-
-
-def _unpack(bits: np.ndarray, shape) -> np.ndarray:
-    shape = tuple(int(v) for v in shape)
-    return np.unpackbits(bits, count=int(np.prod(shape))).reshape(shape)
-
-
-def _save_chunk(path: Path, transitions: list) -> None:
-    """Transitions (`NStep.push`'s) as one .npz, the views (and truth labels, when kept) bit-packed,
-    the teacher's actions (when kept) as they are."""
-    view, targets, action, reward, discount, next_view, next_targets = (np.stack(x) for x in
-                                                                        list(zip(*transitions))[:7])
-    _check_binary(view, next_view)
-    extra = {}
-    if transitions[0][7] is not None:
-        truth = np.stack([t[7] for t in transitions])
-        extra = {"truth_shape": np.array(truth.shape), "truth": np.packbits(truth)}
-    if transitions[0][8] is not None:
-        extra["label"] = np.stack([t[8] for t in transitions])
-    _write_npz(path, shape=np.array(view.shape), view=np.packbits(view), next_view=np.packbits(next_view),
-               targets=targets, action=action, reward=reward, discount=discount, next_targets=next_targets, **extra)
-
-
-def read_chunk(path: Path) -> dict:
-    """One replay chunk (`_save_chunk`) as arrays: the views unpacked to uint8 (N, C, S, S), the truth
-    labels (None where the run kept none) to (N, 32, 12, 12); the teacher's actions (N, 2) or None."""
-    with np.load(path) as z:
-        chunk = {name: z[name] for name in ("targets", "action", "reward", "discount", "next_targets")}
-        for name in ("view", "next_view"):
-            chunk[name] = _unpack(z[name], z["shape"])
-        chunk["truth"] = _unpack(z["truth"], z["truth_shape"]) if "truth" in z else None
-        chunk["label"] = z["label"] if "label" in z else None
-    return chunk
-
-
-MAX_CANDIDATES = 32  # blobs kept per labelled state (the nearest), the rest of the row NaN
-
-
-def _save_label_chunk(path: Path, items: list) -> None:
-    """Labelled states (view, targets, the teacher's action[, the candidates' actions (K, 2)]) as one
-    .npz, the views bit-packed; candidates padded with NaN to MAX_CANDIDATES rows."""
-    view, targets, label = (np.stack([item[i] for item in items]) for i in range(3))
-    _check_binary(view)
-    extra = {}
-    if len(items[0]) > 3:
-        cands = np.full((len(items), MAX_CANDIDATES, 2), np.nan, np.float32)
-        for i, item in enumerate(items):
-            k = min(len(item[3]), MAX_CANDIDATES)
-            cands[i, :k] = item[3][:k]
-        extra["candidates"] = cands
-    _write_npz(path, shape=np.array(view.shape), view=np.packbits(view), targets=targets, label=label, **extra)
-
-
-def read_label_chunk(path: Path) -> dict:
-    """One chunk of labelled states (`_save_label_chunk`): view uint8 (N, C, S, S), targets, label, and
-    candidates (N, MAX_CANDIDATES, 2), NaN-padded, or None where none were kept."""
-    with np.load(path) as z:
-        return {"view": _unpack(z["view"], z["shape"]), "targets": z["targets"], "label": z["label"],
-                "candidates": z["candidates"] if "candidates" in z else None}
-
-
-def _load_label_chunk(path: Path, buf: LabelBuffer) -> None:
-    if not path.is_file():
-        raise TrainingError(f"the checkpoint needs label chunk {path}, which is missing")
-    c = read_label_chunk(path)
-    for i in range(len(c["view"])):
-        buf.add(c["view"][i], c["targets"][i], c["label"][i])
-
-
-def _load_chunk(path: Path, buf: ReplayBuffer) -> None:
-    if not path.is_file():
-        raise TrainingError(f"the checkpoint needs replay chunk {path}, which is missing")
-    c = read_chunk(path)
-    for i in range(len(c["view"])):
-        buf.add(c["view"][i], c["targets"][i], c["action"][i], c["reward"][i], c["discount"][i], c["next_view"][i],
-                c["next_targets"][i], *(None if c[k] is None else c[k][i] for k in ("truth", "label")))
+          env_steps: int | None = None, device: str = "auto") -> dict:
+    return Trainer(out, config, resume, device).run(hours, steps, progress, backend, ray_address, env_steps)

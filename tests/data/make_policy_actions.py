@@ -30,7 +30,7 @@ def main() -> None:
     import mjmultion
     from mjmultion.agents.learned import LearnedSource, default_policy_path, load_policy
     from mjmultion.agents.modular import ModularNavigator
-    from mjmultion.evaluation.runner import run_episode
+    from mjmultion.runner import run_episode
 
     out = {}
     for name in POLICIES:
