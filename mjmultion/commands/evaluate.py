@@ -83,7 +83,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--max-steps", type=int, default=None, help="step limit (default: the paper's, per k)")
     ap.add_argument("--size", default="160x120", help="camera frame size WxH")
     ap.add_argument("--out", type=Path, required=True, help="output directory")
-    ap.add_argument("--policy", action="append", default=[], metavar="NAME=PATH",
+    ap.add_argument("--policy", action="append", default=None, metavar="NAME=PATH",
                     help="policy file of a learned agent (sam, psm, msemexp; default: assets/policies/NAME.pt); "
                          "repeatable")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar or report messages")
@@ -107,7 +107,7 @@ def main(argv: list[str] | None = None) -> int:
         except ValueError as err:
             raise EvaluationError(f"--k must be comma-separated integers, not {args.k!r}") from err
         policies = {}
-        for item in args.policy:
+        for item in args.policy or []:
             name, sep, path = item.partition("=")
             if not sep or not name or not path:
                 raise EvaluationError(f"--policy takes NAME=PATH (e.g. sam=runs/sam/policy.pt), not {item!r}")
