@@ -85,7 +85,8 @@ class HelpFormatter(argparse.RawDescriptionHelpFormatter):
     def _get_help_string(self, action: argparse.Action) -> str:
         text = action.help or ""
         default = action.default
-        if "default" in text or default is None or default is False or default == argparse.SUPPRESS:
+        if "default" in text or default is None or default is False or default == argparse.SUPPRESS or (
+                isinstance(default, (str, list)) and not default):  # an empty default says nothing
             return text
         return f"{text} (default: {default})"
 

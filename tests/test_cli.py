@@ -58,7 +58,7 @@ def test_each_subcommand_shows_its_help_with_every_default(name, capsys, monkeyp
     module = importlib.import_module(f"mjmultion.commands.{cli.COMMANDS[name].module}")
     assert module.__doc__.strip().splitlines()[0] in text  # the module docstring is the description
     flat = " ".join(text.split())
-    defaults = [a for a in parser._actions if a.default not in (None, False, argparse.SUPPRESS)
+    defaults = [a for a in parser._actions if a.default not in (None, False, argparse.SUPPRESS, "", [])
                 and "default" not in (a.help or "")]
     for action in defaults:
         assert " ".join(f"(default: {action.default})".split()) in flat, f"{name}: {action.dest}'s default not shown"

@@ -12,7 +12,8 @@ examples/my_goal_source.py:MyGoalSource (a GoalSource, built as MyGoalSource() a
 modular navigator: the semantic map, that source's long-term goals, the FMM local policy). A class
 may also come from an importable module (package.module:CLASS). Its rows are named by the class
 (NAME=... names them otherwise); config.json records its file and sha256, and a rerun into the same
-OUT with a changed file is refused, so rows of two versions never mix.
+OUT with a changed file is refused, so rows of two versions never mix. Worker processes (and Ray
+actors: the file must then lie at the same path on every node) import the class from its file.
 
 --scenes takes shipped names of the split, apartments by path (NAME.xml, or a directory: each
 NAME.xml with its NAME.json) and procedural:SEED or procedural:FIRST-LAST (inclusive). Scenes
