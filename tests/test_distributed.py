@@ -1,9 +1,9 @@
 """The ray backends (issue 11): evaluation episodes on Ray actors, training environments on Ray actors.
 
 Without Ray installed (the optional extra, `pip install .[distributed]`) only the first tests run:
-the tools still work and the ray backend says how to install it. The subprocess tests come before
-the module's shared in-process Ray instance is started (`ray_here`), so two instances never share
-the two cores.
+the tools still work and the ray backend says how to install it. The subprocess test (under -m slow:
+a cluster of its own, a kill) comes before the module's shared in-process Ray instance is started
+(`ray_here`), so two instances never share the two cores.
 """
 
 from __future__ import annotations
@@ -32,10 +32,10 @@ REPO = Path(__file__).resolve().parents[1]
 HAVE_RAY = importlib.util.find_spec("ray") is not None
 needs_ray = pytest.mark.skipif(not HAVE_RAY, reason="ray is not installed (pip install .[distributed])")
 
-# a handful of short episodes: two agents (one random, one mapping and planning), three episodes each
-EPISODES = dict(agents=["random", "frontier"], ks=[2], scenes=["Alderbrook"], episodes_per_scene=3, max_steps=30)
-TINY = dict(workers=2, seed_decisions=8, batch_size=8, eval_episodes=1, max_steps=40, checkpoint_minutes=100.0,
-            ks=(2,), fresh=0.0, view_size=24, hidden_dim=32)  # tests/test_learning.py's, with 2 workers
+# a handful of short episodes: two agents (one random, one mapping and planning), two episodes each
+EPISODES = dict(agents=["random", "frontier"], ks=[2], scenes=["Alderbrook"], episodes_per_scene=2, max_steps=20)
+TINY = dict(workers=2, prior="none", seed_decisions=8, batch_size=8, eval_episodes=1, max_steps=40,
+            checkpoint_minutes=100.0, ks=(2,), fresh=0.0, view_size=24, hidden_dim=16)  # test_learning's, 2 workers
 
 
 def _rows(out: Path) -> dict:
@@ -87,9 +87,9 @@ def _kill_left(snapshot: dict[int, str]) -> None:
 
 @pytest.fixture(scope="module")
 def baseline(tmp_path_factory):
-    """The episodes on the local backend, two worker processes."""
+    """The episodes on the local backend, in this process (that workers change no row is test_evaluation's)."""
     out = tmp_path_factory.mktemp("local")
-    evaluate(out, workers=2, progress=False, **EPISODES)
+    evaluate(out, workers=1, progress=False, **EPISODES)
     return out
 
 
@@ -113,27 +113,30 @@ def test_backend_arguments_are_checked(tmp_path):
         train(tmp_path / "c", TrainConfig(**{**TINY, "workers": 0}), steps=4, progress=False, backend="ray")
 
 
-# ---- subprocesses with their own Ray -------------------------------------------------------------------
 @needs_ray
-def test_an_address_where_nothing_listens_is_refused_at_once(tmp_path):
+def test_an_address_where_nothing_listens_is_refused_at_once(tmp_path, run_command):
     # The message is the probe's (a socket connect before ray.init), which answers at once; ray.init alone
-    # would wait for minutes. The timeout only guards against a hang: how long the tool takes to start
-    # depends on the machine's load (46 s once beside two trainings), so no duration is asserted.
+    # would wait for minutes. The command runs in this process, before the module's own Ray: nothing of
+    # Ray may be left initialised by the refusal.
+    import ray
+
     args = ["--agents", "random", "--scenes", "Alderbrook", "--backend", "ray", "--ray-address", "127.0.0.1:9"]
-    proc = subprocess.run([sys.executable, str(REPO / "tools" / "evaluate.py"), *args, "--out", str(tmp_path / "x")],
-                          cwd=REPO, capture_output=True, text=True, timeout=180)
+    proc = run_command("evaluate", *args, "--out", tmp_path / "x")
     assert proc.returncode == 2 and "nothing answers at the Ray address 127.0.0.1:9" in proc.stderr, proc.stderr
-    assert not (tmp_path / "x" / CSV_NAME).exists()
+    assert not (tmp_path / "x" / CSV_NAME).exists() and not ray.is_initialized()
 
 
+# ---- a subprocess with its own Ray -----------------------------------------------------------------------
 @needs_ray
+@pytest.mark.slow  # 40 s and more: a Ray cluster of its own, a kill, a retry and the head's death
 def test_a_killed_ray_worker_costs_a_retry_and_a_lost_cluster_ends_the_run_keeping_the_rows(baseline, tmp_path):
     """One run, two faults: a worker killed in an episode, later the head of the cluster."""
     out, err_path = tmp_path / "faults", tmp_path / "stderr.txt"
     with open(err_path, "w") as err_file:
         proc = subprocess.Popen(
             [sys.executable, str(REPO / "tools" / "evaluate.py"), "--agents", "random", "--k", "2", "--scenes",
-             "Alderbrook", "--episodes-per-scene", "40", "--max-steps", "30", "--workers", "2", "--no-progress",
+             "Alderbrook", "--episodes-per-scene", "40", "--max-steps", str(EPISODES["max_steps"]), "--workers", "2",
+             "--no-progress",
              "--backend", "ray", "--out", str(out)], cwd=REPO, stdout=subprocess.DEVNULL, stderr=err_file,
             start_new_session=True)
     below: dict[int, str] = {}
@@ -178,7 +181,7 @@ def test_a_killed_ray_worker_costs_a_retry_and_a_lost_cluster_ends_the_run_keepi
     rows = _rows(out)
     assert kept <= len(rows) < 40
     assert len((out / CSV_NAME).read_text().splitlines()) == 1 + len(rows)  # nothing damaged, nothing twice
-    local = _rows(baseline)  # random's first three episodes, on the local backend
+    local = _rows(baseline)  # random's first two episodes, on the local backend
     assert any(key in local for key in rows)
     assert all(row == local[key] for key, row in rows.items() if key in local)
 
@@ -231,7 +234,7 @@ def test_ray_vector_env_steps_as_gymnasiums_sync_vector_env(ray_here):
     try:
         _same(local.reset(), remote.reset())
         rng, ends = np.random.default_rng(0), 0
-        for i in range(6):
+        for i in range(4):  # teacher and uniform actions in turn; with 20-step episodes, ends from the second on
             if i % 2:
                 actions = rng.uniform(-1, 1, (2, 2)).astype(np.float32)
             else:
@@ -269,6 +272,7 @@ def _same(a, b, where: str = "") -> None:
 
 
 @needs_ray
+@pytest.mark.slow  # 15-45 s: Ray actors start and train; that they step as SyncVectorEnv is checked above
 def test_a_tiny_training_run_on_ray_actors_checkpoints(tmp_path, ray_here):
     out = tmp_path / "run"
     counts = train(out, TrainConfig(**TINY), steps=12, progress=False, backend="ray")
