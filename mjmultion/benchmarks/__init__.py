@@ -1,5 +1,7 @@
-"""Benchmarks of the stages (mapper, planner, robot actions) that `tools/bench.py` runs.
+"""The timing code that `mjmultion bench` (mjmultion/commands/bench.py) runs: render, robot, mapping,
+planning, learning, distributed.
 
-They live here, above the stages they time, so that `mapping`, `planning` and `robot` import
-nothing from later stages: no stage imports this package.
+A top layer beside `mjmultion.commands`: these modules import the stages they time (down to the
+renderer, up to agents and evaluation), and no stage imports them, so the library's layers keep
+pointing one way.
 """

@@ -1,4 +1,4 @@
-"""Evaluation throughput on the local and the ray backend (tools/bench.py), two workers each.
+"""Evaluation throughput on the local and the ray backend (mjmultion bench), two workers each.
 
 The same episodes (`EPISODES`: the frontier agent on Alderbrook, 2-ON) on both backends:
 

@@ -1,10 +1,9 @@
-"""Speeds of the learner (tools/bench.py): one SAC update, a short training run, one SAM step.
+"""Speeds of the learner (mjmultion bench): one SAC update, a short training run, one SAM step.
 
 - ``sac_update_ms``: one full update (critic, actor, temperature; the actor and temperature
   update every second step in DrQ, here every step is timed with both) at batch 128 with 2 torch
   threads, the CPU default networks; ``sac_update_ms_paper``: the same with ``arch="paper"``
-  (stride 1 everywhere), fewer repeats; ``sac_update_ms_bc_labels``: the CPU default with behaviour
-  cloning on a batch of labelled states of its own (``--bc-weight`` with ``--label-every``).
+  (stride 1 everywhere), fewer repeats (not with --quick).
 - ``train_decisions_per_hour``, ``train_env_steps_per_s``: a short `training.train` run with the
   default workers and config (frontier prior data first), in a temporary
   directory.
@@ -24,26 +23,24 @@ import numpy as np
 import torch
 
 
-def _update_ms(cfg, repeats: int) -> float:
-    from mjmultion.agents.sac import SAC, LabelBuffer, ReplayBuffer
+def _update_ms(cfg, repeats: int, warmup: int = 2) -> float:
+    from mjmultion.agents.replay import ReplayBuffer
+    from mjmultion.agents.sac import SAC
 
     sac = SAC(dataclasses.replace(cfg, actor_update_every=1), seed=0)  # the full update at every call
     shape = (cfg.in_channels, cfg.view_size, cfg.view_size)
-    bc = cfg.bc_weight > 0
-    buf, labels = ReplayBuffer(shape, capacity=512, label=bc), LabelBuffer(shape, capacity=512)
+    buf = ReplayBuffer(shape, capacity=512)
     rng = np.random.default_rng(0)
     for i in range(256):
         v = (rng.random(shape) < 0.1).astype(np.uint8)
-        buf.add(v, np.eye(16, dtype=np.float32)[i % 6], rng.uniform(-1, 1, 2), rng.normal(), 0.97, v,
-                np.eye(16, dtype=np.float32)[i % 6], label=rng.uniform(-1, 1, 2) if bc else None)
-        labels.add(v, np.eye(16, dtype=np.float32)[i % 6], rng.uniform(-1, 1, 2))
+        targets = np.eye(16, dtype=np.float32)[i % 6]
+        buf.add(v, targets, rng.uniform(-1, 1, 2), rng.normal(), 25, i % 10 == 9, v, targets)
     times = []
-    for i in range(repeats + 2):
+    for i in range(repeats + warmup):
         batch = buf.sample(128, rng)
-        bc_batch = labels.sample(128, rng) if bc else None
         t = time.perf_counter()
-        sac.update(batch, bc_batch)
-        if i >= 2:
+        sac.update(batch)
+        if i >= warmup:
             times.append(time.perf_counter() - t)
     return round(1e3 * statistics.median(times), 1)
 
@@ -54,11 +51,11 @@ def bench_sac(quick: bool = False) -> dict:
     threads = torch.get_num_threads()
     torch.set_num_threads(2)
     try:
-        out = {"sac_update_ms": _update_ms(SACConfig(), 5 if quick else 20), "sac_update_threads": 2,
+        warmup = 1 if quick else 2
+        out = {"sac_update_ms": _update_ms(SACConfig(), 3 if quick else 20, warmup), "sac_update_threads": 2,
                "sac_update_batch": 128}
-        if not quick:
-            out["sac_update_ms_paper"] = _update_ms(SACConfig(arch="paper"), 3)
-            out["sac_update_ms_bc_labels"] = _update_ms(SACConfig(bc_weight=4.0), 10)
+        if not quick:  # the paper's stride-1 networks: 4x the CPU default's update
+            out["sac_update_ms_paper"] = _update_ms(SACConfig(arch="paper"), 3, warmup)
     finally:
         torch.set_num_threads(threads)
     return out
@@ -67,14 +64,16 @@ def bench_sac(quick: bool = False) -> dict:
 def bench_training(quick: bool = False) -> dict:
     from mjmultion.agents.training import TrainConfig, train
 
-    cfg = TrainConfig(prior="frontier", prior_decisions=100 if quick else 200, eval_episodes=0,
-                      checkpoint_minutes=1e6)
+    # quick: 12 decisions at batch 8, updates from the 7th on (n-step folding holds 2 back; rough figures)
+    cfg = TrainConfig(prior="frontier", prior_decisions=8 if quick else 200, eval_episodes=0,
+                      checkpoint_minutes=1e6, **({"batch_size": 8} if quick else {}))
     with tempfile.TemporaryDirectory() as tmp:
-        counts = train(f"{tmp}/run", cfg, steps=160 if quick else 480, progress=False)
+        counts = train(f"{tmp}/run", cfg, steps=12 if quick else 480, progress=False)
     s = counts["train_seconds"]
     return {"train_decisions_per_hour": round(counts["decisions"] / s * 3600),
             "train_env_steps_per_s": round(counts["env_steps"] / s, 1), "train_workers": cfg.workers,
-            "train_decisions_timed": counts["decisions"], "train_updates_timed": counts["updates"]}
+            "train_decisions_timed": counts["decisions"], "train_updates_timed": counts["updates"],
+            "train_batch": cfg.batch_size}
 
 
 def bench_sam_agent(scene: str, quick: bool = False) -> dict:
@@ -83,14 +82,14 @@ def bench_sam_agent(scene: str, quick: bool = False) -> dict:
     from mjmultion.agents.learned import default_policy_path, save_policy
     from mjmultion.agents.sac import SAC
     from mjmultion.agents.view import ViewConfig
-    from mjmultion.evaluation.runner import start_episode
+    from mjmultion.runner import start_episode
 
     shipped = default_policy_path("sam").is_file()
     with tempfile.TemporaryDirectory() as tmp:
         path = default_policy_path("sam") if shipped else save_policy(f"{tmp}/sam.pt", SAC(), "sam", ViewConfig())
         times = []
         for episode in range(1 if quick else 3):
-            env = mjmultion.load(scene, k=3, episode=episode, max_steps=150 if quick else 400)
+            env = mjmultion.load(scene, k=3, episode=episode, max_steps=80 if quick else 400)
             agent = make_agent("sam", seed=episode, policy=path)
             ts, _ = start_episode(env, agent)
             while not ts.last():
