@@ -29,9 +29,10 @@ from mjmultion.runner import run_episode
 
 TRAIN_SCENE = "Bramley"
 SMALL = SACConfig(view_size=24, hidden_dim=16)  # networks for tests that need any trained-looking file
-# a tiny training run: one environment in this process, no prior phase, tiny networks
-TINY = dict(workers=0, prior="none", seed_decisions=8, batch_size=8, eval_episodes=1, max_steps=40,
-            checkpoint_minutes=100.0, ks=(2,), fresh=0.0, view_size=24, hidden_dim=16)
+# a tiny training run: the recipe's oracle prior for 3 decisions, one environment in this process, episodes
+# of 10 steps (one decision each), tiny networks and batches
+TINY = dict(workers=0, prior_decisions=3, batch_size=4, eval_episodes=1, max_steps=10, checkpoint_minutes=100.0,
+            ks=(2,), fresh=0.0, view_size=24, hidden_dim=16)
 
 
 @pytest.fixture(autouse=True)
@@ -113,7 +114,7 @@ def test_sac_learns_a_one_step_bandit():
         v = np.zeros((2, 10, 10), np.uint8)
         buf.add(v, np.zeros(16), a, -float(np.sum((a - best) ** 2)), 25, True, v, np.zeros(16))
     first = sac.update(buf.sample(64, rng))["critic_loss"]
-    for _ in range(300):
+    for _ in range(150):
         out = sac.update(buf.sample(64, rng))
     mean = sac.act(np.zeros((1, 2, 10, 10), np.uint8), np.zeros((1, 16)), sample=False)[0]
     assert out["critic_loss"] < 0.2 * first
@@ -200,10 +201,10 @@ def test_policy_files_round_trip_and_bad_files_are_refused(tmp_path):
 
 def test_a_learned_agent_runs_an_evaluation_episode(tmp_path):
     path = save_policy(tmp_path / "sam.pt", SAC(SMALL, seed=2), "sam", ViewConfig(size=24))
-    env = mjmultion.load("Alderbrook", k=2, episode=0, max_steps=60)
+    env = mjmultion.load("Alderbrook", k=2, episode=0, max_steps=30)
     result, traj = run_episode(env, make_agent("sam", seed=0, policy=path))
-    assert result.timesteps == 60 or result.success
-    env2 = mjmultion.load("Alderbrook", k=2, episode=0, max_steps=60)
+    assert result.timesteps == 30 or result.success
+    env2 = mjmultion.load("Alderbrook", k=2, episode=0, max_steps=30)
     _, traj2 = run_episode(env2, make_agent("sam", seed=0, policy=path))
     assert traj.actions == traj2.actions  # deterministic in evaluation mode
 
@@ -242,7 +243,7 @@ def _ground_truth_dtg(env: DecisionEnv) -> dict:
 def test_the_decision_bonus_is_paid_once_per_decision_from_real_distances():
     """bonus_per="decision": the same decisions earn the no-bonus reward plus alpha * n / N, with n and N
     counted from ground-truth distances at the decision's start and end."""
-    kw = dict(ks=(3,), seed=3, max_steps=120, teacher="frontier")
+    kw = dict(ks=(3,), seed=3, max_steps=70, teacher="frontier")
     per_decision = DecisionEnv([TRAIN_SCENE], bonus_per="decision", **kw)
     without = DecisionEnv([TRAIN_SCENE], process_bonus=0.0, **kw)
     per_decision.reset(), without.reset()
@@ -291,23 +292,70 @@ def test_psm_decisions_encode_only_the_current_class():
     sam.close()
 
 
-def test_a_tiny_training_run_checkpoints_logs_and_resumes(tmp_path):
-    out = tmp_path / "run"
+@pytest.fixture(scope="module")
+def tiny_run(tmp_path_factory):
+    """(run directory, config, counts) of one tiny run of 6 decisions (3 of the oracle's prior data,
+    then the policy's), evaluated at its end; tests that change it work on a copy."""
+    out = tmp_path_factory.mktemp("tiny") / "run"
     cfg = TrainConfig(**TINY)
-    counts = train(out, cfg, steps=12, progress=False, device="cpu")
-    assert counts["decisions"] == 12 and counts["updates"] > 0
+    return out, cfg, train(out, cfg, steps=6, progress=False, device="cpu")
+
+
+def test_a_tiny_training_run_writes_its_checkpoint_policy_replay_and_logs(tiny_run, tmp_path):
+    out, cfg, counts = tiny_run
+    assert counts["decisions"] == 6 and counts["updates"] > 0 and counts["episodes"] >= 1
     for name in ("config.json", "checkpoint.pt", "policy.pt", "scalars.csv"):
         assert (out / name).is_file(), name
     assert list(out.glob("events.out.tfevents.*"))
     tags = {row["tag"] for row in csv.DictReader(open(out / "scalars.csv"))}
     assert {"losses/critic_loss", "eval/success", "eval/g_spl", "charts/decisions_per_hour"} <= tags
     assert json.loads((out / "config.json").read_text()) == cfg.to_dict()
-    chunk = read_chunk(out / "replay" / "online_00000.npz")
-    assert len(chunk["view"]) == chunk["steps"].shape[0] > 0 and chunk["view"].max() == 1
-    assert set(np.unique(chunk["terminated"])) <= {0.0, 1.0} and chunk["steps"].min() >= 1
-    load_policy(out / "policy.pt", "sam")
-    again = train(out, cfg, steps=16, resume=True, progress=False, device="cpu")
-    assert again["decisions"] == 16 and again["updates"] > counts["updates"] and again["starts"] == 2
+    policy = load_policy(out / "policy.pt", "sam")
+    assert policy.meta["decisions"] == 6 and policy.meta["config"] == cfg.to_dict() and policy.meta["device"] == "cpu"
+    # the prior phase's transitions (the oracle's actions) in a chunk of their own, the policy's in another
+    prior, online = (read_chunk(out / "replay" / f"{name}_00000.npz") for name in ("prior", "online"))
+    for chunk in (prior, online):
+        assert len(chunk["view"]) == len(chunk["steps"]) > 0 and chunk["view"].max() == 1
+        assert set(np.unique(chunk["terminated"])) <= {0.0, 1.0} and chunk["steps"].min() >= 1
+        assert np.abs(chunk["action"]).max() <= 1.0
+    assert len(prior["view"]) == 3 and len(np.unique(prior["action"], axis=0)) > 1  # 10 steps: each one episode
+    # the curves and the table of runs read what the run logged
+    plot = _tool("plot_training")
+    assert plot.main([str(out), "--out", str(tmp_path / "c.png"), "--table", str(tmp_path / "t.md")]) == 0
+    import cv2
+
+    assert cv2.imread(str(tmp_path / "c.png")).shape[1] > 800
+    row = (tmp_path / "t.md").read_text().splitlines()[2]
+    assert row.startswith("| run | sam |") and "| 6 |" in row and "view_size=24" in row
+    # --x decisions / env_steps: the same curves against the decisions (env steps) each point was logged at
+    logged = [r for r in csv.DictReader(open(out / "scalars.csv")) if r["tag"] == "losses/critic_loss"]
+    assert plot.read_scalars(out, "decisions")["losses/critic_loss"][0] == [float(r["decisions"]) for r in logged]
+    assert plot.read_scalars(out)["losses/critic_loss"][0] == [float(r["train_hours"]) for r in logged]
+    assert plot.read_scalars(out, "env_steps")["losses/critic_loss"][0] == [float(r["env_steps"]) for r in logged]
+
+
+def test_a_tiny_run_resumes_with_its_counts_and_refuses_another_config(tiny_run, tmp_path):
+    import shutil
+
+    src, cfg, counts = tiny_run
+    out = tmp_path / "run"
+    shutil.copytree(src, out)
+    # held-out evaluations follow the training time across resumes: a run whose last evaluation lies
+    # more than eval_minutes of training back evaluates at its first decision after a resume
+    trainer = Trainer(out, cfg, resume=True, device="cpu")
+    assert {k: trainer.count[k] for k in counts} == counts
+    assert trainer.count["eval_seconds"] == trainer.count["train_seconds"]  # the last sitting ended with one
+    assert trainer.prior.size + trainer.online.size == sum(len(read_chunk(p)["view"])
+                                                           for p in (out / "replay").glob("*.npz"))
+    assert trainer.prior.size >= cfg.batch_size // 2 and len(trainer._sample()["view"]) == cfg.batch_size
+    trainer.count["eval_seconds"] -= cfg.eval_minutes * 60 + 1
+    again = trainer.run(steps=8, progress=False)
+    assert again["decisions"] == 8 and again["updates"] > counts["updates"] and again["starts"] == 2
+    evals = [int(r["decisions"]) for r in csv.DictReader(open(out / "scalars.csv")) if r["tag"] == "eval/success"]
+    assert evals == [6, 7, 8]
+    # a budget of low-level steps: the run stops at the first decision that reaches it
+    last = train(out, cfg, env_steps=again["env_steps"] + 1, resume=True, progress=False, device="cpu")
+    assert last["decisions"] == 9 and last["env_steps"] >= again["env_steps"] + 1
     with pytest.raises(TrainingError, match="another config.*n_step=1 \\(run: 3\\)"):
         Trainer(out, dataclasses.replace(cfg, n_step=1), resume=True)
     with pytest.raises(TrainingError, match="already holds a run"):
@@ -319,53 +367,17 @@ def test_a_tiny_training_run_checkpoints_logs_and_resumes(tmp_path):
     (old / "config.json").write_text(json.dumps({**cfg.to_dict(), "goal": "blob"}))
     with pytest.raises(TrainingError, match="earlier version.*goal='blob'"):
         Trainer(old, cfg, resume=True)
-    # the curves and the table of runs read what the run logged
-    plot = _tool("plot_training")
-    assert plot.main([str(out), "--out", str(tmp_path / "c.png"), "--table", str(tmp_path / "t.md")]) == 0
-    import cv2
-
-    assert cv2.imread(str(tmp_path / "c.png")).shape[1] > 800
-    row = (tmp_path / "t.md").read_text().splitlines()[2]
-    assert row.startswith("| run | sam |") and "| 16 |" in row and "view_size=24" in row
-    # --x decisions: the same curves against the decisions each point was logged at
-    logged = [r for r in csv.DictReader(open(out / "scalars.csv")) if r["tag"] == "losses/critic_loss"]
-    assert plot.read_scalars(out, "decisions")["losses/critic_loss"][0] == [float(r["decisions"]) for r in logged]
-    assert plot.read_scalars(out)["losses/critic_loss"][0] == [float(r["train_hours"]) for r in logged]
-    assert plot.read_scalars(out, "env_steps")["losses/critic_loss"][0] == [float(r["env_steps"]) for r in logged]
-    # held-out evaluations follow the training time across resumes: a run whose last evaluation lies
-    # more than eval_minutes of training back evaluates at its first decision after a resume
-    trainer = Trainer(out, cfg, resume=True, device="cpu")
-    assert trainer.count["eval_seconds"] == trainer.count["train_seconds"]  # the last sitting ended with one
-    assert trainer.online.size == sum(len(read_chunk(p)["view"]) for p in (out / "replay").glob("online_*.npz"))
-    trainer.count["eval_seconds"] -= cfg.eval_minutes * 60 + 1
-    counts = trainer.run(steps=18, progress=False)
-    evals = [int(r["decisions"]) for r in csv.DictReader(open(out / "scalars.csv")) if r["tag"] == "eval/success"]
-    assert evals[-2:] == [17, 18]
-    # a budget of low-level steps: the run stops at the first decision that reaches it
-    again = train(out, cfg, env_steps=counts["env_steps"] + 1, resume=True, progress=False, device="cpu")
-    assert again["decisions"] == 19 and again["env_steps"] >= counts["env_steps"] + 1
 
 
-def test_prior_data_comes_from_the_teacher_into_a_buffer_of_its_own(tmp_path):
-    """The recipe's prior phase: the first decisions are the oracle's (its actions, as the decoder
-    encodes its goals) and go to the prior buffer, the rest to the online one; batches mix both."""
-    cfg = TrainConfig(**{**TINY, "prior": "oracle", "prior_decisions": 6, "eval_episodes": 0})
-    trainer = Trainer(tmp_path / "run", cfg, device="cpu")
-    counts = trainer.run(steps=10, progress=False)
-    assert counts["decisions"] == 10 and trainer.prior.size >= 4 and trainer.online.size >= 1
-    prior = read_chunk(tmp_path / "run" / "replay" / "prior_00000.npz")
-    assert np.abs(prior["action"]).max() <= 1.0 and len(np.unique(prior["action"], axis=0)) > 1
-    batch = trainer._sample()
-    assert batch is not None and len(batch["view"]) == cfg.batch_size
-
-
-def test_reward_scale_scales_the_stored_rewards_and_the_entropy_target_reaches_sac(tmp_path):
-    cfg = TrainConfig(**{**TINY, "eval_episodes": 0})
-    train(tmp_path / "a", cfg, steps=6, progress=False, device="cpu")  # all 6 in the uniform seed phase
-    train(tmp_path / "b", dataclasses.replace(cfg, reward_scale=0.5), steps=6, progress=False, device="cpu")
-    a, b = (read_chunk(tmp_path / r / "replay" / "online_00000.npz") for r in "ab")
-    assert np.array_equal(a["action"], b["action"]) and np.abs(a["reward"]).max() > 0
-    assert np.allclose(b["reward"], 0.5 * a["reward"]) and np.array_equal(a["steps"], b["steps"])
+def test_reward_scale_scales_the_stored_rewards_and_the_entropy_target_reaches_sac(tiny_run, tmp_path):
+    """The same prior decisions (the oracle's, the same episodes) stored with rewards scaled by 0.5."""
+    src, cfg, _ = tiny_run
+    train(tmp_path / "b", dataclasses.replace(cfg, reward_scale=0.5, eval_episodes=0), steps=2, progress=False,
+          device="cpu")
+    a, b = (read_chunk(d / "replay" / "prior_00000.npz") for d in (src, tmp_path / "b"))
+    n = len(b["view"])
+    assert n >= 1 and np.array_equal(a["action"][:n], b["action"]) and np.array_equal(a["steps"][:n], b["steps"])
+    assert np.abs(a["reward"][:n]).max() > 0 and np.allclose(b["reward"], 0.5 * a["reward"][:n])
     assert SAC(dataclasses.replace(cfg, target_entropy=-4.0).sac()).target_entropy == -4.0
     assert SAC(cfg.sac()).target_entropy == -2.0
 
@@ -385,7 +397,7 @@ def test_evaluate_records_the_policy_files_and_refuses_another_under_the_same_na
     a = save_policy(tmp_path / "a.pt", SAC(SMALL, seed=1), "sam", ViewConfig(size=24))
     b = save_policy(tmp_path / "b.pt", SAC(SMALL, seed=2), "sam", ViewConfig(size=24))
     out = tmp_path / "eval"
-    kw = dict(ks=[2], split="test", scenes=["Alderbrook"], episodes_per_scene=1, max_steps=30, progress=False)
+    kw = dict(ks=[2], split="test", scenes=["Alderbrook"], episodes_per_scene=1, max_steps=15, progress=False)
     summary = evaluate(out, ["sam"], policies={"sam": str(a)}, **kw)
     assert [s["episodes"] for s in summary["sam"].values()] == [1]
     recorded = json.loads((out / "config.json").read_text())["policies"]["sam"]
@@ -410,7 +422,7 @@ def test_an_interrupt_writes_a_checkpoint_first(tmp_path, monkeypatch):
 
     def update(batch):
         calls.append(1)
-        if len(calls) == 3:
+        if len(calls) == 2:
             raise KeyboardInterrupt
         return real(batch)
 
@@ -418,9 +430,9 @@ def test_an_interrupt_writes_a_checkpoint_first(tmp_path, monkeypatch):
     with pytest.raises(KeyboardInterrupt):
         trainer.run(steps=100, progress=False)
     state = torch.load(tmp_path / "run" / "checkpoint.pt", weights_only=False)
-    assert state["count"]["updates"] == 2 and state["count"]["decisions"] >= 8
+    assert state["count"]["updates"] == 1 and state["count"]["decisions"] >= 2
     resumed = Trainer(tmp_path / "run", cfg, resume=True)
-    assert resumed.count["decisions"] == state["count"]["decisions"] and resumed.online.size > 0
+    assert resumed.count["decisions"] == state["count"]["decisions"] and resumed.prior.size > 0
 
 
 def test_train_command_refuses_bad_input_and_removed_options(tmp_path, capsys):
@@ -494,11 +506,11 @@ def test_the_shipped_sam_is_the_previous_sams_recipe_with_the_papers_goal():
 def test_make_agent_loads_the_shipped_sam_policy_and_acts_with_it():
     from mjmultion.agents.learned import default_policy_path
 
-    env = mjmultion.load("Alderbrook", k=2, episode=1, max_steps=50)
+    env = mjmultion.load("Alderbrook", k=2, episode=1, max_steps=26)
     agent = make_agent("sam", seed=0)
     assert agent.source.policy.path.resolve() == default_policy_path("sam").resolve()
     result, traj = run_episode(env, agent)
-    assert len(traj.actions) == result.timesteps <= 50
+    assert len(traj.actions) == result.timesteps <= 26
     assert agent.source.policy.meta["updates"] >= 1000  # a trained actor, not networks as initialised
 
 
