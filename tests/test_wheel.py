@@ -1,6 +1,7 @@
-"""The wheel installs anywhere: built from this checkout, installed (not editable) into a fresh virtual
-environment outside the repository, it loads a shipped apartment, its episodes, the furniture, the
-robot and the shipped SAM policy from where it is installed, and caches outside ``site-packages``.
+"""The wheel installs anywhere: built from this checkout (through its sdist), installed (not
+editable) into a fresh virtual environment outside the repository, it loads a shipped apartment, its
+episodes, the furniture, the robot and the shipped SAM policy from where it is installed, and
+caches outside ``site-packages``.
 
 The fresh environment gets the third-party dependencies without downloading: a ``.pth`` file names
 this venv's ``site-packages``. Python adds such a directory to ``sys.path`` without running the
@@ -15,6 +16,7 @@ import os
 import subprocess
 import sys
 import sysconfig
+import tarfile
 import time
 import zipfile
 from pathlib import Path
@@ -71,10 +73,17 @@ def _shipped_files(name: str) -> set[str]:
 
 @pytest.fixture(scope="module")
 def wheel(tmp_path_factory) -> Path:
-    out = tmp_path_factory.mktemp("dist")
-    _run([sys.executable, "-m", "pip", "wheel", str(REPO), "--no-deps", "--no-build-isolation", "--no-index",
-          "-q", "-w", str(out)], cwd=REPO)
-    (found,) = out.glob("mjmultion-*.whl")
+    """The wheel as `python -m build` makes it: an sdist of the checkout, then a wheel built from the
+    unpacked sdist (so MANIFEST.in is checked too, and nothing is built inside the repository)."""
+    tmp = tmp_path_factory.mktemp("build")
+    sdist = _run([sys.executable, "-c", "import sys; from setuptools import build_meta as b; "
+                  "print(b.build_sdist(sys.argv[1]))", str(tmp)], cwd=REPO).stdout.strip().splitlines()[-1]
+    with tarfile.open(tmp / sdist) as tar:
+        tar.extractall(tmp / "src", filter="data")
+    (src,) = (tmp / "src").iterdir()
+    _run([sys.executable, "-m", "pip", "wheel", str(src), "--no-deps", "--no-build-isolation", "--no-index",
+          "-q", "-w", str(tmp / "dist")], cwd=tmp)
+    (found,) = (tmp / "dist").glob("mjmultion-*.whl")
     return found
 
 
