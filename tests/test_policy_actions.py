@@ -104,7 +104,8 @@ def test_an_old_policy_file_with_other_training_options_loads_with_one_warning_n
     assert "sac.bc_weight=4.0" in text and "sac.mystery=1" in text and "anchor_weight" not in text
     view = np.zeros((policy.view.channels, policy.view.size, policy.view.size), np.uint8)
     reference = load_policy(default_policy_path("sam"), agent="sam")
-    np.testing.assert_array_equal(policy.act(view, np.ones(16, np.float32)), reference.act(view, np.ones(16, np.float32)))
+    targets = np.ones(16, np.float32)
+    np.testing.assert_array_equal(policy.act(view, targets), reference.act(view, targets))
 
 
 @pytest.mark.parametrize("keys", [{"goal": "blob"}, {"reach": 0.33}])

@@ -38,7 +38,7 @@ def main() -> None:
         records = []
 
         class Recording(LearnedSource):
-            def choose(self, request):
+            def choose(self, request, records=records):
                 goal = super().choose(request)
                 records.append((request, goal))
                 return goal
@@ -65,11 +65,13 @@ def main() -> None:
             policy.generator.manual_seed(0)
             sampled.append(policy.act(v, t, sample=True))
         last = records[-1][0]
-        out.update({f"{name}/views": np.packbits(np.stack(views)), f"{name}/views_shape": np.array(np.stack(views).shape),
+        out.update({f"{name}/views": np.packbits(np.stack(views)),
+                    f"{name}/views_shape": np.array(np.stack(views).shape),
                     f"{name}/targets": np.stack(targets).astype(np.float32), f"{name}/actions": det,
                     f"{name}/sampled": np.stack(sampled), f"{name}/cells": np.stack(cells),
                     f"{name}/poses": np.stack(poses), f"{name}/decisions": np.array(len(records)),
-                    f"{name}/map": np.packbits(last.map.channels), f"{name}/map_shape": np.array(last.map.channels.shape),
+                    f"{name}/map": np.packbits(last.map.channels),
+                    f"{name}/map_shape": np.array(last.map.channels.shape),
                     f"{name}/grid": np.array([last.map.grid.x0, last.map.grid.y0, last.map.grid.rows,
                                               last.map.grid.cols, last.map.grid.res])})
         print(name, len(records), "decisions", det[:2], torch.__version__)
