@@ -5,9 +5,6 @@ from __future__ import annotations
 import csv
 import json
 import math
-import subprocess
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -19,8 +16,8 @@ from mjmultion.evaluation.store import COLUMNS, EvaluationError, pair_sequence, 
 from mjmultion.scene.scene import load_scene
 from mjmultion.task.geodesics import scene_geodesics
 
-REPO = Path(__file__).resolve().parents[1]
-STEPS = 25
+STEPS = 10  # the random agent's step limit: the rows, tables and resumes do not need long episodes
+SIZE = (80, 60)  # frames of the evaluations (and their gallery replays): no agent here looks at them
 SCENES = ["Alderbrook", "Cedarvale"]
 
 
@@ -101,7 +98,7 @@ def _rowset(rows):
 
 # ---- rollout ------------------------------------------------------------------------------------
 def test_rollout_marks_finds_in_order(tmp_path):
-    rep = rollout("greedy", "Cedarvale", 2, episode=0, out=tmp_path, video=False, max_steps=40,
+    rep = rollout("greedy", "Cedarvale", 2, episode=0, out=tmp_path, video=False, max_steps=40, size=SIZE,
                   agent_factories={"greedy": greedy_factory})
     r = rep["result"]
     assert r.success and r.found_order == ("tv", "couch") and r.targets == ("couch", "tv")
@@ -111,7 +108,7 @@ def test_rollout_marks_finds_in_order(tmp_path):
 
 
 # ---- evaluate -----------------------------------------------------------------------------------
-BASE = dict(ks=[2, 3], scenes=SCENES, episodes_per_scene=2, max_steps=STEPS, pair="random:random",
+BASE = dict(ks=[2, 3], scenes=SCENES, episodes_per_scene=2, max_steps=STEPS, pair="random:random", size=SIZE,
             progress=False)
 
 
@@ -149,8 +146,8 @@ def test_rows_summary_tables(base_eval):
 
 def test_pair_rows_follow_a_found_order(tmp_path):
     out = tmp_path / "pair"
-    evaluate(out, [], ks=[2], scenes=["Cedarvale"], episodes_per_scene=2, max_steps=4 * STEPS, pair="greedy:random",
-             agent_factories={"greedy": greedy_factory}, progress=False)
+    evaluate(out, [], ks=[2], scenes=["Cedarvale"], episodes_per_scene=2, max_steps=40, pair="greedy:random",
+             size=SIZE, agent_factories={"greedy": greedy_factory}, progress=False)
     rows = {(r["agent"], r["episode"]): r for r in read_rows(out)}
     assert len(rows) == 4
     a0, b0 = rows[("greedy", "0")], rows[("random@greedy", "0")]
@@ -219,7 +216,7 @@ def test_different_evaluation_is_refused(base_eval, tmp_path):
 def test_crashing_episode_is_recorded(tmp_path):
     out = tmp_path / "boom"
     summary = evaluate(out, ["boom", "random"], ks=[2], scenes=["Alderbrook"], episodes_per_scene=2,
-                       max_steps=STEPS, agent_factories={"boom": boom_factory}, progress=False)
+                       max_steps=STEPS, size=SIZE, agent_factories={"boom": boom_factory}, progress=False)
     rows = read_rows(out)
     assert len(rows) == 4
     boom = [r for r in rows if r["agent"] == "boom"]
@@ -244,12 +241,7 @@ def test_pair_parsing():
             parse_pair(bad)
 
 
-# ---- the command lines ------------------------------------------------------------------------------
-def _cli(tool, *args):
-    return subprocess.run([sys.executable, str(REPO / "tools" / tool), *args], capture_output=True, text=True,
-                          timeout=120, cwd=REPO)
-
-
+# ---- the command lines (run_command: tests/conftest.py) --------------------------------------------------
 @pytest.mark.parametrize("args, message", [
     (["--agents", "nope"], "unknown agent"),
     (["--agents", "random", "--scenes", "Ashford"], "not in the test split; it is a train scene: evaluate it with "
@@ -259,15 +251,15 @@ def _cli(tool, *args):
     (["--agents", "random", "--scenes", "Elmstead", "--k", "7"], "holds only 6 goal classes"),
     (["--pair", "random"], "invalid pair"),
 ])
-def test_evaluate_cli_bad_input(tmp_path, args, message):
-    p = _cli("evaluate.py", *args, "--out", str(tmp_path / "o"))
+def test_evaluate_cli_bad_input(tmp_path, args, message, run_command):
+    p = run_command("evaluate", *args, "--out", tmp_path / "o")
     assert p.returncode == 2, p.stderr
     assert message in p.stderr and "Traceback" not in p.stderr
 
 
-def test_evaluate_cli_refuses_other_evaluation(base_eval):
+def test_evaluate_cli_refuses_other_evaluation(base_eval, run_command):
     out, _ = base_eval
-    p = _cli("evaluate.py", "--agents", "random", "--k", "2", "--out", str(out), "--seed", "9")
+    p = run_command("evaluate", "--agents", "random", "--k", "2", "--out", out, "--seed", "9")
     assert p.returncode == 2 and "different evaluation" in p.stderr and "Traceback" not in p.stderr
 
 
@@ -277,28 +269,29 @@ def test_evaluate_cli_refuses_other_evaluation(base_eval):
     (["--agent", "random", "--scene", "Elmstead", "--k", "7"], "holds only 6 goal classes"),
     (["--agent", "random", "--scene", "Alderbrook", "--k", "2", "--episode", "999"], "episode 999 does not exist"),
 ])
-def test_rollout_cli_bad_input(tmp_path, args, message):
-    p = _cli("rollout.py", *args, "--out", str(tmp_path / "o"))
+def test_rollout_cli_bad_input(tmp_path, args, message, run_command):
+    p = run_command("rollout", *args, "--out", tmp_path / "o")
     assert p.returncode == 2, p.stderr
     assert message in p.stderr and "Traceback" not in p.stderr
 
 
-def test_rollout_cli_writes_files(tmp_path):
-    p = _cli("rollout.py", "--agent", "random", "--scene", "Alderbrook", "--k", "2", "--max-steps", "5",
-             "--size", "80x60", "--out", str(tmp_path))
+def test_rollout_cli_writes_files(tmp_path, run_command):
+    p = run_command("rollout", "--agent", "random", "--scene", "Alderbrook", "--k", "2", "--max-steps", "5",
+                    "--size", "80x60", "--out", tmp_path)
     assert p.returncode == 0, p.stderr
     for name in ("rollout.mp4", "trajectory.png", "metrics.json"):
         assert name in p.stdout and (tmp_path / name).is_file()
 
 
-def test_merging_evaluations_copies_their_rows_into_one_and_refuses_what_does_not_fit(base_eval, tmp_path):
+def test_merging_evaluations_copies_their_rows_into_one_and_refuses_what_does_not_fit(base_eval, tmp_path,
+                                                                                       run_command):
     import shutil
 
     from mjmultion.evaluation.merge import merge
 
     out, _ = base_eval  # random and random@random
     other = tmp_path / "other"
-    evaluate(other, ["greedy"], ks=[2], scenes=["Cedarvale"], episodes_per_scene=2, max_steps=STEPS,
+    evaluate(other, ["greedy"], ks=[2], scenes=["Cedarvale"], episodes_per_scene=2, max_steps=STEPS, size=SIZE,
              agent_factories={"greedy": greedy_factory}, progress=False)
     merged = tmp_path / "merged"
     counts = merge(merged, [(out, ["random", "random@random"]), (other, ["greedy"])], gallery=False)
@@ -320,7 +313,7 @@ def test_merging_evaluations_copies_their_rows_into_one_and_refuses_what_does_no
     refused([(tmp_path, ["random"])], "is not an evaluation directory")
     longer = tmp_path / "longer"
     evaluate(longer, ["random"], ks=[2], scenes=["Cedarvale"], episodes_per_scene=1, max_steps=STEPS + 1,
-             progress=False)
+             size=SIZE, progress=False)
     refused([(out, ["random"]), (longer, ["random"])], "other settings")
     changed = tmp_path / "changed"  # the same episodes with another result: not mixed in
     shutil.copytree(other, changed)
@@ -337,9 +330,9 @@ def test_merging_evaluations_copies_their_rows_into_one_and_refuses_what_does_no
     refused([(other, ["greedy"]), (changed, ["greedy"])], "not the same policy's")
     assert merge(merged, [(other, ["greedy"])], gallery=False) == {"kept": 2, "errors": 0}  # records aaaa
     refused([(changed, ["greedy"])], "ran agent greedy with policy aaaa.pt", into=merged)
-    p = _cli("merge_evals.py", str(tmp_path / "m"), f"{out}:")
+    p = run_command("merge_evals", tmp_path / "m", f"{out}:")
     assert p.returncode == 2 and "must be DIR:AGENT" in p.stderr and "Traceback" not in p.stderr
-    p = _cli("merge_evals.py", str(tmp_path / "m"), f"{out}:oracle")
+    p = run_command("merge_evals", tmp_path / "m", f"{out}:oracle")
     assert p.returncode == 2 and "no rows of agent 'oracle'" in p.stderr and "Traceback" not in p.stderr
-    p = _cli("merge_evals.py", str(tmp_path / "m"), f"{out}:random,random@random", "--no-gallery")
+    p = run_command("merge_evals", tmp_path / "m", f"{out}:random,random@random", "--no-gallery")
     assert p.returncode == 0 and "rows added: 8 of random, 8 of random@random; 0 already there kept" in p.stdout
