@@ -173,3 +173,20 @@ def test_a_tiny_update_runs_on_cuda_and_its_policy_loads_on_the_cpu(tmp_path):
     live = Policy.from_sac(big, "sam", ViewConfig(size=24))
     assert not next(live.actor.parameters()).is_cuda
     assert actions.shape == (2, 2)
+
+
+def test_the_learners_device_is_chosen_and_a_missing_gpu_is_refused_by_name(tmp_path, capsys):
+    from mjmultion.agents.training import TrainConfig, Trainer, TrainingError, resolve_device
+
+    assert resolve_device("cpu").type == "cpu"
+    assert resolve_device("auto").type == ("cuda" if torch.cuda.is_available() else "cpu")
+    with pytest.raises(TrainingError, match="unknown device 'tpu'"):
+        resolve_device("tpu")
+    if not torch.cuda.is_available():
+        with pytest.raises(TrainingError, match="torch sees no CUDA GPU"):
+            Trainer(tmp_path / "run", TrainConfig(), device="cuda")
+        assert not (tmp_path / "run").exists()  # refused before anything is written
+        from mjmultion.commands.train import main
+
+        assert main(["--out", str(tmp_path / "run"), "--device", "cuda", "--steps", "1"]) == 2
+        assert "torch sees no CUDA GPU" in capsys.readouterr().err
