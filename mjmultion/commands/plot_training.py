@@ -83,7 +83,7 @@ def untrained_heldout(run: Path, cache: Path) -> dict:
     """The run's networks as initialised (its seed and config, no update) on the same held-out episodes:
     where learning starts from."""
     cfg = json.loads((run / "config.json").read_text())
-    key = {k: cfg[k] for k in ("agent", "seed", "goal", "view_size", "arch", "hidden_dim", "eval_episodes")}
+    key = {k: cfg.get(k) for k in ("agent", "seed", "view_size", "arch", "hidden_dim", "eval_episodes")}
     if cache.is_file() and json.loads(cache.read_text()).get("key") == key:
         return json.loads(cache.read_text())
     from mjmultion.agents.learned import Policy
