@@ -139,7 +139,7 @@ def load_policy(path, agent: str | None = None, map_config: MapConfig | None = N
     path = Path(path)
     if not path.is_file():
         raise PolicyError(f"policy file {path} does not exist"
-                          + (f" (train one with: python tools/train.py --agent {agent})" if agent else ""))
+                          + (f" (train one with: mjmultion train --agent {agent} --out runs/{agent})" if agent else ""))
     try:
         payload = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as err:  # noqa: BLE001 - torch raises many kinds for a damaged file
