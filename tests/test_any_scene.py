@@ -5,8 +5,6 @@ from __future__ import annotations
 import json
 import re
 import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import gymnasium
@@ -29,8 +27,6 @@ from mjmultion.scene.scene import (
 from mjmultion.task import episodes as eplib
 from mjmultion.task.episodes import MIN_START_DTG, EpisodeError, generate_scene_episodes, split_episodes
 from mjmultion.task.geodesics import scene_geodesics
-
-REPO = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
@@ -289,42 +285,38 @@ def test_matching_description_passes_and_clutter_positions_are_checked(apartment
         scenelib.Scene(scene.name, scene.xml_path, dict(scene.meta, clutter=moved)).check(model)
 
 
-# ---- the tools --------------------------------------------------------------------------------------------
-def _cli(tool, *args):
-    return subprocess.run([sys.executable, str(REPO / "tools" / tool), *args], capture_output=True, text=True,
-                          timeout=300, cwd=REPO)
-
-
-def test_tools_on_a_generated_directory_and_procedural_scenes(cache, tmp_path):
+# ---- the tools (run_command: tests/conftest.py) -------------------------------------------------------------
+def test_tools_on_a_generated_directory_and_procedural_scenes(cache, tmp_path, run_command):
     apts = tmp_path / "apts"
-    p = _cli("generate_scenes.py", "--seed", "21", "--count", "2", "--out", str(apts))
+    p = run_command("generate_scenes", "--seed", "21", "--count", "2", "--out", apts)
     assert p.returncode == 0, p.stderr
-    p = _cli("rollout.py", "--agent", "random", "--scene", str(apts / "apt_00021.xml"), "--k", "2",
-             "--max-steps", "5", "--no-video", "--out", str(tmp_path / "ro1"))
+    p = run_command("rollout", "--agent", "random", "--scene", apts / "apt_00021.xml", "--k", "2",
+                    "--max-steps", "5", "--size", "80x60", "--no-video", "--out", tmp_path / "ro1")
     assert p.returncode == 0, p.stderr
-    p = _cli("rollout.py", "--agent", "oracle", "--scene", "procedural:7", "--k", "2", "--episode", "1",
-             "--max-steps", "5", "--size", "80x60", "--out", str(tmp_path / "ro2"))
+    p = run_command("rollout", "--agent", "oracle", "--scene", "procedural:7", "--k", "2", "--episode", "1",
+                    "--max-steps", "5", "--size", "80x60", "--out", tmp_path / "ro2")
     assert p.returncode == 0, p.stderr
     doc = json.loads((tmp_path / "ro2" / "metrics.json").read_text())
     assert doc["result"]["scene"] == "procedural:7" and (tmp_path / "ro2" / "rollout.mp4").is_file()
     out = tmp_path / "ev"
-    p = _cli("evaluate.py", "--agents", "random", "--k", "2", "--scenes", f"{apts},procedural:7-8",
-             "--episodes-per-scene", "1", "--max-steps", "5", "--no-progress", "--out", str(out))
+    p = run_command("evaluate", "--agents", "random", "--k", "2", "--scenes", f"{apts},procedural:7-8",
+                    "--episodes-per-scene", "1", "--max-steps", "5", "--size", "80x60", "--no-progress",
+                    "--out", out)
     assert p.returncode == 0, p.stderr
     rows = read_rows(out)
     assert sorted(r["scene"] for r in rows) == sorted(
         [str((apts / f"apt_0002{i}.xml").resolve()) for i in (1, 2)] + ["procedural:7", "procedural:8"])
     config = json.loads((out / "config.json").read_text())
     assert set(config["scenes"]) == {r["scene"] for r in rows}
-    p = _cli("rollout.py", "--agent", "random", "--scene", "procedural:-1", "--k", "2", "--out", str(tmp_path / "x"))
+    p = run_command("rollout", "--agent", "random", "--scene", "procedural:-1", "--k", "2", "--out", tmp_path / "x")
     assert p.returncode == 2 and "non-negative integer" in p.stderr and "Traceback" not in p.stderr
-    p = _cli("evaluate.py", "--agents", "random", "--scenes", str(tmp_path / "nothing"), "--out", str(tmp_path / "y"))
+    p = run_command("evaluate", "--agents", "random", "--scenes", tmp_path / "nothing", "--out", tmp_path / "y")
     assert p.returncode == 2 and "does not exist" in p.stderr and "Traceback" not in p.stderr
 
 
 def test_evaluation_of_drawn_episodes_resumes_and_ignores_workers(apartments, tmp_path):
     scenes = [str(apartments), "procedural:5"]
-    kw = dict(ks=[2], scenes=scenes, episodes_per_scene=2, max_steps=4, seed=3, progress=False)
+    kw = dict(ks=[2], scenes=scenes, episodes_per_scene=2, max_steps=4, seed=3, size=(80, 60), progress=False)
     one = evaluate(tmp_path / "one", ["random"], **kw)
     rows = read_rows(tmp_path / "one")
     assert len(rows) == 6 and one["random"]
