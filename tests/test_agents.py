@@ -54,8 +54,8 @@ def test_random_agent_is_seeded_and_never_stops():
 
 def test_oracle_succeeds_with_a_high_g_spl():
     results = []
-    for episode in range(3):
-        env = mjmultion.load(SCENE, k=2, episode=episode)
+    for episode in range(3):  # small frames: the oracle plans on the ground truth (the same steps at 160x120)
+        env = mjmultion.load(SCENE, k=2, episode=episode, width=80, height=60)
         result, traj = run_episode(env, make_agent("oracle"))
         results.append(result)
         assert [c for _, c, _ in traj.found] == list(result.found_order)
@@ -63,9 +63,18 @@ def test_oracle_succeeds_with_a_high_g_spl():
     assert np.mean([r.g_spl for r in results]) > 0.75
 
 
-def test_frontier_agent_explores_and_finds():
-    env = mjmultion.load(SCENE, k=2, episode=2)
-    result, _ = run_episode(env, make_agent("frontier", seed=1))
+@pytest.fixture(scope="module")
+def frontier_episode():
+    """One whole episode of the frontier agent (make_agent("frontier", seed=1), its source recording
+    its requests): (result, source, agent), shared by the tests that read it."""
+    source = RecordingSource()
+    agent = ModularNavigator(source, rng=np.random.default_rng(1))
+    result, _ = run_episode(mjmultion.load(SCENE, k=2, episode=2), agent)
+    return result, source, agent
+
+
+def test_frontier_agent_explores_and_finds(frontier_episode):
+    result, _, _ = frontier_episode
     assert result.success and result.timesteps < 300 and result.path_length < 3 * result.g
 
 
@@ -93,13 +102,8 @@ def test_goal_source_is_asked_every_25_steps_with_the_reward_since_its_last_goal
     assert not any(r.last for r in source.requests)
 
 
-def test_a_goal_request_is_a_frozen_snapshot():
-    env = mjmultion.load(SCENE, k=2, episode=0, max_steps=60)
-    source = RecordingSource()
-    agent = ModularNavigator(source)
-    ts, _ = start_episode(env, agent)
-    while not ts.last():
-        ts = env.step(agent.act(ts))
+def test_a_goal_request_is_a_frozen_snapshot(frontier_episode):
+    _, source, agent = frontier_episode
     first = source.requests[0]
     with pytest.raises(dataclasses.FrozenInstanceError):
         first.reward = 1.0
@@ -110,10 +114,8 @@ def test_a_goal_request_is_a_frozen_snapshot():
     assert np.array_equal(first.targets, catalog.multi_hot(first.remaining))
 
 
-def test_an_episode_that_finds_everything_ends_terminated():
-    env = mjmultion.load(SCENE, k=2, episode=0)
-    source = RecordingSource()
-    result, _ = run_episode(env, ModularNavigator(source))
+def test_an_episode_that_finds_everything_ends_terminated(frontier_episode):
+    result, source, _ = frontier_episode
     assert result.success
     last = source.finished[0]
     assert last.terminated and not last.truncated and last.remaining == ()
