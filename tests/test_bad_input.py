@@ -3,9 +3,6 @@
 from __future__ import annotations
 
 import dataclasses
-import subprocess
-import sys
-from pathlib import Path
 
 import gymnasium
 import pytest
@@ -13,8 +10,6 @@ import pytest
 import mjmultion
 from mjmultion.scene.scene import SceneError
 from mjmultion.task.episodes import split_episodes
-
-REPO = Path(__file__).resolve().parents[1]
 
 
 @pytest.mark.parametrize("scene", [None, 3, ""])
@@ -72,25 +67,20 @@ def test_gymnasium_step_after_the_end_asks_for_reset():
     env.close()
 
 
-def _cli(tool, *args):
-    return subprocess.run([sys.executable, str(REPO / "tools" / tool), *args], capture_output=True, text=True,
-                          timeout=120, cwd=REPO)
-
-
 @pytest.mark.parametrize("args, message", [
     (["--seed", "-1"], "--seed must be a non-negative integer, not -1"),
     (["--seed", "3", "--rooms", "0"], "--rooms must be between 4 and 12, not 0"),
     (["--seed", "3", "--rooms", "2"], "--rooms must be between 4 and 12, not 2"),
     (["--seed", "3", "--names", "../x"], "scene names must be plain file names (no folders, not hidden): '../x'"),
 ])
-def test_generate_scenes_bad_arguments_are_clear(tmp_path, args, message):
-    p = _cli("generate_scenes.py", *args, "--out", str(tmp_path / "o"))
+def test_generate_scenes_bad_arguments_are_clear(tmp_path, args, message, run_command):
+    p = run_command("generate_scenes", *args, "--out", tmp_path / "o")
     assert p.returncode == 2 and message in p.stderr and "Traceback" not in p.stderr, p.stderr
     assert not (tmp_path / "x.xml").exists() and not list(tmp_path.glob("o/*"))
 
 
-def test_generate_scenes_refuses_an_output_below_a_file(tmp_path):
+def test_generate_scenes_refuses_an_output_below_a_file(tmp_path, run_command):
     (tmp_path / "afile").write_text("")
-    p = _cli("generate_scenes.py", "--seed", "3", "--out", str(tmp_path / "afile" / "sub"))
+    p = run_command("generate_scenes", "--seed", "3", "--out", tmp_path / "afile" / "sub")
     assert p.returncode == 2 and "Traceback" not in p.stderr, p.stderr
     assert "--out" in p.stderr and "afile" in p.stderr
