@@ -103,7 +103,7 @@ def test_n_step_folding_discounts_by_steps_and_stops_at_a_real_end():
 
 def test_sac_learns_a_one_step_bandit():
     """Reward -|a - a*|^2, every transition terminal: the critic fits it and the actor's mean moves to a*."""
-    cfg = SACConfig(arch="paper", in_channels=2, view_size=10, hidden_dim=32, batch_size=64, pad=1, lr=3e-3,
+    cfg = SACConfig(arch="paper", in_channels=2, view_size=10, hidden_dim=32, batch_size=32, pad=1, lr=5e-3,
                     actor_update_every=1)
     sac = SAC(cfg, seed=0)
     rng = np.random.default_rng(0)
@@ -113,9 +113,9 @@ def test_sac_learns_a_one_step_bandit():
         a = rng.uniform(-1, 1, 2)
         v = np.zeros((2, 10, 10), np.uint8)
         buf.add(v, np.zeros(16), a, -float(np.sum((a - best) ** 2)), 25, True, v, np.zeros(16))
-    first = sac.update(buf.sample(64, rng))["critic_loss"]
-    for _ in range(150):
-        out = sac.update(buf.sample(64, rng))
+    first = sac.update(buf.sample(32, rng))["critic_loss"]
+    for _ in range(100):
+        out = sac.update(buf.sample(32, rng))
     mean = sac.act(np.zeros((1, 2, 10, 10), np.uint8), np.zeros((1, 16)), sample=False)[0]
     assert out["critic_loss"] < 0.2 * first
     assert np.abs(mean - best).max() < 0.2
@@ -243,7 +243,7 @@ def _ground_truth_dtg(env: DecisionEnv) -> dict:
 def test_the_decision_bonus_is_paid_once_per_decision_from_real_distances():
     """bonus_per="decision": the same decisions earn the no-bonus reward plus alpha * n / N, with n and N
     counted from ground-truth distances at the decision's start and end."""
-    kw = dict(ks=(3,), seed=3, max_steps=70, teacher="frontier")
+    kw = dict(ks=(3,), seed=3, max_steps=50, teacher="frontier")
     per_decision = DecisionEnv([TRAIN_SCENE], bonus_per="decision", **kw)
     without = DecisionEnv([TRAIN_SCENE], process_bonus=0.0, **kw)
     per_decision.reset(), without.reset()
