@@ -13,6 +13,7 @@ The same episodes (`EPISODES`: the frontier agent on Alderbrook, 2-ON) on both b
   the ray backend's pool of actors (`ray_pool.run_jobs`: each keeps its environments, GL context and
   geodesics) and as one Ray task each (each builds its environment and agent; nothing is kept),
   timed alike from the first submission to the last row. The ray backend uses the faster, actors.
+  Not with ``quick`` (which runs 2 episodes of 40 steps, once per backend).
 """
 
 from __future__ import annotations
@@ -74,25 +75,27 @@ def bench_eval_backends(quick: bool = False) -> dict:
                 times[backend].append(run(backend))
         local, remote = statistics.median(times["local"]), statistics.median(times["ray"])
 
-        settings = Settings(seed=0, max_steps=episodes["max_steps"])
-        jobs = plan_jobs(episodes["agents"], episodes["ks"], episodes["scenes"], "test", n)
-        session = RaySession(ray, initialised=False, where="the benchmark's local Ray")
-        actors, tasks = [], []
-        task = ray.remote(num_cpus=1)(_episode_task)
-        for _ in range(repeats):
-            rows: list[dict] = []
-            t = time.perf_counter()
-            run_jobs(session, list(jobs), lambda: [], rows.append, settings, {}, WORKERS, "(not written)")
-            actors.append(time.perf_counter() - t)
-            t = time.perf_counter()
-            ray.get([task.remote(settings, job) for job in jobs])
-            tasks.append(time.perf_counter() - t)
+        pools: dict = {}
+        if not quick:  # the actors against one task per episode: what chose the actors (module docstring)
+            settings = Settings(seed=0, max_steps=episodes["max_steps"])
+            jobs = plan_jobs(episodes["agents"], episodes["ks"], episodes["scenes"], "test", n)
+            session = RaySession(ray, initialised=False, where="the benchmark's local Ray")
+            actors, tasks = [], []
+            task = ray.remote(num_cpus=1)(_episode_task)
+            for _ in range(repeats):
+                rows: list[dict] = []
+                t = time.perf_counter()
+                run_jobs(session, list(jobs), lambda: [], rows.append, settings, {}, WORKERS, "(not written)")
+                actors.append(time.perf_counter() - t)
+                t = time.perf_counter()
+                ray.get([task.remote(settings, job) for job in jobs])
+                tasks.append(time.perf_counter() - t)
+            pools = {"eval_ray_actors_episodes_per_min": _per_min(n, statistics.median(actors)),
+                     "eval_ray_tasks_episodes_per_min": _per_min(n, statistics.median(tasks))}
     finally:
         ray.shutdown()
     return {"eval_episodes_per_min_local": _per_min(n, local), "eval_episodes_per_min_ray": _per_min(n, remote),
             "eval_ray_overhead_pct": round(100.0 * (1.0 - local / remote), 1), "eval_ray_init_s": round(init_s, 2),
-            "eval_ray_actors_episodes_per_min": _per_min(n, statistics.median(actors)),
-            "eval_ray_tasks_episodes_per_min": _per_min(n, statistics.median(tasks)),
-            "eval_episodes_timed": n, "eval_max_steps": episodes["max_steps"], "eval_workers": WORKERS,
+            **pools, "eval_episodes_timed": n, "eval_max_steps": episodes["max_steps"], "eval_workers": WORKERS,
             "eval_runs_each": repeats, "eval_seconds_local": [round(x, 2) for x in times["local"]],
             "eval_seconds_ray": [round(x, 2) for x in times["ray"]]}

@@ -64,11 +64,11 @@ def bench_sac(quick: bool = False) -> dict:
 def bench_training(quick: bool = False) -> dict:
     from mjmultion.agents.training import TrainConfig, train
 
-    # quick: 12 decisions at batch 8, updates from the 7th on (n-step folding holds 2 back; rough figures)
-    cfg = TrainConfig(prior="frontier", prior_decisions=8 if quick else 200, eval_episodes=0,
+    # quick: 8 decisions at batch 8, updates from the 7th on (n-step folding holds 2 back; rough figures)
+    cfg = TrainConfig(prior="frontier", prior_decisions=6 if quick else 200, eval_episodes=0,
                       checkpoint_minutes=1e6, **({"batch_size": 8} if quick else {}))
     with tempfile.TemporaryDirectory() as tmp:
-        counts = train(f"{tmp}/run", cfg, steps=12 if quick else 480, progress=False)
+        counts = train(f"{tmp}/run", cfg, steps=8 if quick else 480, progress=False)
     s = counts["train_seconds"]
     return {"train_decisions_per_hour": round(counts["decisions"] / s * 3600),
             "train_env_steps_per_s": round(counts["env_steps"] / s, 1), "train_workers": cfg.workers,
@@ -89,7 +89,7 @@ def bench_sam_agent(scene: str, quick: bool = False) -> dict:
         path = default_policy_path("sam") if shipped else save_policy(f"{tmp}/sam.pt", SAC(), "sam", ViewConfig())
         times = []
         for episode in range(1 if quick else 3):
-            env = mjmultion.load(scene, k=3, episode=episode, max_steps=80 if quick else 400)
+            env = mjmultion.load(scene, k=3, episode=episode, max_steps=50 if quick else 400)
             agent = make_agent("sam", seed=episode, policy=path)
             ts, _ = start_episode(env, agent)
             while not ts.last():

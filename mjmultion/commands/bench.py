@@ -5,8 +5,9 @@
 Each group of metrics is one ``bench_*`` function here returning a flat dict (the timing code lives
 in `mjmultion.benchmarks`); `main` merges them with the machine info. Add a group by writing a
 function and listing it in ``GROUPS``. The groups also run on the largest shipped test apartment
-(keys ``*_large``) unless --no-large. --quick runs every group at small sizes (under a minute
-alone on a 2-core machine; the figures are then rough); ``bench_s_<group>`` says what each took.
+(keys ``*_large``) unless --no-large or --quick. --quick runs every group once at small sizes on
+the one apartment (under a minute on a 2-core machine; the figures are then rough), as a check that
+all of them work; ``bench_s_<group>`` says what each took.
 
 The scene is --scene PATH, else the first shipped ``scenes/test/*.xml``, else (or with
 ``--scene standin``) a stand-in apartment built with MjSpec (`benchmarks.render.standin_apartment_spec`).
@@ -180,7 +181,7 @@ def bench_agent(scene: str | None, quick: bool = False, large: bool = False) -> 
         return {}
     times, steps = [], 0
     for episode in range(1 if quick else 3):
-        env = mjmultion.load(Path(path).stem, k=3, episode=episode, max_steps=60 if quick else 400)
+        env = mjmultion.load(Path(path).stem, k=3, episode=episode, max_steps=40 if quick else 400)
         agent = make_agent("frontier", seed=episode)
         ts, _ = start_episode(env, agent)
         while not ts.last():
@@ -255,7 +256,8 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="mjmultion bench", description=__doc__, formatter_class=HelpFormatter)
     parser.add_argument("--out", default=None, help="JSON file to write the metrics to (default: print them only)")
     parser.add_argument("--no-large", action="store_true", help="skip the *_large figures (the largest test home)")
-    parser.add_argument("--quick", action="store_true", help="every group at small sizes (under a minute alone)")
+    parser.add_argument("--quick", action="store_true",
+                        help="every group at small sizes, without the *_large figures (under a minute)")
     parser.add_argument("--scene", default=None,
                         help=f"MJCF file, or '{STANDIN}' for the built-in stand-in apartment "
                              "(default: the first scenes/test/*.xml, else the stand-in)")
@@ -266,7 +268,7 @@ def main(argv: list[str] | None = None) -> int:
     unknown = [t for t in chosen if t not in names]
     if unknown or not chosen:
         parser.error(f"--groups: unknown {', '.join(unknown) or '(none given)'}; groups are {', '.join(names)}")
-    metrics = run(chosen, args.scene, quick=args.quick, large=not args.no_large)
+    metrics = run(chosen, args.scene, quick=args.quick, large=not (args.no_large or args.quick))
     for key, value in metrics.items():
         print(f"{key:32s} {value}")
     if args.out is None:
