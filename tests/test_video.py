@@ -3,9 +3,6 @@
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
-from pathlib import Path
 
 import av
 import cv2
@@ -21,8 +18,6 @@ from mjmultion.evaluation.store import EvaluationError
 from mjmultion.geometry import GridSpec
 from mjmultion.scene.scene import load_scene
 
-REPO = Path(__file__).resolve().parents[1]
-
 
 def _read_video(path):
     """(codec name, pixel format, decoded RGB frames) of a video file."""
@@ -34,7 +29,7 @@ def _read_video(path):
 
 def test_rollout_writes_h264_video_figure_metrics(tmp_path):
     out = tmp_path / "ro"
-    rep = rollout("random", "Alderbrook", 2, episode=1, seed=3, out=out, max_steps=20)
+    rep = rollout("random", "Alderbrook", 2, episode=1, seed=3, out=out, max_steps=20, size=(80, 60))
     assert rep["result"].timesteps == 20 and rep["frames"] == 21
     codec, pix_fmt, frames = _read_video(out / "rollout.mp4")
     assert (codec, pix_fmt) == ("h264", "yuv420p")  # what browsers play
@@ -84,10 +79,8 @@ def test_rollout_output_directory_errors(tmp_path):
     (["--out", "/sys/mjmultion_test"], "cannot create the output directory /sys/mjmultion_test"),  # unwritable
     (["--fps", "0"], "fps must be"),
 ])
-def test_rollout_cli_refuses_bad_output(args, message):
-    p = subprocess.run([sys.executable, str(REPO / "tools" / "rollout.py"), "--agent", "random", "--scene",
-                        "Alderbrook", "--k", "2", "--max-steps", "2", *args], capture_output=True, text=True,
-                       timeout=120, cwd=REPO)
+def test_rollout_cli_refuses_bad_output(args, message, run_command):
+    p = run_command("rollout", "--agent", "random", "--scene", "Alderbrook", "--k", "2", "--max-steps", "2", *args)
     assert p.returncode == 2 and message in p.stderr and "Traceback" not in p.stderr, p.stderr
 
 
@@ -179,9 +172,11 @@ def test_trajectory_figure_legend_names_what_fades():
     assert (legend == faded).all(axis=2).any()  # the faded bed colour is explained below the map
 
 
-def test_demo_frames_are_labelled_informative_views(tmp_path):
-    p = subprocess.run([sys.executable, str(REPO / "tools" / "demo.py"), "--out", str(tmp_path), "--size", "80x60"],
-                       capture_output=True, text=True, timeout=300, cwd=REPO)
+# seed 12: a five-room home (3 s of view search); seed 0, the demo's default (nine rooms, 3,600 candidate
+# views rendered, 8-15 s), runs under -m slow
+@pytest.mark.parametrize("seed", [12, pytest.param(0, marks=pytest.mark.slow)])
+def test_demo_frames_are_labelled_informative_views(tmp_path, run_command, seed):
+    p = run_command("demo", "--out", tmp_path, "--seed", seed, "--size", "80x60")
     assert p.returncode == 0, p.stderr
     views = [line for line in p.stdout.splitlines() if line.startswith("  view ")]
     assert len(views) >= 4
