@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import shutil
 import subprocess
-import sys
 from html.parser import HTMLParser
 from pathlib import Path
 
@@ -19,15 +18,14 @@ from mjmultion.evaluation.report import GALLERY_DIR, REPORT_NAME, gallery_picks,
 from mjmultion.evaluation.store import read_rows
 from mjmultion.scene.scene import list_scenes
 
-REPO = Path(__file__).resolve().parents[1]
 BROWSERS = ("chromium-headless-shell", "chromium", "chromium-browser", "google-chrome")
 
 
 @pytest.fixture(scope="module")
 def report_dir(tmp_path_factory):
     out = tmp_path_factory.mktemp("report")
-    evaluate(out, ["random"], ks=[2], scenes=["Alderbrook"], episodes_per_scene=3, max_steps=30,
-             pair="random:random", progress=False)
+    evaluate(out, ["random"], ks=[2], scenes=["Alderbrook"], episodes_per_scene=3, max_steps=15,
+             pair="random:random", size=(80, 60), progress=False)  # small frames: the gallery replays them
     return out
 
 
@@ -149,12 +147,11 @@ def test_report_renders_in_headless_chromium(report_dir, tmp_path):
     assert np.std(img) > 20  # text, charts and pictures, not a blank page
 
 
-@pytest.mark.parametrize("tool", ["rollout.py", "evaluate.py"])
-def test_tools_help_lists_what_exists(tool):
+@pytest.mark.parametrize("tool", ["rollout", "evaluate"])
+def test_tools_help_lists_what_exists(tool, run_command):
     from mjmultion.agents import AGENTS
 
-    p = subprocess.run([sys.executable, str(REPO / "tools" / tool), "--help"], capture_output=True, text=True,
-                       timeout=120, cwd=REPO)
+    p = run_command(tool, "--help")
     assert p.returncode == 0, p.stderr
     text = " ".join(p.stdout.split())
     assert f"agents: {', '.join(AGENTS)}" in text
