@@ -140,6 +140,8 @@ def test_the_installed_wheel_loads_shipped_data_and_runs_sam_from_outside_the_re
     # caches go to the user's cache folder, nothing new is written into site-packages
     assert _under(got["cache"], cache / "mjmultion"), got["cache"]
     assert any(p.is_file() for p in (cache / "mjmultion").rglob("*")), "nothing was cached"
+    # the console command the wheel installs
+    assert "bench" in _run([str(venv / "bin" / "mjmultion"), "--help"], cwd=work, env=env).stdout
     after = {p for p in installed.rglob("*") if "__pycache__" not in p.parts}
     assert after == before, sorted(map(str, after - before))[:5]
     print(f"wheel install + load + 30-step SAM rollout: {time.perf_counter() - t0:.1f} s")
