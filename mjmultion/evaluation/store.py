@@ -22,16 +22,13 @@ from __future__ import annotations
 
 import csv
 import dataclasses
-import datetime
-import fcntl
 import json
 import os
-import socket
-import sys
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
+from mjmultion.locking import LOCK_NAME, release_lock, take_lock
 from mjmultion.task.metrics import EpisodeResult
 
 FORMAT_VERSION = 1
@@ -43,7 +40,6 @@ KEY_COLUMNS = ("agent", "k", "scene", "episode")
 SCENES_KEY = "scenes"  # config.json: scenes without episode files -> {name, fingerprint, episodes}
 POLICIES_KEY = "policies"  # config.json: learned agents -> {path, sha256} of the policy file their rows ran
 CLASSES_KEY = "classes"  # config.json: agents of one's own -> {kind, class, path, sha256} of the file their rows ran
-LOCK_NAME = ".lock"  # held (flock) by the evaluation writing into the directory
 
 
 class EvaluationError(ValueError):
@@ -153,23 +149,10 @@ class ResultStore:
                                       f"evaluation ({CONFIG_NAME}): use a new or empty directory")
 
     def _take_lock(self) -> None:
-        try:
-            self.out.mkdir(parents=True, exist_ok=True)
-            fd = os.open(self.out / LOCK_NAME, os.O_RDWR | os.O_CREAT, 0o644)
-        except OSError as err:
-            raise EvaluationError(f"cannot write into the output directory {self.out}: {err}") from err
-        try:
-            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            holder = os.pread(fd, 4096, 0).decode("utf-8", errors="replace").strip() or "unknown"
-            os.close(fd)
-            raise EvaluationError(f"{self.out} is in use by another evaluation ({holder}); wait for it to finish "
-                                  "or use another output directory") from None
-        started = datetime.datetime.now().astimezone().isoformat(timespec="seconds")
-        os.ftruncate(fd, 0)
-        os.pwrite(fd, f"pid {os.getpid()} on {socket.gethostname()} since {started}: "
-                      f"{' '.join(sys.argv)}\n".encode(), 0)
-        self._lock = fd
+        self._lock = take_lock(
+            self.out, busy=lambda holder: EvaluationError(f"{self.out} is in use by another evaluation ({holder}); "
+                                                          "wait for it to finish or use another output directory"),
+            unwritable=lambda err: EvaluationError(f"cannot write into the output directory {self.out}: {err}"))
 
     def _check(self) -> None:
         want = self.settings.to_config()
@@ -323,9 +306,8 @@ class ResultStore:
         if self._file is not None:
             self._file.close()
             self._file = None
-        if self._lock is not None:
-            os.close(self._lock)  # closing the descriptor releases the flock
-            self._lock = None
+        release_lock(self._lock)
+        self._lock = None
 
 
 def _valid_key(row: Mapping) -> tuple | None:
