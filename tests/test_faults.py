@@ -21,7 +21,7 @@ from mjmultion.evaluation.evaluate import evaluate
 from mjmultion.evaluation.store import COLUMNS, CSV_NAME, EvaluationError, ResultStore, Settings, read_rows
 
 REPO = Path(__file__).resolve().parents[1]
-SMALL = dict(ks=[2], scenes=["Alderbrook"], max_steps=4, progress=False)
+SMALL = dict(ks=[2], scenes=["Alderbrook"], max_steps=4, size=(80, 60), progress=False)
 
 
 def _children(pid: int) -> list[int]:
@@ -59,7 +59,8 @@ def test_workers_die_with_a_killed_evaluation(tmp_path):
     parent = subprocess.Popen(
         [sys.executable, str(REPO / "tools" / "evaluate.py"), "--agents", "random", "--k", "2", "--scenes",
          "Alderbrook", "--episodes-per-scene", "40", "--max-steps", "60", "--workers", "2", "--no-progress",
-         "--out", str(out)], cwd=REPO, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+         "--size", "80x60", "--out", str(out)], cwd=REPO, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+        start_new_session=True)
     children: list[int] = []
     try:
         # the workers are running episodes once rows arrive
@@ -118,7 +119,7 @@ def test_damaged_and_errored_rows_are_run_again_and_said(tmp_path, capsys):
     again = (out / CSV_NAME).read_text().splitlines()
     assert len(again) == 6 and again[0] == clean[0]
     assert set(clean) <= set(again)  # the reruns reproduce the original rows bit for bit
-    assert ResultStore(out, Settings(max_steps=4)).damaged == 0
+    assert ResultStore(out, Settings(max_steps=4, width=80, height=60)).damaged == 0
 
 
 def test_a_bad_seed_and_a_foreign_directory_are_refused(tmp_path):
@@ -135,10 +136,10 @@ def test_a_bad_seed_and_a_foreign_directory_are_refused(tmp_path):
 
 def test_a_request_beyond_the_episode_file_and_a_summary_of_more_are_said(tmp_path, capsys):
     out = tmp_path / "eval"
-    evaluate(out, ["random"], ks=[2], scenes=["Alderbrook"], max_steps=1, progress=False, episodes_per_scene=500)
+    evaluate(out, ["random"], episodes_per_scene=500, **{**SMALL, "max_steps": 1})
     err = capsys.readouterr().err
     assert "note: Alderbrook has 200 2-ON test episodes, not 500: running 200" in err, err
     assert len(read_rows(out)) == 200
-    evaluate(out, ["frontier"], ks=[2], scenes=["Alderbrook"], max_steps=1, progress=False, episodes_per_scene=1)
+    evaluate(out, ["frontier"], episodes_per_scene=1, **{**SMALL, "max_steps": 1})
     err = capsys.readouterr().err
     assert "cover all 201 episodes" in err and "200 of them from earlier requests" in err, err
