@@ -80,3 +80,19 @@ def data_relative(path: str | os.PathLike) -> str:
         return Path(path).resolve().relative_to(DATA_ROOT.resolve()).as_posix()
     except ValueError:
         return str(path)
+
+
+def check_writable(path: str | os.PathLike, command: str) -> None:
+    """Refuse to write into an installed package's data (site-packages): the release commands
+    (ship-policy, generate-scenes --split, generate-episodes, generate-assets) rewrite the shipped
+    files of a source checkout, and an installed copy is replaced by the next install. It ends the
+    command (SystemExit, with the reason as its one line on stderr)."""
+    if not INSTALLED:
+        return
+    try:
+        Path(path).resolve().relative_to(DATA_ROOT.resolve())
+    except ValueError:
+        return
+    raise SystemExit(f"mjmultion {command}: error: {path} is the installed package's data ({DATA_ROOT}), not a "
+                     f"source checkout's: give an output folder of your own (--out), or run it from a clone of "
+                     f"the repository (pip install -e .)")

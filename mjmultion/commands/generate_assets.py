@@ -27,6 +27,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--textures", type=pathlib.Path, default=TEXTURE_DIR,
                         help="texture output folder")
     args = parser.parse_args(argv)
+    from mjmultion.paths import check_writable
+
+    check_writable(args.out, "generate-assets")
+    check_writable(args.textures, "generate-assets")
     assets = generate_assets(args.out, np.random.default_rng(args.seed), seed=args.seed)
     for a in assets:
         size = " x ".join(f"{v:.3f}" for v in a.size)

@@ -39,6 +39,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=0, help="episode generator seed")
     ap.add_argument("--out", type=Path, default=EPISODES_DIR, help="output folder")
     args = ap.parse_args(argv)
+    from mjmultion.paths import check_writable
+
+    check_writable(args.out, "generate-episodes")
     for split in ("test", "train") if args.split == "all" else (args.split,):
         for k, per_scene in PLAN[split].items():
             t = time.perf_counter()

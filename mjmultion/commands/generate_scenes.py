@@ -69,6 +69,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--make-manifest", action="store_true", help="choose the shipped seeds by area, write the manifest")
     args = ap.parse_args(argv)
 
+    from mjmultion.paths import check_writable
+
+    if args.make_manifest or args.split:
+        check_writable(MANIFEST if args.make_manifest else SCENES_DIR, "generate-scenes")
     if args.make_manifest:
         MANIFEST.write_text(json.dumps(make_manifest(), indent=1) + "\n")
         print(f"wrote {MANIFEST}")

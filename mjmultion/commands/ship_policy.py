@@ -60,6 +60,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"mjmultion ship-policy: error: {run / 'policy.pt'} is {size / 2 ** 20:.1f} MB, over 20 MB",
               file=sys.stderr)
         return 2
+    from mjmultion.paths import check_writable
+
+    check_writable(POLICY_DIR, "ship-policy")
     POLICY_DIR.mkdir(parents=True, exist_ok=True)
     dest = POLICY_DIR / f"{name}.pt"
     sha = policy_sha(run / "policy.pt")
