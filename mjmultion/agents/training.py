@@ -18,15 +18,35 @@ sampled half and half with the online one as RLPD does).
 
 The run directory:
 
+- ``.lock``: one training at a time. A `Trainer` holds an OS lock (``flock``, `mjmultion.locking`,
+  as an evaluation does on its output directory) on this file from its creation, before anything
+  else is written, to the end of `Trainer.run` (or `Trainer.close`); the kernel releases it however
+  the holder dies (SIGKILL included). A second run into the directory, with or without resume, is
+  refused with the holder's pid, host, start time and command;
 - ``config.json``: the `TrainConfig`; a resume with another config is refused;
-- ``checkpoint.pt``: learner, optimisers, counters and generators, replaced atomically (temporary
-  file + rename) every ``checkpoint_minutes``; ``policy.pt``: its acting part (`agents.learned`);
-- ``replay/``: the transitions, appended in chunks at each checkpoint (views bit-packed);
+- ``checkpoint.pt``: learner, optimisers, counters and generators, written every
+  ``checkpoint_minutes`` to a temporary file (fsync'd) that is renamed in; the checkpoint it
+  replaces (one this run wrote or resumed from) is first renamed to ``checkpoint.prev.pt``, so the
+  directory always holds a good checkpoint, between the two renames too. ``policy.pt``: the acting
+  part of the newest (`agents.learned`);
+- ``replay/``: the transitions, appended in chunks at each checkpoint (views bit-packed, each chunk
+  written whole or not at all), numbered ``online_00000.npz``, ... and ``prior_*`` alike. A chunk is
+  written before the checkpoint that counts it (``chunks_online``, ``chunks_prior``) and chunks are
+  never removed, so each checkpoint's counts name a prefix of the chunks on disk: a resume loads
+  exactly the chunks its checkpoint counted. Resuming from the previous checkpoint leaves the chunks
+  written after it (those of the damaged one) unread, and the resumed run writes its own chunks over
+  them under the same numbers;
 - ``scalars.csv`` (wall time, training hours, decisions, env steps, tag, value) and TensorBoard
   event files with the same tags: ``losses/*``, ``charts/*`` (training episodes), ``eval/*``
   (the deterministic policy on held-out episodes of the train split's episode files).
 
-`--resume` continues from the checkpoint with the same counts; the workers start new episodes.
+`--resume` continues from the newest checkpoint that loads, with its counts, and says which in
+one line on stderr: ``checkpoint.pt``, or ``checkpoint.prev.pt`` where ``checkpoint.pt`` is missing
+or damaged (cut short, unreadable, or its replay chunks do not load), naming why; where neither
+loads it is refused with one `TrainingError` line naming both files (a run with neither starts
+from nothing: it was stopped before its first checkpoint). The rows of scalars.csv logged past the
+checkpoint resumed from are dropped (the TensorBoard events past it are purged: ``purge_step``),
+and the workers start new episodes.
 An interrupt (Ctrl-C; SIGTERM through the train command) writes a checkpoint before it stops the run.
 ``run(..., backend="ray")`` runs the workers as Ray actors (`agents.ray_envs.RayVectorEnv`, on a
 local Ray instance or the cluster at ``ray_address``) and the learner here; neither the backend nor
@@ -40,6 +60,7 @@ import csv
 import json
 import math
 import os
+import sys
 import time
 from dataclasses import asdict, dataclass, fields
 from functools import partial
@@ -55,10 +76,12 @@ from mjmultion.agents.learned import save_policy
 from mjmultion.agents.replay import NStep, ReplayBuffer, TrainingError, concat_batches, save_chunk
 from mjmultion.agents.sac import SAC, SACConfig
 from mjmultion.agents.view import ViewConfig
+from mjmultion.locking import release_lock, take_lock
 
 __all__ = ["TrainConfig", "Trainer", "TrainingError", "train", "resolve_device", "RECIPES_DIR"]
 
 CHECKPOINT, POLICY, CONFIG, SCALARS = "checkpoint.pt", "policy.pt", "config.json", "scalars.csv"
+PREVIOUS = "checkpoint.prev.pt"  # the checkpoint before the newest, kept while the newest is written
 PRIORS = ("none",) + TEACHERS  # the prior data's teacher: none, or one of DecisionEnv's
 BACKENDS = ("local", "ray")  # the environment workers: this machine's processes, or Ray actors
 DEVICES = ("auto", "cpu", "cuda")  # the learner's; auto: cuda where torch sees one
@@ -253,33 +276,74 @@ def eval_episodes(n: int) -> list[tuple[str, int, int]]:
 
 
 class Trainer:
+    """One run directory's learner. It holds the directory's lock (``.lock``) from its creation to
+    the end of `run` or `close` (a later `run` takes it again)."""
+
     def __init__(self, out, config: TrainConfig, resume: bool = False, device: str = "auto"):
         config.validate()
         self.out, self.config = Path(out), config
         self.device = resolve_device(device)
-        self._check_dir(resume)
-        torch.set_num_threads(config.threads)
-        self.sac = SAC(config.sac(), seed=config.seed, device=self.device)
-        shape = (config.view().channels, config.view_size, config.view_size)
-        budget = int(config.buffer_gb * 2 ** 30)
-        self.online = ReplayBuffer(shape, budget=budget // (2 if config.prior != "none" else 1))
-        self.prior = ReplayBuffer(shape, budget=budget // 2) if config.prior != "none" else None
-        self.rng = np.random.default_rng([config.seed, 1])
-        self.count = {"decisions": 0, "env_steps": 0, "updates": 0, "episodes": 0, "train_seconds": 0.0,
-                      "chunks_online": 0, "chunks_prior": 0, "starts": 0,
-                      "eval_seconds": 0.0}  # the training time of the last held-out evaluation
-        self._new = {"online": [], "prior": []}  # transitions since the last checkpoint
-        self.checkpointed = None
-        if resume:
-            self._load()
+        self._lock = None
         self.writer = None
+        self._check_dir(resume)  # takes the lock before it writes anything
+        try:
+            torch.set_num_threads(config.threads)
+            self.sac = SAC(config.sac(), seed=config.seed, device=self.device)
+            shape = (config.view().channels, config.view_size, config.view_size)
+            budget = int(config.buffer_gb * 2 ** 30)
+            self.online = ReplayBuffer(shape, budget=budget // (2 if config.prior != "none" else 1))
+            self.prior = ReplayBuffer(shape, budget=budget // 2) if config.prior != "none" else None
+            self.rng = np.random.default_rng([config.seed, 1])
+            self.count = {"decisions": 0, "env_steps": 0, "updates": 0, "episodes": 0, "train_seconds": 0.0,
+                          "chunks_online": 0, "chunks_prior": 0, "starts": 0,
+                          "eval_seconds": 0.0}  # the training time of the last held-out evaluation
+            self._new = {"online": [], "prior": []}  # transitions since the last checkpoint
+            self.checkpointed = None  # the last good checkpoint (written or resumed from)
+            self.resumed_from = None  # the checkpoint file a resume loaded
+            self._rotate = False  # checkpoint.pt is a good one (this trainer's or resumed from): keep it as prev
+            if resume:
+                self._load()
+        except BaseException:
+            self.close()
+            raise
 
     # ---- run directory -----------------------------------------------------------------------
+    def _take_lock(self) -> None:
+        if self._lock is None:
+            self._lock = take_lock(
+                self.out, busy=lambda holder: TrainingError(f"{self.out} is in use by another training run "
+                                                            f"({holder}); wait for it to finish or use another --out"),
+                unwritable=lambda err: TrainingError(f"cannot write into the run directory {self.out}: {err}"))
+
+    def close(self) -> None:
+        """Release the run directory's lock (`run` does at its end)."""
+        release_lock(self._lock)
+        self._lock = None
+
+    def __del__(self):
+        if getattr(self, "_lock", None) is not None:
+            try:
+                self.close()
+            except Exception:  # noqa: BLE001 - at interpreter exit: the kernel releases it anyway
+                pass
+
     def _check_dir(self, resume: bool) -> None:
         path = self.out / CONFIG
+        # the refusals that need no lock first: they write nothing, not even the lock file
+        if resume and not path.is_file():
+            raise TrainingError(f"nothing to resume in {self.out}: it has no {CONFIG}")
+        if self.out.exists() and not self.out.is_dir():
+            raise TrainingError(f"--out {self.out} is a file, not a directory")
+        self._take_lock()
+        try:
+            self._check_config(resume)
+        except BaseException:
+            self.close()
+            raise
+
+    def _check_config(self, resume: bool) -> None:
+        path = self.out / CONFIG
         if resume:
-            if not path.is_file():
-                raise TrainingError(f"nothing to resume in {self.out}: it has no {CONFIG}")
             try:
                 saved = TrainConfig.from_dict(json.loads(path.read_text())).to_dict()  # a field added since: default
             except ValueError as err:
@@ -292,24 +356,77 @@ class Trainer:
             return
         if path.exists():
             raise TrainingError(f"{self.out} already holds a run; pass --resume to continue it or choose another --out")
-        if self.out.exists() and not self.out.is_dir():
-            raise TrainingError(f"--out {self.out} is a file, not a directory")
-        self.out.mkdir(parents=True, exist_ok=True)
         (self.out / "replay").mkdir(exist_ok=True)
         path.write_text(json.dumps(self.config.to_dict(), indent=1) + "\n")
 
     def _load(self) -> None:
-        path = self.out / CHECKPOINT
-        if not path.is_file():
+        """Resume from the newest checkpoint that loads (checkpoint.pt, else checkpoint.prev.pt) and say
+        which; refused, naming both files, where neither loads. Neither there: start from nothing."""
+        newest, previous = self.out / CHECKPOINT, self.out / PREVIOUS
+        if not newest.exists() and not previous.exists():
             return  # killed before its first checkpoint: start again from nothing
+        problems = []
+        for path in (newest, previous):
+            if not path.exists():
+                problems.append(f"{path.name} is missing")
+                continue
+            try:
+                self._restore(path)
+            except Exception as err:  # any failure to read it: torch's, pickle's, numpy's, a missing chunk
+                self._empty_buffers()
+                problems.append(f"{path.name} {_damage(err)}")
+                continue
+            self.resumed_from = self.checkpointed = path
+            self._rotate = path == newest  # a damaged checkpoint.pt is replaced, never kept as the previous
+            line = (f"resuming from {path.name} ({self.count['decisions']} decisions, {self.count['updates']} "
+                    f"updates)")
+            print(line + (f": {'; '.join(problems)}" if problems else ""), file=sys.stderr)
+            self._trim_scalars()
+            return
+        raise TrainingError(f"cannot resume {self.out}: no checkpoint loads: {'; '.join(problems)}; start a new "
+                            "run in another --out")
+
+    def _restore(self, path: Path) -> None:
+        """The learner, counts, generator and replay of one checkpoint file (raises where any part fails)."""
         state = torch.load(path, map_location="cpu", weights_only=False)  # then onto this run's device
-        self.sac.load_training_state(state["sac"])
-        self.count.update(state["count"])
-        self.rng.bit_generator.state = state["rng"]
+        if not isinstance(state, dict) or not {"sac", "count", "rng"} <= set(state):
+            raise ValueError("not a checkpoint of this trainer")
+        count = {**self.count, **state["count"]}
         for name, buf in (("online", self.online), ("prior", self.prior)):
-            for i in range(self.count[f"chunks_{name}"]):
-                buf.load_chunk(self.out / "replay" / f"{name}_{i:05d}.npz")
-        self.checkpointed = path
+            if count[f"chunks_{name}"] and buf is None:
+                raise ValueError(f"it counts {name} replay chunks that this config has no buffer for")
+            for i in range(count[f"chunks_{name}"]):  # the chunks this checkpoint knew, no later ones
+                chunk = self.out / "replay" / f"{name}_{i:05d}.npz"
+                try:
+                    buf.load_chunk(chunk)
+                except TrainingError:
+                    raise
+                except Exception as err:  # a chunk cut short: numpy's or zipfile's error
+                    raise TrainingError(f"its replay chunk replay/{chunk.name} is damaged ({_why(err)})") from err
+        self.sac.load_training_state(state["sac"])
+        self.rng.bit_generator.state = state["rng"]
+        self.count = count
+
+    def _empty_buffers(self) -> None:
+        for buf in (self.online, self.prior):
+            if buf is not None:
+                buf.size = buf.pos = 0
+
+    def _trim_scalars(self) -> None:
+        """Drop the scalars.csv rows logged after the checkpoint resumed from (decisions past its count):
+        the resumed run logs those decisions again."""
+        path = self.out / SCALARS
+        if not path.is_file():
+            return
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f))
+        keep = rows[:1] + [r for r in rows[1:] if len(r) > 2 and r[2].isdigit()
+                           and int(r[2]) <= self.count["decisions"]]
+        if len(keep) < len(rows):
+            tmp = path.with_name(path.name + ".tmp")
+            with open(tmp, "w", newline="") as f:
+                csv.writer(f).writerows(keep)
+            os.replace(tmp, path)
 
     def checkpoint(self) -> Path:
         for name in ("online", "prior"):
@@ -322,8 +439,14 @@ class Trainer:
                  "config": self.config.to_dict()}
         path = self.out / CHECKPOINT
         tmp = path.with_name(path.name + ".tmp")
-        torch.save(state, tmp)
+        with open(tmp, "wb") as f:
+            torch.save(state, f)
+            f.flush()
+            os.fsync(f.fileno())  # whole on disk before it is renamed in
+        if self._rotate and path.exists():
+            os.replace(path, self.out / PREVIOUS)  # the last good one stays until the new one is in
         os.replace(tmp, path)
+        self._rotate = True
         save_policy(self.out / POLICY, self.sac, self.config.agent, self.config.view(),
                     meta={"decisions": self.count["decisions"], "env_steps": self.count["env_steps"],
                           "updates": self.count["updates"], "episodes": self.count["episodes"],
@@ -402,7 +525,15 @@ class Trainer:
     def run(self, hours: float | None = None, steps: int | None = None, progress: bool = True,
             backend: str = "local", ray_address: str | None = None, env_steps: int | None = None) -> dict:
         """Train until a budget is spent: training hours, decisions (`steps`) or low-level steps
-        (`env_steps`; the decision in flight ends first, so a run stops within one decision past it)."""
+        (`env_steps`; the decision in flight ends first, so a run stops within one decision past it).
+        The run directory's lock is released at the end, however the run ends."""
+        self._take_lock()
+        try:
+            return self._run(hours, steps, progress, backend, ray_address, env_steps)
+        finally:
+            self.close()
+
+    def _run(self, hours, steps, progress, backend, ray_address, env_steps) -> dict:
         from torch.utils.tensorboard import SummaryWriter
         from tqdm import tqdm
 
@@ -502,6 +633,19 @@ class Trainer:
                 pass
             self.writer.close()
         return dict(c)
+
+
+def _why(err: Exception) -> str:
+    """An exception in one short line: its type and message."""
+    text = " ".join(str(err).split()) or "no message"
+    return f"{type(err).__name__}: {text if len(text) <= 160 else text[:157] + '...'}"
+
+
+def _damage(err: Exception) -> str:
+    """Why a checkpoint does not load: the file itself (cut short, not a checkpoint) or its replay chunks."""
+    if isinstance(err, TrainingError):  # its replay chunks: missing, damaged, of an older version
+        return f"cannot be resumed ({' '.join(str(err).split())})"
+    return f"is damaged ({_why(err)})"
 
 
 def train(out, config: TrainConfig, hours: float | None = None, steps: int | None = None, resume: bool = False,

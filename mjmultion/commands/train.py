@@ -13,11 +13,16 @@ config.json instead.
 
 It trains on the train split's 25 apartments and on fresh procedural ones (k drawn from {2, 3}
 per episode), never on the test split. The run directory holds config.json, checkpoint.pt
-(replaced atomically every few minutes), policy.pt (what `make_agent(name, policy=...)` and
-`mjmultion evaluate --policy` load), replay/ (the transitions), scalars.csv and TensorBoard event
-files (tensorboard --logdir runs). A killed run continues with --resume (same config, same
-counts); --hours / --steps / --env-steps are the total budget of the run, counted in training
-time (evaluation excluded).
+(replaced atomically every few minutes) and checkpoint.prev.pt (the one before it), policy.pt
+(what `make_agent(name, policy=...)` and `mjmultion evaluate --policy` load), replay/ (the
+transitions), scalars.csv and TensorBoard event files (tensorboard --logdir runs). A killed run
+continues with --resume (same config, same counts) from the newest checkpoint that loads: where
+checkpoint.pt is damaged (cut short) it says so and resumes from checkpoint.prev.pt; where neither
+loads it stops with one line naming both. --hours / --steps / --env-steps are the total budget of
+the run, counted in training time (evaluation excluded).
+One training per run directory: a run holds a lock on DIR/.lock (released however it ends, kill -9
+included); a second train into the directory, with or without --resume, is refused naming the
+holder (pid, host, start time, command).
 --device: the learner on a GPU (cuda; auto: where torch sees one); the environments and the
 held-out evaluation stay on CPU workers. A policy trained on a GPU loads anywhere.
 --backend ray runs the --workers environments as Ray actors (pip install .[distributed]) on a local
