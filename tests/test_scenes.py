@@ -151,7 +151,8 @@ def _check_generated(scene) -> None:
             assert rooms[obj["room"]] == "bathroom"
 
 
-@pytest.mark.parametrize("seed", range(100, 110))
+# three seeds in the default run; seven more, and test_validity_over_300_seeds's sweep, under -m slow
+@pytest.mark.parametrize("seed", [100, 101, 102] + [pytest.param(s, marks=pytest.mark.slow) for s in range(103, 110)])
 def test_generated_batch_is_valid(seed):
     _check_generated(generate_scene(seed))
 
