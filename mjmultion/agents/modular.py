@@ -81,11 +81,6 @@ class ModularNavigator:
         self._reward, self._request_step = 0.0, self._step
         return req
 
-    @property
-    def heading_to_goal(self) -> bool:
-        """Whether the robot is on its way to a long-term goal (not confirming a mapped target)."""
-        return self.goal_kind == "ltg"
-
     def snapshot(self, timestep, terminated: bool = False, truncated: bool = False) -> GoalRequest:
         """The request a decision now would get, leaving the navigator as it is (`request` without
         clearing the reward and the steps since the last request)."""

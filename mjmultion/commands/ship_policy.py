@@ -1,6 +1,6 @@
 """Ship a trained policy: copy a run's policy.pt to assets/policies/<name>.pt with what documents it.
 
-    mjmultion ship-policy runs/sam [--name sam_3h] [--frontier]
+    mjmultion ship-policy runs/sam [--name sam_seed1] [--frontier]
 
 Writes assets/policies/<name>.pt (checked by loading it back; at most 20 MB), <name>.json (the
 run's config, its counts at the checkpoint: decisions, env steps, updates, training hours, and the
