@@ -316,7 +316,9 @@ def test_tools_on_a_generated_directory_and_procedural_scenes(cache, tmp_path, r
 
 def test_evaluation_of_drawn_episodes_resumes_and_ignores_workers(apartments, tmp_path):
     scenes = [str(apartments), "procedural:5"]
-    kw = dict(ks=[2], scenes=scenes, episodes_per_scene=2, max_steps=4, seed=3, size=(80, 60), progress=False)
+    # rows only, no tables and report (the gallery over such scenes: the tools' test above)
+    kw = dict(ks=[2], scenes=scenes, episodes_per_scene=2, max_steps=4, seed=3, size=(80, 60), progress=False,
+              write_tables=False)
     one = evaluate(tmp_path / "one", ["random"], **kw)
     rows = read_rows(tmp_path / "one")
     assert len(rows) == 6 and one["random"]

@@ -19,6 +19,9 @@ from mjmultion.task.geodesics import scene_geodesics
 STEPS = 10  # the random agent's step limit: the rows, tables and resumes do not need long episodes
 SIZE = (80, 60)  # frames of the evaluations (and their gallery replays): no agent here looks at them
 SCENES = ["Alderbrook", "Cedarvale"]
+# where a test reads only the rows and the summary: no tables.md and report.html (whose gallery replays
+# episodes); base_eval, the pair and the command lines write them, test_report.py checks the report
+ROWS_ONLY = dict(write_tables=False)
 
 
 # ---- test agents ---------------------------------------------------------------------------------
@@ -184,12 +187,12 @@ def test_rerun_runs_nothing_and_resume_reruns_only_missing(base_eval, tmp_path):
         (out / name).write_bytes((src / name).read_bytes())
     before = (out / "episodes.csv").read_bytes()
     counter = Counter()
-    again = evaluate(out, ["random"], agent_factories={"random": counter}, **BASE)
+    again = evaluate(out, ["random"], agent_factories={"random": counter}, **BASE, **ROWS_ONLY)
     assert counter.n == 0 and again == summary and (out / "episodes.csv").read_bytes() == before
     # interruption: the last row is lost (and a half-written line left behind)
     lines = before.decode().splitlines(keepends=True)
     (out / "episodes.csv").write_text("".join(lines[:-1]) + lines[-1][:17])
-    again = evaluate(out, ["random"], agent_factories={"random": counter}, **BASE)
+    again = evaluate(out, ["random"], agent_factories={"random": counter}, **BASE, **ROWS_ONLY)
     assert counter.n == 1 and again == summary
     assert _rowset(read_rows(out)) == _rowset(read_rows(src))
 
@@ -216,7 +219,8 @@ def test_different_evaluation_is_refused(base_eval, tmp_path):
 def test_crashing_episode_is_recorded(tmp_path):
     out = tmp_path / "boom"
     summary = evaluate(out, ["boom", "random"], ks=[2], scenes=["Alderbrook"], episodes_per_scene=2,
-                       max_steps=STEPS, size=SIZE, agent_factories={"boom": boom_factory}, progress=False)
+                       max_steps=STEPS, size=SIZE, agent_factories={"boom": boom_factory}, progress=False,
+                       **ROWS_ONLY)
     rows = read_rows(out)
     assert len(rows) == 4
     boom = [r for r in rows if r["agent"] == "boom"]
@@ -229,7 +233,7 @@ def test_crashing_episode_is_recorded(tmp_path):
 def test_workers_do_not_change_results(base_eval, tmp_path):
     src, summary = base_eval
     out = tmp_path / "w2"
-    again = evaluate(out, ["random"], workers=2, **BASE)
+    again = evaluate(out, ["random"], workers=2, **BASE, **ROWS_ONLY)
     assert _rowset(read_rows(out)) == _rowset(read_rows(src))
     assert again == summary
 
@@ -292,7 +296,7 @@ def test_merging_evaluations_copies_their_rows_into_one_and_refuses_what_does_no
     out, _ = base_eval  # random and random@random
     other = tmp_path / "other"
     evaluate(other, ["greedy"], ks=[2], scenes=["Cedarvale"], episodes_per_scene=2, max_steps=STEPS, size=SIZE,
-             agent_factories={"greedy": greedy_factory}, progress=False)
+             agent_factories={"greedy": greedy_factory}, progress=False, **ROWS_ONLY)
     merged = tmp_path / "merged"
     counts = merge(merged, [(out, ["random", "random@random"]), (other, ["greedy"])], gallery=False)
     assert counts == {"random": 8, "random@random": 8, "greedy": 2, "kept": 0, "errors": 0}
@@ -313,7 +317,7 @@ def test_merging_evaluations_copies_their_rows_into_one_and_refuses_what_does_no
     refused([(tmp_path, ["random"])], "is not an evaluation directory")
     longer = tmp_path / "longer"
     evaluate(longer, ["random"], ks=[2], scenes=["Cedarvale"], episodes_per_scene=1, max_steps=STEPS + 1,
-             size=SIZE, progress=False)
+             size=SIZE, progress=False, **ROWS_ONLY)
     refused([(out, ["random"]), (longer, ["random"])], "other settings")
     changed = tmp_path / "changed"  # the same episodes with another result: not mixed in
     shutil.copytree(other, changed)
