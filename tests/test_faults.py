@@ -21,7 +21,8 @@ from mjmultion.evaluation.evaluate import evaluate
 from mjmultion.evaluation.store import COLUMNS, CSV_NAME, EvaluationError, ResultStore, Settings, read_rows
 
 REPO = Path(__file__).resolve().parents[1]
-SMALL = dict(ks=[2], scenes=["Alderbrook"], max_steps=4, size=(80, 60), progress=False)
+# rows only: no tables.md or report.html (its gallery replays episodes; test_report.py checks it)
+SMALL = dict(ks=[2], scenes=["Alderbrook"], max_steps=4, size=(80, 60), progress=False, write_tables=False)
 
 
 def _children(pid: int) -> list[int]:
@@ -136,10 +137,10 @@ def test_a_bad_seed_and_a_foreign_directory_are_refused(tmp_path):
 
 def test_a_request_beyond_the_episode_file_and_a_summary_of_more_are_said(tmp_path, capsys):
     out = tmp_path / "eval"
-    evaluate(out, ["random"], episodes_per_scene=500, **{**SMALL, "max_steps": 1})
+    evaluate(out, ["random"], episodes_per_scene=500, **{**SMALL, "max_steps": 1, "write_tables": True})
     err = capsys.readouterr().err
     assert "note: Alderbrook has 200 2-ON test episodes, not 500: running 200" in err, err
     assert len(read_rows(out)) == 200
-    evaluate(out, ["frontier"], episodes_per_scene=1, **{**SMALL, "max_steps": 1})
+    evaluate(out, ["frontier"], episodes_per_scene=1, **{**SMALL, "max_steps": 1, "write_tables": True})
     err = capsys.readouterr().err
     assert "cover all 201 episodes" in err and "200 of them from earlier requests" in err, err
