@@ -33,7 +33,8 @@ HAVE_RAY = importlib.util.find_spec("ray") is not None
 needs_ray = pytest.mark.skipif(not HAVE_RAY, reason="ray is not installed (pip install .[distributed])")
 
 # a handful of short episodes: two agents (one random, one mapping and planning), two episodes each
-EPISODES = dict(agents=["random", "frontier"], ks=[2], scenes=["Alderbrook"], episodes_per_scene=2, max_steps=20)
+EPISODES = dict(agents=["random", "frontier"], ks=[2], scenes=["Alderbrook"], episodes_per_scene=2, max_steps=20,
+                size=(80, 60))
 TINY = dict(workers=2, prior="none", seed_decisions=8, batch_size=8, eval_episodes=1, max_steps=40,
             checkpoint_minutes=100.0, ks=(2,), fresh=0.0, view_size=24, hidden_dim=16)  # test_learning's, 2 workers
 
@@ -136,7 +137,7 @@ def test_a_killed_ray_worker_costs_a_retry_and_a_lost_cluster_ends_the_run_keepi
         proc = subprocess.Popen(
             [sys.executable, str(REPO / "tools" / "evaluate.py"), "--agents", "random", "--k", "2", "--scenes",
              "Alderbrook", "--episodes-per-scene", "40", "--max-steps", str(EPISODES["max_steps"]), "--workers", "2",
-             "--no-progress",
+             "--size", "x".join(map(str, EPISODES["size"])), "--no-progress",
              "--backend", "ray", "--out", str(out)], cwd=REPO, stdout=subprocess.DEVNULL, stderr=err_file,
             start_new_session=True)
     below: dict[int, str] = {}
