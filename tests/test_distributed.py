@@ -129,14 +129,14 @@ def test_an_address_where_nothing_listens_is_refused_at_once(tmp_path, run_comma
 
 # ---- a subprocess with its own Ray -----------------------------------------------------------------------
 @needs_ray
-@pytest.mark.slow  # 40 s and more: a Ray cluster of its own, a kill, a retry and the head's death
+@pytest.mark.slow  # 25-50 s: a Ray cluster of its own, a kill, a retry and the head's death
 def test_a_killed_ray_worker_costs_a_retry_and_a_lost_cluster_ends_the_run_keeping_the_rows(baseline, tmp_path):
     """One run, two faults: a worker killed in an episode, later the head of the cluster."""
     out, err_path = tmp_path / "faults", tmp_path / "stderr.txt"
     with open(err_path, "w") as err_file:
         proc = subprocess.Popen(
             [sys.executable, str(REPO / "tools" / "evaluate.py"), "--agents", "random", "--k", "2", "--scenes",
-             "Alderbrook", "--episodes-per-scene", "40", "--max-steps", str(EPISODES["max_steps"]), "--workers", "2",
+             "Alderbrook", "--episodes-per-scene", "100", "--max-steps", str(EPISODES["max_steps"]), "--workers", "2",
              "--size", "x".join(map(str, EPISODES["size"])), "--no-progress",
              "--backend", "ray", "--out", str(out)], cwd=REPO, stdout=subprocess.DEVNULL, stderr=err_file,
             start_new_session=True)
@@ -180,7 +180,7 @@ def test_a_killed_ray_worker_costs_a_retry_and_a_lost_cluster_ends_the_run_keepi
     assert "rerun the same command to resume" in err
     assert took < 55  # before Ray's own exit, a minute after it lost its head
     rows = _rows(out)
-    assert kept <= len(rows) < 40
+    assert kept <= len(rows) < 100  # short episodes: 100 asked, so the run is still going when its head dies
     assert len((out / CSV_NAME).read_text().splitlines()) == 1 + len(rows)  # nothing damaged, nothing twice
     local = _rows(baseline)  # random's first two episodes, on the local backend
     assert any(key in local for key in rows)
@@ -273,7 +273,7 @@ def _same(a, b, where: str = "") -> None:
 
 
 @needs_ray
-@pytest.mark.slow  # 15-45 s: Ray actors start and train; that they step as SyncVectorEnv is checked above
+@pytest.mark.slow  # 8-45 s: Ray actors start and train; that they step as SyncVectorEnv is checked above
 def test_a_tiny_training_run_on_ray_actors_checkpoints(tmp_path, ray_here):
     out = tmp_path / "run"
     counts = train(out, TrainConfig(**TINY), steps=12, progress=False, backend="ray")
