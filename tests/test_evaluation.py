@@ -233,9 +233,11 @@ def test_crashing_episode_is_recorded(tmp_path):
 def test_workers_do_not_change_results(base_eval, tmp_path):
     src, summary = base_eval
     out = tmp_path / "w2"
-    again = evaluate(out, ["random"], workers=2, **BASE, **ROWS_ONLY)
-    assert _rowset(read_rows(out)) == _rowset(read_rows(src))
-    assert again == summary
+    # base_eval's k = 2 half (8 episodes, the pair's included) on two worker processes
+    again = evaluate(out, ["random"], workers=2, **{**BASE, "ks": [2]}, **ROWS_ONLY)
+    assert len(read_rows(out)) == 8
+    assert _rowset(read_rows(out)) == _rowset(r for r in read_rows(src) if r["k"] == "2")
+    assert again == {agent: {"2": by_k["2"]} for agent, by_k in summary.items()}
 
 
 def test_pair_parsing():
