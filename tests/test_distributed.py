@@ -225,6 +225,7 @@ def test_the_ray_backend_gives_the_local_backends_rows(baseline, tmp_path, ray_h
 
 
 @needs_ray
+@pytest.mark.slow  # 8-15 s: two DecisionEnv actors stepped beside SyncVectorEnv
 def test_ray_vector_env_steps_as_gymnasiums_sync_vector_env(ray_here):
     from gymnasium.vector import AutoresetMode, SyncVectorEnv
 
@@ -273,7 +274,7 @@ def _same(a, b, where: str = "") -> None:
 
 
 @needs_ray
-@pytest.mark.slow  # 8-45 s: Ray actors start and train; that they step as SyncVectorEnv is checked above
+@pytest.mark.slow  # 8-45 s: Ray actors start and train; that they step as SyncVectorEnv is checked above (also slow)
 def test_a_tiny_training_run_on_ray_actors_checkpoints(tmp_path, ray_here):
     out = tmp_path / "run"
     counts = train(out, TrainConfig(**TINY), steps=12, progress=False, backend="ray")

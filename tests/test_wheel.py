@@ -23,6 +23,8 @@ from pathlib import Path
 
 import pytest
 
+pytestmark = pytest.mark.slow  # ~15 s: an sdist, a wheel and a fresh venv; run by `bash tools/test.sh -m slow` (CI)
+
 REPO = Path(__file__).resolve().parents[1]
 DATA_DIRS = ("assets", "scenes")  # setup.py's, mjmultion.paths'
 MAX_WHEEL_MB = 25  # the shipped data is ~9 MB on disk, ~5.5 MB zipped
