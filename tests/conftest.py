@@ -49,3 +49,15 @@ def run_command(capsys):
         return Ran(0 if code is None else int(code), out.out, out.err + message)
 
     return run
+
+
+@pytest.fixture
+def one_torch_thread():
+    """One torch thread: beside other processes on two cores, two OpenMP threads spin and crawl.
+    The learner's test files use it for every test (pytestmark = pytest.mark.usefixtures(...))."""
+    import torch
+
+    n = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(n)

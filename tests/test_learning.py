@@ -35,13 +35,7 @@ TINY = dict(workers=0, prior_decisions=3, batch_size=4, eval_episodes=1, max_ste
             ks=(2,), fresh=0.0, view_size=24, hidden_dim=16)
 
 
-@pytest.fixture(autouse=True)
-def one_thread():
-    """One torch thread: beside other processes on two cores, two OpenMP threads spin and crawl."""
-    n = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(n)
+pytestmark = pytest.mark.usefixtures("one_torch_thread")  # tests/conftest.py
 
 
 def _request(channels, pose=(0.0, 0.0, 0.0), m=680) -> GoalRequest:

@@ -34,12 +34,7 @@ def _unpack(bits, shape) -> np.ndarray:
     return np.unpackbits(bits, count=int(np.prod(shape))).reshape(shape)
 
 
-@pytest.fixture(autouse=True)
-def one_thread():
-    n = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(n)
+pytestmark = pytest.mark.usefixtures("one_torch_thread")  # tests/conftest.py
 
 
 @pytest.mark.parametrize("name", POLICIES)

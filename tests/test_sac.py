@@ -17,12 +17,7 @@ from mjmultion.agents.sac import SAC, SACConfig, td_target, to_input
 TINY = SACConfig(in_channels=3, view_size=24, hidden_dim=16, feature_dim=8, batch_size=8, pad=0)
 
 
-@pytest.fixture(autouse=True)
-def one_thread():
-    n = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(n)
+pytestmark = pytest.mark.usefixtures("one_torch_thread")  # tests/conftest.py
 
 
 def _batch(n: int = 8, seed: int = 0, **overrides) -> dict:

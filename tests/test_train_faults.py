@@ -25,12 +25,7 @@ TINY = TrainConfig(workers=0, prior_decisions=3, batch_size=4, eval_episodes=0, 
 RUN = dict(progress=False, device="cpu")
 
 
-@pytest.fixture(autouse=True)
-def one_thread():
-    n = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(n)
+pytestmark = pytest.mark.usefixtures("one_torch_thread")  # tests/conftest.py
 
 
 def _listing(out: Path) -> dict:
