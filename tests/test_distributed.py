@@ -206,11 +206,13 @@ def ray_here():
 
 
 @needs_ray
+@pytest.mark.slow  # a local Ray instance (~4 s to start) for the two tests that share it
 def test_starting_ray_keeps_the_tools_sigterm_handler(ray_here):
     assert ray_here[1]  # ray.init installs a plain exit: the tools' interrupt (message, checkpoint) would be lost
 
 
 @needs_ray
+@pytest.mark.slow  # ~4 s beside the shared Ray instance's start and the local baseline (~3 s)
 def test_the_ray_backend_gives_the_local_backends_rows(baseline, tmp_path, ray_here, capsys):
     out = tmp_path / "ray"
     evaluate(out, workers=2, progress=False, backend="ray", **EPISODES)
