@@ -17,6 +17,7 @@ Caches are written outside the package: ``$MJMULTION_CACHE`` when set, else the 
 
 from __future__ import annotations
 
+import hashlib
 import os
 from importlib import resources
 from pathlib import Path
@@ -96,3 +97,9 @@ def check_writable(path: str | os.PathLike, command: str) -> None:
     raise SystemExit(f"mjmultion {command}: error: {path} is the installed package's data ({DATA_ROOT}), not a "
                      f"source checkout's: give an output folder of your own (--out), or run it from a clone of "
                      f"the repository (pip install -e .)")
+
+
+def file_sha(path: str | os.PathLike) -> str:
+    """The first 16 hex digits of a file's sha256: how an evaluation's config.json records the files
+    its rows ran (policies, agent classes of one's own) and how a replaced shipped policy is named."""
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]

@@ -15,7 +15,6 @@ missing; a bad spec, a missing file or class raises `AgentClassError`.
 
 from __future__ import annotations
 
-import hashlib
 import importlib
 import importlib.util
 import inspect
@@ -27,6 +26,7 @@ import numpy as np
 from mjmultion.agents.base import LEARNED_AGENTS
 from mjmultion.agents.baselines import FrontierSource, OracleSource, RandomAgent, RoomOracleSource
 from mjmultion.agents.modular import ModularNavigator
+from mjmultion.paths import file_sha
 from mjmultion.planning import PlannerConfig
 
 AGENTS = ("random", "frontier", "oracle", "room_oracle") + LEARNED_AGENTS  # room_oracle: a diagnostic
@@ -130,7 +130,7 @@ def class_file(spec: str) -> Path:
 
 def class_sha(spec: str) -> str:
     """The sha256 (first 16 hex digits, as policy files are named) of the file defining a spec's class."""
-    return hashlib.sha256(class_file(spec).read_bytes()).hexdigest()[:16]
+    return file_sha(class_file(spec))
 
 
 def _module(spec: str, path: Path, sha: str):
@@ -181,7 +181,7 @@ def load_class(spec: str, kind: str | None = None) -> type:
     if kind is not None and kind not in KINDS:
         raise ValueError(f"kind must be one of {KINDS}, not {kind!r}")
     path = class_file(spec)
-    sha = hashlib.sha256(path.read_bytes()).hexdigest()[:16]
+    sha = file_sha(path)
     key = (str(path), split_spec(spec)[1], sha)
     if key in _CLASSES:
         cls = _CLASSES[key]

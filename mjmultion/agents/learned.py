@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import copy
 import dataclasses
-import hashlib
 import os
 import warnings
 from pathlib import Path
@@ -40,7 +39,7 @@ PREVIOUS_DIR = POLICY_DIR / "previous"  # the .json of each policy shipped befor
 def policy_sha(path: Path) -> str:
     """The first 16 hex digits of a policy file's sha256: what an evaluation's config.json records of
     the file its rows ran, and what names a replaced shipped policy in PREVIOUS_DIR."""
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]
+    return paths.file_sha(path)
 
 
 class PolicyError(ValueError):
