@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from mjmultion.task.metrics import EpisodeResult
+from mjmultion.task.metrics import EpisodeResult, stuck_steps
 from mjmultion.task.multion import MultiONEnvironment
 from mjmultion.task.shortest import ordered_path_length
 
@@ -76,7 +76,8 @@ def run_episode(env: MultiONEnvironment, agent: Agent,
                                 stats["timesteps"], stats["path_length"], stats["g"], sequence=info.sequence,
                                 d_ordered=d_ordered,
                                 extra={"collisions": stats["collisions"], "stopped": stats["stopped"],
-                                       "g_order": list(env.task.state.episode.g_order)})
+                                       "g_order": list(env.task.state.episode.g_order),
+                                       "stuck_steps": stuck_steps(traj.poses)})
     return result, traj
 
 

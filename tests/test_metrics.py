@@ -1,5 +1,6 @@
 import math
 
+import numpy as np
 import pytest
 
 from mjmultion.task.metrics import (
@@ -11,6 +12,7 @@ from mjmultion.task.metrics import (
     progress,
     soft_spl,
     spl,
+    stuck_steps,
     sub_success,
     success,
     summarize,
@@ -149,3 +151,18 @@ def test_truncate_result_for_tables_3_and_4():
     assert s["timesteps"] == 100.0 and s["path_length"] == 12.0
     # the same runs at the full limit
     assert summarize([truncate_result(r, 600) for r in results]) == summarize(results)
+
+
+def test_stuck_steps_is_the_longest_stretch_within_half_a_metre():
+    # 3 steps out along x (0.25 m each), then 7 turns in place, then out again
+    xs = [0.0, 0.25, 0.5, 0.75] + [0.75] * 7 + [1.0, 1.25, 1.5]
+    poses = [[x, 2.0, 0.0] for x in xs]
+    # from the first pose at x = 0.75 (after 3 actions): 7 turns and one step to x = 1.0 stay within
+    # 0.5 m, the step to x = 1.25 does not: 8 actions (as from x = 0.5: the step to 0.75, 7 turns)
+    assert stuck_steps(poses) == 8
+    assert stuck_steps([[0, 0, 0]]) == 0
+    assert stuck_steps(np.zeros((50, 3))) == 49  # never moved: every action of the episode
+    wiggle = [[0.1 * (i % 2), 0.0] for i in range(30)] + [[5.0, 5.0]]
+    assert stuck_steps(wiggle) == 29
+    with pytest.raises(ValueError, match="positions"):
+        stuck_steps([[0.0, float("nan")]])

@@ -21,6 +21,8 @@ import math
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field
 
+import numpy as np
+
 
 def _count_found(found_steps: Mapping, k: int) -> int:
     if int(k) != k or k < 1:
@@ -113,6 +115,25 @@ def ppl(progress: float, d: float, p: float) -> float:
     p = _check_length("p", p)
     d = _check_length("d", d, allow_inf=(progress == 0.0))
     return 0.0 if progress == 0.0 else progress * _efficiency(d, p)
+
+
+STUCK_RADIUS = 0.5  # m: a stretch of steps that keeps the robot within this of where it began is "stuck"
+STUCK_LONG = 100  # steps: a stuck stretch longer than this is counted (tables.md) and shown (the report)
+
+
+def stuck_steps(positions, radius: float = STUCK_RADIUS) -> int:
+    """The longest stretch of consecutive actions after which the robot was always within `radius`
+    (net) of where the stretch began. positions: (n, >=2) x, y after the reset and after every action."""
+    p = np.asarray(positions, dtype=np.float64)
+    if p.ndim != 2 or p.shape[1] < 2 or not np.all(np.isfinite(p[:, :2])):
+        raise ValueError(f"positions must be an (n, 2) or (n, 3) array of finite numbers, got shape {p.shape}")
+    n, best = len(p), 0
+    for i in range(n - 1):
+        if n - 1 - i <= best:
+            break
+        far = np.flatnonzero(np.hypot(*(p[i + 1:, :2] - p[i, :2]).T) >= radius)
+        best = max(best, int(far[0]) if len(far) else n - 1 - i)
+    return best
 
 
 def found_order(found_steps: Mapping, targets: Sequence | None = None) -> tuple:
