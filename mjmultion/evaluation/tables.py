@@ -9,13 +9,16 @@ path length per agent and k), Tables III / IV (success and sub-success when the 
 `metrics.truncate_result`) and Table I (paired runs ``B@A``: per scene, the mean timesteps and path
 length of A and of B pre-sequenced by A's order, over the episodes both completed). The paper's
 published numbers (Gibson scenes in Habitat) are printed beside ours, labelled as the paper's.
+"Stuck episodes" counts, per agent and k, the episodes whose ``stuck_steps`` (`metrics.stuck_steps`,
+in each row's ``extra``) exceeds `metrics.STUCK_LONG`, out of the episodes that recorded it: rows
+written before it was measured lack it and count as not measured, never as 0.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
 
-from mjmultion.task.metrics import EpisodeResult, mean_se, summarize, truncate_result
+from mjmultion.task.metrics import STUCK_LONG, STUCK_RADIUS, EpisodeResult, mean_se, summarize, truncate_result
 
 PAIR_SEP = "@"
 
@@ -172,6 +175,25 @@ def table_per_scene(results: Sequence[EpisodeResult]) -> list[str]:
     return _table(["Method", "k", *scenes], rows)
 
 
+# ---- stuck episodes ---------------------------------------------------------------------------------
+def stuck_steps_of(result: EpisodeResult) -> int | None:
+    """The episode's longest stuck stretch (actions), or None where its row did not record one (older rows)."""
+    v = result.extra.get("stuck_steps")
+    return None if v is None else int(v)
+
+
+def table_stuck(results: Sequence[EpisodeResult]) -> list[str]:
+    """Per agent and k: episodes stuck over STUCK_LONG steps / episodes that recorded it, and the worst stretch."""
+    groups = _group(results)
+    rows = []
+    for agent in _agents_in_order(results):
+        for k in sorted(k for a, k in groups if a == agent):
+            steps = [s for s in map(stuck_steps_of, groups[(agent, k)]) if s is not None]
+            rows.append([agent, f"{k}-ON", f"{sum(s > STUCK_LONG for s in steps)} / {len(steps)}" if steps else DASH,
+                         max(steps) if steps else DASH])
+    return _table(["Method", "k", f"Stuck > {STUCK_LONG} steps / episodes measured", "Worst stretch (steps)"], rows)
+
+
 # ---- Table I ----------------------------------------------------------------------------------------
 def paired_table(results: Sequence[EpisodeResult], paired_agent: str, k: int) -> tuple[list[str], int, int, str]:
     """Per scene: mean timesteps / path length of A and B@A over the episodes both completed.
@@ -258,6 +280,12 @@ def tables_markdown(results: Sequence[EpisodeResult], run_limits: Mapping[int, i
 
     lines += ["## Per scene: success / G-SPL (%) (episodes)", ""]
     lines += table_per_scene(results) + [""]
+
+    lines += ["## Stuck episodes", "",
+              f"An episode's stuck stretch (`stuck_steps`) is its longest stretch of actions in which the robot "
+              f"stayed within {STUCK_RADIUS:g} m (net) of where the stretch began; counted here: the episodes with "
+              f"one over {STUCK_LONG} steps, out of those that recorded it ({DASH}: no row recorded it).", ""]
+    lines += table_stuck(results) + [""]
 
     lines += ["## Table I: paired episodes (sequence-agnostic A vs B pre-sequenced by A's found order)", ""]
     paired = [a for a in _agents_in_order(results) if PAIR_SEP in a]
