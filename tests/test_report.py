@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import shutil
 import subprocess
 from html.parser import HTMLParser
@@ -87,6 +88,9 @@ def test_evaluate_writes_a_report_with_tables_plots_and_gallery(report_dir):
     shown = [img for tag, img in links.targets if tag == "img"]
     assert len(shown) == len(picks["random"]) >= 2
     assert "does not match" not in html and "replay failed" not in html
+    # every card says how long its episode was stuck; 15 steps are never over STUCK_LONG: no "most stuck" card
+    assert len(re.findall(r"G-SPL \d+%, stuck \d+ steps</p>", html)) == len(picks["random"])
+    assert "most stuck:" not in html and "its most stuck one" in html
     for _, row in picks["random"]:
         doc = json.loads((out / GALLERY_DIR / f"random_Alderbrook_k2_ep{row['episode']}" / "metrics.json").read_text())
         assert doc["result"]["timesteps"] == int(row["timesteps"])

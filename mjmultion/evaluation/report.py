@@ -5,8 +5,9 @@
 - ``report.html``: the tables of ``tables.md`` (Tables I-IV, per scene), inline SVG plots (success
   against the step limit per k, the curves behind Tables III / IV, with the paper's points; G-SPL
   per agent and scene; timesteps of paired episodes, A against B@A) and a gallery: per agent its
-  best episode (highest G-SPL), a median one and a failed one, each as its trajectory picture with
-  its video where one was made. No script, no network: CSS, SVG and relative links only.
+  best episode (highest G-SPL), a median one, a failed one and, where one was stuck for more than
+  `metrics.STUCK_LONG` steps, its most stuck one (largest ``stuck_steps``), each as its trajectory
+  picture with its video where one was made. No script, no network: CSS, SVG and relative links only.
 - ``gallery/AGENT_SCENE_kK_epI/``: a rollout of each gallery episode (`rollout.rollout`: trajectory.png,
   metrics.json, rollout.mp4 with ``videos=True``), replayed with the evaluation's seed and settings,
   so it is the evaluated episode; the report says when a replay does not match its row. A rollout
@@ -38,7 +39,7 @@ from mjmultion.evaluation.store import (
     read_rows,
     row_result,
 )
-from mjmultion.task.metrics import EpisodeResult, summarize, truncate_result
+from mjmultion.task.metrics import STUCK_LONG, STUCK_RADIUS, EpisodeResult, summarize, truncate_result
 
 REPORT_NAME, GALLERY_DIR = "report.html", "gallery"
 CURVE_POINTS = 60  # step limits per success curve
@@ -57,8 +58,13 @@ def _agents(results: Sequence[EpisodeResult]) -> list[str]:
 
 
 # ---- the gallery ----------------------------------------------------------------------------------------
+def _stuck(row: dict) -> int | None:
+    return tables.stuck_steps_of(row_result(row))
+
+
 def gallery_picks(rows: Sequence[dict]) -> dict[str, list[tuple[str, dict]]]:
-    """Per plain agent: [(label, row)] for its best, median and failed episodes (one row may carry two labels)."""
+    """Per plain agent: [(label, row)] for its best, median and failed episodes, and its most stuck one
+    (largest stuck_steps) where that exceeds STUCK_LONG (one row may carry several labels)."""
     picks: dict[str, list[tuple[str, dict]]] = {}
     by_agent: dict[str, list[dict]] = {}
     for row in rows:
@@ -76,6 +82,10 @@ def gallery_picks(rows: Sequence[dict]) -> dict[str, list[tuple[str, dict]]]:
         if failed:  # the failure that found least, with the longest shortest path (the hardest)
             chosen.append(("failed", min(failed, key=lambda r: (float(r["sub_success"] or 0), -float(r["g"] or 0),
                                                                   r["scene"], r["k"], r["episode"]))))
+        stuck = [(s, r) for r in rs if (s := _stuck(r)) is not None and s > STUCK_LONG]
+        if stuck:  # the longest stretch; the row key breaks ties
+            chosen.append(("most stuck", max(stuck, key=lambda t: (t[0], t[1]["scene"], t[1]["k"],
+                                                                   -int(t[1]["episode"])))[1]))
         merged: dict[tuple, tuple[str, dict]] = {}
         for label, r in chosen:
             k = (r["scene"], r["k"], r["episode"])
@@ -135,9 +145,11 @@ def _rollout_command(row: dict, config: dict, where: str) -> str:
 def _card(out: Path, label: str, row: dict, config: dict, rep: dict | None, reason: str = "") -> str:
     r = row_result(row)
     found = sum(v is not None for v in r.found_steps.values())
+    stuck = tables.stuck_steps_of(r)
     head = (f"<h4>{escape(label)}: {escape(r.scene if '/' not in r.scene else Path(r.scene).stem)}, {r.k}-ON "
             f"episode {escape(row['episode'])}</h4><p>{'success' if r.success else 'failure'}, found {found}/{r.k}, "
-            f"{r.timesteps} steps, path {r.path_length:.1f} m (g {r.g:.1f} m), G-SPL {100 * r.g_spl:.0f}%</p>")
+            f"{r.timesteps} steps, path {r.path_length:.1f} m (g {r.g:.1f} m), G-SPL {100 * r.g_spl:.0f}%"
+            + ("" if stuck is None else f", stuck {stuck} steps") + "</p>")
     if rep is None:
         return f'<div class="card">{head}<p class="note">{escape(reason)}</p></div>'
     rel = rep["dir"].relative_to(out).as_posix()
@@ -344,8 +356,10 @@ paper's published points on Gibson for reference), and G-SPL per scene.</p>
  '<p>No paired runs in this evaluation (tools/evaluate.py --pair A:B runs B pre-sequenced by the order A '
  'found the classes in).</p>'}
 <h2 id="gallery">Gallery</h2>
-<p>Per agent: its best episode (highest G-SPL), a median one and a failed one, replayed with the evaluation's
-seeds (the same episodes). The path is black, S the start, n the n-th target found.</p>
+<p>Per agent: its best episode (highest G-SPL), a median one, a failed one and, where one was stuck for more
+than {STUCK_LONG} steps, its most stuck one (the longest stretch of actions within {STUCK_RADIUS:g} m of where
+the stretch began: "stuck N steps" on each card), replayed with the evaluation's seeds (the same episodes).
+The path is black, S the start, n the n-th target found.</p>
 {gallery}
 <h2 id="tables">Tables</h2>
 {markdown_html(md)}
