@@ -82,6 +82,7 @@ def test_scene_is_navigable_from_its_files(name):
     mujoco.mj_kinematics(model, data)
     nav = navgrid.compute_navgrid(model, data, scene.bounds, scene.meta["rooms"])
     assert navgrid.validate(nav, scene.meta["rooms"], scene.objects, scene.meta["doors"]) == []
+    assert navgrid.validate_for_robot(nav, model, data, scene.meta["rooms"], scene.objects, scene.meta["doors"]) == []
     assert all(d["width"] >= 0.9 for d in scene.meta["doors"])
     assert any(d["width"] >= DOOR_WIDTH for d in scene.meta["doors"])
     walls = [model.geom(i) for i in range(model.ngeom) if model.geom(i).name.startswith("struct/wall/col")]
@@ -135,7 +136,11 @@ def test_shipped_scene_regenerates_byte_identical(tmp_path):
 
 def _check_generated(scene) -> None:
     m = scene.meta
+    data = mujoco.MjData(scene.model)
+    mujoco.mj_kinematics(scene.model, data)
     assert navgrid.validate(scene.nav, m["rooms"], m["objects"], m["doors"]) == []
+    # no gap the grid calls passable is narrower than the robot's disk in physics
+    assert navgrid.validate_for_robot(scene.nav, scene.model, data, m["rooms"], m["objects"], m["doors"]) == []
     types = [r["type"] for r in m["rooms"]]
     assert {"living_room", "kitchen", "bedroom", "bathroom"} <= set(types)
     assert MIN_ROOMS <= len(types) <= MAX_ROOMS
@@ -149,6 +154,40 @@ def _check_generated(scene) -> None:
             assert rooms[obj["room"]] == "bedroom"
         if obj["class"] == "toilet":
             assert rooms[obj["room"]] == "bathroom"
+
+
+def _divided_room(gap: float):
+    """A 3 x 2 m room split by a wall at 45 degrees (two boxes) with a gap `gap` m wide centred at (1.5, 1.0)."""
+    walls = ((1.5, -0.05, 1.6, 0.05), (1.5, 2.05, 1.6, 0.05), (-0.05, 1, 0.05, 1), (3.05, 1, 0.05, 1))
+    geoms = [f'<geom type="box" pos="{x} {y} 0.5" size="{hx} {hy} 0.5"/>' for x, y, hx, hy in walls]
+    along = np.array([1.0, -1.0]) / np.sqrt(2)
+    for side in (-1, 1):
+        x, y = np.array([1.5, 1.0]) + side * along * (gap / 2 + 0.8)
+        geoms.append(f'<geom type="box" pos="{x} {y} 0.5" size="0.8 0.05 0.5" euler="0 0 {-np.pi / 4}"/>')
+    model = mujoco.MjModel.from_xml_string(f'<mujoco><compiler angle="radian"/><worldbody>{"".join(geoms)}'
+                                           '</worldbody></mujoco>')
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    rooms = [{"name": "room0", "type": "living_room", "polygon": [[0, 0], [3, 0], [3, 2], [0, 2]]}]
+    return model, data, rooms, navgrid.compute_navgrid(model, data, [0, 0, 3, 2], rooms)
+
+
+def test_a_gap_narrower_than_the_robot_is_refused():
+    model, data, rooms, nav = _divided_room(0.34)
+    x, y = nav.grid.to_world(*np.nonzero(nav.navigable))
+    assert (x + y < 2.5).any() and (x + y > 2.5).any()  # the 5 cm grid lets the 0.36 m robot through 0.34 m
+    assert navgrid.validate(nav, rooms, []) == []
+    problems = navgrid.validate_for_robot(nav, model, data, rooms, [])
+    assert len(problems) == 1, problems
+    found = re.match(r"a gap at \((-?[\d.]+), (-?[\d.]+)\) that the grid calls passable is narrower than the robot "
+                     r"\(the widest way through is ([\d.]+) m wide", problems[0])
+    assert found, problems[0]
+    gx, gy, width = (float(v) for v in found.groups())
+    assert np.hypot(gx - 1.5, gy - 1.0) < 0.15 and 0.33 <= width <= 0.345
+    model, data, rooms, nav = _divided_room(0.5)
+    x, y = nav.grid.to_world(*np.nonzero(nav.navigable))
+    assert (x + y < 2.5).any() and (x + y > 2.5).any()
+    assert navgrid.validate_for_robot(nav, model, data, rooms, []) == []
 
 
 # three seeds in the default run; seven more, and test_validity_over_300_seeds's sweep, under -m slow

@@ -3,8 +3,9 @@
 Everything is drawn from one ``np.random.Generator`` made from the seed, so the
 same seed gives byte-identical XML, JSON and PNG. An apartment that fails the
 validity check (rooms not connected for the robot, an object with no navigable
-cell within d_s) is thrown away and the generator draws again from the same
-stream.
+cell within d_s, a gap the navigable grid calls passable that is narrower than
+the robot's disk: `navgrid.validate_for_robot`) is thrown away and the generator
+draws again from the same stream.
 """
 
 from __future__ import annotations
@@ -132,7 +133,7 @@ def generate_scene(seed: int, name: str | None = None, n_rooms: int | None = Non
         mujoco.mj_kinematics(model, data)
         meta = _meta(name, seed, plan, colours, lighting, placements)
         nav = navgrid.compute_navgrid(model, data, meta["bounds"], meta["rooms"])
-        problems = navgrid.validate(nav, meta["rooms"], meta["objects"], meta["doors"])
+        problems = navgrid.validate_for_robot(nav, model, data, meta["rooms"], meta["objects"], meta["doors"])
         if problems:
             reasons.append("; ".join(problems[:3]))
             continue
