@@ -219,10 +219,13 @@ def true_clearance(nav: NavGrid, hulls: list[np.ndarray], radius: float = ROBOT_
 def _bottleneck(nav: NavGrid, hulls: list[np.ndarray], piece: np.ndarray, rest: np.ndarray, radius: float,
                 pad: int = 6) -> float:
     """The clearance (m, at most `radius`, to 1 mm) of the widest way from the cells of `piece` to those of
-    `rest`, through points FINE_STEP apart within `pad` cells of the piece: a cut that cell centres see
-    may be an artefact of where they fall."""
+    `rest`, through points FINE_STEP apart within `pad` cells of the box around the piece and the cell of
+    `rest` nearest it: a cut that cell centres see may be an artefact of where they fall."""
     g, k = nav.grid, int(round(nav.grid.res / FINE_STEP))
+    to_piece = cv2.distanceTransform((~piece).astype(np.uint8), cv2.DIST_L2, cv2.DIST_MASK_PRECISE)
+    nearest = np.unravel_index(np.argmin(np.where(rest, to_piece, np.inf)), piece.shape)
     rows, cols = np.nonzero(piece)
+    rows, cols = np.append(rows, nearest[0]), np.append(cols, nearest[1])
     r0, r1 = max(rows.min() - pad, 0), min(rows.max() + pad + 1, g.rows)
     c0, c1 = max(cols.min() - pad, 0), min(cols.max() + pad + 1, g.cols)
     x = g.x0 + c0 * g.res + (np.arange((c1 - c0) * k) + 0.5) * FINE_STEP
