@@ -190,6 +190,20 @@ def test_a_gap_narrower_than_the_robot_is_refused():
     assert navgrid.validate_for_robot(nav, model, data, rooms, []) == []
 
 
+def test_generator_redraws_an_apartment_with_a_narrow_gap(monkeypatch):
+    """The rule is one of the generator's: a try it refuses is drawn again, and its message is kept."""
+    tries = []
+
+    def refuse(*args, **kwargs):
+        tries.append(args[0])
+        return ["a gap at (1.00, 2.00) that the grid calls passable is narrower than the robot"]
+
+    monkeypatch.setattr(navgrid, "validate_for_robot", refuse)
+    with pytest.raises(SceneGenerationError, match=r"after 2 tries: a gap at \(1.00, 2.00\)"):
+        generate_scene(100, max_tries=2)
+    assert len(tries) == 2
+
+
 # three seeds in the default run; seven more, and test_validity_over_300_seeds's sweep, under -m slow
 @pytest.mark.parametrize("seed", [100, 101, 102] + [pytest.param(s, marks=pytest.mark.slow) for s in range(103, 110)])
 def test_generated_batch_is_valid(seed):
