@@ -77,7 +77,8 @@ def run_episode(env: MultiONEnvironment, agent: Agent,
                                 d_ordered=d_ordered,
                                 extra={"collisions": stats["collisions"], "stopped": stats["stopped"],
                                        "g_order": list(env.task.state.episode.g_order),
-                                       "stuck_steps": stuck_steps(traj.poses)})
+                                       "stuck_steps": stuck_steps(traj.poses),
+                                       **({"escapes": agent.escapes} if hasattr(agent, "escapes") else {})})
     return result, traj
 
 

@@ -362,3 +362,43 @@ def test_drives_the_real_robot_to_a_target_class_on_the_ground_truth_map():
         assert stats["found_steps"][target] <= 60
     finally:
         env.close()
+
+
+def test_a_push_that_stalls_at_the_nearest_cell_to_an_unreachable_goal_gives_it_up():
+    grid, world = room(120, 120)
+    world[40:44, 40:80] = world[76:80, 40:80] = world[40:80, 40:44] = world[40:80, 76:80] = True  # a closed box
+    robot = KinematicRobot(world, grid, (0.6, 0.6, 0.0))
+    goal = np.zeros(grid.shape, dtype=bool)
+    goal[58:62, 58:62] = True
+    results = drive(fresh(grid), robot, world, goal, max_steps=60)
+    gave_up = [i for i, r in enumerate(results) if r.gave_up]
+    assert gave_up, "the robot kept pushing at the box's wall"
+    first = results[gave_up[0]]
+    assert first.action == 2 and first.mode == "nearest" and math.isinf(first.distance)
+    assert robot.stalls >= 1 and results[gave_up[0] - 1].action == 1  # it gave up right after a failed push
+    assert not any(r.gave_up for r in results[:gave_up[0]])
+
+
+def test_a_gap_given_up_on_stays_closed_even_over_cells_driven_over():
+    grid, world = room(100, 100)
+    world[:, 49:51] = True  # a wall at x = 2.45 .. 2.55 with a 0.5 m gap at y = 2.25 .. 2.75
+    world[45:55, 49:51] = False
+    planner, pose = fresh(grid), (2.0, 2.5, 0.0)
+    robot = KinematicRobot(world, grid, pose)
+    for _ in range(4):  # drive through the gap and back: the cells driven over are traversible
+        disp = robot.step(1)
+        planner.act(world, robot.pose, cell_of(grid, 4.0, 2.5), last_action=1, last_displacement=disp)
+    assert robot.pose[0] > 2.9
+    far_side = np.zeros(grid.shape, dtype=bool)
+    far_side[:, 60:] = True
+    back = (2.0, 2.5, 0.0)
+    assert (planner.reachable(world, back) & far_side).any()
+    planner.block_ahead((2.0, 2.5, 0.0))  # facing the gap from the near side: closed for the episode
+    assert not (planner.reachable(world, back) & far_side).any()
+    assert math.isinf(planner.act(world, back, cell_of(grid, 4.0, 2.5)).distance)
+    planner.forget("collisions")
+    assert not (planner.reachable(world, back) & far_side).any()  # the gap stays closed
+    planner.forget("blocked")
+    assert (planner.reachable(world, back) & far_side).any()
+    with pytest.raises(ValueError, match="marks is"):
+        planner.forget("everything")

@@ -10,6 +10,15 @@ decision that led there: the next request reports them. A confirm goal that was 
 the class being found (a mislabelled or unreachable blob) is suppressed for the rest of the
 episode. The local policy turns the goal into an action.
 
+A goal the robot cannot reach is given up, never pushed at again (the `escapes` of a row count
+them): when the planner stood as near to it as it could and the push towards it stalled
+(`PlanResult.gave_up`), or when the robot is wedged (STUCK_STALLS stalled forwards in a row: a gap
+the map calls wide enough that is not), in which case the gap ahead is closed for the episode
+(`FMMPlanner.block_ahead`). A confirm goal given up is suppressed; the next step asks the goal
+source for a new goal (a learner's next decision comes early). Should that one be out of reach
+from the same place too, the robot heads for the nearest frontier cell it can reach instead until
+the next request is due; marks that seal it in (nothing 0.5 m away reachable) are forgotten.
+
 One step is `observe` (map the frame; a `GoalRequest` when a decision is due), `set_goal` and
 `plan` (the action). `act` chains them with the goal source; `agents.decision.DecisionEnv`
 calls the same three with a learner's decision in between, so that training and evaluation run
@@ -30,8 +39,9 @@ from mjmultion.mapping import MapConfig, SemanticMap
 from mjmultion.planning import FMMPlanner, PlannerConfig
 
 SUPPRESS_RADIUS = 10  # cells grown around a confirm goal that turned out wrong
-STUCK_STALLS = 8  # consecutive stalled forwards after which the collision marks are forgotten
+STUCK_STALLS = 8  # consecutive stalled forwards after which the gap ahead is closed and the goal given up
 STALL_DISTANCE = 0.02  # m: a forward that moved less than this stalled
+STALL_RADIUS = 0.5  # m: a second goal given up within this of the first one: explore instead
 
 
 def remaining_classes(timestep, info: EpisodeInfo) -> list[str]:
@@ -72,6 +82,8 @@ class ModularNavigator:
         self._suppressed = np.zeros(self.semantic_map.grid.shape, dtype=bool)
         self.goal_mask, self.goal_kind, self._goal_step, self._confirm_class = None, "", 0, None
         self._step, self._reward, self._request_step, self._last_action, self._stalls = 0, 0.0, 0, None, 0
+        self.escapes = 0  # goals given up on (unreachable, or a gap too narrow): rows record it
+        self._gave_up_at = None  # where the last goal was given up
         self.semantic_map.update(obs["rgb"], obs["depth"], obs["labels"], obs["pose"])
         self._first = True  # the reset timestep is already mapped
 
@@ -147,8 +159,10 @@ class ModularNavigator:
         elif forward:
             self._stalls = 0
         if self._stalls >= STUCK_STALLS:
-            # wedged: the marks of its own stalls have sealed it in; forget them and turn away
-            self.planner.reset(self.semantic_map.grid)
+            # wedged: its pushes keep failing where the map shows a way (a gap too narrow for it).
+            # Close that gap for the episode, give the goal up and turn away.
+            self.planner.block_ahead(pose)
+            self._give_up()
             self._stalls, self._last_action = 0, Action.TURN_LEFT
             self._step += 1
             return int(Action.TURN_LEFT)
@@ -158,14 +172,60 @@ class ModularNavigator:
                                   explored=self.semantic_map.explored() if known is None else None,
                                   last_action=self._last_action, last_displacement=obs["displacement"],
                                   stop_at_goal=stop)
-        if result.reached and not stop:
+        if result.gave_up:  # unreachable: it stood as near as it could and the push towards it failed
+            again = self._gave_up_at is not None and np.hypot(*(pose[:2] - self._gave_up_at)) < STALL_RADIUS
+            self._give_up()
+            if again:  # the source's next goal could not be reached from here either: explore instead
+                self._fallback_goal(known, pose)
+            self._gave_up_at = np.array(pose[:2], dtype=np.float64)
+        elif result.reached and not stop:
             if self.goal_kind == "confirm":  # reached it and the class is still not found: not it
-                grown = cv2.dilate(self.goal_mask.astype(np.uint8), np.ones((2 * SUPPRESS_RADIUS + 1,) * 2, np.uint8))
-                self._suppressed |= grown.astype(bool)
+                self._suppress(self.goal_mask)
             self.goal_kind = ""  # a new goal next step
         self._last_action = result.action
         self._step += 1
         return int(result.action)
+
+    def _suppress(self, mask: np.ndarray) -> None:
+        grown = cv2.dilate(mask.astype(np.uint8), np.ones((2 * SUPPRESS_RADIUS + 1,) * 2, np.uint8))
+        self._suppressed |= grown.astype(bool)
+
+    def _fallback_goal(self, known, pose) -> None:
+        """A goal it can reach: the nearest reachable frontier cell (0.5 m away or more), else the reachable explored
+        cell farthest from it (kept as a long-term goal until the next request is due)."""
+        m = self.semantic_map
+        explored = m.explored()
+        unknown = cv2.dilate((~explored).view(np.uint8), np.ones((3, 3), np.uint8)).view(bool)
+        row, col = (int(v) for v in m.grid.to_cell(pose[0], pose[1]))
+        rr, cc = np.ogrid[:m.grid.rows, :m.grid.cols]
+        dist = (rr - row) ** 2 + (cc - col) ** 2
+        obstacles = m.obstacles() if known is None else known
+        far = self.planner.reachable(obstacles, pose, None if known is not None else explored)
+        far &= dist > (STALL_RADIUS / m.grid.res) ** 2
+        for closed in ("collisions", "blocked"):  # sealed in by its own marks: forget them, the gaps given up on last
+            if far.any():
+                break
+            self.planner.forget(closed)
+            far = self.planner.reachable(obstacles, pose, None if known is not None else explored)
+            far &= dist > (STALL_RADIUS / m.grid.res) ** 2
+        frontier, seen = far & explored & unknown, far & explored
+        if frontier.any():
+            target = np.unravel_index(int(np.argmin(np.where(frontier, dist, np.iinfo(np.int64).max))), dist.shape)
+        elif seen.any():
+            target = np.unravel_index(int(np.argmax(np.where(seen, dist, -1))), dist.shape)
+        else:
+            return  # nowhere else to go: the next step asks the source again
+        goal = np.zeros(m.grid.shape, dtype=bool)
+        goal[target] = True
+        self.set_goal(goal)  # a long-term goal: the source is asked again when the next request is due
+
+    def _give_up(self) -> None:
+        """Drop a goal that cannot be reached: a confirm goal is suppressed (as a wrong one), and the
+        next step asks the goal source for a new goal (a learner's next decision comes early)."""
+        if self.goal_kind == "confirm" and self.goal_mask is not None:
+            self._suppress(self.goal_mask)
+        self.goal_kind = ""
+        self.escapes += 1
 
     def act(self, timestep) -> int:
         request = self.observe(timestep)

@@ -37,8 +37,19 @@ Departures from SemExp, each for a reason:
   reachable headings is more than 15 deg from both, and SemExp's rule swings between them forever.
 - an unreachable goal: the crop is enlarged to the whole map once (kept for that goal); if the goal
   is still unreachable the robot heads to the reachable cell nearest (Euclidean) to the goal, with
-  `distance = inf`; once there it turns to face the goal and pushes forward (the map may be wrong),
-  and after a forward that stalled it turns left, looking around, until it faces the goal again.
+  `distance = inf`; once there it turns to face the goal and pushes forward once (the map may be
+  wrong). If that push stalls, `PlanResult.gave_up` says so and the robot turns left; the navigator
+  (`agents.modular`) then gives the goal up and asks its goal source for another. SemExp has no
+  such case: its goal is always reachable on its own map, and a robot that cannot get there keeps
+  pushing until the episode ends.
+- a gap given up on stays closed: `block_ahead` closes a disk just ahead of the robot for the rest
+  of the episode, even over cells it drove over (which are otherwise always traversible). The
+  navigator calls it when the robot is wedged (8 stalled forwards in a row where the map shows a
+  way: a gap between two pieces of furniture that the 0.15 m dilation calls wide enough for a
+  0.18 m robot), and `forget` clears the marks only when they seal the robot in (no cell 0.5 m
+  away is reachable any more), the collision marks first. SemExp keeps its collision marks for
+  the episode and never closes a gap it drove into: a robot wedged in one pushes into it again
+  and again.
 """
 
 from __future__ import annotations
@@ -64,6 +75,8 @@ COLLISION_THRESHOLD = 0.20  # m: args.collision_threshold
 STALL_EPS = 0.05  # m: |dx| and |dy| below this count as "did not move" (widens the marks)
 CLEAR_RADIUS = 1  # cells: the (2r+1)^2 square around the robot kept traversible
 RATIO_GUARD = -1.5  # SemExp: ring cells with (d - d0) / max(5, r) < -1.5 are ignored
+BLOCK_RADIUS = 4  # cells: a gap given up on (`FMMPlanner.block_ahead`) is closed by a disk this wide (ours) ...
+BLOCK_AHEAD = 6  # cells: ... centred this far ahead of the robot (its front is 3.6 cells ahead)
 
 STOP, FORWARD, LEFT, RIGHT = Action.STOP, Action.MOVE_FORWARD, Action.TURN_LEFT, Action.TURN_RIGHT
 
@@ -107,6 +120,7 @@ class PlanResult:
     short_term_goal: tuple[int, int]  # (row, col) the robot steers to
     mode: str = "crop"  # "crop", "full" (whole map) or "nearest" (goal unreachable: nearest reachable cell)
     replanned: bool = False  # the distance field was (re)computed in this call
+    gave_up: bool = False  # nowhere to go and the last push forward failed: the goal cannot be reached from here
 
 
 @dataclass
@@ -190,6 +204,7 @@ class FMMPlanner:
             raise ValueError(f"reset() needs a GridSpec, not {type(grid).__name__}")
         self.grid = grid
         self.collisions = np.zeros(grid.shape, dtype=bool)  # marks from stalled forwards
+        self.blocked = np.zeros(grid.shape, dtype=bool)  # gaps given up on (`block_ahead`), even where driven over
         self.visited = np.zeros(grid.shape, dtype=np.uint8)  # cells driven over (1)
         self._col_width = 1
         self._stalled = False  # the last action was a forward that moved less than collision_threshold
@@ -259,9 +274,10 @@ class FMMPlanner:
             stg = self._toward_goal(g, fr, fc)
         angle = math.atan2(stg[0] + 0.5 - fr, stg[1] + 0.5 - fc)
         err = math.degrees(wrap_angle(angle - yaw))
+        gave_up = stuck and self._stalled  # pushing on failed: the goal cannot be reached from here
         if reached and stop_at_goal:
             action = STOP
-        elif stuck and self._stalled:  # pushing on failed: look around (a mapper may find a way)
+        elif gave_up:  # turn away (the navigator asks for another goal)
             action = LEFT
         elif err > cfg.turn_threshold_deg:
             action = LEFT
@@ -275,7 +291,8 @@ class FMMPlanner:
             # (a 30 deg turn is twice it); turning again would swing between them forever
             action = FORWARD
         distance = d0 * grid.res if g.mode != "nearest" and math.isfinite(d0) else math.inf
-        return PlanResult(action, bool(reached), float(distance), (int(stg[0]), int(stg[1])), g.mode, replanned)
+        return PlanResult(action, bool(reached), float(distance), (int(stg[0]), int(stg[1])), g.mode, replanned,
+                          bool(gave_up))
 
     # ---- inputs ---------------------------------------------------------------------------------
     @staticmethod
@@ -368,6 +385,36 @@ class FMMPlanner:
         self.visited[cell] = 1
         self._last_cell = cell
 
+    def block_ahead(self, pose) -> None:
+        """Close the gap in front of the robot for the rest of the episode: a disk of BLOCK_RADIUS
+        cells BLOCK_AHEAD cells ahead of the pose, untraversible even where the robot drove before."""
+        x, y, yaw = self._check_pose(pose)
+        r, res, grid = BLOCK_RADIUS, self.grid.res, self.grid
+        row, col = (int(v) for v in grid.to_cell(x + BLOCK_AHEAD * res * math.cos(yaw),
+                                                 y + BLOCK_AHEAD * res * math.sin(yaw)))
+        rr, cc = np.ogrid[:grid.rows, :grid.cols]
+        self.blocked |= (rr - row) ** 2 + (cc - col) ** 2 <= r * r
+        self._fields = {}
+
+    def forget(self, marks: str) -> None:
+        """Forget the collision marks ("collisions") or the gaps given up on ("blocked", `block_ahead`)."""
+        if marks not in ("collisions", "blocked"):
+            raise ValueError(f"marks is 'collisions' or 'blocked', not {marks!r}")
+        getattr(self, marks)[:] = False
+        self._col_width = 1
+        self._fields = {}
+
+    def reachable(self, obstacles: np.ndarray, pose, explored: np.ndarray | None = None) -> np.ndarray:
+        """The map cells the robot can reach from its pose over traversible cells (4-connected)."""
+        grid = self.grid
+        obstacles = _as_mask(obstacles, "obstacles", grid.shape)
+        explored = None if explored is None else _as_mask(explored, "explored", grid.shape)
+        x, y, _ = self._check_pose(pose)
+        cell = tuple(int(v) for v in grid.to_cell(x, y))
+        trav = self._traversible((0, grid.rows, 0, grid.cols), obstacles, explored, cell)
+        _, labels = cv2.connectedComponents(trav.view(np.uint8), connectivity=4)
+        return labels == labels[cell]
+
     # ---- fields ---------------------------------------------------------------------------------
     def _crop(self, cell, bbox) -> tuple[int, int, int, int]:
         m, (rows, cols) = self.config.crop_margin, self.grid.shape
@@ -380,14 +427,15 @@ class FMMPlanner:
         r0, r1, c0, c1 = box
         k, (rows, cols) = self.config.obstacle_dilation, self.grid.shape
         p0, p1, q0, q1 = max(r0 - k, 0), min(r1 + k, rows), max(c0 - k, 0), min(c1 + k, cols)
-        blocked = (obstacles[p0:p1, q0:q1] | self.collisions[p0:p1, q0:q1]).view(np.uint8)
+        given_up = self.blocked[p0:p1, q0:q1]
+        blocked = (obstacles[p0:p1, q0:q1] | self.collisions[p0:p1, q0:q1] | given_up).view(np.uint8)
         if k > 0:
             blocked = cv2.dilate(blocked, self._obstacle_kernel)
         trav = blocked[r0 - p0:r1 - p0, c0 - q0:c1 - q0] == 0
         if explored is not None and not self.config.unexplored_traversible:
             trav &= explored[r0:r1, c0:c1]
         if self.config.mark_visited:
-            trav |= self.visited[r0:r1, c0:c1].view(bool)
+            trav |= self.visited[r0:r1, c0:c1].view(bool) & ~given_up[r0 - p0:r1 - p0, c0 - q0:c1 - q0]
         rr, cc = cell[0] - r0, cell[1] - c0
         trav[max(rr - CLEAR_RADIUS, 0):rr + CLEAR_RADIUS + 1, max(cc - CLEAR_RADIUS, 0):cc + CLEAR_RADIUS + 1] = True
         return trav
