@@ -49,6 +49,8 @@ COMMANDS: dict[str, Command] = {
     "compare": Command("compare", "paired differences in G-SPL between evaluation rows (the ablation table)",
                        "ablations"),
     "breakdown": Command("breakdown", "where one agent's G-SPL edge over another comes from", "breakdown"),
+    "fuzz": Command("fuzz", "agents on fresh procedural apartments: list every episode where the robot got stuck",
+                    "fuzz"),
 }
 
 
