@@ -454,7 +454,11 @@ class FMMPlanner:
         sources = _cut(sources_map, box)
         trav = self._traversible(box, obstacles, explored, cell)
         domain = trav | sources
-        field = _Field(key, box, domain, march(sources, domain))
+        if _connected(domain, sources, (cell[0] - box[0], cell[1] - box[2])):
+            dist = march(sources, domain)
+        else:  # the robot cannot reach the goal here: its field value would be inf, so skip the march
+            dist = np.where(sources, 0.0, np.inf)
+        field = _Field(key, box, domain, dist)
         self._fields[slot] = field
         d0, stg, _ = self._ring(field, trav, fr, fc, yaw)
         return d0, stg
@@ -545,6 +549,15 @@ class FMMPlanner:
             g.tree = cKDTree(g.cells)
         _, i = g.tree.query([fr - 0.5, fc - 0.5])
         return int(g.cells[i][0]), int(g.cells[i][1])
+
+
+def _connected(domain: np.ndarray, sources: np.ndarray, cell: tuple[int, int]) -> bool:
+    """Whether `cell` and a source cell lie in one 4-connected region of `domain` (where fast
+    marching from the sources reaches it; a connected-components pass costs a few ms where the
+    march of the whole map costs 0.1-0.2 s)."""
+    _, labels = cv2.connectedComponents(domain.view(np.uint8), connectivity=4)
+    mine = labels[cell]
+    return bool(mine != 0 and (labels[sources] == mine).any())
 
 
 def _contains(outer, inner) -> bool:
