@@ -10,14 +10,16 @@ decision that led there: the next request reports them. A confirm goal that was 
 the class being found (a mislabelled or unreachable blob) is suppressed for the rest of the
 episode. The local policy turns the goal into an action.
 
-A goal the robot cannot reach is given up, never pushed at again (the `escapes` of a row count
-them): when the planner stood as near to it as it could and the push towards it stalled
-(`PlanResult.gave_up`), or when the robot is wedged (STUCK_STALLS stalled forwards in a row: a gap
-the map calls wide enough that is not), in which case the gap ahead is closed for the episode
-(`FMMPlanner.block_ahead`). A confirm goal given up is suppressed; the next step asks the goal
-source for a new goal (a learner's next decision comes early). Should that one be out of reach
-from the same place too, the robot heads for the nearest frontier cell it can reach instead until
-the next request is due; marks that seal it in (nothing 0.5 m away reachable) are forgotten.
+A goal the robot cannot reach is given up, and the same failed push is never made again (the
+`escapes` of a row count the goals given up): a long-term goal when the planner stood as near to it
+as it could and the push towards it stalled (`PlanResult.gave_up`; a confirm goal is kept then, the
+target may be found while the robot looks around), and any goal when the robot is wedged
+(STUCK_STALLS stalled forwards in a row: a gap the map calls wide enough that is not), in which case
+the gap ahead is closed for the episode (`FMMPlanner.block_ahead`). A confirm goal given up is
+suppressed; the next step asks the goal source for a new goal (a learner's next decision comes
+early). Should that one be out of reach from the same place too, or lead back to a cell whose push
+failed, the robot heads for the nearest reachable frontier cell it has not stood near instead, until
+the next request is due; marks that seal it in (nothing a metre away reachable) are forgotten.
 
 One step is `observe` (map the frame; a `GoalRequest` when a decision is due), `set_goal` and
 `plan` (the action). `act` chains them with the goal source; `agents.decision.DecisionEnv`
@@ -41,7 +43,13 @@ from mjmultion.planning import FMMPlanner, PlannerConfig
 SUPPRESS_RADIUS = 10  # cells grown around a confirm goal that turned out wrong
 STUCK_STALLS = 8  # consecutive stalled forwards after which the gap ahead is closed and the goal given up
 STALL_DISTANCE = 0.02  # m: a forward that moved less than this stalled
-STALL_RADIUS = 0.5  # m: a second goal given up within this of the first one: explore instead
+GIVE_UP_RADIUS = 0.5  # m: goals given up within this of each other (or of a failed push): explore instead
+FALLBACK_DISTANCE = 1.0  # m: the explored cell headed for instead lies farther than this (the goal's
+#                          0.5 m dilation and 0.25 m stop distance must not count it reached at once)
+
+
+def _disk(radius: int) -> np.ndarray:
+    return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * radius + 1, 2 * radius + 1))
 
 
 def remaining_classes(timestep, info: EpisodeInfo) -> list[str]:
@@ -84,6 +92,7 @@ class ModularNavigator:
         self._step, self._reward, self._request_step, self._last_action, self._stalls = 0, 0.0, 0, None, 0
         self.escapes = 0  # goals given up on (unreachable, or a gap too narrow): rows record it
         self._gave_up_at = None  # where the last goal was given up
+        self._pushed: list[tuple[int, int]] = []  # cells where a push at an unreachable goal failed
         self.semantic_map.update(obs["rgb"], obs["depth"], obs["labels"], obs["pose"])
         self._first = True  # the reset timestep is already mapped
 
@@ -168,16 +177,21 @@ class ModularNavigator:
             return int(Action.TURN_LEFT)
         stop = self.info.found_mode == "stop" and self.goal_kind == "confirm"
         known = self.source.planning_obstacles()  # a source with its own (ground-truth) map
-        result = self.planner.act(self.semantic_map.obstacles() if known is None else known, pose, self.goal_mask,
-                                  explored=self.semantic_map.explored() if known is None else None,
-                                  last_action=self._last_action, last_displacement=obs["displacement"],
-                                  stop_at_goal=stop)
-        if result.gave_up:  # unreachable: it stood as near as it could and the push towards it failed
-            again = self._gave_up_at is not None and np.hypot(*(pose[:2] - self._gave_up_at)) < STALL_RADIUS
+        result = self._local(known, pose, stop, self._last_action, obs["displacement"])
+        if result.mode == "nearest" and self.goal_kind == "ltg" and self._pushed_from(result.nearest):
+            # out of reach, and the push from that cell failed before: not again, explore instead
+            self._give_up()
+            if self._fallback_goal(known, pose):
+                result = self._local(known, pose, stop)  # this step's marks are made: no second update
+        elif result.gave_up and self.goal_kind == "ltg":  # out of reach: it stood as near as it could and
+            # the push towards it failed (a confirm goal is kept: the target may be found from here while
+            # the robot looks around; only a wedge gives it up)
+            again = self._gave_up_at is not None and np.hypot(*(pose[:2] - self._gave_up_at)) < GIVE_UP_RADIUS
             self._give_up()
             if again:  # the source's next goal could not be reached from here either: explore instead
                 self._fallback_goal(known, pose)
             self._gave_up_at = np.array(pose[:2], dtype=np.float64)
+            self._pushed.append(tuple(int(v) for v in self.semantic_map.grid.to_cell(pose[0], pose[1])))
         elif result.reached and not stop:
             if self.goal_kind == "confirm":  # reached it and the class is still not found: not it
                 self._suppress(self.goal_mask)
@@ -190,7 +204,19 @@ class ModularNavigator:
         grown = cv2.dilate(mask.astype(np.uint8), np.ones((2 * SUPPRESS_RADIUS + 1,) * 2, np.uint8))
         self._suppressed |= grown.astype(bool)
 
-    def _fallback_goal(self, known, pose) -> None:
+    def _local(self, known, pose, stop: bool, last_action=None, displacement=None):
+        """The planner's step towards the current goal (collision marks from the last action when given)."""
+        m = self.semantic_map
+        return self.planner.act(m.obstacles() if known is None else known, pose, self.goal_mask,
+                                explored=m.explored() if known is None else None, last_action=last_action,
+                                last_displacement=displacement, stop_at_goal=stop)
+
+    def _pushed_from(self, cell) -> bool:
+        """Whether a push at an unreachable goal failed within GIVE_UP_RADIUS of this cell before."""
+        r = GIVE_UP_RADIUS / self.semantic_map.grid.res
+        return cell is not None and any(max(abs(cell[0] - a), abs(cell[1] - b)) <= r for a, b in self._pushed)
+
+    def _fallback_goal(self, known, pose) -> bool:
         """A goal it can reach: the nearest reachable frontier cell (0.5 m away or more), else the reachable explored
         cell farthest from it (kept as a long-term goal until the next request is due)."""
         m = self.semantic_map
@@ -201,23 +227,27 @@ class ModularNavigator:
         dist = (rr - row) ** 2 + (cc - col) ** 2
         obstacles = m.obstacles() if known is None else known
         far = self.planner.reachable(obstacles, pose, None if known is not None else explored)
-        far &= dist > (STALL_RADIUS / m.grid.res) ** 2
+        far &= dist > (FALLBACK_DISTANCE / m.grid.res) ** 2
         for closed in ("collisions", "blocked"):  # sealed in by its own marks: forget them, the gaps given up on last
             if far.any():
                 break
             self.planner.forget(closed)
             far = self.planner.reachable(obstacles, pose, None if known is not None else explored)
-            far &= dist > (STALL_RADIUS / m.grid.res) ** 2
-        frontier, seen = far & explored & unknown, far & explored
+            far &= dist > (FALLBACK_DISTANCE / m.grid.res) ** 2
+        seen = far & explored
+        # frontier cells it has not yet stood near (within a metre of one, it cannot see it from the floor)
+        been = cv2.dilate(self.planner.visited, _disk(round(FALLBACK_DISTANCE / m.grid.res))).view(bool)
+        frontier = seen & unknown & ~been
         if frontier.any():
             target = np.unravel_index(int(np.argmin(np.where(frontier, dist, np.iinfo(np.int64).max))), dist.shape)
         elif seen.any():
             target = np.unravel_index(int(np.argmax(np.where(seen, dist, -1))), dist.shape)
         else:
-            return  # nowhere else to go: the next step asks the source again
+            return False  # nowhere else to go: the next step asks the source again
         goal = np.zeros(m.grid.shape, dtype=bool)
         goal[target] = True
         self.set_goal(goal)  # a long-term goal: the source is asked again when the next request is due
+        return True
 
     def _give_up(self) -> None:
         """Drop a goal that cannot be reached: a confirm goal is suppressed (as a wrong one), and the

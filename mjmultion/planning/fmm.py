@@ -121,6 +121,7 @@ class PlanResult:
     mode: str = "crop"  # "crop", "full" (whole map) or "nearest" (goal unreachable: nearest reachable cell)
     replanned: bool = False  # the distance field was (re)computed in this call
     gave_up: bool = False  # nowhere to go and the last push forward failed: the goal cannot be reached from here
+    nearest: tuple[int, int] | None = None  # mode "nearest": the reachable cell nearest to the goal, headed for
 
 
 @dataclass
@@ -292,7 +293,7 @@ class FMMPlanner:
             action = FORWARD
         distance = d0 * grid.res if g.mode != "nearest" and math.isfinite(d0) else math.inf
         return PlanResult(action, bool(reached), float(distance), (int(stg[0]), int(stg[1])), g.mode, replanned,
-                          bool(gave_up))
+                          bool(gave_up), g.nearest_target if g.mode == "nearest" else None)
 
     # ---- inputs ---------------------------------------------------------------------------------
     @staticmethod
