@@ -13,13 +13,14 @@ def test_fuzz_lists_each_stuck_episode_with_the_command_that_replays_it(tmp_path
     # the random agent turns on the spot often enough to stay within 0.5 m for 10 of 40 steps
     ran = run_command("fuzz", "--out", out, "--agents", "random", "--seeds", "7000000-7000000", "--k", "2",
                       "--episodes-per-scene", "2", "--workers", "1", "--max-steps", "40", "--stuck-limit", "10",
-                      "--size", "80x60", "--no-progress")
+                      "--size", "80x60", "--no-progress", "--no-gallery")
     rows = read_rows(out)
     assert len(rows) == 2 and {r["scene"] for r in rows} == {"procedural:7000000"}
     listed = [line for line in (out / "stuck.md").read_text().splitlines() if line.startswith("| random |")]
     stuck = [r for r in rows if json.loads(r["extra"])["stuck_steps"] > 10]
     assert listed and len(listed) == len(stuck) and ran.returncode == 1
     assert "stuck.md" in ran.stdout
+    assert (out / "report.html").is_file() and not (out / "gallery").exists()  # --no-gallery: no replays
     command = listed[0].split("`")[1]  # the listed command replays that episode exactly
     assert shlex.split(command)[:2] == ["mjmultion", "rollout"]
     replay = run_command("rollout", *shlex.split(command)[2:], "--no-video", "--out", tmp_path / "replay")

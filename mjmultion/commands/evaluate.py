@@ -88,6 +88,8 @@ def main(argv: list[str] | None = None) -> int:
                     help="policy file of a learned agent (sam, psm, msemexp; default: assets/policies/NAME.pt); "
                          "repeatable")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar or report messages")
+    ap.add_argument("--no-gallery", action="store_true",
+                    help="report.html without its gallery of replayed episodes (mjmultion report OUT adds it)")
     args = ap.parse_args(argv)
 
     from mjmultion.evaluation.evaluate import USER_ERRORS, evaluate
@@ -117,7 +119,8 @@ def main(argv: list[str] | None = None) -> int:
                            episodes_per_scene=args.episodes_per_scene, workers=args.workers, seed=args.seed,
                            pair=args.pair, max_steps=args.max_steps, size=parse_size(args.size),
                            progress=not args.no_progress, policies=policies, backend=args.backend,
-                           ray_address=args.ray_address, agent_classes=classes, goal_sources=sources)
+                           ray_address=args.ray_address, agent_classes=classes, goal_sources=sources,
+                           gallery=not args.no_gallery)
     except USER_ERRORS as err:
         print(f"error: {err}", file=sys.stderr)
         return 2

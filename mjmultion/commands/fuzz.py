@@ -77,6 +77,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--max-steps", type=int, default=None, help="step limit (default: the paper's, per k)")
     ap.add_argument("--stuck-limit", type=int, default=None, help="list stretches longer than this (default: 100)")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
+    ap.add_argument("--no-gallery", action="store_true",
+                    help="report.html without its gallery of replayed episodes (mjmultion report OUT adds it)")
     args = ap.parse_args(argv)
 
     from mjmultion.commands import evaluate as evaluate_command
@@ -94,7 +96,8 @@ def main(argv: list[str] | None = None) -> int:
     scenes = f"procedural:{first}-{last}" if sep else f"procedural:{first}"
     run = ["--agents", args.agents, "--k", str(args.k), "--scenes", scenes, "--episodes-per-scene",
            str(args.episodes_per_scene), "--workers", str(args.workers), "--seed", str(args.seed), "--size", args.size,
-           "--out", str(args.out)] + (["--no-progress"] if args.no_progress else [])
+           "--out", str(args.out)] + (["--no-progress"] if args.no_progress else []) \
+        + (["--no-gallery"] if args.no_gallery else [])
     if args.max_steps is not None:
         run += ["--max-steps", str(args.max_steps)]
     status = evaluate_command.main(run)

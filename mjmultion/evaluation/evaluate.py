@@ -88,8 +88,11 @@ def evaluate(out: Path | str, agents: Sequence[str] = (), ks: Sequence[int] = (2
              size: tuple[int, int] = (160, 120), agent_factories: Mapping[str, Callable] | None = None,
              progress: bool = True, write_tables: bool = True, policies: Mapping[str, str] | None = None,
              backend: str = "local", ray_address: str | None = None, agent_classes: Sequence[str] = (),
-             goal_sources: Sequence[str] = ()) -> dict:
+             goal_sources: Sequence[str] = (), gallery: bool = True) -> dict:
     """Run what ``out`` lacks, then write summary.json and tables.md; returns the summary.
+
+    gallery: replay the report's gallery episodes (False: report.html without them; `mjmultion report
+    OUT` adds them later).
 
     agent_factories: extra agents by name, ``factory(seed) -> agent`` (tests, extensions); with
     workers > 1 they must be picklable (module-level callables).
@@ -149,14 +152,14 @@ def evaluate(out: Path | str, agents: Sequence[str] = (), ks: Sequence[int] = (2
     store = ResultStore(Path(out), settings)  # locks the directory until store.close()
     try:
         return _run(store, settings, factories, jobs, pairs, scenes, split, workers, progress, write_tables, notes,
-                    policy, backend, ray_address, {name: f.record() for name, f in user.items()})
+                    policy, backend, ray_address, {name: f.record() for name, f in user.items()}, gallery)
     finally:
         store.close()
 
 
 def _run(store: ResultStore, settings: Settings, factories: Mapping, jobs: list[Job], pairs: list, scenes, split,
          workers: int, progress: bool, write_tables: bool, notes: list[str], policies: Mapping, backend: str,
-         ray_address: str | None, classes: Mapping) -> dict:
+         ray_address: str | None, classes: Mapping, gallery: bool = True) -> dict:
     out = store.out
     records = scene_records(scenes, split)
     store.check_scenes(records)
@@ -260,7 +263,7 @@ def _run(store: ResultStore, settings: Settings, factories: Mapping, jobs: list[
     if others:
         print(f"note: {SUMMARY_NAME} and {TABLES_NAME} cover all {len(store.rows)} episodes in {out}, "
               f"{others} of them from earlier requests (other agents, k, scenes or episodes)", file=sys.stderr)
-    return write_outputs(out, store.rows, settings, write_tables, quiet=not progress)
+    return write_outputs(out, store.rows, settings, write_tables, quiet=not progress, gallery=gallery)
 
 
 
