@@ -42,6 +42,7 @@ def _cut(path: Path) -> None:
     path.write_bytes(data[:len(data) // 2])
 
 
+@pytest.mark.slow  # a training process of its own (about 10 s alone); CI runs -m slow
 def test_a_second_training_into_a_run_directory_is_refused_while_the_first_lives(tmp_path, capsys):
     out = tmp_path / "run"
     holder = subprocess.Popen(  # a training that has started: its Trainer holds the directory
