@@ -44,6 +44,7 @@ SUPPRESS_RADIUS = 10  # cells grown around a confirm goal that turned out wrong
 STUCK_STALLS = 8  # consecutive stalled forwards after which the gap ahead is closed and the goal given up
 STALL_DISTANCE = 0.02  # m: a forward that moved less than this stalled
 GIVE_UP_RADIUS = 0.5  # m: goals given up within this of each other (or of a failed push): explore instead
+SWEEP_HEADINGS = 12  # wedged twice in one place: it tries every 30 deg heading, turning left, forward
 FALLBACK_DISTANCE = 1.0  # m: the explored cell headed for instead lies farther than this (the goal's
 #                          0.5 m dilation and 0.25 m stop distance must not count it reached at once)
 
@@ -93,6 +94,8 @@ class ModularNavigator:
         self.escapes = 0  # goals given up on (unreachable, or a gap too narrow): rows record it
         self._gave_up_at = None  # where the last goal was given up
         self._pushed: list[tuple[int, int]] = []  # cells where a push at an unreachable goal failed
+        self._wedged: list[np.ndarray] = []  # where it was wedged
+        self._sweep = 0  # headings still to try, turning left, to get out of a place it was wedged twice
         self.semantic_map.update(obs["rgb"], obs["depth"], obs["labels"], obs["pose"])
         self._first = True  # the reset timestep is already mapped
 
@@ -167,14 +170,27 @@ class ModularNavigator:
             self._stalls += 1
         elif forward:
             self._stalls = 0
+        if self._sweep:  # wedged twice in one place: try each heading in turn until a forward moves
+            moved = forward and np.hypot(*obs["displacement"][:2]) >= self.planner.config.collision_threshold
+            self._sweep = 0 if moved else self._sweep - (self._last_action == Action.TURN_LEFT)
+            if self._sweep:
+                self._stalls = 0
+                return self._scripted(Action.MOVE_FORWARD if self._last_action == Action.TURN_LEFT
+                                      else Action.TURN_LEFT)
+            if not moved:  # no heading let it out: its marks are what holds it
+                self.planner.forget("collisions")
+                self.planner.forget("blocked")
         if self._stalls >= STUCK_STALLS:
             # wedged: its pushes keep failing where the map shows a way (a gap too narrow for it).
             # Close that gap for the episode, give the goal up and turn away.
             self.planner.block_ahead(pose)
             self._give_up()
-            self._stalls, self._last_action = 0, Action.TURN_LEFT
-            self._step += 1
-            return int(Action.TURN_LEFT)
+            here = np.array(pose[:2], dtype=np.float64)
+            if any(np.hypot(*(here - p)) < GIVE_UP_RADIUS for p in self._wedged):
+                self._sweep = SWEEP_HEADINGS
+            self._wedged.append(here)
+            self._stalls = 0
+            return self._scripted(Action.TURN_LEFT)
         stop = self.info.found_mode == "stop" and self.goal_kind == "confirm"
         known = self.source.planning_obstacles()  # a source with its own (ground-truth) map
         result = self._local(known, pose, stop, self._last_action, obs["displacement"])
@@ -203,6 +219,12 @@ class ModularNavigator:
     def _suppress(self, mask: np.ndarray) -> None:
         grown = cv2.dilate(mask.astype(np.uint8), np.ones((2 * SUPPRESS_RADIUS + 1,) * 2, np.uint8))
         self._suppressed |= grown.astype(bool)
+
+    def _scripted(self, action: int) -> int:
+        """An action of the navigator's own (not the planner's)."""
+        self._last_action = action
+        self._step += 1
+        return int(action)
 
     def _local(self, known, pose, stop: bool, last_action=None, displacement=None):
         """The planner's step towards the current goal (collision marks from the last action when given)."""
