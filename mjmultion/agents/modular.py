@@ -20,6 +20,10 @@ suppressed; the next step asks the goal source for a new goal (a learner's next 
 early). Should that one be out of reach from the same place too, or lead back to a cell whose push
 failed, the robot heads for the nearest reachable frontier cell it has not stood near instead, until
 the next request is due; marks that seal it in (nothing a metre away reachable) are forgotten.
+Wedged a second time within half a metre of where it was wedged before, the robot backs off by
+sweeping the headings: a 30 deg turn left and a forward, until a forward moves (at most all 12
+headings; then its marks are forgotten). There is no reverse action: turning on the spot is what a
+round base can always do.
 
 One step is `observe` (map the frame; a `GoalRequest` when a decision is due), `set_goal` and
 `plan` (the action). `act` chains them with the goal source; `agents.decision.DecisionEnv`
