@@ -34,7 +34,8 @@ class RandomAgent:
         pass
 
 
-def _disk(radius: int) -> np.ndarray:
+def round_kernel(radius: int) -> np.ndarray:
+    """A round (2r+1)^2 uint8 structuring element (OpenCV's ellipse), for dilating by a radius."""
     return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * radius + 1, 2 * radius + 1))
 
 
@@ -42,8 +43,8 @@ def frontier_cells(request: GoalRequest) -> tuple[np.ndarray, np.ndarray]:
     """(frontier, free): explored free cells (away from mapped obstacles) next to unexplored space."""
     m = request.map
     explored, obstacles = m.explored(), m.obstacles()
-    free = explored & ~cv2.dilate(obstacles.astype(np.uint8), _disk(2)).astype(bool)
-    unknown = cv2.dilate((~explored).astype(np.uint8), _disk(1)).astype(bool)
+    free = explored & ~cv2.dilate(obstacles.astype(np.uint8), round_kernel(2)).astype(bool)
+    unknown = cv2.dilate((~explored).astype(np.uint8), round_kernel(1)).astype(bool)
     return free & unknown, free
 
 
@@ -164,7 +165,7 @@ class RoomOracleSource(FrontierSource):
         rooms = self.room_map(request.map.grid)
         wanted = [i for i, (_, held) in enumerate(self.rooms) if held & set(request.remaining)]
         unknown = ~request.map.explored()
-        reach = _disk(max(1, round(self.LEADS_INTO / request.map.grid.res)))
+        reach = round_kernel(max(1, round(self.LEADS_INTO / request.map.grid.res)))
         promising = np.zeros_like(big)
         for k in np.flatnonzero(big):
             blob = comp == k

@@ -41,6 +41,7 @@ import numpy as np
 from mjmultion import catalog
 from mjmultion.actions import Action
 from mjmultion.agents.base import LTG_INTERVAL, EpisodeInfo, GoalRequest, GoalSource, GroundTruth, MapSnapshot
+from mjmultion.agents.baselines import round_kernel
 from mjmultion.mapping import MapConfig, SemanticMap
 from mjmultion.planning import FMMPlanner, PlannerConfig
 
@@ -51,10 +52,6 @@ GIVE_UP_RADIUS = 0.5  # m: goals given up within this of each other (or of a fai
 SWEEP_HEADINGS = 12  # wedged twice in one place: it tries every 30 deg heading, turning left, forward
 FALLBACK_DISTANCE = 1.0  # m: the explored cell headed for instead lies farther than this (the goal's
 #                          0.5 m dilation and 0.25 m stop distance must not count it reached at once)
-
-
-def _disk(radius: int) -> np.ndarray:
-    return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * radius + 1, 2 * radius + 1))
 
 
 def remaining_classes(timestep, info: EpisodeInfo) -> list[str]:
@@ -262,7 +259,7 @@ class ModularNavigator:
             far &= dist > (FALLBACK_DISTANCE / m.grid.res) ** 2
         seen = far & explored
         # frontier cells it has not yet stood near (within a metre of one, it cannot see it from the floor)
-        been = cv2.dilate(self.planner.visited, _disk(round(FALLBACK_DISTANCE / m.grid.res))).view(bool)
+        been = cv2.dilate(self.planner.visited, round_kernel(round(FALLBACK_DISTANCE / m.grid.res))).view(bool)
         frontier = seen & unknown & ~been
         if frontier.any():
             target = np.unravel_index(int(np.argmin(np.where(frontier, dist, np.iinfo(np.int64).max))), dist.shape)
