@@ -15,7 +15,6 @@ status is 0 when no episode was stuck, 1 when some were (or an episode failed wi
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 
@@ -25,11 +24,14 @@ STUCK_NAME = "stuck.md"
 
 def stuck_rows(rows, limit: int) -> list[dict]:
     """The rows whose recorded stuck_steps exceed `limit`, the most stuck first."""
+    from mjmultion.evaluation.store import row_result
+    from mjmultion.evaluation.tables import stuck_steps_of
+
     out = []
     for row in rows:
-        extra = json.loads(row["extra"]) if row["extra"] else {}
-        if extra.get("stuck_steps") is not None and extra["stuck_steps"] > limit:
-            out.append({**row, "stuck_steps": int(extra["stuck_steps"])})
+        steps = stuck_steps_of(row_result(row))
+        if steps is not None and steps > limit:
+            out.append({**row, "stuck_steps": steps})
     return sorted(out, key=lambda r: (-r["stuck_steps"], r["agent"], r["scene"], int(r["episode"])))
 
 
