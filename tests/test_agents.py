@@ -52,6 +52,7 @@ def test_random_agent_is_seeded_and_never_stops():
     assert set(seq_a) == {1, 2, 3}
 
 
+@pytest.mark.slow  # whole oracle episodes (10-30 s beside other work); CI runs -m slow
 def test_oracle_succeeds_with_a_high_g_spl():
     results = []
     for episode in range(3):  # small frames: the oracle plans on the ground truth (the same steps at 160x120)

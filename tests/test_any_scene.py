@@ -286,6 +286,7 @@ def test_matching_description_passes_and_clutter_positions_are_checked(apartment
 
 
 # ---- the tools (run_command: tests/conftest.py) -------------------------------------------------------------
+@pytest.mark.slow  # every tool on generated scenes (10-30 s beside other work); CI runs -m slow
 def test_tools_on_a_generated_directory_and_procedural_scenes(cache, tmp_path, run_command):
     apts = tmp_path / "apts"
     p = run_command("generate_scenes", "--seed", "21", "--count", "2", "--out", apts)
@@ -314,6 +315,7 @@ def test_tools_on_a_generated_directory_and_procedural_scenes(cache, tmp_path, r
     assert p.returncode == 2 and "does not exist" in p.stderr and "Traceback" not in p.stderr
 
 
+@pytest.mark.slow  # evaluations on two workers (10-30 s beside other work); CI runs -m slow
 def test_evaluation_of_drawn_episodes_resumes_and_ignores_workers(apartments, tmp_path):
     scenes = [str(apartments), "procedural:5"]
     # rows only, no tables and report (the gallery over such scenes: the tools' test above)

@@ -230,6 +230,7 @@ def test_crashing_episode_is_recorded(tmp_path):
     assert summary["boom"]["2"]["errors"] == 2 and summary["boom"]["2"]["success"] == 0.0
 
 
+@pytest.mark.slow  # the same evaluation again on two worker processes (10-30 s beside other work); CI runs -m slow
 def test_workers_do_not_change_results(base_eval, tmp_path):
     src, summary = base_eval
     out = tmp_path / "w2"

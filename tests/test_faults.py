@@ -55,6 +55,7 @@ def _wait_for(condition, timeout: float, what: str) -> None:
         time.sleep(0.2)
 
 
+@pytest.mark.slow  # an evaluation process of its own, killed (10-30 s beside other work); CI runs -m slow
 def test_workers_die_with_a_killed_evaluation(tmp_path):
     out = tmp_path / "killed"
     parent = subprocess.Popen(
@@ -135,6 +136,7 @@ def test_a_bad_seed_and_a_foreign_directory_are_refused(tmp_path):
     assert sorted(p.name for p in rollout_dir.iterdir()) == ["metrics.json", "trajectory.png"]
 
 
+@pytest.mark.slow  # full episodes of two agents (10-30 s beside other work); CI runs -m slow
 def test_a_request_beyond_the_episode_file_and_a_summary_of_more_are_said(tmp_path, capsys):
     out = tmp_path / "eval"
     evaluate(out, ["random"], episodes_per_scene=500, **{**SMALL, "max_steps": 1, "write_tables": True})

@@ -234,6 +234,7 @@ def _ground_truth_dtg(env: DecisionEnv) -> dict:
     return {c: task.geo.dtg(c, x, y) for c in task.state.remaining}
 
 
+@pytest.mark.slow  # whole episodes of decisions (10-30 s beside other work); CI runs -m slow
 def test_the_decision_bonus_is_paid_once_per_decision_from_real_distances():
     """bonus_per="decision": the same decisions earn the no-bonus reward plus alpha * n / N, with n and N
     counted from ground-truth distances at the decision's start and end."""
@@ -328,6 +329,7 @@ def test_a_tiny_training_run_writes_its_checkpoint_policy_replay_and_logs(tiny_r
     assert plot.read_scalars(out, "env_steps")["losses/critic_loss"][0] == [float(r["env_steps"]) for r in logged]
 
 
+@pytest.mark.slow  # a second training run (10-30 s beside other work); CI runs -m slow
 def test_a_tiny_run_resumes_with_its_counts_and_refuses_another_config(tiny_run, tmp_path):
     import shutil
 

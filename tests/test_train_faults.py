@@ -77,6 +77,7 @@ def test_a_second_training_into_a_run_directory_is_refused_while_the_first_lives
     Trainer(out, TINY, resume=True, device="cpu").close()
 
 
+@pytest.mark.slow  # three training runs (10-30 s beside other work); CI runs -m slow
 def test_a_damaged_checkpoint_resumes_from_the_previous_one_and_says_so(tmp_path, capsys):
     out = tmp_path / "run"
     ckpt, prev = out / CHECKPOINT, out / PREVIOUS

@@ -240,8 +240,9 @@ class ModularNavigator:
         return cell is not None and any(max(abs(cell[0] - a), abs(cell[1] - b)) <= r for a, b in self._pushed)
 
     def _fallback_goal(self, known, pose) -> bool:
-        """A goal it can reach: the nearest reachable frontier cell (0.5 m away or more), else the reachable explored
-        cell farthest from it (kept as a long-term goal until the next request is due)."""
+        """A goal it can reach: the nearest reachable frontier cell over FALLBACK_DISTANCE from everywhere
+        it has been, else the reachable explored cell farthest from it (a long-term goal until the next
+        request is due); False where nothing that far can be reached, even with its marks forgotten."""
         m = self.semantic_map
         explored = m.explored()
         unknown = cv2.dilate((~explored).view(np.uint8), np.ones((3, 3), np.uint8)).view(bool)
