@@ -46,10 +46,10 @@ Departures from SemExp, each for a reason:
   of the episode, even over cells it drove over (which are otherwise always traversible). The
   navigator calls it when the robot is wedged (8 stalled forwards in a row where the map shows a
   way: a gap between two pieces of furniture that the 0.15 m dilation calls wide enough for a
-  0.18 m robot), and `forget` clears the marks only when they seal the robot in (no cell 0.5 m
-  away is reachable any more), the collision marks first. SemExp keeps its collision marks for
-  the episode and never closes a gap it drove into: a robot wedged in one pushes into it again
-  and again.
+  0.18 m robot), and `forget` clears the marks only when they seal the robot in (no cell a metre
+  away is reachable any more, or no heading lets it out), the collision marks first. SemExp keeps
+  its collision marks for the episode and never closes a gap it drove into: a robot wedged in one
+  pushes into it again and again.
 """
 
 from __future__ import annotations
@@ -412,9 +412,7 @@ class FMMPlanner:
         explored = None if explored is None else _as_mask(explored, "explored", grid.shape)
         x, y, _ = self._check_pose(pose)
         cell = tuple(int(v) for v in grid.to_cell(x, y))
-        trav = self._traversible((0, grid.rows, 0, grid.cols), obstacles, explored, cell)
-        _, labels = cv2.connectedComponents(trav.view(np.uint8), connectivity=4)
-        return labels == labels[cell]
+        return _component(self._traversible((0, grid.rows, 0, grid.cols), obstacles, explored, cell), cell)
 
     # ---- fields ---------------------------------------------------------------------------------
     def _crop(self, cell, bbox) -> tuple[int, int, int, int]:
@@ -519,8 +517,7 @@ class FMMPlanner:
         full = (0, grid.rows, 0, grid.cols)
         domain = self._traversible(full, obstacles, explored, cell) | g.dilated
         if g.nearest_domain is None or not np.array_equal(domain, g.nearest_domain):
-            n, labels = cv2.connectedComponents(domain.view(np.uint8), connectivity=4)
-            mine = labels == labels[cell]
+            mine = _component(domain, cell)
             if (mine & g.dilated).any():  # the map changed and the goal is reachable again
                 g.mode, g.nearest_target, g.nearest_domain = "full", None, None
                 d0, stg = self._plan("full", ("goal", g.version), g.dilated, full, obstacles, explored,
@@ -552,13 +549,18 @@ class FMMPlanner:
         return int(g.cells[i][0]), int(g.cells[i][1])
 
 
+def _component(domain: np.ndarray, cell: tuple[int, int]) -> np.ndarray:
+    """The 4-connected region of `domain` (bool) that holds `cell` (`cell` lies in `domain`)."""
+    _, labels = cv2.connectedComponents(domain.view(np.uint8), connectivity=4)
+    return labels == labels[cell]
+
+
 def _connected(domain: np.ndarray, sources: np.ndarray, cell: tuple[int, int]) -> bool:
     """Whether `cell` and a source cell lie in one 4-connected region of `domain` (where fast
     marching from the sources reaches it; a connected-components pass costs a few ms where the
-    march of the whole map costs 0.1-0.2 s)."""
-    _, labels = cv2.connectedComponents(domain.view(np.uint8), connectivity=4)
-    mine = labels[cell]
-    return bool(mine != 0 and (labels[sources] == mine).any())
+    march of the whole map costs 0.1-0.2 s). Sources lie in `domain`, so a cell outside it
+    (the background's label) reaches none."""
+    return bool((_component(domain, cell) & sources).any())
 
 
 def _contains(outer, inner) -> bool:
