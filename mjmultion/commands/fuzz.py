@@ -15,6 +15,7 @@ status is 0 when no episode was stuck, 1 when some were (or an episode failed wi
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from pathlib import Path
 
@@ -35,13 +36,11 @@ def stuck_rows(rows, limit: int) -> list[dict]:
     return sorted(out, key=lambda r: (-r["stuck_steps"], r["agent"], r["scene"], int(r["episode"])))
 
 
-def replay_command(row: dict, seed: int, size: str, max_steps: int | None = None) -> str:
-    return (f"mjmultion rollout --agent {row['agent']} --scene {row['scene']} --k {row['k']} "
-            f"--episode {row['episode']} --seed {seed} --size {size}"
-            + (f" --max-steps {max_steps}" if max_steps is not None else ""))
+def stuck_report(rows, limit: int, config: dict, command: str) -> str:
+    """stuck.md: per agent how many episodes were stuck, then each one with the command that replays it
+    (config: the evaluation's config.json, whose seed, frame size and step limit the replay takes)."""
+    from mjmultion.evaluation.report import rollout_command
 
-
-def stuck_report(rows, limit: int, seed: int, size: str, command: str, max_steps: int | None = None) -> str:
     stuck = stuck_rows(rows, limit)
     agents = sorted({r["agent"] for r in rows})
     lines = [f"# Stuck episodes: stretches of more than {limit} steps within 0.5 m", "", f"Made by `{command}`.", ""]
@@ -59,7 +58,7 @@ def stuck_report(rows, limit: int, seed: int, size: str, command: str, max_steps
         for r in stuck:
             lines.append(f"| {r['agent']} | {r['scene']} | {r['k']} | {r['episode']} | {r['stuck_steps']} | "
                          f"{r['timesteps']} | {'yes' if r['success'] == '1' else 'no'} | "
-                         f"`{replay_command(r, seed, size, max_steps)}` |")
+                         f"`{rollout_command(r, config)}` |")
     return "\n".join(lines) + "\n"
 
 
@@ -84,7 +83,7 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
 
     from mjmultion.commands import evaluate as evaluate_command
-    from mjmultion.evaluation.store import CSV_NAME, read_rows
+    from mjmultion.evaluation.store import CONFIG_NAME, CSV_NAME, read_rows
     from mjmultion.task.metrics import STUCK_LONG
 
     first, sep, last = args.seeds.partition("-")
@@ -107,7 +106,8 @@ def main(argv: list[str] | None = None) -> int:
         return status
     rows = read_rows(args.out)
     command = "mjmultion fuzz " + " ".join(a for a in (argv if argv is not None else sys.argv[1:]))
-    text = stuck_report(rows, limit, args.seed, args.size, command, args.max_steps)
+    config = json.loads((args.out / CONFIG_NAME).read_text())
+    text = stuck_report(rows, limit, config, command)
     (args.out / STUCK_NAME).write_text(text)
     print(text, end="")
     print(f"{STUCK_NAME}: {args.out / STUCK_NAME}")

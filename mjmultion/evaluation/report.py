@@ -130,7 +130,8 @@ def replay(out: Path, row: dict, config: dict, video: bool, factories: dict | No
     return {"dir": where, "matches": _matches(json.loads(metrics.read_text()), row), "error": "", "reused": False}
 
 
-def _rollout_command(row: dict, config: dict, where: str) -> str:
+def rollout_command(row: dict, config: dict, where: str | None = None) -> str:
+    """The `mjmultion rollout` command that replays a row of an evaluation (into `where`, if given)."""
     own = config.get(CLASSES_KEY, {}).get(row["agent"])
     flag = "--agent-class" if own and own["kind"] == "agent" else "--goal-source"
     agent = f"{flag} {row['agent']}={own['path']}:{own['class']}" if own else f"--agent {row['agent']}"
@@ -139,7 +140,7 @@ def _rollout_command(row: dict, config: dict, where: str) -> str:
              f"--size {config.get('width', 160)}x{config.get('height', 120)}"]
     if config.get("max_steps"):
         parts.append(f"--max-steps {config['max_steps']}")
-    return " ".join(parts + [f"--out {where}"])
+    return " ".join(parts + ([f"--out {where}"] if where is not None else []))
 
 
 def _card(out: Path, label: str, row: dict, config: dict, rep: dict | None, reason: str = "") -> str:
@@ -167,7 +168,7 @@ def _card(out: Path, label: str, row: dict, config: dict, rep: dict | None, reas
         if not rep["matches"]:
             body.append('<p class="note">the replay does not match the evaluated row (see its metrics)</p>')
         if not (rep["dir"] / "rollout.mp4").is_file():
-            body.append(f'<p class="cmd">video: <code>{escape(_rollout_command(row, config, str(rep["dir"])))}</code>'
+            body.append(f'<p class="cmd">video: <code>{escape(rollout_command(row, config, str(rep["dir"])))}</code>'
                         f'</p>')
     return f'<div class="card">{head}{"".join(body)}</div>'
 
