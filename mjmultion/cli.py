@@ -49,6 +49,12 @@ COMMANDS: dict[str, Command] = {
     "compare": Command("compare", "paired differences in G-SPL between evaluation rows (the ablation table)",
                        "ablations"),
     "breakdown": Command("breakdown", "where one agent's G-SPL edge over another comes from", "breakdown"),
+    "segmenter-frames": Command("segmenter_frames", "render RGB / depth / label frames to train or measure the "
+                                "segmenter", "segmenter_frames"),
+    "train-segmenter": Command("train_segmenter", "train the segmenter (semantics from pixels) on rendered frames",
+                               "train_segmenter"),
+    "segmenter-iou": Command("segmenter_iou", "a segmenter's IoU, precision, recall and confusion on frames",
+                             "segmenter_iou"),
     "fuzz": Command("fuzz", "agents on fresh procedural apartments: list every episode where the robot got stuck",
                     "fuzz"),
 }

@@ -23,7 +23,6 @@ from mjmultion.mapping import (
     NUM_CHANNELS,
     OBSTACLES,
     PAST,
-    GroundTruthSegmenter,
     MapConfig,
     SemanticMap,
     category_channel,
@@ -243,24 +242,32 @@ def test_labels_pass_through_the_segmenter(survey):
     frames, poses = survey["frames"][:24], survey["poses"][:24]
     seen = []
 
-    class Blind:
-        def __call__(self, rgb, labels):
-            seen.append((rgb.shape, None if labels is None else labels.shape))
-            return np.zeros(rgb.shape[:2], dtype=np.uint8)
+    class Unsure:  # the ground truth, but never confident enough, then confident
+        threshold = 0.9
 
-    blind, truth = SemanticMap(segmenter=Blind()), SemanticMap()
-    for m in (blind, truth):
+        def __init__(self, confidence):
+            self.confidence = confidence
+
+        def __call__(self, rgb):
+            seen.append(rgb.shape)
+            return labels_of[id(rgb)], np.full(rgb.shape[:2], self.confidence, dtype=np.float32)
+
+    labels_of = {id(f.rgb): f.labels for f in frames}
+    below, at, truth = SemanticMap(segmenter=Unsure(0.89)), SemanticMap(segmenter=Unsure(0.9)), SemanticMap()
+    for m in (below, at, truth):
         m.reset(poses[0])
         for f, p in zip(frames, poses):
-            m.update(f.rgb, f.depth, f.labels, p)
-    assert len(seen) == len(frames) and seen[0] == ((120, 160, 3), (120, 160))
-    assert not blind.map[FIRST_CATEGORY:].any() and truth.map[FIRST_CATEGORY:].any()
-    assert np.array_equal(blind.map[:FIRST_CATEGORY], truth.map[:FIRST_CATEGORY])
-    assert isinstance(truth.segmenter, GroundTruthSegmenter)
+            m.update(f.rgb, f.depth, f.labels if m is truth else None, p)
+    assert len(seen) == 2 * len(frames) and seen[0] == (120, 160, 3)
+    # below the threshold nothing is labelled; the geometry is the same
+    assert not below.map[FIRST_CATEGORY:].any() and truth.map[FIRST_CATEGORY:].any()
+    assert np.array_equal(below.map[:FIRST_CATEGORY], truth.map[:FIRST_CATEGORY])
+    assert np.array_equal(at.map, truth.map)  # at the threshold: every class kept
+    assert truth.segmenter is None and np.array_equal(at.labels, frames[-1].labels)
     with pytest.raises(ValueError, match="needs the renderer's labels"):
         truth.update(frames[0].rgb, frames[0].depth, None, poses[0])
-    # A learned segmenter may work from RGB alone.
-    blind.update(frames[0].rgb, frames[0].depth, None, poses[0])
+    with pytest.raises(TypeError, match="segmenter must be None"):
+        SemanticMap(segmenter=lambda rgb: rgb)
 
 
 def test_bad_inputs(survey):
@@ -287,10 +294,24 @@ def test_bad_inputs(survey):
         smap.update(f.rgb, f.depth, f.labels, [1.0, 2.0])
     with pytest.raises(ValueError, match="pose"):
         smap.update(f.rgb, f.depth, f.labels, [np.nan, 2.0, 0.0])
-    bad = SemanticMap(segmenter=lambda rgb, labels: np.full(rgb.shape[:2], 17, dtype=np.uint8))
-    bad.reset(p)
-    with pytest.raises(ValueError, match="class ids"):
-        bad.update(f.rgb, f.depth, f.labels, p)
+    class Bad:
+        threshold = 0.5
+
+        def __init__(self, ids, conf):
+            self.out = (ids, conf)
+
+        def __call__(self, rgb):
+            return self.out
+
+    ones = np.ones(f.labels.shape, dtype=np.float32)
+    for ids, conf, match in ((np.full(f.labels.shape, 17, dtype=np.uint8), ones, "class ids"),
+                             (f.labels, None, "must return"), (f.labels[:, :10], ones, "must return")):
+        bad = SemanticMap(segmenter=Bad(ids, conf))
+        bad.reset(p)
+        with pytest.raises(ValueError, match=match):
+            bad.update(f.rgb, f.depth, None, p)
+    with pytest.raises(ValueError, match="class id 17"):
+        smap.update(f.rgb, f.depth, np.full(f.labels.shape, 17, dtype=np.uint8), p)
     with pytest.raises(ValueError, match="positive integer"):
         MapConfig(size=0)
     with pytest.raises(ValueError, match="obstacle_band"):

@@ -1,6 +1,6 @@
 """Semantic mapping: RGB-D frames, labels and poses -> SemExp's (4 + 16) x M x M allocentric map."""
 
-from mjmultion.mapping.segmenter import GroundTruthSegmenter, Segmenter
+from mjmultion.mapping.segmenter import SEMANTICS, Segmenter, SegmenterError, load_segmenter
 from mjmultion.mapping.semantic_map import (
     CURRENT,
     EXPLORED,
@@ -15,4 +15,5 @@ from mjmultion.mapping.semantic_map import (
 )
 
 __all__ = ["CURRENT", "EXPLORED", "FIRST_CATEGORY", "LOCATION_RADIUS", "NUM_CHANNELS", "OBSTACLES", "PAST",
-           "GroundTruthSegmenter", "MapConfig", "Segmenter", "SemanticMap", "category_channel"]
+           "MapConfig", "SEMANTICS", "Segmenter", "SegmenterError", "SemanticMap", "category_channel",
+           "load_segmenter"]

@@ -36,7 +36,7 @@ import numpy as np
 from mjmultion import catalog
 from mjmultion.camera import DEFAULT_CAMERA, CameraSpec, intrinsics
 from mjmultion.geometry import CELL, GridSpec
-from mjmultion.mapping.segmenter import GroundTruthSegmenter, Segmenter
+from mjmultion.mapping.segmenter import Segmenter
 
 # SemExp's channel layout (Object-Goal-Navigation, model.py Semantic_Mapping).
 OBSTACLES, EXPLORED, CURRENT, PAST = 0, 1, 2, 3
@@ -116,13 +116,20 @@ class SemanticMap:
     """The allocentric (4 + 16) x M x M semantic map of one episode; see the module docstring.
 
     ``map``: float32 (NUM_CHANNELS, M, M), values 0 or 1. ``grid``: its `GridSpec` (set by `reset`).
+    ``segmenter``: None maps the frame's ground-truth labels; a `Segmenter` labels the RGB frame
+    instead, a pixel's class kept where its confidence reaches ``segmenter.threshold``.
+    ``labels``: the class ids of the last frame as they were mapped (for pictures).
     """
 
     def __init__(self, config: MapConfig = MapConfig(), segmenter: Segmenter | None = None):
         if not isinstance(config, MapConfig):
             raise TypeError(f"config must be a MapConfig, got {type(config).__name__}")
+        if segmenter is not None and not isinstance(segmenter, Segmenter):
+            raise TypeError(f"segmenter must be None (ground truth) or a mjmultion.mapping.Segmenter (a call "
+                            f"rgb -> (ids, confidence) and a threshold), got {type(segmenter).__name__}")
         self.config = config
-        self.segmenter: Segmenter = GroundTruthSegmenter() if segmenter is None else segmenter
+        self.segmenter = segmenter
+        self.labels: np.ndarray | None = None
         m = config.size
         self.map = np.zeros((NUM_CHANNELS, m, m), dtype=np.float32)
         self.grid: GridSpec | None = None
@@ -190,13 +197,8 @@ class SemanticMap:
         h, w = self._check_frame(rgb, depth, labels)
         x, y, yaw = _pose3(pose)
         row, col = self._cell(x, y, pose)
-        sem = self.segmenter(rgb, labels)
-        if not isinstance(sem, np.ndarray) or sem.shape != (h, w) or not np.issubdtype(sem.dtype, np.integer):
-            raise ValueError(f"the segmenter must return an ({h}, {w}) integer array of class ids, "
-                             f"got {_describe(sem)}")
-        if int(sem.max()) > catalog.NUM_CLASSES or (sem.dtype.kind == "i" and int(sem.min()) < 0):
-            raise ValueError(f"the segmenter returned class ids {int(sem.min())}..{int(sem.max())}; "
-                             f"ids run from 0 (nothing) to {catalog.NUM_CLASSES}")
+        sem = self._labels(rgb, labels)
+        self.labels = sem
         cfg, grid = self.config, self.grid
         right, down = self._ray_slopes(h, w)
 
@@ -225,6 +227,28 @@ class SemanticMap:
             if rows.size:
                 self._fuse(rows, cols, band, sem.reshape(-1)[keep])
         self._mark_location(row, col)
+
+    def _labels(self, rgb: np.ndarray, labels: np.ndarray | None) -> np.ndarray:
+        """The frame's class ids to map: the ground truth, or the segmenter's at or above its threshold."""
+        h, w = rgb.shape[:2]
+        if self.segmenter is None:
+            if labels is None:
+                raise ValueError("mapping with ground-truth semantics needs the renderer's labels, got None; "
+                                 "render the 'labels' pass or give SemanticMap a segmenter")
+            if labels.size and int(labels.max()) > catalog.NUM_CLASSES:
+                raise ValueError(f"the labels hold class id {int(labels.max())}; ids run from 0 (nothing) "
+                                 f"to {catalog.NUM_CLASSES}")
+            return labels
+        out = self.segmenter(rgb)
+        ids, conf = out if isinstance(out, tuple) and len(out) == 2 else (out, None)
+        if (not isinstance(ids, np.ndarray) or ids.shape != (h, w) or not np.issubdtype(ids.dtype, np.integer)
+                or not isinstance(conf, np.ndarray) or conf.shape != (h, w)):
+            raise ValueError(f"the segmenter must return (ids, confidence): an ({h}, {w}) integer array of class "
+                             f"ids and an ({h}, {w}) array of confidences, got {_describe(out)}")
+        if ids.size and (int(ids.max()) > catalog.NUM_CLASSES or (ids.dtype.kind == "i" and int(ids.min()) < 0)):
+            raise ValueError(f"the segmenter returned class ids {int(ids.min())}..{int(ids.max())}; "
+                             f"ids run from 0 (nothing) to {catalog.NUM_CLASSES}")
+        return np.where(conf >= self.segmenter.threshold, ids, 0).astype(np.uint8)
 
     def _fuse(self, rows, cols, band, classes) -> None:
         """Count points per cell of the window they touch, threshold, max into the map."""
@@ -299,4 +323,6 @@ class SemanticMap:
 def _describe(value) -> str:
     if isinstance(value, np.ndarray):
         return f"shape {value.shape} dtype {value.dtype}"
+    if isinstance(value, tuple):
+        return "a tuple of " + ", ".join(_describe(v) for v in value)
     return f"{type(value).__name__}"
