@@ -26,6 +26,7 @@ import numpy as np
 from mjmultion.agents.base import LEARNED_AGENTS
 from mjmultion.agents.baselines import FrontierSource, OracleSource, RandomAgent, RoomOracleSource
 from mjmultion.agents.modular import ModularNavigator
+from mjmultion.mapping.segmenter import segmenter_for
 from mjmultion.paths import file_sha
 from mjmultion.planning import PlannerConfig
 
@@ -56,18 +57,28 @@ def _policy(name: str, path):
     return _POLICIES[key]
 
 
-def make_agent(name: str, seed: int | None = 0, policy=None, **kwargs):
+def make_agent(name: str, seed: int | None = 0, policy=None, semantics: str = "gt", segmenter=None, **kwargs):
     """An agent by name, with its own np.random.Generator made from `seed`.
 
     name: one of `AGENTS`, or a class of one's own, ``"path/to/file.py:Class"`` or
     ``"package.module:Class"`` (an `Agent`, or a `GoalSource` the modular navigator drives).
-    policy: for the learned agents, the policy file (default: the shipped one)."""
+    policy: for the learned agents, the policy file (default: the shipped one).
+    semantics: "gt" maps the labels observation; "predicted" maps what the segmenter (``segmenter``:
+    its file, default the shipped one) sees in the RGB frame, whatever the environment's labels are
+    (`mjmultion.load(..., semantics="predicted")` gives every agent predicted labels instead)."""
+    seg = segmenter_for(semantics, segmenter)
+    if seg is not None:
+        kwargs["segmenter"] = seg
     if ":" in name:
-        return build_class(load_class(name), seed, **kwargs)
+        cls = load_class(name)
+        if seg is not None and class_kind(cls) == "agent":
+            raise AgentClassError(f"{name} is an Agent, which maps (or not) by itself: give it predicted labels "
+                                  "with mjmultion.load(..., semantics='predicted') instead")
+        return build_class(cls, seed, **kwargs)
     _check(name)
     rng = np.random.default_rng(seed)
     if name == "random":
-        return RandomAgent(rng)
+        return RandomAgent(rng)  # it maps nothing: semantics do not change it
     if name == "frontier":
         return ModularNavigator(FrontierSource(), rng=rng, **kwargs)
     if name == "room_oracle":

@@ -42,7 +42,7 @@ from mjmultion import catalog
 from mjmultion.actions import Action
 from mjmultion.agents.base import LTG_INTERVAL, EpisodeInfo, GoalRequest, GoalSource, GroundTruth, MapSnapshot
 from mjmultion.agents.baselines import round_kernel
-from mjmultion.mapping import MapConfig, SemanticMap
+from mjmultion.mapping import MapConfig, Segmenter, SemanticMap
 from mjmultion.planning import FMMPlanner, PlannerConfig
 
 SUPPRESS_RADIUS = 10  # cells grown around a confirm goal that turned out wrong
@@ -68,10 +68,11 @@ class ModularNavigator:
 
     def __init__(self, source: GoalSource, name: str | None = None, map_config: MapConfig | None = None,
                  planner_config: PlannerConfig | None = None, ltg_interval: int = LTG_INTERVAL,
-                 confirm: bool = True, rng: np.random.Generator | None = None):
+                 confirm: bool = True, rng: np.random.Generator | None = None, segmenter: Segmenter | None = None):
         self.source, self.name = source, name or source.name
         self.privileged = source.privileged
-        self.semantic_map = SemanticMap(map_config or MapConfig())
+        self.segmenter = segmenter  # None: map the labels observation; else label the RGB frame with it
+        self.semantic_map = SemanticMap(map_config or MapConfig(), segmenter)
         self.planner = FMMPlanner(planner_config or PlannerConfig())
         self.ltg_interval, self.confirm = ltg_interval, confirm
         self.rng = rng if rng is not None else np.random.default_rng(0)
@@ -85,7 +86,8 @@ class ModularNavigator:
         obs = timestep.observation
         self.info = info
         if self.semantic_map.config.camera != info.camera:  # map what this camera sees
-            self.semantic_map = SemanticMap(dataclasses.replace(self.semantic_map.config, camera=info.camera))
+            self.semantic_map = SemanticMap(dataclasses.replace(self.semantic_map.config, camera=info.camera),
+                                            self.segmenter)
         self.semantic_map.reset(obs["pose"])
         self.planner.reset(self.semantic_map.grid)
         self.source.reset(info, self.rng, truth if self.privileged else None)

@@ -151,7 +151,7 @@ def explorer_views(ref: str, config: FrameConfig, rng: np.random.Generator) -> d
 
     for _ in range(config.episodes):
         seed = int(rng.integers(2 ** 31))
-        env = mjmultion.load(ref, k=1, split=split, seed=seed, max_steps=config.max_steps)
+        env = mjmultion.load(ref, k=2, split=split, seed=seed, max_steps=config.max_steps)
         try:
             run_episode(env, make_agent("frontier", seed), on_step=grab)
         finally:

@@ -31,9 +31,8 @@ SEGMENTER_FORMAT = "mjmultion-segmenter"
 SEGMENTER_VERSION = 1
 SHIPPED_SEGMENTER = paths.POLICIES_DIR / "segmenter.pt"
 SEMANTICS = ("gt", "predicted")
-HOW_TO_GET = ("train one with: mjmultion segmenter-frames --out runs/segmenter/frames, then "
-              "mjmultion train-segmenter --frames runs/segmenter/frames --out runs/segmenter/train "
-              "(docs/segmenter.md)")
+HOW_TO_GET = ("the shipped one is assets/policies/segmenter.pt (reinstall the package if it is missing), or train "
+              "one as docs/segmenter.md says (mjmultion segmenter-frames, then mjmultion train-segmenter)")
 
 
 class SegmenterError(ValueError):
@@ -104,11 +103,17 @@ def read_segmenter_file(path: Path) -> dict:
     if not path.is_file():
         what = "is a directory" if path.is_dir() else "does not exist"
         raise SegmenterError(f"segmenter file {path} {what}; {HOW_TO_GET}")
+    import zipfile
+
+    if not zipfile.is_zipfile(path):
+        raise SegmenterError(f"{path} is not a segmenter file (not a torch archive: cut short, or another kind "
+                             "of file)")
     try:
         payload = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as err:  # noqa: BLE001 - torch raises many kinds for a damaged file
-        raise SegmenterError(f"segmenter file {path} cannot be read (truncated or not a segmenter file): "
-                             f"{type(err).__name__}: {err}") from None
+        first = (str(err).strip().splitlines() or [""])[0]
+        raise SegmenterError(f"segmenter file {path} cannot be read (damaged, or not a segmenter file): "
+                             f"{type(err).__name__}: {first}") from None
     if not isinstance(payload, dict) or payload.get("format") != SEGMENTER_FORMAT:
         kind = payload.get("format") if isinstance(payload, dict) else type(payload).__name__
         raise SegmenterError(f"{path} is not a {SEGMENTER_FORMAT} file (it holds {kind!r}; a training "

@@ -8,7 +8,8 @@ One step is one discrete action (0 stop, 1 move_forward, 2 turn_left,
 (so the environment's own physics sub-steps are 0).
 
 Observations: ``rgb`` (H, W, 3) uint8, ``depth`` (H, W) float32 metres (0 = no
-reading), ``labels`` (H, W) uint8 class ids, ``pose`` float32 [x, y, yaw] (ground
+reading), ``labels`` (H, W) uint8 class ids (``semantics="gt"``: the renderer's; ``"predicted"``:
+the segmenter's, 0 where its confidence is below its threshold, `mapping.segmenter`), ``pose`` float32 [x, y, yaw] (ground
 truth or wheel odometry), ``targets`` / ``found`` float32 multi-hot over the 16
 classes (targets not yet found / found), ``step`` int32, and ``displacement``
 float32 [dx, dy, dyaw]: what the last action achieved in the world frame (SemExp's
@@ -32,6 +33,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -43,6 +45,7 @@ from dm_env import specs
 from mjmultion import catalog
 from mjmultion.actions import NUM_ACTIONS, Action, check_action
 from mjmultion.camera import DEFAULT_CAMERA, CameraSpec
+from mjmultion.mapping.segmenter import SegmenterError, check_semantics, segmenter_for
 from mjmultion.robot.base import CAMERA_NAME, DiffDriveBase
 from mjmultion.robot.model import attach_robot
 from mjmultion.scene.scene import SPLITS, Scene, load_scene
@@ -93,8 +96,14 @@ class TaskOptions:
     process_bonus: float = 1.0  # the weight of eq. (5)'s n / N in SAM's reward (1: the paper's; see rewards)
     found_mode: str = "auto"
     sequence: tuple[str, ...] | None = None  # PSM's order; None: the episode's target order
+    semantics: str = "gt"  # the labels observation: "gt" (the renderer's) or "predicted" (the segmenter's)
+    segmenter: str | None = None  # the segmenter file for "predicted" (None: the shipped one)
 
     def validate(self) -> None:
+        check_semantics(self.semantics)
+        if self.segmenter is not None and not isinstance(self.segmenter, (str, os.PathLike)):
+            raise ValueError(f"segmenter must be the path of a segmenter file or None, not {self.segmenter!r}")
+        segmenter_for(self.semantics, self.segmenter)  # the file is checked before anything else is built
         for name, value, allowed in (("pose_source", self.pose_source, POSE_SOURCES),
                                      ("reward", self.reward, REWARDS), ("found_mode", self.found_mode, FOUND_MODES)):
             if value not in allowed:
@@ -145,6 +154,11 @@ class MultiONTask(base.Task):
         # The camera the observations come from: the mapper is built from it (MapConfig(camera=...)).
         self.camera: CameraSpec = dataclasses.replace(DEFAULT_CAMERA, width=int(options.width),
                                                       height=int(options.height))
+        self._segmenter = segmenter_for(options.semantics, options.segmenter)
+        if self._segmenter is not None and self._segmenter.frame != (self.camera.height, self.camera.width):
+            raise SegmenterError(f"the segmenter {self._segmenter.path} takes {self._segmenter.frame} (height, width) "
+                                 f"frames; this camera makes {(self.camera.height, self.camera.width)}")
+        self._truth_labels: np.ndarray | None = None
 
     @property
     def robot(self) -> DiffDriveBase:
@@ -281,8 +295,12 @@ class MultiONTask(base.Task):
         s = self.state
         frame = self._renderer.render(physics.data.ptr, CAMERA_NAME, passes=("rgb", "depth", "labels"))
         pose = self._base.odometry() if self.options.pose_source == "odometry" else self._base.pose()
+        self._truth_labels = labels = frame.labels
+        if self._segmenter is not None:
+            ids, conf = self._segmenter(frame.rgb)
+            labels = np.where(conf >= self._segmenter.threshold, ids, 0).astype(np.uint8)
         return {
-            "rgb": frame.rgb, "depth": frame.depth, "labels": frame.labels,
+            "rgb": frame.rgb, "depth": frame.depth, "labels": labels,
             "pose": np.asarray(pose, dtype=np.float32),
             "targets": catalog.multi_hot(s.remaining),
             "found": catalog.multi_hot(list(s.found_steps)),
@@ -337,6 +355,21 @@ class MultiONEnvironment(control.Environment):
         """The camera of the observations (build the mapper from it: ``MapConfig(camera=env.camera)``)."""
         return self.task.camera
 
+    @property
+    def semantics(self) -> str:
+        """Where the labels observation comes from: "gt" or "predicted" (`mapping.segmenter`)."""
+        return self.task.options.semantics
+
+    @property
+    def segmenter_sha(self) -> str | None:
+        """The sha256 (16 hex digits) of the segmenter file behind predicted labels; None for "gt"."""
+        return None if self.task._segmenter is None else self.task._segmenter.sha
+
+    def truth_labels(self) -> np.ndarray | None:
+        """The renderer's labels of the last observation's frame (for pictures beside predicted labels;
+        an agent maps the ``labels`` observation)."""
+        return self.task._truth_labels
+
     def close(self) -> None:
         self.task.close()
         super().close()
@@ -351,7 +384,8 @@ def load(scene: str, k: int = 2, split: str = "test", episode: int | Episode | N
     episode: None draws an episode of the scene at every reset (from `seed`); an int picks
     the scene's i-th k-ON episode (of the split's file for a shipped scene, of the scene's
     stream for `seed` otherwise); an `Episode` runs that episode.
-    options: see `TaskOptions` (width, height, pose_source, max_steps, reward, found_mode, sequence).
+    options: see `TaskOptions` (width, height, pose_source, max_steps, reward, found_mode, sequence,
+    semantics, segmenter).
     """
     if split not in SPLITS:
         raise ValueError(f"unknown split {split!r}; splits are {', '.join(SPLITS)}")
@@ -364,6 +398,8 @@ def load(scene: str, k: int = 2, split: str = "test", episode: int | Episode | N
     if options.get("sequence") is not None:
         options["sequence"] = check_sequence(options["sequence"])
     seed = check_seed(seed)
+    if isinstance(options.get("segmenter"), os.PathLike):
+        options["segmenter"] = os.fspath(options["segmenter"])
     opts = TaskOptions(**options)
     opts.validate()
     if episode is not None and not isinstance(episode, Episode) and (
