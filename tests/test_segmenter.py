@@ -110,7 +110,8 @@ def test_training_frames_only_from_training_homes(frames_dirs, tmp_path):
         seg_data.read_frames(tmp_path, "train")
     with pytest.raises(ValueError, match="other options"):
         seg_data.write_config(frames_dirs["train"], seg_data.FrameConfig(views=5), [TRAIN_HOME])
-    assert not seg_data.allowed_for_training("procedural:7200000") and seg_data.allowed_for_training("procedural:123456")
+    assert not seg_data.allowed_for_training("procedural:7200000")
+    assert seg_data.allowed_for_training("procedural:123456")
 
 
 def test_bad_segmenter_files_are_refused_by_name(trained, tmp_path):
@@ -170,3 +171,21 @@ def test_save_refuses_nothing_it_cannot_read_back(tmp_path):
     path = save_segmenter(tmp_path / "s.pt", net, 0.5, {"numbers": [np.float64(0.25)]})
     seg = load_segmenter(path)
     assert seg.threshold == 0.5 and seg.meta == {"numbers": [0.25]}
+
+
+def test_training_environments_map_predicted_labels(trained, tmp_path):
+    from mjmultion.agents.decision import DecisionEnv
+    from mjmultion.agents.training import TrainConfig
+
+    path = trained[0] / "segmenter.pt"
+    with pytest.raises(SegmenterError, match="nowhere.pt does not exist"):
+        TrainConfig(semantics="predicted", segmenter=str(tmp_path / "nowhere.pt")).validate()
+    with pytest.raises(SegmenterError, match="semantics 'gt'"):
+        TrainConfig(segmenter=str(path)).validate()
+    config = TrainConfig(semantics="predicted", segmenter=str(path), fresh=0.0, ks=(2,))
+    config.validate()
+    env = DecisionEnv([TRAIN_HOME], ks=(2,), seed=3, env_options=config.env_options())
+    env.reset()
+    inner = env.env
+    assert inner.semantics == "predicted" and inner.segmenter_sha == segmenter_for("predicted", path).sha
+    env.close()

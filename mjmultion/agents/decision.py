@@ -39,6 +39,7 @@ from mjmultion import catalog
 from mjmultion.agents.base import GoalRequest, SourceBase
 from mjmultion.agents.modular import ModularNavigator
 from mjmultion.agents.view import GoalDecoder, ViewConfig, policy_view
+from mjmultion.mapping.segmenter import SegmenterError
 from mjmultion.runner import start_episode
 from mjmultion.task import rewards
 from mjmultion.task.episodes import generate_scene_episodes
@@ -64,7 +65,7 @@ class DecisionEnv(gymnasium.Env):
                  view: ViewConfig | dict | None = None, seed: int = 0, fresh: float = 0.0,
                  fresh_seeds: tuple[int, int] = (100_000, 1_000_000), max_steps: int | None = None,
                  width: int = 160, height: int = 120, teacher: str | None = None, process_bonus: float = 1.0,
-                 bonus_per: str = "step"):
+                 bonus_per: str = "step", env_options: dict | None = None):
         import mjmultion  # noqa: F401 - registers the scenes' loader
 
         if isinstance(scenes, str):
@@ -79,6 +80,11 @@ class DecisionEnv(gymnasium.Env):
         self.scenes, self.ks, self.split, self.reward = list(scenes), tuple(ks), split, reward
         self.fresh, self.fresh_seeds, self.max_steps = float(fresh), fresh_seeds, max_steps
         self.size, self.process_bonus, self.bonus_per = (width, height), process_bonus, bonus_per
+        self.env_options = dict(env_options or {})  # more options of mjmultion.load (the semantics)
+        if self.env_options:
+            from mjmultion.task.multion import TaskOptions
+
+            TaskOptions(**self.env_options).validate()  # a bad option or segmenter file: said now, not per episode
         self.view = view if isinstance(view, ViewConfig) else ViewConfig(**(view or {}))
         s = self.view.size
         self.observation_space = spaces.Dict({"map": spaces.Box(0, 1, (self.view.channels, s, s), np.uint8),
@@ -109,7 +115,7 @@ class DecisionEnv(gymnasium.Env):
                    "process_bonus": self.process_bonus if self.bonus_per == "step" else 0.0}
         if self.max_steps is not None:
             options["max_steps"] = self.max_steps
-        env = mjmultion.load(scene, k=k, split=self.split, **options)
+        env = mjmultion.load(scene, k=k, split=self.split, **options, **self.env_options)
         self._envs[key] = env
         while len(self._envs) > MAX_ENVS:
             self._envs.popitem(last=False)[1].close()
@@ -129,6 +135,8 @@ class DecisionEnv(gymnasium.Env):
             k = self.ks[int(self._rng.integers(len(self.ks)))]
             try:
                 env = self._load(scene, k)
+            except SegmenterError:
+                raise
             except ValueError:  # a fresh apartment without k goal classes: draw again
                 if scene.startswith("procedural:"):
                     continue

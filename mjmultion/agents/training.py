@@ -123,6 +123,8 @@ class TrainConfig:
     eval_episodes: int = 20  # held-out episodes per evaluation
     checkpoint_minutes: float = 5.0
     threads: int = 1  # torch threads of the learner: on 2 cores beside 2 workers, 2 threads oversubscribe
+    semantics: str = "gt"  # the map's labels while training and in held-out evaluations (TaskOptions.semantics)
+    segmenter: str | None = None  # the segmenter file for "predicted" (None: the shipped one)
 
     def __post_init__(self):
         if self.bonus_per is None:  # frozen: the recipe's value, resolved once
@@ -151,8 +153,18 @@ class TrainConfig:
         check_bonus_per(self.bonus_per, self.agent)  # the agent names its reward (make_env)
         if self.target_entropy is not None and not math.isfinite(self.target_entropy):
             raise ValueError(f"target_entropy must be a finite number or None, not {self.target_entropy}")
+        from mjmultion.mapping.segmenter import segmenter_for
+
+        segmenter_for(self.semantics, self.segmenter)  # the file, checked before any worker starts
         self.view()
         self.sac()
+
+    def env_options(self) -> dict:
+        """The options of `mjmultion.load` that every environment of this run (and its held-out
+        evaluation) gets: the semantics."""
+        if self.semantics == "gt":
+            return {}
+        return {"semantics": self.semantics, "segmenter": self.segmenter}
 
     def view(self) -> ViewConfig:
         return ViewConfig(size=self.view_size)
@@ -237,18 +249,21 @@ def make_env(config: TrainConfig, seed: int, teacher: str | None):
 
     return DecisionEnv(list_scenes("train"), ks=config.ks, split="train", reward=config.agent,
                        view=config.view(), seed=seed, fresh=config.fresh, max_steps=config.max_steps,
-                       teacher=teacher, process_bonus=config.process_bonus, bonus_per=config.bonus_per)
+                       teacher=teacher, process_bonus=config.process_bonus, bonus_per=config.bonus_per,
+                       env_options=config.env_options())
 
 
-def heldout_eval(make_agent, n: int, max_steps: int | None = None, psm: bool = False) -> dict:
+def heldout_eval(make_agent, n: int, max_steps: int | None = None, psm: bool = False,
+                 env_options: dict | None = None) -> dict:
     """An agent (``make_agent(i)``, i the episode's index in its file) on the first n held-out episodes
-    (`eval_episodes`)."""
+    (`eval_episodes`); env_options: more options of `mjmultion.load` (the semantics)."""
     import mjmultion
     from mjmultion.runner import run_episode
 
     results = []
     for scene, k, i in eval_episodes(n):
         options = {"reward": "psm"} if psm else {}
+        options.update(env_options or {})
         env = mjmultion.load(scene, k=k, split="train", episode=i, max_steps=max_steps, **options)
         result, _ = run_episode(env, make_agent(i))
         env.close()
@@ -258,13 +273,14 @@ def heldout_eval(make_agent, n: int, max_steps: int | None = None, psm: bool = F
             "sub_success": float(np.mean([r.sub_success for r in results])), "episodes": len(results)}
 
 
-def policy_heldout(policy, n: int, seed: int = 0, max_steps: int | None = None) -> dict:
+def policy_heldout(policy, n: int, seed: int = 0, max_steps: int | None = None,
+                   env_options: dict | None = None) -> dict:
     """A policy (`learned.Policy`), deterministic, on the held-out episodes (`heldout_eval`)."""
     from mjmultion.agents.learned import LearnedSource
     from mjmultion.agents.modular import ModularNavigator
 
     return heldout_eval(lambda i: ModularNavigator(LearnedSource(policy), rng=np.random.default_rng([seed, i])),
-                        n, max_steps, psm=policy.agent == "psm")
+                        n, max_steps, psm=policy.agent == "psm", env_options=env_options)
 
 
 def eval_episodes(n: int) -> list[tuple[str, int, int]]:
@@ -451,7 +467,8 @@ class Trainer:
                     meta={"decisions": self.count["decisions"], "env_steps": self.count["env_steps"],
                           "updates": self.count["updates"], "episodes": self.count["episodes"],
                           "train_hours": self.count["train_seconds"] / 3600, "config": self.config.to_dict(),
-                          "device": self.device.type})
+                          "device": self.device.type, "semantics": self.config.semantics,
+                          "segmenter_sha": _segmenter_sha(self.config)})
         self.checkpointed = path
         return path
 
@@ -506,7 +523,8 @@ class Trainer:
         from mjmultion.agents.learned import Policy
 
         policy = Policy.from_sac(self.sac, self.config.agent, self.config.view())
-        return policy_heldout(policy, self.config.eval_episodes, self.config.seed, self.config.max_steps)
+        return policy_heldout(policy, self.config.eval_episodes, self.config.seed, self.config.max_steps,
+                              self.config.env_options())
 
     def _envs(self, backend: str, ray_address: str | None):
         from gymnasium.vector import AsyncVectorEnv, AutoresetMode, SyncVectorEnv
@@ -633,6 +651,14 @@ class Trainer:
                 pass
             self.writer.close()
         return dict(c)
+
+
+def _segmenter_sha(config: TrainConfig) -> str | None:
+    """The sha256 (16 hex digits) of the segmenter a predicted-semantics run maps with; None for gt."""
+    from mjmultion.mapping.segmenter import segmenter_for
+
+    seg = segmenter_for(config.semantics, config.segmenter)
+    return None if seg is None else seg.sha
 
 
 def _why(err: Exception) -> str:

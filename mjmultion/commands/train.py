@@ -50,7 +50,8 @@ FIELDS = {"seed": "seed", "workers": "workers", "fresh": "fresh", "reward_scale"
           "batch_size": "batch_size", "utd": "utd", "n_step": "n_step", "discount": "discount",
           "seed_decisions": "seed_decisions", "prior": "prior", "prior_decisions": "prior_decisions",
           "buffer_gb": "buffer_gb", "max_steps": "max_steps", "eval_minutes": "eval_minutes",
-          "eval_episodes": "eval_episodes", "checkpoint_minutes": "checkpoint_minutes", "threads": "threads"}
+          "eval_episodes": "eval_episodes", "checkpoint_minutes": "checkpoint_minutes", "threads": "threads",
+          "semantics": "semantics", "segmenter": "segmenter"}
 
 
 def parser() -> argparse.ArgumentParser:
@@ -116,6 +117,10 @@ def parser() -> argparse.ArgumentParser:
     ap.add_argument("--eval-minutes", type=float, help=f"training minutes between evaluations {rec('eval_minutes')}")
     ap.add_argument("--checkpoint-minutes", type=float, help=rec("checkpoint_minutes"))
     ap.add_argument("--threads", type=int, help=f"torch threads of the learner {rec('threads')}")
+    ap.add_argument("--semantics", choices=("gt", "predicted"),
+                    help=f"the map's labels: the renderer's (gt) or the segmenter's (predicted) {rec('semantics')}")
+    ap.add_argument("--segmenter", default=None, metavar="FILE",
+                    help="the segmenter file for --semantics predicted (default: the shipped one)")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
     return ap
 
