@@ -61,12 +61,12 @@ def bench_sac(quick: bool = False) -> dict:
     return out
 
 
-def bench_training(quick: bool = False) -> dict:
+def bench_training(quick: bool = False, env_options: dict | None = None) -> dict:
     from mjmultion.agents.training import TrainConfig, train
 
     # quick: 8 decisions at batch 8, updates from the 7th on (n-step folding holds 2 back; rough figures)
     cfg = TrainConfig(prior="frontier", prior_decisions=6 if quick else 200, eval_episodes=0,
-                      checkpoint_minutes=1e6, **({"batch_size": 8} if quick else {}))
+                      checkpoint_minutes=1e6, **({"batch_size": 8} if quick else {}), **(env_options or {}))
     with tempfile.TemporaryDirectory() as tmp:
         counts = train(f"{tmp}/run", cfg, steps=8 if quick else 480, progress=False)
     s = counts["train_seconds"]
@@ -76,7 +76,7 @@ def bench_training(quick: bool = False) -> dict:
             "train_batch": cfg.batch_size}
 
 
-def bench_sam_agent(scene: str, quick: bool = False) -> dict:
+def bench_sam_agent(scene: str, quick: bool = False, env_options: dict | None = None) -> dict:
     import mjmultion
     from mjmultion.agents import make_agent
     from mjmultion.agents.learned import default_policy_path, save_policy
@@ -89,7 +89,7 @@ def bench_sam_agent(scene: str, quick: bool = False) -> dict:
         path = default_policy_path("sam") if shipped else save_policy(f"{tmp}/sam.pt", SAC(), "sam", ViewConfig())
         times = []
         for episode in range(1 if quick else 3):
-            env = mjmultion.load(scene, k=3, episode=episode, max_steps=50 if quick else 400)
+            env = mjmultion.load(scene, k=3, episode=episode, max_steps=50 if quick else 400, **(env_options or {}))
             agent = make_agent("sam", seed=episode, policy=path)
             ts, _ = start_episode(env, agent)
             while not ts.last():

@@ -1,6 +1,7 @@
 """Benchmarks of mjmultion's hot paths; prints a flat dict of metrics, and writes it to JSON with --out.
 
     mjmultion bench [--out FILE.json] [--quick] [--scene PATH] [--groups a,b] [--no-large]
+                    [--semantics gt|predicted] [--segmenter FILE]
 
 Each group of metrics is one ``bench_*`` function here returning a flat dict (the timing code lives
 in `mjmultion.benchmarks`); `main` merges them with the machine info. Add a group by writing a
@@ -8,6 +9,10 @@ function and listing it in ``GROUPS``. The groups also run on the largest shippe
 (keys ``*_large``) unless --no-large or --quick. --quick runs every group once at small sizes on
 the one apartment (under a minute on a 2-core machine; the figures are then rough), as a check that
 all of them work; ``bench_s_<group>`` says what each took.
+
+With --semantics predicted the agent and learning groups run with the segmenter's labels (the
+shipped segmenter, or --segmenter FILE), and their keys end in ``_predicted``; the segmenter group
+times the segmenter itself (``segmenter_ms``).
 
 The scene is --scene PATH, else the first shipped ``scenes/test/*.xml``, else (or with
 ``--scene standin``) a stand-in apartment built with MjSpec (`benchmarks.render.standin_apartment_spec`).
@@ -171,7 +176,7 @@ def bench_planning(scene: str | None, quick: bool = False, large: bool = False) 
     return bench_planner(quick, (Path(path).stem,)) if large and path else bench_planner(quick)
 
 
-def bench_agent(scene: str | None, quick: bool = False, large: bool = False) -> dict:
+def bench_agent(scene: str | None, quick: bool = False, large: bool = False, env_options: dict | None = None) -> dict:
     """One step of the modular navigator (environment + mapper + planner) in one process."""
     from mjmultion.agents import make_agent
     from mjmultion.runner import start_episode
@@ -181,7 +186,8 @@ def bench_agent(scene: str | None, quick: bool = False, large: bool = False) -> 
         return {}
     times, steps = [], 0
     for episode in range(1 if quick else 3):
-        env = mjmultion.load(Path(path).stem, k=3, episode=episode, max_steps=40 if quick else 400)
+        env = mjmultion.load(Path(path).stem, k=3, episode=episode, max_steps=40 if quick else 400,
+                             **(env_options or {}))
         agent = make_agent("frontier", seed=episode)
         ts, _ = start_episode(env, agent)
         while not ts.last():
@@ -195,13 +201,24 @@ def bench_agent(scene: str | None, quick: bool = False, large: bool = False) -> 
         1e3 * statistics.fmean(times), 3), "agent_steps_timed": steps}
 
 
-def bench_learning(scene: str | None, quick: bool = False, large: bool = False) -> dict:
+def bench_learning(scene: str | None, quick: bool = False, large: bool = False,
+                   env_options: dict | None = None) -> dict:
     """The learner: one SAC update, a short training run, one step of the SAM agent."""
     from mjmultion.benchmarks.learning import bench_sac, bench_sam_agent, bench_training
 
     path = resolve_scene(scene)
-    out = {} if large else {**bench_sac(quick), **bench_training(quick)}
-    return {**out, **(bench_sam_agent(Path(path).stem, quick) if path else {})}
+    out = {} if large or env_options else bench_sac(quick)  # the update does not depend on the semantics
+    if not large:
+        out.update(bench_training(quick, env_options))
+    return {**out, **(bench_sam_agent(Path(path).stem, quick, env_options) if path else {})}
+
+
+def bench_segmenter(scene: str | None, quick: bool = False, large: bool = False,
+                    env_options: dict | None = None) -> dict:
+    """One 160x120 frame through the segmenter (two threads)."""
+    from mjmultion.benchmarks.segmenter import bench_segmenter as bench
+
+    return bench(quick, (env_options or {}).get("segmenter"))
 
 
 def bench_distributed(scene: str | None, quick: bool = False, large: bool = False) -> dict:
@@ -212,7 +229,8 @@ def bench_distributed(scene: str | None, quick: bool = False, large: bool = Fals
 
 
 GROUPS = (bench_scenes, bench_render, bench_robot, bench_env, bench_mapping, bench_planning, bench_agent,
-          bench_learning, bench_distributed)
+          bench_learning, bench_segmenter, bench_distributed)
+SEMANTIC_GROUPS = (bench_agent, bench_learning, bench_segmenter)  # given the semantics' env options
 LARGE_GROUPS = (bench_scenes, bench_render, bench_env, bench_mapping, bench_planning, bench_agent)
 
 
@@ -227,15 +245,32 @@ def largest_test_scene() -> str | None:
     return str(max(metas)[1]) if metas else None
 
 
-def run(groups: list[str], scene: str | None = None, quick: bool = False, large: bool = True) -> dict:
+def _measure(group, scene, quick: bool, large: bool, semantics: str, segmenter: str | None) -> dict:
+    """One group's figures; with predicted semantics those of the agent and learning groups end in ``_predicted``."""
+    if group is bench_segmenter:
+        return group(scene, quick=quick, large=large, env_options={"segmenter": segmenter})
+    if group not in SEMANTIC_GROUPS:
+        return group(scene, quick=quick, large=large)
+    if semantics == "gt":
+        return group(scene, quick=quick, large=large)
+    got = group(scene, quick=quick, large=large, env_options={"semantics": semantics, "segmenter": segmenter})
+    return {f"{k}_predicted": v for k, v in got.items()}
+
+
+def run(groups: list[str], scene: str | None = None, quick: bool = False, large: bool = True,
+        semantics: str = "gt", segmenter: str | None = None) -> dict:
     """The metrics of the named groups (and their ``*_large`` figures), with the machine's info and
     the seconds each group took (``bench_s_<group>``, ``bench_wall_s``)."""
-    metrics: dict = {"scene": scene_source(scene), "quick": bool(quick), **machine_info()}
+    from mjmultion.mapping.segmenter import check_semantics, segmenter_for
+
+    if check_semantics(semantics) == "predicted":
+        segmenter_for(semantics, segmenter)  # the file, checked before anything is timed
+    metrics: dict = {"scene": scene_source(scene), "quick": bool(quick), "semantics": semantics, **machine_info()}
     t0 = time.perf_counter()
     for group in GROUPS:
         if group_name(group) in groups:
             t = time.perf_counter()
-            metrics.update(group(scene, quick=quick))
+            metrics.update(_measure(group, scene, quick, False, semantics, segmenter))
             metrics[f"bench_s_{group_name(group)}"] = round(time.perf_counter() - t, 1)
     large_groups = [g for g in LARGE_GROUPS if group_name(g) in groups]
     largest = largest_test_scene() if large_groups and large else None
@@ -243,7 +278,8 @@ def run(groups: list[str], scene: str | None = None, quick: bool = False, large:
         metrics["scene_large"] = scene_source(largest)
         for group in large_groups:
             t = time.perf_counter()
-            metrics.update({f"{k}_large": v for k, v in group(largest, quick=quick, large=True).items()})
+            metrics.update({f"{k}_large": v for k, v in
+                            _measure(group, largest, quick, True, semantics, segmenter).items()})
             metrics[f"bench_s_{group_name(group)}_large"] = round(time.perf_counter() - t, 1)
     metrics["bench_wall_s"] = round(time.perf_counter() - t0, 2)
     return metrics
@@ -263,12 +299,22 @@ def main(argv: list[str] | None = None) -> int:
                              "(default: the first scenes/test/*.xml, else the stand-in)")
     parser.add_argument("--groups", default=None,
                         help=f"comma-separated groups to run, e.g. distributed,env (default: all: {', '.join(names)})")
+    parser.add_argument("--semantics", default="gt", choices=("gt", "predicted"),
+                        help="the agents' labels: the renderer's (gt) or the segmenter's (predicted)")
+    parser.add_argument("--segmenter", default=None, metavar="FILE",
+                        help="the segmenter file (default: the shipped one)")
     args = parser.parse_args(argv)
     chosen = [t.strip() for t in args.groups.split(",") if t.strip()] if args.groups else names
     unknown = [t for t in chosen if t not in names]
     if unknown or not chosen:
         parser.error(f"--groups: unknown {', '.join(unknown) or '(none given)'}; groups are {', '.join(names)}")
-    metrics = run(chosen, args.scene, quick=args.quick, large=not (args.no_large or args.quick))
+    from mjmultion.mapping.segmenter import SegmenterError
+
+    try:
+        metrics = run(chosen, args.scene, quick=args.quick, large=not (args.no_large or args.quick),
+                      semantics=args.semantics, segmenter=args.segmenter)
+    except SegmenterError as err:
+        parser.error(str(err))
     for key, value in metrics.items():
         print(f"{key:32s} {value}")
     if args.out is None:
