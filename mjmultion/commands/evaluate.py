@@ -4,6 +4,7 @@
         [--scenes Alderbrook,...] [--episodes-per-scene N] [--workers W] [--seed S]
         [--pair A:B] [--max-steps N] [--size 160x120] [--backend local|ray [--ray-address ADDR]]
         [--agent-class [NAME=]FILE.py:CLASS] [--goal-source [NAME=]FILE.py:CLASS] [--policy NAME=PATH]
+        [--semantics gt|predicted [--segmenter PATH]]
 
 An agent of one's own runs beside the built-in ones, on the same episodes, into the same tables
 and report: --agent-class examples/my_agent.py:MyAgent (a class implementing
@@ -26,6 +27,12 @@ interrupted evaluation loses nothing): it says how many are new, retried and kep
 and tables.md cover every episode in OUT. One evaluation at a time per OUT (it is locked); OUT
 must be new, empty or an evaluation's directory. --pair A:B also runs B
 pre-sequenced by the order A found the classes in (rows named B@A; the paper's Table I).
+
+--semantics predicted: every agent (one's own included) maps the labels of a segmenter learned from
+pixels (--segmenter PATH, default the shipped assets/policies/segmenter.pt) instead of the renderer's
+ground-truth labels (gt, the default). The segmenter is checked before any episode runs; config.json
+records its file and sha256 and every row its semantics, so an output directory holds one semantics:
+a rerun into it with the other semantics or another segmenter file is refused (use another --out).
 
 --backend ray runs the episodes on W Ray actors (pip install .[distributed]): a local Ray instance
 of W CPUs, or with --ray-address HOST:PORT the cluster started there by `ray start --head`
@@ -87,6 +94,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--policy", action="append", default=None, metavar="NAME=PATH",
                     help="policy file of a learned agent (sam, psm, msemexp; default: assets/policies/NAME.pt); "
                          "repeatable")
+    ap.add_argument("--semantics", default="gt", choices=("gt", "predicted"),
+                    help="the labels every agent maps: gt (the renderer's) or predicted (a segmenter's)")
+    ap.add_argument("--segmenter", default=None, metavar="PATH",
+                    help="with --semantics predicted: the segmenter file (default: assets/policies/segmenter.pt)")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar or report messages")
     ap.add_argument("--no-gallery", action="store_true",
                     help="report.html without its gallery of replayed episodes (mjmultion report OUT adds it)")
@@ -120,7 +131,7 @@ def main(argv: list[str] | None = None) -> int:
                            pair=args.pair, max_steps=args.max_steps, size=parse_size(args.size),
                            progress=not args.no_progress, policies=policies, backend=args.backend,
                            ray_address=args.ray_address, agent_classes=classes, goal_sources=sources,
-                           gallery=not args.no_gallery)
+                           gallery=not args.no_gallery, semantics=args.semantics, segmenter=args.segmenter)
     except USER_ERRORS as err:
         print(f"error: {err}", file=sys.stderr)
         return 2

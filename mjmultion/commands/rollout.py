@@ -2,6 +2,7 @@
 
     mjmultion rollout --agent random --scene Alderbrook --k 2 [--split test] [--episode 0]
         [--seed 0] [--out DIR] [--size 160x120] [--no-video] [--max-steps N]
+        [--semantics gt|predicted [--segmenter PATH]]
     mjmultion rollout --agent-class examples/my_agent.py:MyAgent --scene Alderbrook --k 2
     mjmultion rollout --goal-source examples/my_goal_source.py:MyGoalSource --scene Alderbrook --k 2
 
@@ -19,6 +20,11 @@ targets found and left), DIR/trajectory.png and DIR/metrics.json (default DIR:
 out/rollout/AGENT_SCENE_kK_epI), replacing a previous rollout's files there (with --no-video the
 old video is removed, not left beside the new metrics). The agent is seeded as mjmultion evaluate
 seeds it, so a rollout replays the same episode of an evaluation with the same --seed.
+
+--semantics predicted: the agent maps the labels of a segmenter learned from pixels (--segmenter PATH,
+default the shipped assets/policies/segmenter.pt) instead of the renderer's; the video then shows
+the predicted labels, the ground truth beside them and where the two differ, and metrics.json
+records the semantics and the segmenter's file and sha256.
 """
 
 from __future__ import annotations
@@ -52,6 +58,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-video", action="store_true", help="skip the video (faster)")
     ap.add_argument("--max-steps", type=int, default=None, help="step limit (default: the paper's)")
     ap.add_argument("--fps", type=float, default=8.0, help="video frames per second")
+    ap.add_argument("--semantics", default="gt", choices=("gt", "predicted"),
+                    help="the labels the agent maps: gt (the renderer's) or predicted (a segmenter's)")
+    ap.add_argument("--segmenter", default=None, metavar="PATH",
+                    help="with --semantics predicted: the segmenter file (default: assets/policies/segmenter.pt)")
     ap.add_argument("--policy", type=Path, default=None,
                     help="policy file of a learned agent (default: assets/policies/AGENT.pt)")
     args = ap.parse_args(argv)
@@ -80,7 +90,7 @@ def main(argv: list[str] | None = None) -> int:
             policy_records([args.agent], {args.agent: str(args.policy)}, factories)  # checks the file
         report = rollout(agent, args.scene, args.k, split=args.split, episode=args.episode, seed=args.seed,
                          out=args.out, size=size, video=not args.no_video, max_steps=args.max_steps, fps=args.fps,
-                         agent_factories=factories,
+                         agent_factories=factories, semantics=args.semantics, segmenter=args.segmenter,
                          args={k: (str(v) if isinstance(v, Path) else v) for k, v in vars(args).items()})
     except USER_ERRORS as err:
         print(f"error: {err}", file=sys.stderr)

@@ -6,7 +6,7 @@ evaluation loses nothing and a rerun with the same directory only runs what is m
 writes ``summary.json`` and ``tables.md`` (`mjmultion.evaluation.tables`) from the whole CSV.
 
 - ``config.json`` holds the settings that define the evaluation (format version, split, seed,
-  max_steps, frame size); a directory holding a different evaluation is refused
+  max_steps, frame size, semantics); a directory holding a different evaluation is refused
   (`EvaluationError`); adding agents, k values, scenes or episodes to it is fine.
 - A crash inside an episode is recorded in that episode's row (``error``: the exception's one-line
   summary; it scores as a failure) and the evaluation goes on; a rerun runs such episodes again, and
@@ -29,6 +29,11 @@ writes ``summary.json`` and ``tables.md`` (`mjmultion.evaluation.tables`) from t
 - ``pair=(A, B)`` (the paper's Table I): B runs pre-sequenced (``reward="psm"``) with the order in
   which A found the classes in the same episode, the classes A did not find appended in the
   episode's target order; its rows are named ``B@A``.
+- ``semantics="predicted"``: every episode's environment labels its frames with the segmenter
+  file ``segmenter`` (None: the shipped one), so every agent, one's own included, maps predicted
+  labels (`mjmultion.load(..., semantics=, segmenter=)`). The file is checked before anything runs;
+  config.json records its path and sha256 (a rerun with another file is refused) and every row its
+  semantics and that sha256 (in ``extra``).
 
 The evaluation's modules import one way, each only from those before it:
 store -> tables, charts, plots -> frames -> plan (agents, scenes, seeds, jobs) -> worker ->
@@ -54,6 +59,7 @@ from mjmultion.evaluation.plan import (
     Job,
     check_agents,
     check_request,
+    check_segmenter,
     class_agents,
     episode_seed,
     pair_name,
@@ -88,7 +94,8 @@ def evaluate(out: Path | str, agents: Sequence[str] = (), ks: Sequence[int] = (2
              size: tuple[int, int] = (160, 120), agent_factories: Mapping[str, Callable] | None = None,
              progress: bool = True, write_tables: bool = True, policies: Mapping[str, str] | None = None,
              backend: str = "local", ray_address: str | None = None, agent_classes: Sequence[str] = (),
-             goal_sources: Sequence[str] = (), gallery: bool = True) -> dict:
+             goal_sources: Sequence[str] = (), gallery: bool = True, semantics: str = "gt",
+             segmenter: str | Path | None = None) -> dict:
     """Run what ``out`` lacks, then write summary.json and tables.md; returns the summary.
 
     gallery: replay the report's gallery episodes (False: report.html without them; `mjmultion report
@@ -104,7 +111,10 @@ def evaluate(out: Path | str, agents: Sequence[str] = (), ks: Sequence[int] = (2
     ``package.module:Class``), an `agents.base.Agent` or a `GoalSource` the modular navigator drives,
     run beside ``agents`` under NAME (default: the class's name); config.json records each one's
     file and sha256, and a rerun with a changed file is refused (`plan.class_agents`).
+    semantics: "gt" (the renderer's labels) or "predicted" (the labels of the segmenter file
+    ``segmenter``, None: the shipped one), for every episode's environment; a directory holds one.
     """
+    seg_record, seg_path, seg_sha = check_segmenter(semantics, segmenter, size)
     factories = dict(agent_factories or {})
     user = class_agents(agent_classes, goal_sources, taken=factories)
     factories.update(user)
@@ -141,7 +151,8 @@ def evaluate(out: Path | str, agents: Sequence[str] = (), ks: Sequence[int] = (2
             is_shipped_ref(s) for s in scenes):
         raise EvaluationError(f"episodes per scene must be <= {MAX_STREAM_EPISODES} for scenes whose episodes are "
                               f"drawn on the fly, not {episodes_per_scene}")
-    settings = Settings(split=split, seed=int(seed), max_steps=max_steps, width=int(width), height=int(height))
+    settings = Settings(split=split, seed=int(seed), max_steps=max_steps, width=int(width), height=int(height),
+                        semantics=semantics, segmenter_path=seg_path, segmenter_sha=seg_sha)
     notes: list[str] = []
     jobs = plan_jobs(agents, ks, scenes, split, episodes_per_scene, notes)
     pairs = []  # (A's key, B@A's job without its sequence)
@@ -152,19 +163,21 @@ def evaluate(out: Path | str, agents: Sequence[str] = (), ks: Sequence[int] = (2
     store = ResultStore(Path(out), settings)  # locks the directory until store.close()
     try:
         return _run(store, settings, factories, jobs, pairs, scenes, split, workers, progress, write_tables, notes,
-                    policy, backend, ray_address, {name: f.record() for name, f in user.items()}, gallery)
+                    policy, backend, ray_address, {name: f.record() for name, f in user.items()}, gallery,
+                    seg_record)
     finally:
         store.close()
 
 
 def _run(store: ResultStore, settings: Settings, factories: Mapping, jobs: list[Job], pairs: list, scenes, split,
          workers: int, progress: bool, write_tables: bool, notes: list[str], policies: Mapping, backend: str,
-         ray_address: str | None, classes: Mapping, gallery: bool = True) -> dict:
+         ray_address: str | None, classes: Mapping, gallery: bool = True, segmenter: Mapping | None = None) -> dict:
     out = store.out
     records = scene_records(scenes, split)
     store.check_scenes(records)
     store.check_policies(policies)
     store.check_classes(classes)
+    store.check_segmenter(segmenter)
     # Rows that recorded an error are run again, with the paired rows built on them.
     errored = {j.key for j in jobs if (store.get(j.key) or {}).get("error")}
     errored |= {pj.key for ak, pj in pairs if ak in errored and store.get(pj.key) is not None}
@@ -191,7 +204,7 @@ def _run(store: ResultStore, settings: Settings, factories: Mapping, jobs: list[
         from mjmultion.distributed import connect
 
         session = connect(ray_address, workers, EvaluationError)
-    store.open(records, policies, classes)
+    store.open(records, policies, classes, segmenter)
     bar = _progress(len(todo) + len(pending), progress)
     t0 = time.perf_counter()
     ran = 0

@@ -8,6 +8,11 @@
     | map legend        | depth colour bar    | classes in the apartment (targets bold)            |
     +--------------------------------------------------------------------------------------------+
 
+With predicted semantics (``truth_labels=True``) the labels panel shows the labels the agent was
+given (the segmenter's) and a third column of camera panels the ground truth (the renderer's labels)
+above where the two differ (grey: agree; red: a class where there is none; orange: another class;
+blue: a class missed).
+
 The map panel is the agent's semantic map when it has one (``agent.semantic_map``; SemExp's
 colours: unexplored white, explored light grey, obstacles grey, classes in their colours), with the
 current goal ``agent.goal_mask`` in lime with a black outline and a ring, else the apartment's
@@ -53,6 +58,11 @@ from mjmultion.mapping.semantic_map import EXPLORED, FIRST_CATEGORY, OBSTACLES
 from mjmultion.scene.scene import Scene
 
 MAP_MARGIN = 0.5  # metres around the apartment's bounds in the map panel
+# the differences panel (predicted labels against the ground truth)
+AGREE_COLOR, AGREE_EMPTY_COLOR = (150, 150, 150), (235, 235, 235)
+FALSE_COLOR, WRONG_COLOR, MISSED_COLOR = (220, 30, 30), (245, 150, 0), (40, 90, 230)
+DIFF_ENTRIES = [LegendEntry("box", FALSE_COLOR, "false"), LegendEntry("box", WRONG_COLOR, "other class"),
+                LegendEntry("box", MISSED_COLOR, "missed")]
 GOAL_KINDS = {"ltg": "explore (long-term goal)", "confirm": "a seen target"}
 
 
@@ -66,6 +76,21 @@ def semantic_map_rgb(m: np.ndarray) -> np.ndarray:
         ch = FIRST_CATEGORY + c.id - 1
         if ch < m.shape[0]:
             img[m[ch] > 0] = c.color
+    return img
+
+
+def label_differences(predicted: np.ndarray, truth: np.ndarray) -> np.ndarray:
+    """RGB of where predicted labels differ from the truth: grey where they agree (light: no object),
+    red a class where the truth has none, orange another class, blue a truth class left unlabelled."""
+    predicted, truth = np.asarray(predicted), np.asarray(truth)
+    if predicted.shape != truth.shape:
+        raise ValueError(f"predicted labels {predicted.shape} and ground truth {truth.shape} differ in shape")
+    img = np.empty(truth.shape + (3,), dtype=np.uint8)
+    img[:] = AGREE_EMPTY_COLOR
+    img[(predicted == truth) & (truth > 0)] = AGREE_COLOR
+    img[(predicted > 0) & (truth == 0)] = FALSE_COLOR
+    img[(predicted > 0) & (truth > 0) & (predicted != truth)] = WRONG_COLOR
+    img[(predicted == 0) & (truth > 0)] = MISSED_COLOR
     return img
 
 
@@ -161,7 +186,11 @@ class FrameComposer:
     HEADER_H, TITLE_H, KEY_COL = 26, 18, 160
 
     def __init__(self, scene: Scene, width: int, height: int, max_steps: int, targets, title: str = "",
-                 min_height: int = 240):
+                 min_height: int = 240, truth_labels: bool = False):
+        """truth_labels: the labels given are predicted; each frame gets the ground truth too (a third
+        column of camera panels: the truth and where the two differ)."""
+        self.truth = bool(truth_labels)
+        self.ncam = 3 if self.truth else 2  # columns of camera panels
         self.s = max(1, math.ceil(min_height / height))
         self.pw, self.ph = width * self.s, height * self.s
         self.max_steps, self.targets, self.title = max_steps, tuple(targets), title
@@ -178,7 +207,7 @@ class FrameComposer:
         self.class_entries = [LegendEntry("box", catalog.FLOOR_COLOR, "no object (label 0)")] + [
             LegendEntry(e.kind, e.color, "other furniture" if e.text.startswith("other furniture") else e.text, e.bold)
             for e in apartment_entries(scene, self.targets)]
-        w = 2 * self.pw + self.mw
+        w = self.ncam * self.pw + self.mw
         self._w = w + w % 2
         self.key_col = column_width(self.class_entries, 0.4, self.KEY_COL)
         _, classes_h = legend_size(self.class_entries, self._w - 12, self.key_col)
@@ -198,8 +227,12 @@ class FrameComposer:
         img = np.full((self._h, self._w, 3), 255, dtype=np.uint8)
         pw, ph, top = self.pw, self.ph, self.top
         second = top + ph + self.TITLE_H
-        for name, x, y in (("RGB camera", 0, top), ("depth", pw, top), ("labels (class of each pixel)", 0, second),
-                           ("key", pw, second)):
+        titles = [("RGB camera", 0, top), ("depth", pw, top), ("labels (class of each pixel)", 0, second),
+                  ("key", pw, second)]
+        if self.truth:
+            titles[2] = ("labels: predicted (the agent's)", 0, second)
+            titles += [("labels: ground truth", 2 * pw, top), ("where they differ", 2 * pw, second)]
+        for name, x, y in titles:
             put_text(img, name, (x + 6, y - 5), 0.45)
         img[second:second + 46, pw:2 * pw] = depth_colour_bar(pw)
         put_text(img, "map:", (pw + 8, second + 66), 0.4)
@@ -215,7 +248,11 @@ class FrameComposer:
             return img
         return cv2.resize(img, (self.pw, self.ph), interpolation=cv2.INTER_NEAREST)
 
-    def frame(self, obs: dict, agent, poses: list, actions: list, found: list) -> np.ndarray:
+    def frame(self, obs: dict, agent, poses: list, actions: list, found: list,
+              truth: np.ndarray | None = None) -> np.ndarray:
+        """One frame; truth: the ground-truth labels of the frame (needed with ``truth_labels``, else refused)."""
+        if self.truth != (truth is not None):
+            raise ValueError("the ground-truth labels are needed with truth_labels=True, and only then")
         pts = np.asarray(poses, dtype=np.float64).reshape(-1, 3)
         smap = getattr(agent, "semantic_map", None)
         if smap is not None and getattr(smap, "grid", None) is not None:
@@ -230,9 +267,17 @@ class FrameComposer:
         img[top:top + ph, :pw] = self._up(np.asarray(obs["rgb"], dtype=np.uint8))
         img[top:top + ph, pw:2 * pw] = self._up(colour_depth(obs["depth"]))
         img[second:second + ph, :pw] = self._up(colour_labels(obs["labels"]))
-        img[top:top + self.mh, 2 * pw:2 * pw + self.mw] = mp  # beside both rows, as tall as they are
-        put_text(img, map_title, (2 * pw + 6, top - 5), 0.45)
-        img[top:top + self.mh, 2 * pw - 1:2 * pw + 1] = 0
+        if self.truth:
+            img[top:top + ph, 2 * pw:3 * pw] = self._up(colour_labels(truth))
+            diff = self._up(label_differences(obs["labels"], truth))
+            diff[-18:] = 255
+            draw_legend(diff, DIFF_ENTRIES, 4, ph - 19, pw - 8, (pw - 8) // 3)
+            img[second:second + ph, 2 * pw:3 * pw] = diff
+            img[top - self.TITLE_H:second + ph, 2 * pw - 1:2 * pw + 1] = 0
+        x = self.ncam * pw
+        img[top:top + self.mh, x:x + self.mw] = mp  # beside both rows, as tall as they are
+        put_text(img, map_title, (x + 6, top - 5), 0.45)
+        img[top:top + self.mh, x - 1:x + 1] = 0
         img[top - self.TITLE_H:second + ph, pw - 1:pw + 1] = 0
         self._header(img, agent, actions, found)
         return img

@@ -6,6 +6,8 @@ of it checked before anything is written:
 
 - a directory that is not an evaluation (no config.json), or one whose settings (split, seed, step
   limits, frame size) differ from the others' or from the output's;
+- rows of another semantics (ground truth or predicted) than the others' or the output's, or of
+  predicted semantics from another segmenter file (its sha256);
 - an agent with no rows in the directory named for it;
 - a learned agent whose policy file (sha256, as config.json records it) is not the one the output's
   rows of that name, or another source's, ran; the same for an agent class of one's own (its file's sha256);
@@ -30,10 +32,12 @@ from mjmultion.evaluation.store import (
     CONFIG_NAME,
     POLICIES_KEY,
     SCENES_KEY,
+    SEGMENTER_KEY,
     EvaluationError,
     ResultStore,
     Settings,
     row_key,
+    row_semantics,
 )
 
 
@@ -42,8 +46,12 @@ def _settings(directory: Path) -> tuple[Settings, dict]:
     if not path.is_file():
         raise EvaluationError(f"{directory} is not an evaluation directory: it has no {CONFIG_NAME}")
     config = json.loads(path.read_text())
-    fields = Settings.__dataclass_fields__
-    return Settings(**{k: v for k, v in config.items() if k in fields}), config
+    return Settings.from_config(config), config
+
+
+def _segmenter_sha(config: dict) -> str | None:
+    record = config.get(SEGMENTER_KEY)
+    return record.get("sha256") if isinstance(record, dict) else None
 
 
 def merge(out: Path, sources: Sequence[tuple[Path, Sequence[str]]], write_tables: bool = True,
@@ -54,10 +62,18 @@ def merge(out: Path, sources: Sequence[tuple[Path, Sequence[str]]], write_tables
     "errors" the error rows not copied."""
     if not sources:
         raise EvaluationError("nothing to copy: name at least one DIR:AGENT")
-    settings, _ = _settings(sources[0][0])
+    settings, first = _settings(sources[0][0])
+    segmenter = first.get(SEGMENTER_KEY)
     rows, policies, classes, scenes, skipped = {}, {}, {}, {}, 0
     for directory, agents in sources:
         have, config = _settings(directory)
+        if have.semantics != settings.semantics:
+            raise EvaluationError(f"{directory} holds rows of {have.semantics} semantics, {sources[0][0]} of "
+                                  f"{settings.semantics}: rows of the two are never one table's")
+        if _segmenter_sha(config) != _segmenter_sha(first):
+            raise EvaluationError(f"{directory} ran the segmenter with sha256 {_segmenter_sha(config)}, "
+                                  f"{sources[0][0]} the one with sha256 {_segmenter_sha(first)}: their rows are "
+                                  "not the same segmenter's")
         if have != settings:
             raise EvaluationError(f"{directory} holds an evaluation with other settings ({have}) than "
                                   f"{sources[0][0]} ({settings}): their rows are not one table's")
@@ -80,6 +96,10 @@ def merge(out: Path, sources: Sequence[tuple[Path, Sequence[str]]], write_tables
             for row in source_rows:
                 if row["agent"] != agent:
                     continue
+                if row_semantics(row)[0] != settings.semantics:
+                    raise EvaluationError(f"{directory} holds a row of {row_semantics(row)[0]} semantics for "
+                                          f"{row_key(row)} in an evaluation of {settings.semantics} semantics; it "
+                                          "is not copied")
                 if row["error"]:
                     skipped += 1
                     continue
@@ -90,8 +110,14 @@ def merge(out: Path, sources: Sequence[tuple[Path, Sequence[str]]], write_tables
         for name, record in config.get(SCENES_KEY, {}).items():
             _agree(scenes, name, record, directory, "fingerprint", "scene")
     created = not Path(out).exists()
-    store = ResultStore(Path(out), settings)
+    store = ResultStore(Path(out), settings)  # refuses an output of other settings (semantics included)
     try:
+        if store.config_path.exists() and _segmenter_sha(json.loads(store.config_path.read_text())) != \
+                _segmenter_sha(first):
+            have = _segmenter_sha(json.loads(store.config_path.read_text()))
+            raise EvaluationError(f"{out} holds rows of the segmenter with sha256 {have}, {sources[0][0]} of the "
+                                  f"one with sha256 {_segmenter_sha(first)}: their rows are not the same "
+                                  "segmenter's")
         store.check_scenes(scenes)
         store.check_policies(policies)
         store.check_classes(classes)
@@ -105,7 +131,7 @@ def merge(out: Path, sources: Sequence[tuple[Path, Sequence[str]]], write_tables
             old = store.get(key)
             if old is not None and old != row:
                 raise EvaluationError(f"{out} already holds another row for {key} than {directory}'s")
-        store.open(scenes, policies, classes)
+        store.open(scenes, policies, classes, segmenter)
         added, kept = {}, 0
         for key, (row, _) in rows.items():
             if store.get(key) is None:

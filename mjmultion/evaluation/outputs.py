@@ -10,7 +10,7 @@ from pathlib import Path
 
 from mjmultion.evaluation import tables
 from mjmultion.evaluation.report import write_report
-from mjmultion.evaluation.store import SUMMARY_NAME, TABLES_NAME, Settings, row_result
+from mjmultion.evaluation.store import CONFIG_NAME, SUMMARY_NAME, TABLES_NAME, Settings, row_result
 
 
 def write_outputs(out: Path, rows: Sequence[Mapping], settings: Settings, write_tables: bool = True,
@@ -22,9 +22,16 @@ def write_outputs(out: Path, rows: Sequence[Mapping], settings: Settings, write_
     _write_json(Path(out) / SUMMARY_NAME, summary)
     if write_tables:
         run_limits = {k: settings.max_steps or _paper_limit(k) for k in sorted({r.k for r in results})}
-        (Path(out) / TABLES_NAME).write_text(tables.tables_markdown(results, run_limits, settings.to_config()))
+        (Path(out) / TABLES_NAME).write_text(tables.tables_markdown(results, run_limits, read_config(out, settings)))
         write_report(out, gallery=gallery, quiet=quiet)
     return summary
+
+
+def read_config(out: Path, settings: Settings | None = None) -> dict:
+    """An evaluation directory's config.json (its records too: the segmenter's), with ``settings`` over it."""
+    path = Path(out) / CONFIG_NAME
+    config = json.loads(path.read_text()) if path.is_file() else {}
+    return {**config, **(settings.to_config() if settings is not None else {})}
 
 
 def _paper_limit(k: int) -> int:

@@ -3,7 +3,8 @@
 The lowest layer of the evaluation (below `worker`, `rollout`, `report`, `evaluate`): agents by name
 (`build_agent`: the registry's, a learned agent's policy file, a class of one's own), the scene
 references a request names (`resolve_scenes`, `check_request`), the first n episodes of a scene
-(`scene_episodes`), each episode's agent seed (`episode_seed`) and the jobs of a request (`plan_jobs`).
+(`scene_episodes`), each episode's agent seed (`episode_seed`), the jobs of a request (`plan_jobs`)
+and the segmenter a semantics option asks for (`check_segmenter`).
 """
 
 from __future__ import annotations
@@ -352,3 +353,21 @@ def recorded_path(path: Path) -> str:
 
     return data_relative(path)
 
+
+def check_segmenter(semantics: str, segmenter, size: tuple[int, int]) -> tuple[dict | None, str | None, str | None]:
+    """The segmenter a semantics option asks for, checked before anything runs: (config.json's record
+    {path, sha256}, the file's absolute path, its sha256), or Nones for ground truth."""
+    from mjmultion.mapping.segmenter import SegmenterError, segmenter_for
+
+    try:
+        seg = segmenter_for(semantics, segmenter)
+    except SegmenterError as err:
+        raise EvaluationError(str(err)) from None
+    if seg is None:
+        return None, None, None
+    width, height = size
+    if tuple(seg.frame) != (height, width):
+        raise EvaluationError(f"the segmenter {seg.path} takes {seg.frame[1]}x{seg.frame[0]} frames (WxH), not the "
+                              f"{width}x{height} asked for: give --size {seg.frame[1]}x{seg.frame[0]}")
+    path = Path(seg.path).resolve()
+    return {"path": recorded_path(path), "sha256": seg.sha}, str(path), seg.sha

@@ -17,10 +17,19 @@ The registered agents (`agents.AGENTS`) and the agent classes of one's own that 
 records (``classes``: replayed from the same file, refused if it changed) are replayed; agents
 given as factories through the Python API, and paired runs (``B@A``), appear in the tables and
 plots but not in the gallery.
+
+Semantics: the page says which labels the rows' agents mapped, and gallery replays use the same
+(predicted: the segmenter file config.json records). ``predicted=PRED_DIR`` (`mjmultion report DIR
+--predicted PRED_DIR`) adds to tables.md and to the page a "Predicted semantics" block under Tables
+II, III, IV and the paired tables, from PRED_DIR's rows: an evaluation with predicted semantics of
+the same split, seed, step limits and frame size (`check_predicted`). Where the segmenter's ``.json``
+beside its ``.pt`` holds ``"evaluation": {"iou_md": markdown or a file, "confusion_png": a file}``
+(files relative to the .json), the page shows the segmenter's IoU table and confusion matrix.
 """
 
 from __future__ import annotations
 
+import base64
 import json
 import re
 import sys
@@ -34,8 +43,11 @@ from mjmultion.evaluation.store import (
     CLASSES_KEY,
     CONFIG_NAME,
     CSV_NAME,
+    SEGMENTER_KEY,
     SUMMARY_NAME,
     TABLES_NAME,
+    EvaluationError,
+    config_semantics,
     read_rows,
     row_result,
 )
@@ -55,6 +67,53 @@ def run_limits(config: dict, ks) -> dict[int, int]:
 
 def _agents(results: Sequence[EpisodeResult]) -> list[str]:
     return tables._agents_in_order(results)
+
+
+def segmenter_file(config: dict) -> Path | None:
+    """The segmenter file an evaluation of predicted semantics ran (a relative record: the package data's)."""
+    from mjmultion import paths
+
+    record = config.get(SEGMENTER_KEY)
+    if config_semantics(config) != "predicted" or not isinstance(record, dict) or not record.get("path"):
+        return None
+    path = Path(record["path"])
+    return path if path.is_absolute() else paths.DATA_ROOT / path
+
+
+def semantics_options(config: dict) -> dict:
+    """The rollout options that replay an evaluation's semantics."""
+    if config_semantics(config) == "gt":
+        return {}
+    seg = segmenter_file(config)
+    return {"semantics": config_semantics(config), "segmenter": None if seg is None else str(seg)}
+
+
+PREDICTED_SETTINGS = ("split", "seed", "max_steps", "width", "height")
+
+
+def check_predicted(config: dict, pred_dir: Path) -> tuple[list[EpisodeResult], dict]:
+    """The rows and config of PRED_DIR for a "Predicted semantics" block beside an evaluation of ``config``:
+    refused unless PRED_DIR is an evaluation with predicted semantics of the same split, seed, step
+    limits and frame size."""
+    pred_dir = Path(pred_dir)
+    path = pred_dir / CONFIG_NAME
+    if not path.is_file():
+        raise EvaluationError(f"{pred_dir} is not an evaluation's directory (no {CONFIG_NAME}); give the --out of "
+                              "mjmultion evaluate --semantics predicted")
+    pred = json.loads(path.read_text())
+    if config_semantics(pred) != "predicted":
+        raise EvaluationError(f"{pred_dir} holds an evaluation with {config_semantics(pred)} semantics, not predicted "
+                              "(mjmultion evaluate --semantics predicted makes one)")
+    if config_semantics(config) != "gt":
+        raise EvaluationError("the predicted block goes under an evaluation with ground-truth semantics; this one's "
+                              f"are {config_semantics(config)}")
+    diff = [f"{k}: {config.get(k)!r} here, {pred.get(k)!r} there" for k in PREDICTED_SETTINGS
+            if config.get(k) != pred.get(k)]
+    if diff:
+        raise EvaluationError(f"{pred_dir} is an evaluation of other settings ({'; '.join(diff)}): its rows are not "
+                              "the same episodes'; evaluate them with the same --split, --seed, --max-steps and --size")
+    rows = read_rows(pred_dir) if (pred_dir / CSV_NAME).is_file() else []
+    return [row_result(r) for r in rows], pred
 
 
 # ---- the gallery ----------------------------------------------------------------------------------------
@@ -101,8 +160,10 @@ def episode_dir_name(row: dict) -> str:
     return re.sub(r"[^A-Za-z0-9_.-]", "_", name)
 
 
-def _matches(doc: dict, row: dict) -> bool:
+def _matches(doc: dict, row: dict, config: dict | None = None) -> bool:
     r = doc.get("result", {})
+    if config is not None and doc.get("semantics", "gt") != config_semantics(config):
+        return False
     return (r.get("timesteps") == int(row["timesteps"]) and bool(r.get("success")) == (row["success"] == "1")
             and r.get("found_steps") == json.loads(row["found_steps"]))
 
@@ -118,13 +179,13 @@ def replay(out: Path, row: dict, config: dict, video: bool, factories: dict | No
             doc = json.loads(metrics.read_text())
         except (OSError, ValueError):
             doc = {}
-        if _matches(doc, row) and ((where / VIDEO_NAME).is_file() or not video):
+        if _matches(doc, row, config) and ((where / VIDEO_NAME).is_file() or not video):
             return {"dir": where, "matches": True, "error": "", "reused": True}
     try:
         rollout(row["agent"], row["scene"], int(row["k"]), split=config.get("split", "test"),
                 episode=int(row["episode"]), seed=int(config.get("seed", 0)), out=where,
                 size=(int(config.get("width", 160)), int(config.get("height", 120))), video=video,
-                max_steps=config.get("max_steps"), agent_factories=factories)
+                max_steps=config.get("max_steps"), agent_factories=factories, **semantics_options(config))
     except Exception as err:  # noqa: BLE001 - the report shows it; the evaluation's results are safe
         return {"dir": where, "matches": False, "error": f"{type(err).__name__}: {err}", "reused": False}
     return {"dir": where, "matches": _matches(json.loads(metrics.read_text()), row), "error": "", "reused": False}
@@ -140,6 +201,11 @@ def rollout_command(row: dict, config: dict, where: str | None = None) -> str:
              f"--size {config.get('width', 160)}x{config.get('height', 120)}"]
     if config.get("max_steps"):
         parts.append(f"--max-steps {config['max_steps']}")
+    sem = semantics_options(config)
+    if sem:
+        parts.append(f"--semantics {sem['semantics']}")
+        if sem["segmenter"]:
+            parts.append(f"--segmenter {sem['segmenter']}")
     return " ".join(parts + ([f"--out {where}"] if where is not None else []))
 
 
@@ -329,25 +395,61 @@ nav a { margin-right: 1em; }
 """
 
 
-def report_html(out: Path, rows: Sequence[dict], config: dict, gallery: str) -> str:
+def segmenter_section(config: dict) -> str:
+    """The segmenter's IoU table and confusion matrix, where its .json records an "evaluation"; else ""."""
+    seg = segmenter_file(config)
+    meta = seg.with_suffix(".json") if seg is not None else None
+    if meta is None or not meta.is_file():
+        return ""
+    try:
+        ev = json.loads(meta.read_text()).get("evaluation")
+    except (OSError, ValueError, AttributeError):
+        return ""
+    if not isinstance(ev, dict):
+        return ""
+    parts = [f"<h2 id=\"segmenter\">Segmenter</h2><p>The labels of the predicted semantics: "
+             f"<code>{escape(str(config[SEGMENTER_KEY].get('path')))}</code> (sha256 "
+             f"<code>{escape(str(config[SEGMENTER_KEY].get('sha256')))}</code>), as its "
+             f"<code>{escape(meta.name)}</code> records it.</p>"]
+    iou = ev.get("iou_md")
+    if isinstance(iou, str) and iou.strip():
+        src = meta.parent / iou
+        if "\n" not in iou and len(iou) < 500 and src.is_file():
+            iou = src.read_text()
+        parts.append(markdown_html(iou))
+    png = ev.get("confusion_png")
+    if isinstance(png, str) and (meta.parent / png).is_file():
+        data = base64.b64encode((meta.parent / png).read_bytes()).decode("ascii")
+        parts.append(f'<p><img src="data:image/png;base64,{data}" alt="confusion matrix of the segmenter" '
+                     'style="max-width: 100%"></p>')
+    return "\n".join(parts) if len(parts) > 1 else ""
+
+
+def report_html(out: Path, rows: Sequence[dict], config: dict, gallery: str,
+                predicted: tuple[Sequence[EpisodeResult], dict] | None = None) -> str:
     results = [row_result(r) for r in rows]
     ks = sorted({r.k for r in results})
     limits = run_limits(config, ks)
-    md = tables.tables_markdown(results, limits, config)
+    md = tables.tables_markdown(results, limits, config, predicted)
     md = md.split("\n", 1)[1] if md.startswith("# ") else md  # its title: the page's "Tables" section
     plots = success_curves(results, limits) + gspl_bars(results)
     paired = paired_scatter(results)
     files = [n for n in (CSV_NAME, SUMMARY_NAME, TABLES_NAME, CONFIG_NAME) if (out / n).is_file()]
     summary = (f"{len(results)} episodes of {', '.join(_agents(results)) or 'no agent'} at k = "
                f"{', '.join(map(str, ks)) or '-'} on the {escape(str(config.get('split')))} split "
-               f"(seed {config.get('seed')}, frames {config.get('width')}x{config.get('height')}).")
+               f"(seed {config.get('seed')}, frames {config.get('width')}x{config.get('height')}). "
+               + _inline(tables.semantics_line(config))
+               + ("" if predicted is None else f" With a block of {len(predicted[0])} episodes with predicted "
+                  "semantics under each table."))
+    seg_html = segmenter_section(predicted[1] if predicted is not None else config)
     return f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>Evaluation report: {escape(out.name)}</title>
 <style>{CSS}</style></head>
 <body>
 <h1>Evaluation report</h1>
 <p>{summary} Files: {' · '.join(f'<a href="{n}">{n}</a>' for n in files)}.</p>
-<nav><a href="#plots">plots</a><a href="#gallery">gallery</a><a href="#tables">tables</a></nav>
+<nav><a href="#plots">plots</a><a href="#gallery">gallery</a><a href="#tables">tables</a>{
+'<a href="#segmenter">segmenter</a>' if seg_html else ''}</nav>
 <h2 id="plots">Plots</h2>
 <p>Success if the same runs had been cut at a smaller step limit (the curves behind Tables III / IV; the
 paper's published points on Gibson for reference), and G-SPL per scene.</p>
@@ -364,12 +466,18 @@ The path is black, S the start, n the n-th target found.</p>
 {gallery}
 <h2 id="tables">Tables</h2>
 {markdown_html(md)}
+{seg_html}
 </body></html>
 """
 
 
-def write_report(out: Path | str, gallery: bool = True, videos: bool = False, quiet: bool = False) -> Path:
-    """Write DIR/report.html (and the gallery's rollouts under DIR/gallery/); returns the page's path."""
+def write_report(out: Path | str, gallery: bool = True, videos: bool = False, quiet: bool = False,
+                 predicted: Path | str | None = None) -> Path:
+    """Write DIR/report.html (and the gallery's rollouts under DIR/gallery/); returns the page's path.
+
+    predicted: an evaluation directory with predicted semantics of the same episodes (`check_predicted`,
+    an EvaluationError if not): tables.md is rewritten and the page made with its "Predicted semantics"
+    blocks."""
     out = Path(out)
 
     def log(msg: str) -> None:
@@ -378,9 +486,16 @@ def write_report(out: Path | str, gallery: bool = True, videos: bool = False, qu
 
     config = json.loads((out / CONFIG_NAME).read_text())
     rows = read_rows(out) if (out / CSV_NAME).is_file() else []
+    pred = check_predicted(config, Path(predicted)) if predicted is not None else None
+    if pred is not None:
+        results = [row_result(r) for r in rows]
+        md = tables.tables_markdown(results, run_limits(config, sorted({r.k for r in results})), config, pred)
+        tmp = out / (TABLES_NAME + ".tmp")
+        tmp.write_text(md)
+        tmp.replace(out / TABLES_NAME)
     html_gallery = gallery_html(out, rows, config, videos, log) if gallery else "<p>(gallery not made)</p>"
     path = out / REPORT_NAME
     tmp = path.with_suffix(".html.tmp")
-    tmp.write_text(report_html(out, rows, config, html_gallery), encoding="utf-8")
+    tmp.write_text(report_html(out, rows, config, html_gallery, pred), encoding="utf-8")
     tmp.replace(path)
     return path

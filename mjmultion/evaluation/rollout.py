@@ -6,10 +6,13 @@ and writes into ``out``. The scene is a shipped name, an apartment's NAME.xml or
 ``procedural:SEED``; the episodes of the last two are drawn from ``seed`` as `evaluate` draws them.
 
 - ``rollout.mp4``: per step one frame RGB | depth | labels | map with titles, legends and the
-  episode's state (`frames.FrameComposer`), H.264 at 8 fps (`VideoWriter`);
+  episode's state (`frames.FrameComposer`), H.264 at 8 fps (`VideoWriter`); with
+  ``semantics="predicted"`` (the segmenter file ``segmenter``, None: the shipped one) the labels
+  panel shows the segmenter's labels, and a third column the ground truth (`env.truth_labels`) and
+  where the two differ;
 - ``trajectory.png``: the path over the apartment map, start, numbered finds, legend, metrics;
 - ``metrics.json``: the EpisodeResult (``to_dict``), the trajectory (poses, actions, found
-  events) and the arguments.
+  events), the arguments, the semantics and the segmenter file ({path, sha256}, or null).
 """
 
 from __future__ import annotations
@@ -32,6 +35,7 @@ from mjmultion.evaluation.plan import (
     build_agent,
     check_agents,
     check_request,
+    check_segmenter,
     episode_seed,
     scene_episodes,
 )
@@ -138,7 +142,8 @@ def _caption(result) -> str:
 def rollout(agent: str, scene: str, k: int, split: str = "test", episode: int = 0, seed: int = 0,
             out: Path | str | None = None, size: tuple[int, int] = (160, 120), video: bool = True,
             max_steps: int | None = None, fps: float = 8.0,
-            agent_factories: Mapping | None = None, args: Mapping | None = None) -> dict:
+            agent_factories: Mapping | None = None, args: Mapping | None = None, semantics: str = "gt",
+            segmenter: str | Path | None = None) -> dict:
     """Run one episode offscreen and write the video, trajectory figure and metrics; returns a report.
 
     A previous rollout's files in ``out`` are removed first (reported under ``removed``): with
@@ -149,6 +154,7 @@ def rollout(agent: str, scene: str, k: int, split: str = "test", episode: int = 
     from mjmultion.scene.scene import load_scene
     from mjmultion.task.episodes import MAX_STREAM_EPISODES, EpisodeError
 
+    seg_record, seg_path, _ = check_segmenter(semantics, segmenter, size)
     check_agents([agent], agent_factories)
     fps = check_fps(fps)
     _, refs = check_request(split, [k], [scene], seed)
@@ -173,6 +179,9 @@ def rollout(agent: str, scene: str, k: int, split: str = "test", episode: int = 
     options = agent_env_options(agent, agent_factories)
     if max_steps is not None:
         options["max_steps"] = max_steps
+    options["semantics"] = semantics
+    if seg_path is not None:
+        options["segmenter"] = seg_path
     agent_seed = episode_seed(seed, agent, k, ref, episode)
     env = mjmultion.load(ref, k=k, split=split, episode=ep, seed=seed, width=width, height=height, **options)
     writer = None
@@ -183,12 +192,15 @@ def rollout(agent: str, scene: str, k: int, split: str = "test", episode: int = 
         on_step = None
         if video:
             where = sc.name if sc.shipped else scene
+            predicted = semantics != "gt"
             composer = FrameComposer(task.scene, width, height, task.max_steps, ep.targets,
-                                     title=f"{agent} | {where} | {k}-ON episode {episode}")
+                                     title=f"{agent} | {where} | {k}-ON episode {episode}"
+                                     + (" | predicted semantics" if predicted else ""), truth_labels=predicted)
             writer = VideoWriter(out / VIDEO_NAME, composer.frame_size, fps=fps)
 
             def on_step(ts, agent_obj, traj):
-                writer.write(composer.frame(ts.observation, agent_obj, traj.poses, traj.actions, traj.found))
+                writer.write(composer.frame(ts.observation, agent_obj, traj.poses, traj.actions, traj.found,
+                                            truth=env.truth_labels() if predicted else None))
 
         result, traj = run_episode(env, bot, on_step)
         result.agent = agent
@@ -214,7 +226,9 @@ def rollout(agent: str, scene: str, k: int, split: str = "test", episode: int = 
                        "found": [{"step": s, "class": c, "xy": xy} for s, c, xy in traj.found]},
         "args": dict(args) if args is not None else {
             "agent": agent, "scene": scene, "k": k, "split": split, "episode": episode, "seed": seed,
-            "size": f"{width}x{height}", "video": video, "max_steps": max_steps},
+            "size": f"{width}x{height}", "video": video, "max_steps": max_steps, "semantics": semantics,
+            "segmenter": None if segmenter is None else str(segmenter)},
+        "semantics": semantics, "segmenter": seg_record,
         "agent_seed": agent_seed, "files": files, "frames": frames, "wall_s": round(run_s, 3),
     }
     factory = (agent_factories or {}).get(agent)

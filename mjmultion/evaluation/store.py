@@ -5,8 +5,13 @@ directory that holds a different evaluation (other settings, a foreign CSV) or o
 rollout's, anything without an evaluation's config.json) rather than mix them. config.json also
 records the scenes without episode files (apartments on disk, procedural ones) with a fingerprint
 of their files (`check_scenes`): a changed apartment is refused, not mixed in; and so are a learned
-agent's policy file (`check_policies`) and the file of an agent class of one's own (`check_classes`),
-by their sha256.
+agent's policy file (`check_policies`), the file of an agent class of one's own (`check_classes`)
+and the segmenter file behind predicted semantics (`check_segmenter`), by their sha256.
+
+Semantics: a directory holds one (``Settings.semantics``: "gt", the renderer's labels, or
+"predicted", a segmenter's); a config.json written before the option existed reads as "gt", and so
+does a row whose ``extra`` does not name its semantics (`row_semantics`). Every row records its
+semantics (and, predicted, the segmenter's sha256) in ``extra``.
 
 One evaluation at a time: the store holds an OS lock on ``DIR/.lock`` (``flock``, released by
 the kernel however the holder dies) from opening to `close`; a second run into the same
@@ -25,7 +30,7 @@ import dataclasses
 import json
 import os
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from mjmultion.locking import LOCK_NAME, release_lock, take_lock
@@ -40,6 +45,9 @@ KEY_COLUMNS = ("agent", "k", "scene", "episode")
 SCENES_KEY = "scenes"  # config.json: scenes without episode files -> {name, fingerprint, episodes}
 POLICIES_KEY = "policies"  # config.json: learned agents -> {path, sha256} of the policy file their rows ran
 CLASSES_KEY = "classes"  # config.json: agents of one's own -> {kind, class, path, sha256} of the file their rows ran
+SEGMENTER_KEY = "segmenter"  # config.json: {path, sha256} of the segmenter file behind predicted semantics
+OLD_DEFAULTS = {"semantics": "gt"}  # settings a config.json written before them lacks, as they read
+SEMANTICS_WORDS = {"gt": "ground truth (the renderer's labels)", "predicted": "predicted (a segmenter's labels)"}
 
 
 class EvaluationError(ValueError):
@@ -55,15 +63,53 @@ class Settings:
     max_steps: int | None = None  # None: the paper's limits (600 / 1000 / 800 for k = 2 / 3 / 4)
     width: int = 160
     height: int = 120
+    semantics: str = "gt"  # the labels every episode maps: "gt" (the renderer's) or "predicted" (a segmenter's)
+    # The segmenter file of "predicted" (absolute path) and its sha256: config.json records them under
+    # SEGMENTER_KEY, not as settings (the same file elsewhere is the same evaluation).
+    segmenter_path: str | None = field(default=None, compare=False)
+    segmenter_sha: str | None = field(default=None, compare=False)
 
     def to_config(self) -> dict:
-        return {"format_version": FORMAT_VERSION, **dataclasses.asdict(self)}
+        d = dataclasses.asdict(self)
+        del d["segmenter_path"], d["segmenter_sha"]
+        return {"format_version": FORMAT_VERSION, **d}
 
     def env_kwargs(self) -> dict:
-        kw = {"width": self.width, "height": self.height}
+        kw = {"width": self.width, "height": self.height, "semantics": self.semantics}
         if self.max_steps is not None:
             kw["max_steps"] = self.max_steps
+        if self.semantics != "gt":
+            kw["segmenter"] = self.segmenter_path
         return kw
+
+    def row_tags(self) -> dict:
+        """What every row's ``extra`` records of the labels it mapped (`row_semantics` reads it)."""
+        tags = {"semantics": self.semantics}
+        if self.semantics != "gt":
+            tags["segmenter"] = self.segmenter_sha
+        return tags
+
+    @classmethod
+    def from_config(cls, config: Mapping) -> Settings:
+        """The settings a config.json holds (those it predates read as `OLD_DEFAULTS`)."""
+        names = set(cls.__dataclass_fields__) - {"segmenter_path", "segmenter_sha"}
+        return cls(**{k: v for k, v in {**OLD_DEFAULTS, **config}.items() if k in names})
+
+
+def config_semantics(config: Mapping) -> str:
+    """An evaluation config's semantics ("gt" where it predates the option)."""
+    return config.get("semantics", OLD_DEFAULTS["semantics"])
+
+
+def row_semantics(row: Mapping) -> tuple[str, str | None]:
+    """(semantics, segmenter sha256 or None) a row recorded in its ``extra`` (older rows: ("gt", None))."""
+    try:
+        extra = json.loads(row.get("extra") or "{}")
+    except ValueError:
+        extra = {}
+    if not isinstance(extra, dict):
+        extra = {}
+    return extra.get("semantics", OLD_DEFAULTS["semantics"]), extra.get("segmenter")
 
 
 # ---- rows ------------------------------------------------------------------------------------------------
@@ -164,6 +210,12 @@ class ResultStore:
                                       "use another output directory") from err
             if not isinstance(have, dict):
                 raise EvaluationError(f"{self.config_path} is not an evaluation config; use another output directory")
+            have = {**OLD_DEFAULTS, **have}
+            if have.get("semantics") != want["semantics"]:
+                raise EvaluationError(f"{self.out} holds an evaluation with {have.get('semantics')} semantics "
+                                      f"({SEMANTICS_WORDS.get(have.get('semantics'), '?')}); this run asks for "
+                                      f"{want['semantics']}: rows of the two are never mixed, use another output "
+                                      "directory")
             diff = [f"{k}: {have.get(k)!r} there, {v!r} here" for k, v in want.items() if have.get(k) != v]
             if diff:
                 raise EvaluationError(f"{self.out} holds a different evaluation ({'; '.join(diff)}); "
@@ -263,14 +315,37 @@ class ResultStore:
                                   "file changed, and rows of two versions would mix; use another output directory "
                                   "(or another name: NAME=FILE.py:CLASS)")
 
+    def check_segmenter(self, record: Mapping | None) -> None:
+        """Refuse a segmenter file that is not the one this directory's rows ran (its sha256)."""
+        if record is None:
+            return
+        if not self.config_path.exists():
+            old = None
+        else:
+            old = json.loads(self.config_path.read_text()).get(SEGMENTER_KEY)
+        if isinstance(old, Mapping) and old.get("sha256") != record.get("sha256"):
+            raise EvaluationError(f"{self.out} ran predicted semantics with the segmenter {old.get('path')} (sha256 "
+                                  f"{old.get('sha256')}); {record.get('path')} is another segmenter (sha256 "
+                                  f"{record.get('sha256')}): rows of two segmenters would mix; use another output "
+                                  "directory")
+        for row in self.rows:
+            sem, sha = row_semantics(row)
+            if sem == "predicted" and sha is not None and sha != record.get("sha256"):
+                raise EvaluationError(f"{self.csv_path} holds rows of the segmenter with sha256 {sha}, not "
+                                      f"{record.get('path')} (sha256 {record.get('sha256')}); use another output "
+                                      "directory")
+
     def open(self, scenes: Mapping[str, Mapping] | None = None, policies: Mapping[str, Mapping] | None = None,
-             classes: Mapping[str, Mapping] | None = None) -> None:
+             classes: Mapping[str, Mapping] | None = None, segmenter: Mapping | None = None) -> None:
         """Write config.json (with the records of the scenes without episode files, of the learned
-        agents' policy files and of the files of agent classes of one's own) and open the CSV."""
+        agents' policy files, of the files of agent classes of one's own and of the segmenter file)
+        and open the CSV."""
         self.out.mkdir(parents=True, exist_ok=True)
         config = self.settings.to_config()
         if self.config_path.exists():
             config = {**json.loads(self.config_path.read_text()), **config}
+        if segmenter is not None:
+            config[SEGMENTER_KEY] = dict(segmenter)
         for key, new in ((SCENES_KEY, scenes), (POLICIES_KEY, policies), (CLASSES_KEY, classes)):
             records = {**self._recorded(key), **{k: dict(v) for k, v in (new or {}).items()}}
             if records:

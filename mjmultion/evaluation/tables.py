@@ -12,6 +12,11 @@ published numbers (Gibson scenes in Habitat) are printed beside ours, labelled a
 "Stuck episodes" counts, per agent and k, the episodes whose ``stuck_steps`` (`metrics.stuck_steps`,
 in each row's ``extra``) exceeds `metrics.STUCK_LONG`, out of the episodes that recorded it: rows
 written before it was measured lack it and count as not measured, never as 0.
+
+The document says which semantics its rows used (`semantics_line`: the renderer's labels, or a
+segmenter's, named by its file and sha256). ``predicted=(results, config)`` adds, under Table II,
+each of Tables III / IV and each paired table, a "Predicted semantics" block: the same table of the
+rows of an evaluation with predicted semantics (the same split, seed and step limits).
 """
 
 from __future__ import annotations
@@ -244,11 +249,27 @@ def paper_table_i() -> list[str]:
 
 
 # ---- the whole document -----------------------------------------------------------------------------
-def tables_markdown(results: Sequence[EpisodeResult], run_limits: Mapping[int, int], config: Mapping) -> str:
+def semantics_line(config: Mapping) -> str:
+    """The sentence that says which labels an evaluation's agents mapped."""
+    if config.get("semantics", "gt") == "gt":
+        return "Semantics: **ground truth** (every agent mapped the renderer's labels)."
+    seg = config.get("segmenter") if isinstance(config.get("segmenter"), Mapping) else {}
+    return (f"Semantics: **predicted** (every agent mapped the labels of the segmenter `{seg.get('path')}`, "
+            f"sha256 `{seg.get('sha256')}`, learned from rendered frames).")
+
+
+PREDICTED_HEADING = "Predicted semantics"
+
+
+def tables_markdown(results: Sequence[EpisodeResult], run_limits: Mapping[int, int], config: Mapping,
+                    predicted: tuple[Sequence[EpisodeResult], Mapping] | None = None) -> str:
+    """The tables document; ``predicted``: (results, config) of the same episodes with predicted semantics,
+    shown in a block under each table (the caller checks that their split, seed and step limits agree)."""
     results = list(results)
+    pred = list(predicted[0]) if predicted is not None else None
     lines = ["# Evaluation tables", ""]
     if not results:
-        return "\n".join(lines + ["No episodes evaluated yet.", ""])
+        return "\n".join(lines + [semantics_line(config), "", "No episodes evaluated yet.", ""])
     ks = sorted({r.k for r in results})
     errors = sum(1 for r in results if r.error)
     lines += [f"Split `{config.get('split')}`, seed {config.get('seed')}, frames "
@@ -257,12 +278,16 @@ def tables_markdown(results: Sequence[EpisodeResult], run_limits: Mapping[int, i
               + (" (overridden by max_steps)" if config.get("max_steps") else " (the paper's)")
               + f"; {len(results)} episodes" + (f", {errors} crashed (counted as failures)" if errors else "") + ".",
               "Rows marked *(paper, Gibson)* are the paper's published numbers on Gibson scenes in Habitat, "
-              "shown for reference only: they are not results of this code.", ""]
+              "shown for reference only: they are not results of this code.", "", semantics_line(config), ""]
 
     lines += ["## Table II: success, sub-success, G-SPL, timesteps and path length", "",
               "Success, sub-success and G-SPL over all episodes (%); timesteps and global path length are means "
               "over the successful episodes. `B@A` rows are B run pre-sequenced by A's found order (Table I).", ""]
     lines += table_ii(results) + [""]
+    if pred is not None:
+        lines += [f"### {PREDICTED_HEADING}", "", semantics_line(predicted[1]) + " The same table of those rows ("
+                  f"{len(pred)} episodes).", ""]
+        lines += (table_ii(pred) if pred else ["No episodes with predicted semantics yet."]) + [""]
 
     lines += ["## Tables III / IV: success at shorter step limits", "",
               "The same runs cut at a smaller step limit (`metrics.truncate_result`): an episode succeeds at "
@@ -275,6 +300,10 @@ def tables_markdown(results: Sequence[EpisodeResult], run_limits: Mapping[int, i
         paper_limits = " / ".join(str(v) for v in PAPER_TRUNCATED[k])
         lines += [f"### {TRUNCATION_TABLES[k]} (the paper's limits {paper_limits})", ""]
         lines += table_truncated(results, k, run_limits[k]) + [""]
+        if pred is not None:
+            lines += [f"#### {PREDICTED_HEADING}: {TRUNCATION_TABLES[k]}", ""]
+            lines += (table_truncated(pred, k, run_limits[k]) if any(r.k == k for r in pred)
+                      else [f"No {k}-ON episodes with predicted semantics."]) + [""]
     if not shown:
         lines += ["No 2-ON or 3-ON runs: Tables III / IV need them.", ""]
 
@@ -301,6 +330,12 @@ def tables_markdown(results: Sequence[EpisodeResult], run_limits: Mapping[int, i
                       f"Means over the {n_both} of {n_pairs} paired episodes that both {a_name} and {name} "
                       f"completed. {diff}".rstrip(), ""]
             lines += table + [""]
+            if pred is not None and any(r.agent == name and r.k == k for r in pred):
+                table, n_pairs, n_both, diff = paired_table(pred, name, k)
+                lines += [f"#### {PREDICTED_HEADING}: {k}-ON: {a_name} vs {name}", "",
+                          f"Means over the {n_both} of {n_pairs} paired episodes with predicted semantics that "
+                          f"both completed. {diff}".rstrip(), ""]
+                lines += table + [""]
     lines += ["*The paper's Table I (Gibson; PSM given the order SAM found; not ours):*", ""]
     lines += paper_table_i() + [""]
     return "\n".join(lines)

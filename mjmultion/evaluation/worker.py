@@ -1,6 +1,9 @@
 """The worker side of an evaluation: a `Worker` runs jobs, one environment per (scene, k, agent
 options) reused across episodes; the local process pool's initialiser and task (`_init_worker`,
-`_run_in_worker`), and the watch that ends a worker when the evaluation that started it is gone."""
+`_run_in_worker`), and the watch that ends a worker when the evaluation that started it is gone.
+
+Every environment is built with the evaluation's semantics (`Settings.env_kwargs`: with "predicted",
+the segmenter file), and every row's ``extra`` records them (`Settings.row_tags`)."""
 
 from __future__ import annotations
 
@@ -79,6 +82,9 @@ class Worker:
         env_key, env = None, None
         try:
             env_key, env = self._env(job.scene, job.k, options)
+            if env.segmenter_sha != self.settings.segmenter_sha:  # the file changed since the evaluation began
+                raise RuntimeError(f"the segmenter {self.settings.segmenter_path} changed since the evaluation "
+                                   f"began (sha256 {self.settings.segmenter_sha}, now {env.segmenter_sha})")
             env.task.set_episode(ep, job.sequence)
             agent = build_agent(job.base, seed, self.factories)
             result, _ = run_episode(env, agent)
@@ -87,13 +93,15 @@ class Worker:
             result = self._failure(job, ep, env, one_line(err))
             if env_key is not None:
                 self._drop(env_key)  # the next episode gets a fresh environment, as it would elsewhere
+        result.extra = {**result.extra, **self.settings.row_tags()}
         return result_row(result, job.agent, job.episode, seed)
 
     def failure_row(self, job: Job, error: str) -> dict:
         """The row of an episode that could not run (its worker died): a failure recording the error."""
         seed = episode_seed(self.settings.seed, job.agent, job.k, job.scene, job.episode)
-        return result_row(self._failure(job, self._episode(job.scene, job.k, job.episode), None, error), job.agent,
-                          job.episode, seed)
+        result = self._failure(job, self._episode(job.scene, job.k, job.episode), None, error)
+        result.extra = {**result.extra, **self.settings.row_tags()}
+        return result_row(result, job.agent, job.episode, seed)
 
     @staticmethod
     def _failure(job: Job, ep: Episode, env, error: str) -> EpisodeResult:
