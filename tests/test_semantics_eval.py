@@ -130,6 +130,15 @@ def test_missing_segmenter_is_one_line_before_any_episode(tmp_path, run_command)
     assert not (tmp_path / "o").exists()
     p = run_command("evaluate", "--agents", "frontier", "--segmenter", missing, "--out", tmp_path / "o")
     assert p.returncode == 2 and "semantics 'gt'" in p.stderr
+    bad = tmp_path / "notes.pt"
+    bad.write_text("not a network")
+    p = run_command("evaluate", "--agents", "frontier", "--semantics", "predicted", "--segmenter", bad,
+                    "--out", tmp_path / "o")
+    assert p.returncode == 2 and str(bad) in p.stderr and "not a segmenter file" in p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1 and not (tmp_path / "o").exists()
+    p = run_command("rollout", "--agent", "frontier", "--scene", SCENE, "--k", "2", "--semantics", "predicted",
+                    "--segmenter", missing, "--out", tmp_path / "r")
+    assert p.returncode == 2 and str(missing) in p.stderr and not (tmp_path / "r").exists()
 
 
 def test_rollout_with_predicted_semantics_shows_the_truth_beside(segs, tmp_path):
@@ -180,3 +189,19 @@ def test_report_with_a_predicted_block(pred_eval, gt_eval, segs, tmp_path, run_c
     (longer / "config.json").write_text(json.dumps({**config, "max_steps": STEPS + 1}))
     p = run_command("report", gt, "--no-gallery", "--predicted", longer)
     assert p.returncode == 2 and "max_steps" in p.stderr
+
+
+def test_gallery_replays_with_the_evaluation_segmenter(pred_eval, segs, tmp_path):
+    import shutil
+
+    from mjmultion.evaluation.report import rollout_command, write_report
+
+    copy = tmp_path / "pred"
+    shutil.copytree(pred_eval, copy)
+    write_report(copy, quiet=True)
+    (metrics,) = (copy / "gallery").glob("*/metrics.json")
+    doc = json.loads(metrics.read_text())
+    assert doc["semantics"] == "predicted" and doc["segmenter"]["sha256"] == paths.file_sha(segs[0])
+    assert "does not match" not in (copy / "report.html").read_text()
+    command = rollout_command(read_rows(copy)[0], json.loads((copy / "config.json").read_text()))
+    assert f"--semantics predicted --segmenter {segs[0].resolve()}" in command

@@ -15,7 +15,7 @@ import pytest
 from mjmultion.evaluation.evaluate import evaluate
 from mjmultion.evaluation.report import _card, gallery_picks, run_limits
 from mjmultion.evaluation.store import read_rows, row_result
-from mjmultion.evaluation.tables import DASH, table_stuck, tables_markdown
+from mjmultion.evaluation.tables import DASH, semantics_line, table_stuck, tables_markdown
 from mjmultion.task.metrics import STUCK_LONG
 
 OLD_EVAL = Path(__file__).resolve().parents[1] / "docs" / "eval"
@@ -105,8 +105,11 @@ def test_tables_markdown_has_the_stuck_section_and_keeps_the_others(spun, old_ro
     limits = run_limits(config, {r.k for r in old})
     md_old = tables_markdown(old, limits, config)
     section = _stuck_section(md_old)
-    # the shipped tables.md is the rest byte for byte (it was written by the same tables before this one)
-    assert md_old.replace(section, "") == (OLD_EVAL / "tables.md").read_text().replace(section, "")
+    # the shipped tables.md is the rest byte for byte (it was written by the same tables before this one
+    # and before the semantics line, which an old config.json gives as ground truth)
+    gt_line = semantics_line(config) + "\n\n"
+    assert "ground truth" in gt_line and gt_line in md_old
+    assert md_old.replace(section, "").replace(gt_line, "") == (OLD_EVAL / "tables.md").read_text().replace(section, "")
     assert "0.5 m" in section and f"over {STUCK_LONG} steps" in section
     assert f"| sam | 3-ON | {DASH} | {DASH} |" in section
     md = tables_markdown(old + [row_result(r) for r in over], limits, config)

@@ -33,6 +33,7 @@ pixels (--segmenter PATH, default the shipped assets/policies/segmenter.pt) inst
 ground-truth labels (gt, the default). The segmenter is checked before any episode runs; config.json
 records its file and sha256 and every row its semantics, so an output directory holds one semantics:
 a rerun into it with the other semantics or another segmenter file is refused (use another --out).
+The tables of both, one block under the other: mjmultion report GT_OUT --predicted PREDICTED_OUT.
 
 --backend ray runs the episodes on W Ray actors (pip install .[distributed]): a local Ray instance
 of W CPUs, or with --ray-address HOST:PORT the cluster started there by `ray start --head`

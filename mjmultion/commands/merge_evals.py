@@ -7,7 +7,8 @@ running their episodes again:
 
     mjmultion merge-evals docs/eval docs/eval_sam_point/2on_3on:sam docs/eval_msemexp_point/2on_3on:msemexp
 
-The copy refuses evaluations of other settings, a learned agent's rows from another policy file
+The copy refuses evaluations of other settings, rows of another semantics (ground truth or
+predicted, mjmultion evaluate --semantics) or of another segmenter file, a learned agent's rows from another policy file
 (sha256) than the output's rows of that name ran, a paired agent (B@A) without A's rows, and an
 episode the output already holds with other values; see mjmultion/evaluation/merge.py. Nothing is
 written unless all of it passes.

@@ -47,7 +47,7 @@ POLICIES_KEY = "policies"  # config.json: learned agents -> {path, sha256} of th
 CLASSES_KEY = "classes"  # config.json: agents of one's own -> {kind, class, path, sha256} of the file their rows ran
 SEGMENTER_KEY = "segmenter"  # config.json: {path, sha256} of the segmenter file behind predicted semantics
 OLD_DEFAULTS = {"semantics": "gt"}  # settings a config.json written before them lacks, as they read
-SEMANTICS_WORDS = {"gt": "ground truth (the renderer's labels)", "predicted": "predicted (a segmenter's labels)"}
+SEMANTICS_WORDS = {"gt": "the renderer's ground-truth labels", "predicted": "a segmenter's labels"}
 
 
 class EvaluationError(ValueError):
