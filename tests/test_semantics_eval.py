@@ -87,13 +87,22 @@ def test_workers_build_environments_with_the_semantics(pred_eval, segs):
         worker.close()
 
 
-def test_resuming_with_other_semantics_or_segmenter_is_refused(pred_eval, segs):
+def test_resuming_with_other_semantics_or_segmenter_is_refused(pred_eval, segs, tmp_path):
     with pytest.raises(EvaluationError, match="predicted semantics.*asks for gt"):
         evaluate(pred_eval, ["frontier"], **RUN)
     with pytest.raises(EvaluationError, match=r"another segmenter.*other\.pt|other\.pt.*another segmenter"):
         evaluate(pred_eval, ["frontier"], semantics="predicted", segmenter=segs[1], **RUN)
     evaluate(pred_eval, ["frontier"], semantics="predicted", segmenter=segs[0], **RUN)  # the same: resumes
     assert len(read_rows(pred_eval)) == 1
+    import shutil
+
+    changed = tmp_path / "changed"
+    shutil.copytree(pred_eval, changed)
+    config = json.loads((changed / "config.json").read_text())
+    config["segmenter"]["sha256"] = "0" * 16  # as if the file had been retrained in place since
+    (changed / "config.json").write_text(json.dumps(config))
+    with pytest.raises(EvaluationError, match=f"segmenter {segs[0].resolve()} .*that file changed"):
+        evaluate(changed, ["frontier"], semantics="predicted", segmenter=segs[0], **RUN)
 
 
 def test_an_old_config_without_semantics_resumes_as_ground_truth(gt_eval, segs, tmp_path):

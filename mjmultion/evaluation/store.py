@@ -323,6 +323,11 @@ class ResultStore:
             old = None
         else:
             old = json.loads(self.config_path.read_text()).get(SEGMENTER_KEY)
+        if isinstance(old, Mapping) and old.get("sha256") != record.get("sha256") and \
+                old.get("path") == record.get("path"):
+            raise EvaluationError(f"{self.out} ran predicted semantics with the segmenter {old.get('path')} (sha256 "
+                                  f"{old.get('sha256')}), and that file changed since (sha256 {record.get('sha256')} "
+                                  "now): rows of two segmenters would mix; use another output directory")
         if isinstance(old, Mapping) and old.get("sha256") != record.get("sha256"):
             raise EvaluationError(f"{self.out} ran predicted semantics with the segmenter {old.get('path')} (sha256 "
                                   f"{old.get('sha256')}); {record.get('path')} is another segmenter (sha256 "
