@@ -92,6 +92,8 @@ class ModularNavigator:
         self.planner.reset(self.semantic_map.grid)
         self.source.reset(info, self.rng, truth if self.privileged else None)
         self._suppressed = np.zeros(self.semantic_map.grid.shape, dtype=bool)
+        self._suppressions = 0  # how many times _suppressed grew (the blob cache's key)
+        self._blob_cache: dict = {}  # class -> (key, cells, labels of the cells, component map, masks by label)
         self.goal_mask, self.goal_kind, self._goal_step, self._confirm_class = None, "", 0, None
         self._step, self._reward, self._request_step, self._last_action, self._stalls = 0, 0.0, 0, None, 0
         self.escapes = 0  # goals given up on (unreachable, or a gap too narrow): rows record it
@@ -124,16 +126,38 @@ class ModularNavigator:
         best = None
         row, col = (int(v) for v in self.semantic_map.grid.to_cell(pose[0], pose[1]))
         for cls in remaining:
-            mask = self.semantic_map.category(catalog.class_id(cls)) & ~self._suppressed
-            if not mask.any():
+            blobs = self._blobs(cls)
+            if blobs is None:
                 continue
-            n, comp = cv2.connectedComponents(mask.astype(np.uint8), connectivity=8)
-            cells = np.argwhere(comp > 0)
+            cells, labels, _, _ = blobs
             d = (cells[:, 0] - row) ** 2 + (cells[:, 1] - col) ** 2
             k = int(np.argmin(d))
             if best is None or d[k] < best[0]:
-                best = (d[k], comp == comp[tuple(cells[k])], cls)
-        return None if best is None else (best[1], best[2])
+                best = (d[k], cls, int(labels[k]))
+        if best is None:
+            return None
+        _, cls, label = best
+        _, _, comp, masks = self._blob_cache[cls][1]
+        if label not in masks:
+            masks[label] = comp == label
+        return masks[label], cls
+
+    def _blobs(self, cls: str):
+        """(cells, their blob labels, the component map, masks by label) of a class's unsuppressed mapped
+        cells (None: none), labelled again only when its channel or the suppressed cells changed."""
+        cid = catalog.class_id(cls)
+        key = (int(self.semantic_map.category_versions[cid - 1]), self._suppressions)
+        cached = self._blob_cache.get(cls)
+        if cached is not None and cached[0] == key:
+            return cached[1]
+        mask = self.semantic_map.category(cid) & ~self._suppressed
+        blobs = None
+        if mask.any():
+            _, comp = cv2.connectedComponents(mask.astype(np.uint8), connectivity=8)
+            cells = np.argwhere(comp > 0)
+            blobs = (cells, comp[cells[:, 0], cells[:, 1]], comp, {})
+        self._blob_cache[cls] = (key, blobs)
+        return blobs
 
     # ---- one step: observe, (set_goal), plan ---------------------------------------------------
     def observe(self, timestep) -> GoalRequest | None:
@@ -222,6 +246,7 @@ class ModularNavigator:
     def _suppress(self, mask: np.ndarray) -> None:
         grown = cv2.dilate(mask.astype(np.uint8), np.ones((2 * SUPPRESS_RADIUS + 1,) * 2, np.uint8))
         self._suppressed |= grown.astype(bool)
+        self._suppressions += 1
 
     def _scripted(self, action: int) -> int:
         """An action of the navigator's own (not the planner's)."""

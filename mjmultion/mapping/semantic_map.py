@@ -130,6 +130,9 @@ class SemanticMap:
         self.config = config
         self.segmenter = segmenter
         self.labels: np.ndarray | None = None
+        # per class (index id - 1): how many updates added cells to its channel since the episode began
+        # (a channel only grows, so an unchanged count means an unchanged channel: consumers cache on it)
+        self.category_versions = np.zeros(catalog.NUM_CLASSES, dtype=np.int64)
         m = config.size
         self.map = np.zeros((NUM_CHANNELS, m, m), dtype=np.float32)
         self.grid: GridSpec | None = None
@@ -153,6 +156,7 @@ class SemanticMap:
         grid = GridSpec(round(x0 + (int(col) - half) * res, 9), round(y0 + (int(row) - half) * res, 9), m, m, res)
         self.grid = grid
         self.map.fill(0.0)
+        self.category_versions[:] = 0
         self._current = None
 
     def _cell(self, x: float, y: float, pose) -> tuple[int, int]:
@@ -272,7 +276,11 @@ class SemanticMap:
                 uniq = uniq[counts >= self.config.category_threshold]
                 if uniq.size:
                     ch, cell = np.divmod(uniq, n)
-                    self.map[FIRST_CATEGORY + ch, r0 + cell // nc, c0 + cell % nc] = 1.0
+                    where = (FIRST_CATEGORY + ch, r0 + cell // nc, c0 + cell % nc)
+                    new = self.map[where] == 0.0
+                    if new.any():
+                        self.category_versions[np.unique(ch[new])] += 1
+                        self.map[where] = 1.0
 
     def _mark_location(self, row: int, col: int) -> None:
         if self._current is not None:

@@ -9,8 +9,8 @@ One step is one discrete action (0 stop, 1 move_forward, 2 turn_left,
 
 Observations: ``rgb`` (H, W, 3) uint8, ``depth`` (H, W) float32 metres (0 = no
 reading), ``labels`` (H, W) uint8 class ids (``semantics="gt"``: the renderer's; ``"predicted"``:
-the segmenter's, 0 where its confidence is below its threshold, `mapping.segmenter`), ``pose`` float32 [x, y, yaw] (ground
-truth or wheel odometry), ``targets`` / ``found`` float32 multi-hot over the 16
+the segmenter's, 0 where its confidence is below its threshold, `mapping.segmenter`), ``pose``
+float32 [x, y, yaw] (ground truth or wheel odometry), ``targets`` / ``found`` float32 multi-hot over the 16
 classes (targets not yet found / found), ``step`` int32, and ``displacement``
 float32 [dx, dy, dyaw]: what the last action achieved in the world frame (SemExp's
 collision check uses it).
