@@ -214,3 +214,17 @@ def test_gallery_replays_with_the_evaluation_segmenter(pred_eval, segs, tmp_path
     assert "does not match" not in (copy / "report.html").read_text()
     command = rollout_command(read_rows(copy)[0], json.loads((copy / "config.json").read_text()))
     assert f"--semantics predicted --segmenter {segs[0].resolve()}" in command
+
+
+def test_compare_refuses_directories_of_different_semantics(tmp_path):
+    from mjmultion.commands.compare import table
+
+    dirs = []
+    for name, semantics in (("gt", None), ("pred", "predicted")):
+        d = tmp_path / name
+        d.mkdir()
+        (d / "config.json").write_text(json.dumps({} if semantics is None else {"semantics": semantics}))
+        (d / "episodes.csv").write_text("agent,k,scene,episode,success,g_spl,error\n")
+        dirs.append(d)
+    with pytest.raises(SystemExit, match=r"different semantics \(.*gt: gt; .*pred: predicted\)"):
+        table(dirs, "frontier", {})

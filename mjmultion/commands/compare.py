@@ -170,8 +170,18 @@ def per_k(episodes: dict, k: int, measure: str) -> str:
     return f"{100 * sum(values) / len(values):.1f}" if values else "-"
 
 
+def semantics_of(directory: Path) -> str:
+    """The semantics of an evaluation directory's rows (an old config.json without it: gt)."""
+    return json.loads((directory / "config.json").read_text()).get("semantics", "gt")
+
+
 def table(directories: list[Path], baseline: str, reference: dict,
           episodes: tuple[int, int] | None = None, k: int | None = None) -> str:
+    kinds = {str(d): semantics_of(d) for d in directories if (d / "config.json").is_file()}
+    if len(set(kinds.values())) > 1:
+        listed = "; ".join(f"{d}: {v}" for d, v in kinds.items())
+        raise SystemExit(f"mjmultion compare: error: the directories map with different semantics ({listed}); "
+                         "compare the directories of one semantics at a time")
     by_name: dict[str, dict] = {}  # the same agent or run in several directories: one row over all their episodes
     for r in (r for d in directories for r in read_rows(d, episodes, k)):
         if r["name"] in by_name:
