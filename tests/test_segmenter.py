@@ -189,3 +189,30 @@ def test_training_environments_map_predicted_labels(trained, tmp_path):
     inner = env.env
     assert inner.semantics == "predicted" and inner.segmenter_sha == segmenter_for("predicted", path).sha
     env.close()
+
+
+def test_held_out_meshes_are_never_in_the_training_homes(frames_dirs, trained, tmp_path):
+    from mjmultion.mapping.seg_train import mesh_scores
+    from mjmultion.scene.generate import generate_scene
+
+    held = seg_data.HELD_OUT_MESHES
+    scene = generate_scene(1_123_456, exclude_assets=held)
+    assert not set(held) & {o["asset"] for o in scene.meta["objects"]}
+    with pytest.raises(ValueError, match="unknown assets chair_9"):
+        generate_scene(1_123_456, exclude_assets=("chair_9",))
+    with pytest.raises(ValueError, match="leaves class bed no asset"):
+        generate_scene(1_123_456, exclude_assets=("bed_0", "bed_1"))
+    cfg = seg_data.FrameConfig(procedural=1, views=2, episodes=0, hold_out=held)
+    refs = seg_data.homes(cfg)
+    assert refs[-1].startswith("procedural:") and all(not set(held) & set(seg_data.home_assets(r))
+                                                      for r in refs if not r.startswith("procedural:"))
+    frames = seg_data.render_home(refs[-1], cfg, seg_data.home_rng(cfg, 0), tmp_path)
+    assert not set(held) & set(frames["assets"].tolist()) and (tmp_path / "homes").is_dir()
+    # views of a shipped home: which mesh each visible instance is, and the IoU split by mesh
+    with np.load(seg_data.shard_path(frames_dirs["train"], TRAIN_HOME)) as d:
+        inst, names, labels = d["instances"], d["instance_assets"], d["labels"]
+    seen = {str(names[i]) for i in np.unique(inst[labels > 0])}
+    assert seen and "" not in seen and seen <= set(seg_data.home_assets(TRAIN_HOME))
+    result = mesh_scores(load_segmenter(trained[0] / "segmenter.pt"), frames_dirs["train"], held)
+    assert set(result) == {"chair", "couch", "potted_plant", "bed", "toilet", "tv", "mean"}
+    assert sum(r["frames_held_out"] + r["frames_seen"] for c, r in result.items() if c != "mean") > 0

@@ -8,7 +8,10 @@ Per home: --views random views (a navigable cell, a uniform heading) and the fra
 frontier-explorer episodes (every --stride-th step of at most --max-steps). Training frames come only
 from the train split's homes and procedural apartments of the training seed range (100000-999999,
 drawn from --seed); validation frames from procedural:7100000-7100019; evaluation frames from the
-five test homes and procedural:7200000-7200019, which nothing trains on. One shard per home
+five test homes and procedural:7200000-7200019, which nothing trains on. --hold-out-meshes makes
+training frames whose homes never hold one mesh of each goal class (chair_2, couch_1, potted_plant_2,
+bed_1, toilet_1, tv_1): its procedural homes are generated without them, train homes holding one are
+left out (a segmenter trained on them shows whether it learned classes or meshes). One shard per home
 (OUT/<home>.npz) is written when the home is done: a rerun with the same options resumes.
 """
 
@@ -23,7 +26,7 @@ def _render(job):
     index, ref, config, out = job
     from mjmultion.mapping import seg_data
 
-    frames = seg_data.render_home(ref, config, seg_data.home_rng(config, index))
+    frames = seg_data.render_home(ref, config, seg_data.home_rng(config, index), Path(out))
     seg_data.write_shard(Path(out), ref, frames)
     return ref, len(frames["rgb"])
 
@@ -43,6 +46,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--stride", type=int, default=4, help="an explorer frame every STRIDE steps")
     ap.add_argument("--max-steps", type=int, default=300, help="steps of an explorer episode")
     ap.add_argument("--seed", type=int, default=0, help="draws the training apartments, the views and the episodes")
+    ap.add_argument("--hold-out-meshes", action="store_true",
+                    help="training homes without one mesh of each goal class (for the mesh test)")
     ap.add_argument("--workers", type=int, default=2, help="processes rendering homes in parallel")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = ap.parse_args(argv)
@@ -56,7 +61,8 @@ def main(argv: list[str] | None = None) -> int:
         config = seg_data.FrameConfig(purpose=args.purpose, procedural=procedural,
                                       shipped=not args.no_shipped and args.purpose != "validation",
                                       views=args.views, episodes=args.episodes, stride=args.stride,
-                                      max_steps=args.max_steps, seed=args.seed)
+                                      max_steps=args.max_steps, seed=args.seed,
+                                      hold_out=seg_data.HELD_OUT_MESHES if args.hold_out_meshes else ())
         if args.workers < 1:
             raise ValueError(f"--workers must be at least 1, got {args.workers}")
         refs = seg_data.homes(config)

@@ -13,8 +13,15 @@ test split and `EVALUATION_SEEDS`. The three ranges are disjoint from each other
 (`tools/generate_scenes.py`, 1000-1099 and 5000-5099), the fuzz (7000000-7000099) and the tests.
 
 A shard ``DIR/<home>.npz`` holds ``rgb`` (N, H, W, 3) uint8, ``depth`` (N, H, W) float16 metres
-(0 = no reading), ``labels`` (N, H, W) uint8, ``kind`` (N,) uint8 (0 random, 1 explorer) and
-``assets`` (the catalogue meshes the home holds); ``DIR/frames.json`` the options. A shard is written
+(0 = no reading), ``labels`` (N, H, W) uint8, ``kind`` (N,) uint8 (0 random, 1 explorer),
+``instances`` (N, H, W) int16 (the renderer's instance ids; -1 in explorer frames, which come from
+the robot's observations) with ``instance_assets`` (the mesh of each instance id, "" for none), and
+``assets`` (the catalogue meshes the home holds); ``DIR/frames.json`` the options.
+
+Held-out meshes (``hold_out``, `HELD_OUT_MESHES`): frames for a segmenter that must never see one
+mesh of each goal class, to measure whether it learned the classes or the meshes. Its procedural
+homes are generated without those meshes (`generate_scene(exclude_assets=...)`, written under
+``DIR/homes/``) and the train homes that hold one are left out. A shard is written
 atomically when its home is done, so a stopped run resumes with the homes still missing.
 """
 
@@ -34,6 +41,8 @@ TRAIN_SEEDS = (100_000, 1_000_000)  # the learners' training range (agents.decis
 VALIDATION_SEEDS = (7_100_000, 7_100_020)  # choosing the threshold and the epoch: neither trained nor tested on
 EVALUATION_SEEDS = (7_200_000, 7_200_020)  # the IoU tables' fresh apartments
 PURPOSES = ("train", "validation", "evaluation")
+# one mesh of each goal class with two or more (the last variant), never seen by the held-out segmenter
+HELD_OUT_MESHES = ("chair_2", "couch_1", "potted_plant_2", "bed_1", "toilet_1", "tv_1")
 KINDS = ("random", "explorer")
 FRAMES_FILE = "frames.json"
 
@@ -50,6 +59,7 @@ class FrameConfig:
     stride: int = 4  # an explorer frame every stride steps
     max_steps: int = 300  # of an explorer episode
     seed: int = 0
+    hold_out: tuple[str, ...] = ()  # meshes no home of these frames holds (train only; HELD_OUT_MESHES)
 
     def __post_init__(self) -> None:
         if self.purpose not in PURPOSES:
@@ -70,6 +80,9 @@ class FrameConfig:
                              f"({limit[0]}-{limit[1] - 1}); asked for {self.procedural}")
         if not (self.procedural or self.shipped):
             raise ValueError("no homes: ask for procedural apartments or the shipped ones")
+        object.__setattr__(self, "hold_out", tuple(self.hold_out))
+        if self.hold_out and self.purpose != "train":
+            raise ValueError("held-out meshes shape training frames only (evaluation frames show every mesh)")
 
 
 def homes(config: FrameConfig) -> list[str]:
@@ -78,7 +91,8 @@ def homes(config: FrameConfig) -> list[str]:
 
     out = []
     if config.shipped:
-        out += list_scenes("train" if config.purpose == "train" else "test")
+        out += [ref for ref in list_scenes("train" if config.purpose == "train" else "test")
+                if not set(config.hold_out) & set(home_assets(ref))]
     if config.purpose == "train":
         rng = np.random.default_rng([config.seed, 7])
         seeds = rng.choice(TRAIN_SEEDS[1] - TRAIN_SEEDS[0], size=config.procedural, replace=False) + TRAIN_SEEDS[0]
@@ -100,6 +114,23 @@ def allowed_for_training(ref: str) -> bool:
 
 def shard_path(out: Path, ref: str) -> Path:
     return Path(out) / (ref.replace(":", "_") + ".npz")
+
+
+def loadable(ref: str, config: FrameConfig, out: Path) -> str:
+    """The scene to render for a home: the ref itself, or, with held-out meshes, the path of the
+    procedural apartment generated without them (under OUT/homes/, made once)."""
+    if not (config.hold_out and ref.startswith("procedural:")):
+        return ref
+    from mjmultion.scene.generate import generate_scene, write_scene
+    from mjmultion.scene.scene import PROCEDURAL_SEED_OFFSET
+
+    seed = int(ref.split(":", 1)[1])
+    name = f"proc_{seed:06d}_without"
+    xml = Path(out) / "homes" / name / f"{name}.xml"
+    if not (xml.is_file() and xml.with_suffix(".json").is_file()):
+        write_scene(generate_scene(PROCEDURAL_SEED_OFFSET + seed, name=name, exclude_assets=config.hold_out),
+                    xml.parent)
+    return str(xml)
 
 
 def random_views(ref: str, n: int, rng: np.random.Generator) -> dict:
@@ -124,8 +155,16 @@ def random_views(ref: str, n: int, rng: np.random.Generator) -> dict:
         for (r, c), yaw in zip(pick, yaws):
             x, y = (float(v) for v in geo.grid.to_world(int(r), int(c)))
             frames.append(renderer.render(data, CameraPose(x, y, cam.camera_height, float(yaw)),
-                                          ("rgb", "depth", "labels")))
-    return _stack([(f.rgb, f.depth, f.labels) for f in frames], 0)
+                                          ("rgb", "depth", "labels", "instances")))
+        table = renderer.instance_table
+    mesh = {(o["class"], int(o["instance"])): o["asset"] for o in scene.objects}
+    names = [""] * (max(table, default=0) + 1)
+    for i, key in table.items():
+        names[i] = mesh.get(key, "")
+    out = _stack([(f.rgb, f.depth, f.labels) for f in frames], 0)
+    out["instances"] = np.array([f.instances for f in frames], dtype=np.int16).reshape(out["labels"].shape)
+    out["instance_assets"] = np.array(names)
+    return out
 
 
 def _split(ref: str) -> str:
@@ -156,7 +195,9 @@ def explorer_views(ref: str, config: FrameConfig, rng: np.random.Generator) -> d
             run_episode(env, make_agent("frontier", seed), on_step=grab)
         finally:
             env.close()
-    return _stack(grabbed, 1)
+    out = _stack(grabbed, 1)
+    out["instances"] = np.full(out["labels"].shape, -1, dtype=np.int16)
+    return out
 
 
 def _stack(frames: list, kind: int) -> dict:
@@ -177,14 +218,19 @@ def home_assets(ref: str) -> list[str]:
     return sorted({o["asset"] for o in scene.objects})
 
 
-def render_home(ref: str, config: FrameConfig, rng: np.random.Generator) -> dict:
-    """The frames of one home (random views, then explorer views) and the meshes it holds."""
-    parts = [random_views(ref, config.views, rng)] if config.views else []
+def render_home(ref: str, config: FrameConfig, rng: np.random.Generator, out: Path | None = None) -> dict:
+    """The frames of one home (random views, then explorer views) and the meshes it holds
+    (out: the frames directory, where homes generated without held-out meshes are written)."""
+    scene = loadable(ref, config, out) if config.hold_out else ref
+    parts = [random_views(scene, config.views, rng)] if config.views else []
     if config.episodes:
-        parts.append(explorer_views(ref, config, rng))
-    out = {k: np.concatenate([p[k] for p in parts]) for k in ("rgb", "depth", "labels", "kind")}
-    out["assets"] = np.array(home_assets(ref))
-    return out
+        parts.append(explorer_views(scene, config, rng))
+    frames = {k: np.concatenate([p[k] for p in parts]) for k in ("rgb", "depth", "labels", "kind", "instances")}
+    frames["instance_assets"] = parts[0].get("instance_assets", np.array([""])) if config.views else np.array([""])
+    frames["assets"] = np.array(home_assets(scene))
+    if set(config.hold_out) & set(frames["assets"].tolist()):
+        raise RuntimeError(f"{ref} holds a held-out mesh: {sorted(set(config.hold_out) & set(frames['assets']))}")
+    return frames
 
 
 def write_shard(out: Path, ref: str, frames: dict) -> Path:
@@ -204,9 +250,10 @@ def write_config(out: Path, config: FrameConfig, refs: list[str]) -> None:
     """DIR/frames.json; a directory made with other options is refused (its shards would mix)."""
     out.mkdir(parents=True, exist_ok=True)
     path = out / FRAMES_FILE
-    want = {"config": asdict(config), "homes": refs}
+    want = {"config": {**asdict(config), "hold_out": list(config.hold_out)}, "homes": refs}
     if path.is_file():
         have = json.loads(path.read_text())
+        have["config"].setdefault("hold_out", [])  # written before held-out meshes existed
         if have != want:
             raise ValueError(f"{out} holds frames made with other options ({path}: {have['config']}); "
                              f"give another --out or the same options to resume")

@@ -347,3 +347,49 @@ def evaluate_segmenter(segmenter, frames_dir, batch: int = 64) -> dict:
                 "purpose": meta["config"]["purpose"], "threshold": segmenter.threshold})
     return out
 
+
+
+def mesh_scores(segmenter, frames_dir, held_out, batch: int = 64) -> dict:
+    """Per goal class with a held-out mesh: the IoU on the random views whose visible instances of the
+    class are all that mesh, beside the IoU on those where none is (thresholded as the mapper does).
+
+    Views from the robot's camera (explorer frames) carry no instance ids and are left out."""
+    from mjmultion.assets import load_index
+    from mjmultion.mapping import seg_data
+
+    _, shards = seg_data.read_frames(frames_dir)
+    held = {load_index()[m].cls: m for m in held_out}
+    counts = {c: {"held_out": np.zeros(3, np.int64), "seen": np.zeros(3, np.int64), "frames_held_out": 0,
+                  "frames_seen": 0} for c in held}
+    for path in shards:
+        with np.load(path) as d:
+            keep = d["kind"] == 0
+            rgb, labels, inst, names = d["rgb"][keep], d["labels"][keep], d["instances"][keep], d["instance_assets"]
+        if not len(rgb):
+            continue
+        ids, conf = predict_batches(segmenter.net, rgb, batch)
+        pred = thresholded(ids, conf, segmenter.threshold)
+        for i in range(len(rgb)):
+            for cls, mesh in held.items():
+                cid = catalog.class_id(cls)
+                truth = labels[i] == cid
+                if not truth.any():
+                    continue
+                meshes = {str(names[j]) for j in np.unique(inst[i][truth]) if 0 <= j < len(names)}
+                group = "held_out" if meshes == {mesh} else "seen" if mesh not in meshes else None
+                if group is None:
+                    continue
+                guess = pred[i] == cid
+                counts[cls][group] += [int((truth & guess).sum()), int((~truth & guess).sum()),
+                                       int((truth & ~guess).sum())]
+                counts[cls][f"frames_{group}"] += 1
+    out = {}
+    for cls, c in counts.items():
+        row = {"mesh": held[cls], "frames_held_out": c["frames_held_out"], "frames_seen": c["frames_seen"]}
+        for group in ("held_out", "seen"):
+            tp, fp, fn = c[group]
+            row[f"iou_{group}"] = _ratio(tp, tp + fp + fn)
+            row[f"recall_{group}"] = _ratio(tp, tp + fn)
+        out[cls] = row
+    out["mean"] = {g: _mean([r[f"iou_{g}"] for r in out.values()]) for g in ("held_out", "seen")}
+    return out

@@ -11,6 +11,7 @@ counter and cabinet tops and on open shelves (`place_on_surfaces`). What goes in
 
 from __future__ import annotations
 
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 import numpy as np
@@ -74,9 +75,35 @@ def _front(p: Placement, depth: float = CLEARANCE) -> tuple[float, float, float,
 WALL_YAW = {"west": 0.0, "east": np.pi, "south": np.pi / 2, "north": -np.pi / 2}
 
 
+_WITHOUT: frozenset = frozenset()  # asset names left out of every draw (`without_assets`)
+
+
+@contextmanager
+def without_assets(names):
+    """Furnish without these assets (mesh names such as "chair_2"): `generate_scene(exclude_assets=...)`
+    uses it for apartments that never hold a held-out mesh. A class keeps at least one asset."""
+    global _WITHOUT
+    names = frozenset(names)
+    unknown = sorted(names - set(assetlib.load_index()))
+    if unknown:
+        raise ValueError(f"unknown assets {', '.join(unknown)}; assets are {', '.join(sorted(assetlib.load_index()))}")
+    for cls in {assetlib.load_index()[n].cls for n in names}:
+        if all(a.name in names for a in assetlib.assets_for_class(cls)):
+            raise ValueError(f"leaving out {', '.join(sorted(names))} leaves class {cls} no asset")
+    before, _WITHOUT = _WITHOUT, names
+    try:
+        yield
+    finally:
+        _WITHOUT = before
+
+
+def _options(kind: str) -> list:
+    return [a for a in assetlib.assets_for_class(kind) if a.name not in _WITHOUT]
+
+
 def pick(kind: str, rng: np.random.Generator, variants: tuple[int, ...] | None = None) -> assetlib.Asset:
     """A random style of a class or clutter kind (optionally among some variants)."""
-    options = assetlib.assets_for_class(kind)
+    options = _options(kind)
     if variants is not None:
         options = [a for a in options if a.variant in variants] or options
     return options[int(rng.integers(len(options)))]
@@ -293,7 +320,7 @@ class RoomFurnisher:
 
 def must(place, kind: str, rng, **kwargs) -> Placement | None:
     """Place a must-have: a drawn style first, then the other styles (a single bed fits where a double does not)."""
-    options = assetlib.assets_for_class(kind)
+    options = _options(kind)
     first = int(rng.integers(len(options)))
     for asset in options[first:] + options[:first]:
         p = place(asset, **kwargs)

@@ -31,7 +31,7 @@ from mjmultion.scene.build import (
     room_colours,
 )
 from mjmultion.scene.floorplan import FloorPlan, FloorPlanError, draw_room_count, generate_floorplan
-from mjmultion.scene.furnish import FurnishError, Placement
+from mjmultion.scene.furnish import FurnishError, Placement, without_assets
 from mjmultion.scene.room_rules import furnish_plan
 from mjmultion.textures import TEXTURE_DIR
 
@@ -100,8 +100,15 @@ def _style(placements: list[Placement], rng: np.random.Generator) -> None:
 
 
 def generate_scene(seed: int, name: str | None = None, n_rooms: int | None = None,
-                   extra: dict[str, int] | None = None, max_tries: int = 30) -> GeneratedScene:
-    """A valid apartment for a seed; raises SceneGenerationError when none can be made."""
+                   extra: dict[str, int] | None = None, max_tries: int = 30,
+                   exclude_assets: tuple[str, ...] = ()) -> GeneratedScene:
+    """A valid apartment for a seed; raises SceneGenerationError when none can be made.
+
+    exclude_assets: asset (mesh) names no piece may use (`furnish.without_assets`); the apartment
+    then differs from the seed's usual one."""
+    if exclude_assets:
+        with without_assets(exclude_assets):
+            return generate_scene(seed, name, n_rooms, extra, max_tries)
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise ValueError(f"seed must be a non-negative integer, not {seed!r}")
     name = name or f"apt_{seed:05d}"
