@@ -53,6 +53,8 @@ COMMANDS: dict[str, Command] = {
                                 "segmenter", "segmenter_frames"),
     "train-segmenter": Command("train_segmenter", "train the segmenter (semantics from pixels) on rendered frames",
                                "train_segmenter"),
+    "ship-segmenter": Command("ship_segmenter", "ship a trained segmenter into assets/policies with its documents",
+                              "ship_segmenter"),
     "segmenter-iou": Command("segmenter_iou", "a segmenter's IoU, precision, recall and confusion on frames",
                              "segmenter_iou"),
     "fuzz": Command("fuzz", "agents on fresh procedural apartments: list every episode where the robot got stuck",

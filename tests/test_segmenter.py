@@ -216,3 +216,30 @@ def test_held_out_meshes_are_never_in_the_training_homes(frames_dirs, trained, t
     result = mesh_scores(load_segmenter(trained[0] / "segmenter.pt"), frames_dirs["train"], held)
     assert set(result) == {"chair", "couch", "potted_plant", "bed", "toilet", "tv", "mean"}
     assert sum(r["frames_held_out"] + r["frames_seen"] for c, r in result.items() if c != "mean") > 0
+
+
+def test_shipping_a_segmenter_with_its_tables(frames_dirs, trained, tmp_path, monkeypatch, capsys):
+    from mjmultion import paths
+    from mjmultion.commands import segmenter_iou, ship_segmenter
+
+    run = trained[0]
+    monkeypatch.setattr(paths, "POLICIES_DIR", tmp_path / "policies")
+    (tmp_path / "policies").mkdir()
+    iou = tmp_path / "iou"
+    assert segmenter_iou.main(["--frames", str(frames_dirs["val"]), "--segmenter", str(run / "segmenter.pt"),
+                               "--out", str(iou)]) == 0
+    assert ship_segmenter.main([str(run), "--iou", str(iou)]) == 0
+    doc = json.loads((tmp_path / "policies" / "segmenter.json").read_text())
+    assert doc["sha256"] == load_segmenter(tmp_path / "policies" / "segmenter.pt").sha
+    assert doc["evaluation"]["iou_md"] == "segmenter_iou.md" and (tmp_path / "policies" / "segmenter_iou.md").is_file()
+    capsys.readouterr()
+    assert ship_segmenter.main([str(run), "--name", "seg2"]) == 2
+    assert "must be 'segmenter' or begin with 'segmenter_'" in capsys.readouterr().err
+    assert ship_segmenter.main([str(tmp_path / "iou"), "--name", "segmenter_x"]) == 2  # no segmenter.pt there
+    assert "segmenter.pt does not exist" in capsys.readouterr().err
+    other = tmp_path / "other.pt"
+    save_segmenter(other, SegNet(SegNetConfig(widths=(8, 8, 8), decoder=8, blocks=0)), 0.5)
+    (tmp_path / "run2").mkdir()
+    (tmp_path / "run2" / "segmenter.pt").write_bytes(other.read_bytes())
+    assert ship_segmenter.main([str(tmp_path / "run2"), "--iou", str(iou)]) == 2  # tables of another segmenter
+    assert "measured the segmenter" in capsys.readouterr().err
