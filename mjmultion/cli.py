@@ -57,6 +57,10 @@ COMMANDS: dict[str, Command] = {
                               "ship_segmenter"),
     "segmenter-iou": Command("segmenter_iou", "a segmenter's IoU, precision, recall and confusion on frames",
                              "segmenter_iou"),
+    "prior-data": Command("prior_data", "make map / potential pairs to train the map prior (explorer episodes, "
+                          "partial maps)", "prior_data"),
+    "train-prior": Command("train_prior", "train the map prior (where each goal class lies) on its pairs",
+                           "train_prior"),
     "fuzz": Command("fuzz", "agents on fresh procedural apartments: list every episode where the robot got stuck",
                     "fuzz"),
 }
