@@ -407,7 +407,7 @@ def test_evaluate_records_the_policy_files_and_refuses_another_under_the_same_na
         evaluate(out, ["sam"], policies={"sam": str(b)}, **kw)
     with pytest.raises(EvaluationError, match="nope.pt does not exist"):
         evaluate(tmp_path / "eval2", ["sam"], policies={"sam": str(tmp_path / "nope.pt")}, **kw)
-    with pytest.raises(EvaluationError, match="frontier is not a learned agent"):
+    with pytest.raises(EvaluationError, match="frontier acts from no file"):
         evaluate(tmp_path / "eval3", ["frontier"], policies={"frontier": str(a)}, **kw)
 
 

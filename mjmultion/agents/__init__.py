@@ -30,7 +30,8 @@ from mjmultion.mapping.segmenter import segmenter_for
 from mjmultion.paths import file_sha
 from mjmultion.planning import PlannerConfig
 
-AGENTS = ("random", "frontier", "oracle", "room_oracle") + LEARNED_AGENTS  # room_oracle: a diagnostic
+AGENTS = ("random", "frontier", "oracle", "room_oracle", "prior") + LEARNED_AGENTS  # room_oracle: a diagnostic
+FILE_AGENTS = LEARNED_AGENTS + ("prior",)  # agents that act from a trained file (`policy`: default the shipped one)
 _POLICIES: dict = {}  # (path, mtime) -> Policy: evaluation builds an agent per episode
 
 
@@ -57,12 +58,24 @@ def _policy(name: str, path):
     return _POLICIES[key]
 
 
+def _prior(path):
+    from pathlib import Path
+
+    from mjmultion.prior.net import SHIPPED_PRIOR, load_prior  # torch: only when needed
+
+    path = Path(path) if path is not None else SHIPPED_PRIOR
+    key = ("prior", str(path.resolve()), path.stat().st_mtime_ns if path.is_file() else None)
+    if key not in _POLICIES:
+        _POLICIES[key] = load_prior(path)
+    return _POLICIES[key]
+
+
 def make_agent(name: str, seed: int | None = 0, policy=None, semantics: str = "gt", segmenter=None, **kwargs):
     """An agent by name, with its own np.random.Generator made from `seed`.
 
     name: one of `AGENTS`, or a class of one's own, ``"path/to/file.py:Class"`` or
     ``"package.module:Class"`` (an `Agent`, or a `GoalSource` the modular navigator drives).
-    policy: for the learned agents, the policy file (default: the shipped one).
+    policy: for the learned agents, the policy file; for "prior", the prior file (default: the shipped one).
     semantics: "gt" maps the labels observation; "predicted" maps what the segmenter (``segmenter``:
     its file, default the shipped one) sees in the RGB frame, whatever the environment's labels are
     (`mjmultion.load(..., semantics="predicted")` gives every agent predicted labels instead)."""
@@ -81,6 +94,10 @@ def make_agent(name: str, seed: int | None = 0, policy=None, semantics: str = "g
         return RandomAgent(rng)  # it maps nothing: semantics do not change it
     if name == "frontier":
         return ModularNavigator(FrontierSource(), rng=rng, **kwargs)
+    if name == "prior":  # PONI's rule over the learned map prior (agents.prior_source)
+        from mjmultion.agents.prior_source import PriorSource
+
+        return ModularNavigator(PriorSource(_prior(policy)), rng=rng, **kwargs)
     if name == "room_oracle":
         return ModularNavigator(RoomOracleSource(), rng=rng, **kwargs)
     if name == "oracle":

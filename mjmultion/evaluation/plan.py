@@ -172,27 +172,45 @@ def class_agents(agent_classes: Sequence[str] = (), goal_sources: Sequence[str] 
     return out
 
 
+def _check_file(name: str, path: Path | None) -> Path:
+    """The file an agent acts from (None: the shipped one), loaded once to check it (EvaluationError)."""
+    if name == "prior":
+        from mjmultion.prior.net import SHIPPED_PRIOR, PriorError, load_prior
+
+        path = SHIPPED_PRIOR if path is None else path
+        try:
+            load_prior(path)
+        except PriorError as err:
+            raise EvaluationError(str(err)) from None
+        return path
+    from mjmultion.agents.learned import PolicyError, default_policy_path, load_policy
+
+    path = default_policy_path(name) if path is None else path
+    try:
+        load_policy(path, name)
+    except PolicyError as err:
+        raise EvaluationError(str(err)) from None
+    return path
+
+
 def policy_records(names: Iterable[str], policies: Mapping | None, factories: dict) -> dict:
-    """Check the policy file of each learned agent asked for (``policies[name]``, else the shipped
-    one) before any episode runs; returns config.json's records {name: {path, sha256}} and adds a
-    `PolicyAgent` factory for each given file."""
-    from mjmultion.agents.base import LEARNED_AGENTS
-    from mjmultion.agents.learned import PolicyError, default_policy_path, load_policy, policy_sha
+    """Check the file of each agent asked for that acts from one (a learned agent's policy, the
+    prior agent's prior: ``policies[name]``, else the shipped one) before any episode runs; returns
+    config.json's records {name: {path, sha256}} and adds a `PolicyAgent` factory for each given file."""
+    from mjmultion.agents import FILE_AGENTS
+    from mjmultion.paths import file_sha
 
     policies = dict(policies or {})
     for name in policies:
-        if name not in LEARNED_AGENTS:
-            raise EvaluationError(f"--policy {name}=...: {name} is not a learned agent ({', '.join(LEARNED_AGENTS)})")
+        if name not in FILE_AGENTS:
+            raise EvaluationError(f"--policy {name}=...: {name} acts from no file (those that do: "
+                                  f"{', '.join(FILE_AGENTS)})")
     records = {}
     for name in dict.fromkeys(names):
-        if name not in LEARNED_AGENTS or (name in factories and name not in policies):
+        if name not in FILE_AGENTS or (name in factories and name not in policies):
             continue
-        path = Path(policies[name]) if name in policies else default_policy_path(name)
-        try:
-            load_policy(path, name)
-        except PolicyError as err:
-            raise EvaluationError(str(err)) from None
-        records[name] = {"path": recorded_path(path), "sha256": policy_sha(path)}
+        path = _check_file(name, Path(policies[name]) if name in policies else None)
+        records[name] = {"path": recorded_path(path), "sha256": file_sha(path)}
         if name in policies:
             factories[name] = PolicyAgent(name, str(path))
     return records
