@@ -97,3 +97,27 @@ def test_an_evaluation_of_the_prior_agent_records_its_prior_file(tmp_path):
     assert recorded == {"path": str(path), "sha256": file_sha(path)}
     with pytest.raises(EvaluationError, match="missing.pt"):
         evaluate(tmp_path / "eval2", ["prior"], policies={"prior": str(tmp_path / "missing.pt")}, **kw)
+
+
+def test_the_video_overlays_the_prior_agents_scores(request_):
+    from mjmultion.agents.modular import ModularNavigator
+    from mjmultion.evaluation.frames import SemanticMapPanel
+    from mjmultion.mapping import SemanticMap
+
+    frontier, _ = frontier_cells(request_)
+    target = tuple(np.argwhere(frontier & (robot_distance(request_) >= 1.5))[0])
+    nav = ModularNavigator(PriorSource(Peaked("area", (target[0] // FACTOR, target[1] // FACTOR))))
+    assert nav.goal_scores is None  # nothing chosen yet
+    nav.source.reset(None, np.random.default_rng(0))
+    nav.source.choose(request_)
+    scores = nav.goal_scores
+    assert scores.shape == request_.map.grid.shape and scores.max() == 0.5
+    smap = SemanticMap()
+    smap.map[:] = request_.map.channels
+    smap.grid = request_.map.grid
+    bounds = (request_.pose[0] - 5, request_.pose[1] - 5, request_.pose[0] + 5, request_.pose[1] + 5)
+    plain = SemanticMapPanel(bounds, 300, 300).draw(smap, np.zeros((0, 3)))
+    shown = SemanticMapPanel(bounds, 300, 300).draw(smap, np.zeros((0, 3)), scores=scores)
+    changed = np.any(plain != shown, axis=2)
+    assert changed.any() and changed.mean() < 0.05  # only where the rule scored cells
+    assert ModularNavigator(make_agent("frontier").source).goal_scores is None

@@ -104,6 +104,14 @@ class ModularNavigator:
         self.semantic_map.update(obs["rgb"], obs["depth"], obs["labels"], obs["pose"])
         self._first = True  # the reset timestep is already mapped
 
+    @property
+    def goal_scores(self) -> np.ndarray | None:
+        """The map-sized scores the goal source last chose a goal by, for pictures: the prior agent's
+        rule (`agents.prior_source`); None for the other sources."""
+        from mjmultion.agents.prior_source import PriorSource
+
+        return self.source.last_scores if isinstance(self.source, PriorSource) else None
+
     def request(self, timestep, terminated: bool = False, truncated: bool = False) -> GoalRequest:
         """A frozen snapshot for the goal source; it carries (and clears) the reward since the last one."""
         req = self.snapshot(timestep, terminated, truncated)

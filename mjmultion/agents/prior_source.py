@@ -32,7 +32,8 @@ class PriorSource(FrontierSource):
 
     def __init__(self, prior):
         self.prior = prior
-        self.last_potentials: np.ndarray | None = None  # of the last request (the video's overlay)
+        self.last_potentials: np.ndarray | None = None  # the prior's outputs at the last request
+        self.last_scores: np.ndarray | None = None  # the rule's value of every map cell then (the video's overlay)
 
     def scores(self, request: GoalRequest) -> np.ndarray:
         """The rule's value of every map cell (float32 (M, M), from the prior's coarse cells)."""
@@ -57,7 +58,7 @@ class PriorSource(FrontierSource):
         candidates = np.isin(comp, np.flatnonzero(big)) & (dist >= EXCLUDE_RADIUS)
         if not candidates.any():
             return super().choose(request)  # no frontier beyond a metre: the explorer's choice
-        score = self.scores(request)
+        score = self.last_scores = self.scores(request)
         cells = np.argwhere(candidates)
         values = score[cells[:, 0], cells[:, 1]]
         best = np.flatnonzero(values == values.max())

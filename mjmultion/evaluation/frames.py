@@ -15,7 +15,9 @@ blue: a class missed).
 
 The map panel is the agent's semantic map when it has one (``agent.semantic_map``; SemExp's
 colours: unexplored white, explored light grey, obstacles grey, classes in their colours), with the
-current goal ``agent.goal_mask`` in lime with a black outline and a ring, else the apartment's
+current goal ``agent.goal_mask`` in lime with a black outline and a ring (and, for the prior agent,
+``agent.goal_scores``, the value its rule gave each cell at the last decision, as a red overlay whose
+strength is the value), else the apartment's
 ground-truth picture. Either way it shows the whole apartment (its bounds plus a margin) at a fixed
 scale, so the view never moves; the path is black, the robot a white disk with a heading arrow.
 """
@@ -64,6 +66,9 @@ FALSE_COLOR, WRONG_COLOR, MISSED_COLOR = (220, 30, 30), (245, 150, 0), (40, 90, 
 DIFF_ENTRIES = [LegendEntry("box", FALSE_COLOR, "false"), LegendEntry("box", WRONG_COLOR, "other class"),
                 LegendEntry("box", MISSED_COLOR, "missed")]
 GOAL_KINDS = {"ltg": "explore (long-term goal)", "confirm": "a seen target"}
+
+
+SCORE_COLOR = (220, 30, 30)  # the prior agent's goal scores over the map
 
 
 def semantic_map_rgb(m: np.ndarray) -> np.ndarray:
@@ -167,12 +172,17 @@ class SemanticMapPanel:
         self.bounds, self.width, self.height = bounds, width, height
         self.view: MapView | None = None
 
-    def draw(self, smap, poses: np.ndarray, goal_mask: np.ndarray | None = None) -> np.ndarray:
+    def draw(self, smap, poses: np.ndarray, goal_mask: np.ndarray | None = None,
+             scores: np.ndarray | None = None) -> np.ndarray:
         grid = smap.grid
         if self.view is None or self.view.grid != grid:  # a new map (episode reset): a new window
             self.view = MapView(grid, self.bounds, self.width, self.height)
         view = self.view
-        panel, fit = view.panel(semantic_map_rgb(view.crop(np.asarray(smap.map))))
+        rgb = semantic_map_rgb(view.crop(np.asarray(smap.map)))
+        if scores is not None and np.shape(scores) == grid.shape:
+            a = np.clip(view.crop(np.asarray(scores, dtype=np.float32)), 0.0, 1.0)[..., None] * 0.6
+            rgb = (rgb * (1 - a) + np.array(SCORE_COLOR, np.float32) * a).astype(np.uint8)
+        panel, fit = view.panel(rgb)
         if goal_mask is not None and np.shape(goal_mask) == grid.shape:
             _draw_goal(panel, fit, view, np.asarray(goal_mask, dtype=bool))
         if len(poses):
@@ -256,7 +266,7 @@ class FrameComposer:
         pts = np.asarray(poses, dtype=np.float64).reshape(-1, 3)
         smap = getattr(agent, "semantic_map", None)
         if smap is not None and getattr(smap, "grid", None) is not None:
-            mp = self.map_panel.draw(smap, pts, getattr(agent, "goal_mask", None))
+            mp = self.map_panel.draw(smap, pts, getattr(agent, "goal_mask", None), getattr(agent, "goal_scores", None))
             map_title = "semantic map (the agent's), north up"
         else:
             mp = self.gt_panel.draw(pts)
