@@ -221,6 +221,13 @@ def bench_segmenter(scene: str | None, quick: bool = False, large: bool = False,
     return bench(quick, (env_options or {}).get("segmenter"))
 
 
+def bench_prior(scene: str | None, quick: bool = False, large: bool = False) -> dict:
+    """One call of the map prior on the navigator's 680 x 680 map (two threads)."""
+    from mjmultion.benchmarks.prior import bench_prior as bench
+
+    return bench(quick)
+
+
 def bench_distributed(scene: str | None, quick: bool = False, large: bool = False) -> dict:
     """Evaluation on the local and ray backends, two workers each (shipped Alderbrook, whatever the scene)."""
     from mjmultion.benchmarks.distributed import bench_eval_backends
@@ -229,7 +236,7 @@ def bench_distributed(scene: str | None, quick: bool = False, large: bool = Fals
 
 
 GROUPS = (bench_scenes, bench_render, bench_robot, bench_env, bench_mapping, bench_planning, bench_agent,
-          bench_learning, bench_segmenter, bench_distributed)
+          bench_learning, bench_segmenter, bench_prior, bench_distributed)
 SEMANTIC_GROUPS = (bench_agent, bench_learning, bench_segmenter)  # given the semantics' env options
 LARGE_GROUPS = (bench_scenes, bench_render, bench_env, bench_mapping, bench_planning, bench_agent)
 

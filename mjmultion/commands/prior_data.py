@@ -4,7 +4,8 @@
     mjmultion prior-data --purpose validation --out runs/prior/val      (the best epoch, held-out errors)
 
 Per home: --episodes frontier-explorer episodes (--agents frontier,sam: the agents in turn) of at most
---max-steps, k the home's goal classes (at most 3); a snapshot of the navigator's map every 25 steps
+--max-steps, k every goal class the home holds (an episode ends when all are found; a train
+home: 3, its largest episode file); a snapshot of the navigator's map every 25 steps
 and --cuts PONI-style partial maps cut from each episode's final map (a geodesic disk of 2-8 m around
 a random explored navigable cell). Targets: each goal class's object potential (1 - geodesic
 distance / 10 m, clipped) and the area potential of the frontier cells (unexplored navigable area
@@ -73,18 +74,23 @@ def main(argv: list[str] | None = None) -> int:
             if not data.shard_path(args.out, ref).is_file()]
     bar = tqdm(total=len(refs), initial=len(refs) - len(jobs), unit="home", disable=args.no_progress,
                dynamic_ncols=True)
-    made = 0
+    made, pool = 0, None
     if args.workers == 1 or len(jobs) <= 1:
         results = map(_make, jobs)
     else:
         import multiprocessing
 
-        pool = multiprocessing.get_context("spawn").Pool(args.workers)
+        pool = multiprocessing.get_context("spawn").Pool(min(args.workers, len(jobs)))
         results = pool.imap_unordered(_make, jobs)
-    for ref, n in results:
-        made += n
-        bar.update(1)
-        bar.set_postfix_str(f"{ref}: {n} pairs")
+    try:
+        for ref, n in results:
+            made += n
+            bar.update(1)
+            bar.set_postfix_str(f"{ref}: {n} pairs")
+    finally:
+        if pool is not None:
+            pool.terminate()  # every job is done, or one failed: stop the others (their homes rerun on resume)
+            pool.join()
     bar.close()
     print(f"{args.out}: {len(refs)} homes, {made} pairs made now ({len(refs) - len(jobs)} homes were already there)")
     return 0

@@ -1,7 +1,8 @@
 """Pairs for the map prior: the navigator's map as it stands mid-episode, and where each goal class lies.
 
 Per home, ``episodes`` episodes of the explorer (and SAM, ``agents``) with a long step limit so that
-they cover the home, k the number of goal classes the home holds (at most ``k``). Two kinds of pair
+they cover the home: an episode ends when every target is found, so k is as large as it can be (every
+goal class the home holds, at most ``k``; a shipped home: the largest k of its split's episode files). Two kinds of pair
 per episode, both on the episode's own map grid (centred on its start):
 
 - snapshot (PEANUT, Zhai and Wang 2023): the navigator's map every ``every`` steps (25, a decision);
@@ -58,7 +59,7 @@ class PriorDataConfig:
     every: int = 25  # steps between snapshots
     cuts: int = 20  # partial maps per episode
     agents: tuple[str, ...] = ("frontier",)  # the episodes' agents, in turn
-    k: int = 3  # targets per episode at most (the home's goal classes at most)
+    k: int = 6  # targets per episode at most (the home's goal classes; a shipped home: its split's largest k)
     seed: int = 0
 
     def __post_init__(self) -> None:
@@ -186,7 +187,7 @@ def home_pairs(ref: str, config: PriorDataConfig, rng: np.random.Generator, scen
     from mjmultion.prior.targets import TruthOnGrid
     from mjmultion.runner import run_episode
     from mjmultion.scene.scene import load_scene
-    from mjmultion.task.episodes import present_goal_classes
+    from mjmultion.task.episodes import episodes_path, present_goal_classes
     from mjmultion.task.geodesics import scene_geodesics
 
     check_home(ref, config.purpose)
@@ -194,6 +195,8 @@ def home_pairs(ref: str, config: PriorDataConfig, rng: np.random.Generator, scen
     geo = scene_geodesics(sc)
     k = min(config.k, len(present_goal_classes(geo)))
     split = sc.split or "test"
+    if sc.shipped:  # a shipped home's episodes come from its split's files, which exist for some k only
+        k = max((j for j in range(1, k + 1) if episodes_path(split, j).is_file()), default=k)
     pairs = _Pairs()
     for e in range(config.episodes):
         name = config.agents[e % len(config.agents)]
