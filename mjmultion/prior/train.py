@@ -40,7 +40,7 @@ class PriorTrainConfig:
     batch: int = 16
     lr: float = 1e-3  # PONI's
     weight_decay: float = 0.0
-    epochs: float = 8.0  # passes over the training pairs; the cosine schedule spans them
+    epochs: float = 5.0  # passes over the training pairs; the cosine schedule spans them (30k pairs: ~9k updates)
     hours: float = 3.0  # stop (and keep the best so far) after this much training time
     validate_every: int = 500  # updates
     checkpoint_minutes: float = 10.0
