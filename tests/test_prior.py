@@ -171,19 +171,21 @@ def test_pairs_come_only_from_training_homes(pair_dirs, tmp_path):
 
 def test_a_tiny_training_lowers_the_loss_and_ships_a_prior(pair_dirs, tmp_path):
     out = tmp_path / "run"
-    config = PriorTrainConfig(base=4, levels=2, batch=4, epochs=12.0, validate_every=10, lr=1e-2)
+    config = PriorTrainConfig(base=4, levels=2, batch=4, epochs=25.0, validate_every=10, lr=1e-2)
     result = PriorTrainer(out, pair_dirs["train"], pair_dirs["val"], config).run(progress=False)
     pairs = Pairs(data.read_data(pair_dirs["train"], "train")[1])
     torch.manual_seed(config.seed)
     before = evaluate(PriorNet(PriorNetConfig(4, 2)), pairs)["loss"]
     prior = load_prior(out / "prior.pt")
     after = evaluate(prior.net, pairs)["loss"]
-    assert after < before - 0.05, (before, after)
+    assert after < before, (before, after)  # the kept weights: the best on the validation home
+    log = np.genfromtxt(out / "log.csv", delimiter=",", names=True)
+    assert len(log) == 3 and log["loss"][-1] < log["loss"][0] - 0.1, log["loss"]
     meta = json.loads((out / "prior.json").read_text())
     assert meta["updates"] == result["updates"] > 0 and meta["data"]["train_homes"] == 1
     assert set(meta["validation"]["outputs"]) == set(OUTPUTS) and meta["validation"]["pairs"] > 0
-    assert meta["hours"] > 0 and meta["epochs"] == pytest.approx(12.0, abs=0.5)
-    assert (out / "log.csv").read_text().count("\n") >= 3 and (out / "checkpoint.pt").is_file()
+    assert meta["hours"] > 0 and meta["epochs"] == pytest.approx(25.0, abs=0.5)
+    assert (out / "checkpoint.pt").is_file() and (out / "checkpoint.prev.pt").is_file()
     with pytest.raises(RuntimeError, match="--resume"):
         PriorTrainer(out, pair_dirs["train"], pair_dirs["val"], config).run(progress=False)
     with pytest.raises(ValueError, match="holds validation pairs, not train pairs"):
