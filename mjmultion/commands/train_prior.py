@@ -37,6 +37,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--levels", type=int, default=d.levels, help="the U-Net's down stages")
     ap.add_argument("--validate-every", type=int, default=d.validate_every, help="updates between validations")
     ap.add_argument("--seed", type=int, default=d.seed, help="the pair order, augmentation and initial weights")
+    ap.add_argument("--threads", type=int, default=d.threads,
+                    help="torch threads (on a machine shared with other jobs two mostly wait for each other)")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = ap.parse_args(argv)
 
@@ -44,7 +46,8 @@ def main(argv: list[str] | None = None) -> int:
 
     try:
         config = PriorTrainConfig(base=args.base, levels=args.levels, batch=args.batch, lr=args.lr, epochs=args.epochs,
-                                  hours=args.hours, validate_every=args.validate_every, seed=args.seed)
+                                  hours=args.hours, validate_every=args.validate_every, seed=args.seed,
+                                  threads=args.threads)
         result = PriorTrainer(args.out, args.data, args.validation, config, resume=args.resume).run(
             progress=not args.no_progress)
     except (ValueError, RuntimeError) as err:

@@ -46,9 +46,12 @@ class PriorTrainConfig:
     checkpoint_minutes: float = 10.0
     validation_pairs: int = 2000  # at most, drawn evenly from the validation shards
     seed: int = 0
+    # torch threads: on the shared 2-core machine (load 7) one thread ran a tiny training 2.5-7x faster than
+    # two, which mostly waited for each other; give 2 on an idle machine (not part of the recipe)
+    threads: int = 1
 
     def __post_init__(self) -> None:
-        for name in ("base", "levels", "convs", "batch", "validate_every", "validation_pairs"):
+        for name in ("base", "levels", "convs", "batch", "validate_every", "validation_pairs", "threads"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v < 1:
                 raise ValueError(f"{name} must be a positive integer, got {v!r}")
@@ -200,7 +203,7 @@ class PriorTrainer:
         from mjmultion.prior.net import PriorNet, PriorNetConfig, save_prior
 
         cfg = self.config
-        torch.set_num_threads(max(1, os.cpu_count() or 1))
+        torch.set_num_threads(cfg.threads)
         pairs, val = Pairs(self.shards), Pairs(self.val_shards, cfg.validation_pairs)
         if val.size != pairs.size:
             raise ValueError(f"the validation pairs are {val.size} x {val.size} cells, the training pairs "
@@ -318,4 +321,5 @@ class PriorTrainer:
 def _recipe(cfg: PriorTrainConfig) -> dict:
     d = asdict(cfg)
     d.pop("hours")  # a resumed run may be given more time
+    d.pop("threads")  # or another machine
     return d
