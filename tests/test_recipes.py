@@ -9,7 +9,7 @@ import json
 import pytest
 
 from mjmultion.agents.learned import POLICY_DIR
-from mjmultion.agents.training import RECIPES_DIR, RETIRED, TrainConfig, read_recipe
+from mjmultion.agents.training import ADDED, RECIPES_DIR, RETIRED, TrainConfig, read_recipe
 from mjmultion.commands import train as command
 
 AGENTS = ("sam", "psm", "msemexp")
@@ -24,7 +24,7 @@ def test_the_shipped_policys_config_is_its_recipe(agent):
     # but for options retired since (each at the value this version behaves as)
     assert {k: v for k, v in recipe.items() if k != "budget"} == config.to_dict()
     kept = {k: v for k, v in shipped["config"].items() if k not in RETIRED}
-    assert kept == config.to_dict()
+    assert {**ADDED, **kept} == config.to_dict()  # options added since: the value the run had
     assert {k for k in shipped["config"] if k in RETIRED} <= set(RETIRED)
     assert TrainConfig.from_dict(shipped["config"]) == config  # retired keys hold what this version does
     assert shipped["config"]["goal"] == "point"

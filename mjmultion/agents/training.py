@@ -91,6 +91,9 @@ ANY = object()
 # this version behaves as (ANY: any value, an option that meant nothing with point goals)
 RETIRED = {"goal": "point", "reach": 1.0, "centre": ANY, "anchor_weight": 0.0, "aux_weight": 0.0, "bc_weight": 0.0,
            "label_every": 0, "bc_batch": None, "pretrain_epochs": 0, "shift_actions": False, "prior_utd": None}
+# options added after the shipped policies were trained, each with the value those runs had (a run's
+# config.json without one reads as this, `TrainConfig.from_dict` taking the default)
+ADDED = {"semantics": "gt", "segmenter": None}
 
 
 @dataclass(frozen=True)
