@@ -9,6 +9,7 @@ from __future__ import annotations
 import json
 import re
 import zipfile
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -188,6 +189,13 @@ def test_a_tiny_training_lowers_the_loss_and_ships_a_prior(pair_dirs, tmp_path):
     assert (out / "checkpoint.pt").is_file() and (out / "checkpoint.prev.pt").is_file()
     with pytest.raises(RuntimeError, match="--resume"):
         PriorTrainer(out, pair_dirs["train"], pair_dirs["val"], config).run(progress=False)
+    with pytest.raises(RuntimeError, match="another recipe"):
+        PriorTrainer(out, pair_dirs["train"], pair_dirs["val"], replace(config, lr=1e-3), resume=True).run(
+            progress=False)
+    (out / "checkpoint.pt").write_bytes(b"cut")  # a damaged newest checkpoint: the previous one is read
+    again = PriorTrainer(out, pair_dirs["train"], pair_dirs["val"], replace(config, hours=2.0), resume=True).run(
+        progress=False)
+    assert again["updates"] == result["updates"]
     with pytest.raises(ValueError, match="holds validation pairs, not train pairs"):
         PriorTrainer(tmp_path / "other", pair_dirs["val"], pair_dirs["val"], config)
 
