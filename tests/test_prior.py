@@ -80,6 +80,14 @@ def test_prior_input_pools_the_map_into_its_channels():
 
 def test_object_potential_is_one_in_the_success_region_and_falls_with_distance(truth):
     geo, t = truth
+    # the truth lands on the map cell of the same world point (checked independently of TruthOnGrid)
+    cells = np.argwhere(np.ones(geo.grid.shape, bool))[np.random.default_rng(0).choice(geo.grid.rows * geo.grid.cols,
+                                                                                      400, replace=False)]
+    x, y = geo.grid.to_world(cells[:, 0], cells[:, 1])
+    mr, mc = t.grid.to_cell(x, y)
+    assert (t.navigable[mr, mc] == geo.navigable[cells[:, 0], cells[:, 1]]).all()
+    cls = geo.classes()[0]
+    assert np.array_equal(t.on_grid(geo.class_field(cls))[mr, mc], geo.class_field(cls)[cells[:, 0], cells[:, 1]])
     pot = t.object_potentials()
     s = t.navigable.shape[0] // FACTOR
     assert pot.shape == (len(catalog.GOAL_CLASSES), s, s) and pot.min() >= 0 and pot.max() <= 1
@@ -185,6 +193,9 @@ def test_a_tiny_training_lowers_the_loss_and_ships_a_prior(pair_dirs, tmp_path):
     meta = json.loads((out / "prior.json").read_text())
     assert meta["updates"] == result["updates"] > 0 and meta["data"]["train_homes"] == 1
     assert set(meta["validation"]["outputs"]) == set(OUTPUTS) and meta["validation"]["pairs"] > 0
+    assert set(meta["constant_baseline"]["outputs"]) == set(OUTPUTS)
+    table = (out / "held_out.md").read_text()
+    assert all(f"| {name} | {meta['validation']['outputs'][name]['bce']} |" in table for name in OUTPUTS)
     assert meta["hours"] > 0 and meta["epochs"] == pytest.approx(25.0, abs=0.5)
     assert (out / "checkpoint.pt").is_file() and (out / "checkpoint.prev.pt").is_file()
     with pytest.raises(RuntimeError, match="--resume"):

@@ -8,8 +8,9 @@ map as augmentation. The run directory holds ``checkpoint.pt`` (written atomical
 ``checkpoint_minutes``; the previous one kept as ``checkpoint.prev.pt``), ``log.csv`` (one line per
 validation) and, at the end, ``prior.pt`` (`net.save_prior`): the weights of the best validation
 loss, and ``prior.json``: its data, updates, epochs, hours and the per-output held-out losses and
-mean absolute errors on the validation homes (`evaluate`). A stopped run resumes where its
-checkpoint left it (``resume``); one training per directory (an OS lock).
+mean absolute errors on the validation homes (`evaluate`) beside those of a constant that knows no
+map (each output's mean training target, `constant_net`), also as a table in ``held_out.md``. A
+stopped run resumes where its checkpoint left it (``resume``); one training per directory (an OS lock).
 """
 
 from __future__ import annotations
@@ -165,6 +166,44 @@ def evaluate(net, pairs: Pairs, batch: int = 32) -> dict:
             "pairs": len(pairs)}
 
 
+def target_means(pairs: Pairs, batch: int = 64) -> np.ndarray:
+    """(len(OUTPUTS),) each output's mean target under its mask over the pairs."""
+    total, cells = np.zeros(len(OUTPUTS)), np.zeros(len(OUTPUTS))
+    for i in range(0, len(pairs), batch):
+        _, y, m = pairs.batch(np.arange(i, min(i + batch, len(pairs))))
+        total += (y * m).sum((0, 2, 3))
+        cells += m.sum((0, 2, 3))
+    return (total / np.maximum(cells, 1)).astype(np.float32)
+
+
+def constant_net(means: np.ndarray):
+    """A stand-in net predicting each output's mean everywhere: the baseline that knows no map."""
+    import torch
+
+    logit = torch.logit(torch.as_tensor(means).clamp(1e-4, 1 - 1e-4))
+
+    class Constant(torch.nn.Module):
+        def forward(self, x):
+            return logit[None, :, None, None].expand(x.shape[0], -1, *x.shape[-2:])
+
+    return Constant()
+
+
+def held_out_table(validation: dict, baseline: dict | None = None) -> str:
+    """A Markdown table of `evaluate`'s figures: per output, the masked BCE, the mean absolute error of
+    the potential and the cells they are taken over (for docs/prior.md); with a baseline (`evaluate` of
+    `constant_net`), its mean absolute error beside."""
+    extra = baseline is not None
+    lines = ["| output | masked BCE | mean abs. error |" + (" constant's error |" if extra else "") + " cells |",
+             "|---|---:|---:|" + ("---:|" if extra else "") + "---:|"]
+    for name, row in validation["outputs"].items():
+        base = f" {baseline['outputs'][name]['mae']} |" if extra else ""
+        lines.append(f"| {name} | {row['bce']} | {row['mae']} |{base} {row['cells']} |")
+    base = f" {baseline['object_mae']} |" if extra else ""
+    lines.append(f"| objects (all six) | {validation['object_bce']} | {validation['object_mae']} |{base} |")
+    return "\n".join(lines) + "\n"
+
+
 def _ratio(a: float, b: float) -> float | None:
     return round(float(a / b), 5) if b > 0 else None
 
@@ -268,15 +307,22 @@ class PriorTrainer:
         best = PriorNet(net.config)
         best.load_state_dict(state["best_state"] or net.state_dict())
         held_out = evaluate(best, val)
+        # what knowing no map gives: each output's mean over (up to validation_pairs) training pairs
+        sample = Pairs(self.shards, cfg.validation_pairs) if n > cfg.validation_pairs else pairs
+        baseline = evaluate(constant_net(target_means(sample)), val)
         meta = {"data": {"train": str(self.data_dir), "train_pairs": int(n), "train_homes": len(self.shards),
                          "data_options": self.data_meta["config"], "validation": str(self.val_dir),
                          "validation_pairs": len(val), "validation_homes": len(self.val_shards),
                          "validation_options": self.val_meta["config"]},
                 "recipe": _recipe(cfg), "updates": state["update"], "epochs": round(state["update"] / per_epoch, 3),
                 "best_update": state["best_update"], "hours": round(state["seconds"] / 3600, 3),
-                "inputs": list(INPUTS), "outputs": list(OUTPUTS), "validation": held_out}
+                "inputs": list(INPUTS), "outputs": list(OUTPUTS), "validation": held_out,
+                "constant_baseline": baseline}
         path = save_prior(self.out / "prior.pt", best, pairs.map_size, meta)
         (self.out / "prior.json").write_text(json.dumps(meta, indent=1) + "\n")
+        (self.out / "held_out.md").write_text(f"Held out: {len(val)} pairs of {len(self.val_shards)} validation "
+                                              f"homes ({self.val_dir}), best update {state['best_update']}.\n\n"
+                                              + held_out_table(held_out, baseline))
         return {"prior": str(path), "val_loss": held_out["loss"], "val_object_mae": held_out["object_mae"],
                 "updates": state["update"], "hours": meta["hours"]}
 
