@@ -25,7 +25,9 @@ from mjmultion.camera import DEFAULT_CAMERA, CameraSpec
 from mjmultion.geometry import GridSpec
 
 LTG_INTERVAL = 25  # steps between long-term goals (the paper, section III-B)
-LEARNED_AGENTS = ("sam", "psm", "msemexp")  # agents.learned: a trained actor each, differing only in the reward
+LEARNED_AGENTS = ("sam", "psm", "msemexp", "sam_prior")  # agents.learned: a trained actor each
+# the reward each learns with (`task.rewards`); sam_prior is SAM whose view also holds the map prior's potentials
+REWARD_OF = {"sam": "sam", "psm": "psm", "msemexp": "msemexp", "sam_prior": "sam"}
 
 
 @dataclass(frozen=True)

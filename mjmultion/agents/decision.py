@@ -38,7 +38,7 @@ from gymnasium import spaces
 from mjmultion import catalog
 from mjmultion.agents.base import GoalRequest, SourceBase
 from mjmultion.agents.modular import ModularNavigator
-from mjmultion.agents.view import GoalDecoder, ViewConfig, policy_view
+from mjmultion.agents.view import GoalDecoder, ViewConfig
 from mjmultion.mapping.segmenter import SegmenterError
 from mjmultion.runner import start_episode
 from mjmultion.task import rewards
@@ -65,7 +65,7 @@ class DecisionEnv(gymnasium.Env):
                  view: ViewConfig | dict | None = None, seed: int = 0, fresh: float = 0.0,
                  fresh_seeds: tuple[int, int] = (100_000, 1_000_000), max_steps: int | None = None,
                  width: int = 160, height: int = 120, teacher: str | None = None, process_bonus: float = 1.0,
-                 bonus_per: str = "step", env_options: dict | None = None):
+                 bonus_per: str = "step", env_options: dict | None = None, map_prior=None):
         import mjmultion  # noqa: F401 - registers the scenes' loader
 
         if isinstance(scenes, str):
@@ -93,7 +93,12 @@ class DecisionEnv(gymnasium.Env):
         self._rng = np.random.default_rng(seed)
         self._envs: OrderedDict = OrderedDict()
         self.nav = ModularNavigator(SourceBase(), name=reward, rng=self._rng)
-        self.decoder = GoalDecoder(self.view)
+        prior = None
+        if self.view.prior:  # sam_prior: the map prior's potentials in the view
+            from mjmultion.prior.net import load_prior
+
+            prior = load_prior(map_prior)
+        self.decoder = GoalDecoder(self.view, prior)
         self.teacher = _teacher(teacher)
         self.env, self.timestep, self.request = None, None, None
         self._dtg_start: dict = {}  # the remaining classes' distances when the pending decision was asked for
@@ -123,7 +128,7 @@ class DecisionEnv(gymnasium.Env):
 
     # ---- Gymnasium ---------------------------------------------------------------------------
     def observation(self, request: GoalRequest) -> dict:
-        return {"map": policy_view(request.map, request.pose, self.view), "targets": request.targets.copy()}
+        return {"map": self.decoder.view(request), "targets": request.targets.copy()}
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)

@@ -77,12 +77,18 @@ def map_layout(config: MapConfig | None = None) -> dict:
     return {"channels": NUM_CHANNELS, "size": config.size, "res": config.res, "local_size": config.local_size}
 
 
-def save_policy(path, sac: SAC, agent: str, view: ViewConfig, meta: dict | None = None) -> Path:
-    """Write the acting part of a learner atomically (temporary file, then rename)."""
+def save_policy(path, sac: SAC, agent: str, view: ViewConfig, meta: dict | None = None, prior=None) -> Path:
+    """Write the acting part of a learner atomically (temporary file, then rename). prior: with a view
+    holding the map prior, its file (None: the shipped one), recorded by path and sha256."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     payload = {"format": POLICY_FORMAT, "version": POLICY_VERSION, "agent": agent, "sac": sac.cfg.to_dict(),
                "view": view.to_dict(), "map": map_layout(), "policy": sac.policy_state(), "meta": meta or {}}
+    if view.prior:
+        from mjmultion.prior.net import SHIPPED_PRIOR
+
+        file = Path(prior) if prior is not None else SHIPPED_PRIOR
+        payload["prior"] = {"path": paths.data_relative(file), "sha256": paths.file_sha(file)}
     tmp = path.with_name(path.name + ".tmp")
     torch.save(payload, tmp)
     os.replace(tmp, path)
@@ -111,9 +117,10 @@ class Policy:
         self.conv.eval()
         self.actor.eval()
         self.generator = torch.Generator().manual_seed(0)
+        self.prior = _policy_prior(payload, path) if self.view.prior else None
 
     @classmethod
-    def from_sac(cls, sac: SAC, agent: str, view: ViewConfig) -> Policy:
+    def from_sac(cls, sac: SAC, agent: str, view: ViewConfig, prior=None) -> Policy:
         """The networks of a learner, for evaluation during training: the live ones (no copy) on a CPU,
         a CPU copy of a learner on a GPU (evaluation runs on the CPU)."""
         policy = cls.__new__(cls)
@@ -123,10 +130,35 @@ class Policy:
             conv, actor = copy.deepcopy(conv).cpu(), copy.deepcopy(actor).cpu()
         policy.sac_config, policy.view, policy.conv, policy.actor = sac.cfg, view, conv, actor
         policy.generator = torch.Generator().manual_seed(0)
+        if view.prior and prior is None:
+            raise PolicyError(f"a {agent} policy's view holds the map prior: give its Prior")
+        policy.prior = prior
         return policy
 
     def act(self, view: np.ndarray, targets: np.ndarray, sample: bool = False) -> np.ndarray:
         return act(self.conv, self.actor, view[None], targets[None], sample, self.generator)[0]
+
+
+def _policy_prior(payload: dict, path: Path):
+    """The map prior a sam_prior policy was trained with: the file it records, checked by sha256."""
+    from mjmultion.prior.net import PriorError, load_prior
+
+    record = payload.get("prior")
+    if not isinstance(record, dict) or "path" not in record:
+        raise PolicyError(f"{path}: its view holds the map prior, but the file records no prior")
+    file = Path(record["path"])
+    if not file.is_absolute():
+        file = paths.DATA_ROOT / file
+    if not file.is_file():
+        raise PolicyError(f"{path} acts with the map prior {record['path']} (sha256 {record.get('sha256')}), "
+                          f"which does not exist; ship or train it (docs/prior.md)")
+    if paths.file_sha(file) != record.get("sha256"):
+        raise PolicyError(f"{path} was trained with the map prior {record['path']} of sha256 {record.get('sha256')}; "
+                          f"that file is now {paths.file_sha(file)}")
+    try:
+        return load_prior(file)
+    except PriorError as err:
+        raise PolicyError(f"{path}: its map prior cannot be used: {err}") from None
 
 
 def default_policy_path(agent: str) -> Path:
@@ -170,7 +202,7 @@ class LearnedSource(SourceBase):
 
     def __init__(self, policy: Policy, name: str | None = None):
         self.policy, self.name = policy, name or policy.agent
-        self.decoder = GoalDecoder(policy.view)
+        self.decoder = GoalDecoder(policy.view, policy.prior)
 
     def reset(self, info: EpisodeInfo, rng: np.random.Generator, truth: GroundTruth | None = None) -> None:
         super().reset(info, rng)

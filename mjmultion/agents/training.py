@@ -70,7 +70,7 @@ import numpy as np
 import torch
 
 from mjmultion import paths
-from mjmultion.agents.base import LEARNED_AGENTS
+from mjmultion.agents.base import LEARNED_AGENTS, REWARD_OF
 from mjmultion.agents.decision import TEACHERS
 from mjmultion.agents.learned import save_policy
 from mjmultion.agents.replay import NStep, ReplayBuffer, TrainingError, concat_batches, save_chunk
@@ -93,7 +93,7 @@ RETIRED = {"goal": "point", "reach": 1.0, "centre": ANY, "anchor_weight": 0.0, "
            "label_every": 0, "bc_batch": None, "pretrain_epochs": 0, "shift_actions": False, "prior_utd": None}
 # options added after the shipped policies were trained, each with the value those runs had (a run's
 # config.json without one reads as this, `TrainConfig.from_dict` taking the default)
-ADDED = {"semantics": "gt", "segmenter": None}
+ADDED = {"semantics": "gt", "segmenter": None, "map_prior": None}
 
 
 @dataclass(frozen=True)
@@ -128,10 +128,16 @@ class TrainConfig:
     threads: int = 1  # torch threads of the learner: on 2 cores beside 2 workers, 2 threads oversubscribe
     semantics: str = "gt"  # the map's labels while training and in held-out evaluations (TaskOptions.semantics)
     segmenter: str | None = None  # the segmenter file for "predicted" (None: the shipped one)
+    map_prior: str | None = None  # sam_prior: the map prior file its view holds (None: the shipped prior.pt)
 
     def __post_init__(self):
         if self.bonus_per is None:  # frozen: the recipe's value, resolved once
-            object.__setattr__(self, "bonus_per", "decision" if self.agent == "sam" else "step")
+            object.__setattr__(self, "bonus_per", "decision" if self.reward == "sam" else "step")
+
+    @property
+    def reward(self) -> str:
+        """The reward the agent learns with (base.REWARD_OF: sam_prior learns SAM's)."""
+        return REWARD_OF.get(self.agent, self.agent)
 
     def validate(self) -> None:
         from mjmultion.agents.decision import check_bonus_per
@@ -151,9 +157,15 @@ class TrainConfig:
             if not (getattr(self, name) > 0 and math.isfinite(getattr(self, name))):
                 raise ValueError(f"{name} must be a positive number, not {getattr(self, name)}")
         TaskOptions(process_bonus=self.process_bonus).validate()  # the task's own check of the number
-        if self.process_bonus != 1.0 and self.agent != "sam":
+        if self.process_bonus != 1.0 and self.reward != "sam":
             raise ValueError(f"process_bonus weighs a term of SAM's reward; {self.agent} has none")
-        check_bonus_per(self.bonus_per, self.agent)  # the agent names its reward (make_env)
+        check_bonus_per(self.bonus_per, self.reward)  # the agent names its reward (make_env)
+        if self.map_prior is not None and self.agent != "sam_prior":
+            raise ValueError(f"map_prior is the prior file of sam_prior's view; {self.agent}'s view has none")
+        if self.agent == "sam_prior":
+            from mjmultion.prior.net import load_prior
+
+            load_prior(self.map_prior)  # the file, checked before any worker starts (PriorError names it)
         if self.target_entropy is not None and not math.isfinite(self.target_entropy):
             raise ValueError(f"target_entropy must be a finite number or None, not {self.target_entropy}")
         from mjmultion.mapping.segmenter import segmenter_for
@@ -170,10 +182,11 @@ class TrainConfig:
         return {"semantics": self.semantics, "segmenter": self.segmenter}
 
     def view(self) -> ViewConfig:
-        return ViewConfig(size=self.view_size)
+        return ViewConfig(size=self.view_size, prior=self.agent == "sam_prior")
 
     def sac(self) -> SACConfig:
         return SACConfig(arch=self.arch, view_size=self.view_size, hidden_dim=self.hidden_dim,
+                         in_channels=self.view().channels,
                          batch_size=self.batch_size, discount=self.discount, target_entropy=self.target_entropy,
                          log_std_bounds=(-10.0, self.log_std_max))
 
@@ -250,10 +263,10 @@ def make_env(config: TrainConfig, seed: int, teacher: str | None):
     from mjmultion.agents.decision import DecisionEnv
     from mjmultion.scene.scene import list_scenes
 
-    return DecisionEnv(list_scenes("train"), ks=config.ks, split="train", reward=config.agent,
+    return DecisionEnv(list_scenes("train"), ks=config.ks, split="train", reward=config.reward,
                        view=config.view(), seed=seed, fresh=config.fresh, max_steps=config.max_steps,
                        teacher=teacher, process_bonus=config.process_bonus, bonus_per=config.bonus_per,
-                       env_options=config.env_options())
+                       env_options=config.env_options(), map_prior=config.map_prior)
 
 
 def heldout_eval(make_agent, n: int, max_steps: int | None = None, psm: bool = False,
@@ -318,6 +331,7 @@ class Trainer:
                           "eval_seconds": 0.0}  # the training time of the last held-out evaluation
             self._new = {"online": [], "prior": []}  # transitions since the last checkpoint
             self.checkpointed = None  # the last good checkpoint (written or resumed from)
+            self._prior_net = None  # sam_prior's map prior, loaded for the held-out evaluations
             self.resumed_from = None  # the checkpoint file a resume loaded
             self._rotate = False  # checkpoint.pt is a good one (this trainer's or resumed from): keep it as prev
             if resume:
@@ -466,7 +480,7 @@ class Trainer:
             os.replace(path, self.out / PREVIOUS)  # the last good one stays until the new one is in
         os.replace(tmp, path)
         self._rotate = True
-        save_policy(self.out / POLICY, self.sac, self.config.agent, self.config.view(),
+        save_policy(self.out / POLICY, self.sac, self.config.agent, self.config.view(), prior=self.config.map_prior,
                     meta={"decisions": self.count["decisions"], "env_steps": self.count["env_steps"],
                           "updates": self.count["updates"], "episodes": self.count["episodes"],
                           "train_hours": self.count["train_seconds"] / 3600, "config": self.config.to_dict(),
@@ -474,6 +488,16 @@ class Trainer:
                           "segmenter_sha": _segmenter_sha(self.config)})
         self.checkpointed = path
         return path
+
+    def _map_prior(self):
+        """sam_prior's map prior (loaded once, for the held-out evaluations), else None."""
+        if not self.config.view().prior:
+            return None
+        if self._prior_net is None:
+            from mjmultion.prior.net import load_prior
+
+            self._prior_net = load_prior(self.config.map_prior)
+        return self._prior_net
 
     # ---- logging -----------------------------------------------------------------------------
     def log(self, tag: str, value: float) -> None:
@@ -525,7 +549,7 @@ class Trainer:
         """The deterministic policy on the held-out episodes; success and G-SPL."""
         from mjmultion.agents.learned import Policy
 
-        policy = Policy.from_sac(self.sac, self.config.agent, self.config.view())
+        policy = Policy.from_sac(self.sac, self.config.agent, self.config.view(), self._map_prior())
         return policy_heldout(policy, self.config.eval_episodes, self.config.seed, self.config.max_steps,
                               self.config.env_options())
 

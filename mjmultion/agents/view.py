@@ -10,6 +10,11 @@ far), each ``size`` x ``size``, uint8 0/1:
 
 Max pooling keeps every thin wall and every class cell visible at the coarser scale.
 
+With ``prior=True`` (SAM over the map prior, ``sam_prior``) each stack also holds the prior's
+potentials (`mjmultion.prior`) for the classes still to find, thermometer-coded so that the view stays
+uint8 0/1: for the best remaining class's object potential and for the area potential, one channel
+per level of `PRIOR_LEVELS` (1 where the potential reaches it), at the map's cells.
+
 The action is a point a in [-1, 1]^2 of the local window (x to the right = +x in the world,
 y up = +y), taken every 25 steps (`GoalDecoder`): the paper's parameterisation; the goal is that
 cell (the local policy dilates it by SemExp's 10 cells).
@@ -25,11 +30,15 @@ import numpy as np
 from mjmultion.agents.base import GoalRequest, MapSnapshot
 from mjmultion.mapping.semantic_map import NUM_CHANNELS
 
+PRIOR_LEVELS = (0.25, 0.5, 0.75)  # thermometer code of a potential in the view
+PRIOR_CHANNELS = 2 * len(PRIOR_LEVELS)  # (best remaining class's object potential, area) x levels
+
 
 @dataclass(frozen=True)
 class ViewConfig:
     size: int = 48  # cells per side of each stack (local: 25 cm cells; whole map: 75 cm)
     local_size: int = 240  # the local window (SemExp's), cells
+    prior: bool = False  # the map prior's potentials in the view (sam_prior)
 
     def __post_init__(self):
         for name in ("size", "local_size"):
@@ -41,7 +50,7 @@ class ViewConfig:
 
     @property
     def channels(self) -> int:
-        return 2 * NUM_CHANNELS
+        return 2 * (NUM_CHANNELS + (PRIOR_CHANNELS if self.prior else 0))
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -60,10 +69,26 @@ def _window_origin(grid, pose, local_size: int) -> tuple[int, int]:
     return row - local_size // 2, col - local_size // 2
 
 
-def policy_view(snapshot: MapSnapshot, pose, config: ViewConfig) -> np.ndarray:
-    """uint8 (2 * NUM_CHANNELS, size, size): the pooled local window centred on the robot, then the
-    pooled whole map."""
+def prior_channels(potentials: np.ndarray, remaining, factor: int) -> np.ndarray:
+    """uint8 (PRIOR_CHANNELS, M, M) from the prior's (len(OUTPUTS), M / factor, M / factor) potentials:
+    the best remaining class's object potential and the area potential, thermometer-coded."""
+    from mjmultion.prior.features import OUTPUTS
+
+    wanted = [OUTPUTS.index(c) for c in remaining if c in OUTPUTS]
+    obj = potentials[wanted].max(axis=0) if wanted else np.zeros(potentials.shape[1:], np.float32)
+    area = potentials[OUTPUTS.index("area")]
+    coarse = np.stack([(p >= level) for p in (obj, area) for level in PRIOR_LEVELS]).astype(np.uint8)
+    return coarse.repeat(factor, axis=1).repeat(factor, axis=2)
+
+
+def policy_view(snapshot: MapSnapshot, pose, config: ViewConfig, extra: np.ndarray | None = None) -> np.ndarray:
+    """uint8 (config.channels, size, size): the pooled local window centred on the robot, then the
+    pooled whole map; ``extra``: the prior's channels (`prior_channels`), needed with config.prior."""
     channels, grid = snapshot.channels, snapshot.grid
+    if config.prior != (extra is not None):
+        raise ValueError("a view with the map prior needs its channels (prior_channels), and only it does")
+    if extra is not None:
+        channels = np.concatenate([channels, extra])
     c, m = channels.shape[0], grid.rows
     s, L = config.size, config.local_size
     r0, c0 = _window_origin(grid, pose, L)
@@ -79,14 +104,20 @@ def policy_view(snapshot: MapSnapshot, pose, config: ViewConfig) -> np.ndarray:
 
 
 class GoalDecoder:
-    """Turns actions into goal masks (and a teacher's goal masks into actions)."""
+    """Turns actions into goal masks (and a teacher's goal masks into actions); ``prior``: the map
+    prior (`mjmultion.prior.net.Prior`) a view with config.prior is made with."""
 
-    def __init__(self, config: ViewConfig):
-        self.config = config
+    def __init__(self, config: ViewConfig, prior=None):
+        if config.prior and prior is None:
+            raise ValueError("a view with the map prior (sam_prior) needs the prior: load_prior(path)")
+        self.config, self.prior = config, prior
 
     def view(self, request: GoalRequest) -> np.ndarray:
         """The policy's view of a request (`policy_view`)."""
-        return policy_view(request.map, request.pose, self.config)
+        extra = None
+        if self.config.prior:
+            extra = prior_channels(self.prior(request.map.channels), request.remaining, self.prior.factor)
+        return policy_view(request.map, request.pose, self.config, extra)
 
     def decode(self, action, request: GoalRequest) -> np.ndarray:
         """A bool goal mask on the map grid for an action of the policy: the one cell it points at."""

@@ -51,7 +51,7 @@ FIELDS = {"seed": "seed", "workers": "workers", "fresh": "fresh", "reward_scale"
           "seed_decisions": "seed_decisions", "prior": "prior", "prior_decisions": "prior_decisions",
           "buffer_gb": "buffer_gb", "max_steps": "max_steps", "eval_minutes": "eval_minutes",
           "eval_episodes": "eval_episodes", "checkpoint_minutes": "checkpoint_minutes", "threads": "threads",
-          "semantics": "semantics", "segmenter": "segmenter"}
+          "semantics": "semantics", "segmenter": "segmenter", "map_prior": "map_prior"}
 
 
 def parser() -> argparse.ArgumentParser:
@@ -121,6 +121,8 @@ def parser() -> argparse.ArgumentParser:
                     help=f"the map's labels: the renderer's (gt) or the segmenter's (predicted) {rec('semantics')}")
     ap.add_argument("--segmenter", default=None, metavar="FILE",
                     help="the segmenter file for --semantics predicted (default: the shipped one)")
+    ap.add_argument("--map-prior", default=None, metavar="FILE",
+                    help="sam_prior: the map prior file its view holds (default: the shipped prior.pt)")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
     return ap
 
