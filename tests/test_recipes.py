@@ -44,7 +44,7 @@ def test_the_sam_recipe_is_the_papers_goal_with_the_oracles_prior_and_the_bonus_
     config, _ = command.config_and_budget(command.parser().parse_args(["--out", "x"]))  # no --agent: SAM
     assert config.agent == "sam" and config.bonus_per == "decision"
     assert (config.prior, config.prior_decisions, config.workers, config.eval_minutes) == ("oracle", 1000, 1, 20.0)
-    assert config.view().to_dict() == {"size": 48, "local_size": 240}  # point goals: the only ones
+    assert config.view().to_dict() == {"size": 48, "local_size": 240, "prior": False}  # point goals: the only ones
     psm, _ = command.config_and_budget(command.parser().parse_args(["--agent", "psm", "--out", "x"]))
     assert psm.bonus_per == "step" and {k for k, v in psm.to_dict().items() if config.to_dict()[k] != v} == {
         "agent", "bonus_per"}  # the shipped recipes differ only in the agent and where the bonus is paid
