@@ -687,3 +687,6 @@ def test_ship_policy_refuses_a_name_of_another_agent(tmp_path, capsys):
         with pytest.raises(SystemExit):
             ship.main([str(run), "--name", name])
         assert "--name must be 'sam' or begin with 'sam_'" in capsys.readouterr().err
+    with pytest.raises(SystemExit):  # SAM over the map prior is an agent of its own
+        ship.main([str(run), "--name", "sam_prior"])
+    assert "'sam_prior' is another learned agent's own name" in capsys.readouterr().err

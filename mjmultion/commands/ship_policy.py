@@ -51,13 +51,13 @@ def main(argv: list[str] | None = None) -> int:
     config = json.loads((run / "config.json").read_text())
     agent = config["agent"]
     name = args.name or agent
-    from mjmultion.agents.base import LEARNED_AGENTS
-
-    if name != agent and name in LEARNED_AGENTS:
-        ap.error(f"--name {name!r} is another learned agent's own name; give the {agent} policy another name")
     if not (name == agent or re.fullmatch(f"{agent}_[A-Za-z0-9_]+", name)):
         ap.error(f"--name must be {agent!r} or begin with {agent + '_'!r} followed by letters, digits or "
                  f"underscores (the run trained {agent}), not {name!r}")
+    from mjmultion.agents.base import LEARNED_AGENTS
+
+    if name != agent and name in LEARNED_AGENTS:  # sam_prior: a learned agent of its own, not a SAM beside sam.pt
+        ap.error(f"--name {name!r} is another learned agent's own name; give the {agent} policy another name")
     policy = load_policy(run / "policy.pt", agent)
     size = (run / "policy.pt").stat().st_size
     if size > MAX_BYTES:
