@@ -178,6 +178,7 @@ def test_pairs_come_only_from_training_homes(pair_dirs, tmp_path):
         data.write_config(pair_dirs["train"], cfg, [TRAIN_HOME])
 
 
+@pytest.mark.slow  # about 15 s: a training run
 def test_a_tiny_training_lowers_the_loss_and_ships_a_prior(pair_dirs, tmp_path):
     out = tmp_path / "run"
     config = PriorTrainConfig(base=4, levels=2, batch=4, epochs=25.0, validate_every=10, lr=1e-2)

@@ -43,6 +43,7 @@ def test_the_view_codes_the_potentials_of_the_classes_left():
     assert list(ch[len(PRIOR_LEVELS):, 3 * FACTOR, 3 * FACTOR]) == [1, 0, 0]
 
 
+@pytest.mark.slow  # about 20 s: a training run
 def test_a_tiny_sam_prior_training_ships_a_policy_that_carries_its_prior(run, prior_file, tmp_path):
     out, cfg, counts = run
     assert counts["decisions"] == 6 and counts["updates"] > 0
