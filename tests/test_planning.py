@@ -216,8 +216,8 @@ def test_an_unreachable_goal_gives_distance_inf_and_heads_to_the_nearest_reachab
     results = drive(planner, robot, world, goal, max_steps=60)
     assert all(math.isinf(r.distance) and not r.reached and r.action in (1, 2, 3) for r in results)
     assert results[0].mode == "nearest"
-    x, y, _ = robot.pose
-    assert math.hypot(x - 3.0, y - 3.0) < 1.5  # at the box's wall (its centre is 3 m away, its side 1 m)
+    # it got to the box's wall (its centre is 3 m away, its side 1 m); then, given up, it turns away
+    assert min(math.hypot(p[0] - 3.0, p[1] - 3.0) for p in robot.trail) < 1.5
     # A goal in a region shut off by unexplored-is-obstacle planning, and free when unexplored is free.
     explored = np.zeros(grid.shape, dtype=bool)
     explored[:, :50] = True
@@ -377,6 +377,21 @@ def test_a_push_that_stalls_at_the_nearest_cell_to_an_unreachable_goal_gives_it_
     assert first.action == 2 and first.mode == "nearest" and math.isinf(first.distance)
     assert robot.stalls >= 1 and results[gave_up[0] - 1].action == 1  # it gave up right after a failed push
     assert not any(r.gave_up for r in results[:gave_up[0]])
+
+
+def test_a_gap_the_dilation_closes_is_tried_before_the_goal_is_given_up():
+    grid, world = room(100, 100)
+    world[:, 49:51] = True  # a wall at x = 2.45 .. 2.55 with a 0.5 m opening at y = 2.25 .. 2.75
+    world[45:55, 49:51] = False
+    mapped = world.copy()
+    mapped[45:47, 49:51] = mapped[53:55, 49:51] = True  # mapped 0.1 m fatter each side: 0.3 m, which
+    #                                                       the 3-cell dilation closes and 1 cell does not
+    robot = KinematicRobot(world, grid, (1.5, 1.5, 0.0))
+    goal = np.zeros(grid.shape, dtype=bool)
+    goal[48:52, 70:74] = True  # beyond the wall
+    results = drive(fresh(grid), robot, mapped, goal, max_steps=120)
+    assert any(r.mode == "nearest" for r in results)  # out of reach on the dilated map at first
+    assert results[-1].reached and not any(r.gave_up for r in results)  # through the opening it fits
 
 
 def test_a_gap_given_up_on_stays_closed_even_over_cells_driven_over():

@@ -38,7 +38,11 @@ Departures from SemExp, each for a reason:
 - an unreachable goal: the crop is enlarged to the whole map once (kept for that goal); if the goal
   is still unreachable the robot heads to the reachable cell nearest (Euclidean) to the goal, with
   `distance = inf`; once there it turns to face the goal and pushes forward once (the map may be
-  wrong). If that push stalls, `PlanResult.gave_up` says so and the robot turns left; the navigator
+  wrong). If that push stalls, the goal is planned once more on obstacles dilated by
+  `THIN_DILATION` (1 cell) instead of 3: 3 cells of dilation on each side, with the 5 cm cells the
+  obstacles are mapped in, can close an opening of about 0.4 m on the map, which the 0.36 m robot
+  fits through. Only if it is out of reach
+  there too does `PlanResult.gave_up` say so and the robot turn left; the navigator
   (`agents.modular`) then gives the goal up and asks its goal source for another. SemExp has no
   such case: its goal is always reachable on its own map, and a robot that cannot get there keeps
   pushing until the episode ends.
@@ -74,6 +78,7 @@ STOP_CELLS = 5  # cells: stop when the distance is below 0.25 m (0.25 * 100 / 5)
 COLLISION_THRESHOLD = 0.20  # m: args.collision_threshold
 STALL_EPS = 0.05  # m: |dx| and |dy| below this count as "did not move" (widens the marks)
 CLEAR_RADIUS = 1  # cells: the (2r+1)^2 square around the robot kept traversible
+THIN_DILATION = 1  # cells: the obstacle dilation a goal out of reach is tried with once before it is given up
 RATIO_GUARD = -1.5  # SemExp: ring cells with (d - d0) / max(5, r) < -1.5 are ignored
 BLOCK_RADIUS = 4  # cells: a gap given up on (`FMMPlanner.block_ahead`) is closed by a disk this wide (ours) ...
 BLOCK_AHEAD = 6  # cells: ... centred this far ahead of the robot (its front is 3.6 cells ahead)
@@ -147,6 +152,7 @@ class _Goal:
     inner_mode: str = "crop"  # where the undilated goal is planned to: "crop", "full", "none" (unreachable)
     nearest_target: tuple[int, int] | None = None
     nearest_domain: np.ndarray | None = None  # full-map domain the target was chosen on
+    thin: bool = False  # planned on obstacles dilated by THIN_DILATION (after a push out of reach failed)
 
 
 def disk(radius: int) -> np.ndarray:
@@ -195,6 +201,7 @@ class FMMPlanner:
         self.config = config
         self.grid: GridSpec | None = None
         self._obstacle_kernel = disk(config.obstacle_dilation)
+        self._thin_kernel = disk(min(THIN_DILATION, config.obstacle_dilation))
         self._goal_kernel = disk(config.goal_dilation)
         self._cross = cv2.getStructuringElement(cv2.MORPH_CROSS, (3, 3))
 
@@ -239,7 +246,18 @@ class FMMPlanner:
         self._update_collisions(x, y, yaw, last_action, last_displacement)
         if cfg.mark_visited:
             self._mark_visited(cell)
+        result = self._decide(g, obstacles, explored, cell, fr, fc, yaw, last_action, stop_at_goal)
+        if result.gave_up and not g.thin and cfg.obstacle_dilation > THIN_DILATION:
+            # out of reach on the map dilated by obstacle_dilation, and the push from its nearest cell
+            # stalled: before giving the goal up, plan once on obstacles dilated by THIN_DILATION (the
+            # gap the dilation closed may be wide enough for the robot)
+            g.thin, g.mode, g.inner_mode, g.nearest_target, g.nearest_domain = True, "crop", "crop", None, None
+            self._fields = {}
+            result = self._decide(g, obstacles, explored, cell, fr, fc, yaw, last_action, stop_at_goal)
+        return result
 
+    def _decide(self, g, obstacles, explored, cell, fr, fc, yaw, last_action, stop_at_goal) -> PlanResult:
+        grid, cfg = self.grid, self.config
         fields_before = {k: id(v) for k, v in self._fields.items()}
         plan = None
         if g.mode == "crop":
@@ -421,7 +439,7 @@ class FMMPlanner:
         c0, c1 = min(cell[1], bbox[2]) - m, max(cell[1] + 1, bbox[3]) + m
         return max(r0, 0), min(r1, rows), max(c0, 0), min(c1, cols)
 
-    def _traversible(self, box, obstacles, explored, cell) -> np.ndarray:
+    def _traversible(self, box, obstacles, explored, cell, thin: bool = False) -> np.ndarray:
         """Traversible cells of a crop: SemExp's rules (module docstring)."""
         r0, r1, c0, c1 = box
         k, (rows, cols) = self.config.obstacle_dilation, self.grid.shape
@@ -429,7 +447,7 @@ class FMMPlanner:
         given_up = self.blocked[p0:p1, q0:q1]
         blocked = (obstacles[p0:p1, q0:q1] | self.collisions[p0:p1, q0:q1] | given_up).view(np.uint8)
         if k > 0:
-            blocked = cv2.dilate(blocked, self._obstacle_kernel)
+            blocked = cv2.dilate(blocked, self._thin_kernel if thin else self._obstacle_kernel)
         trav = blocked[r0 - p0:r1 - p0, c0 - q0:c1 - q0] == 0
         if explored is not None and not self.config.unexplored_traversible:
             trav &= explored[r0:r1, c0:c1]
@@ -444,14 +462,14 @@ class FMMPlanner:
         cached = self._fields.get(slot)
         if self.config.reuse_fields and cached is not None and cached.key == key and _contains(cached.box, want):
             box = cached.box
-            trav = self._traversible(box, obstacles, explored, cell)
+            trav = self._traversible(box, obstacles, explored, cell, self._goal.thin)
             domain = trav | _cut(sources_map, box)
             d0, stg, level = self._ring(cached, trav, fr, fc, yaw)
             if self._reusable(cached, domain, level):
                 return d0, stg
         box = want
         sources = _cut(sources_map, box)
-        trav = self._traversible(box, obstacles, explored, cell)
+        trav = self._traversible(box, obstacles, explored, cell, self._goal.thin)
         domain = trav | sources
         if _connected(domain, sources, (cell[0] - box[0], cell[1] - box[2])):
             dist = march(sources, domain)
@@ -515,7 +533,7 @@ class FMMPlanner:
         """Goal unreachable on the whole map: head for the reachable cell nearest to it (Euclidean)."""
         grid = self.grid
         full = (0, grid.rows, 0, grid.cols)
-        domain = self._traversible(full, obstacles, explored, cell) | g.dilated
+        domain = self._traversible(full, obstacles, explored, cell, g.thin) | g.dilated
         if g.nearest_domain is None or not np.array_equal(domain, g.nearest_domain):
             mine = _component(domain, cell)
             if (mine & g.dilated).any():  # the map changed and the goal is reachable again
