@@ -27,9 +27,9 @@ from pathlib import Path
 import numpy as np
 
 from mjmultion import catalog
+from mjmultion.checkpoints import has_checkpoint, load_checkpoint, save_checkpoint
 from mjmultion.mapping.segnet import NUM_OUTPUTS
 
-CHECKPOINT, PREVIOUS = "checkpoint.pt", "checkpoint.prev.pt"
 THRESHOLDS = tuple(round(0.05 * i, 2) for i in range(20))  # the confidence thresholds tried
 GOAL_IDS = tuple(catalog.class_id(c) for c in catalog.GOAL_CLASSES)
 
@@ -218,11 +218,11 @@ class SegTrainer:
         sched = torch.optim.lr_scheduler.LambdaLR(opt, lambda u: 0.5 * (1 + math.cos(math.pi * min(u, total) / total)))
         gen = torch.Generator().manual_seed(cfg.seed)
         state = {"update": 0, "seconds": 0.0, "best": -1.0, "best_update": 0, "best_state": None}
-        if self.out.joinpath(CHECKPOINT).exists() or self.out.joinpath(PREVIOUS).exists():
+        if has_checkpoint(self.out):
             if not self.resume:
                 raise RuntimeError(f"{self.out} holds a segmenter training already; resume it with --resume "
                                    "or give another --out")
-            state = self._load(net, opt, sched, gen)
+            state = load_checkpoint(self.out, _recipe(self.config), net, opt, sched, gen)
         elif self.resume:
             raise RuntimeError(f"--resume: {self.out} holds no checkpoint to resume")
         log = self.out / "log.csv"
@@ -260,13 +260,13 @@ class SegTrainer:
                 losses = []
             if done or time.perf_counter() - last_ckpt >= 60 * cfg.checkpoint_minutes:
                 state["seconds"] = base_seconds + time.perf_counter() - started
-                self._save(net, opt, sched, gen, state)
+                save_checkpoint(self.out, _recipe(self.config), net, opt, sched, gen, state)
                 last_ckpt = time.perf_counter()
             if hours >= cfg.hours:
                 break
         bar.close()
         state["seconds"] = base_seconds + time.perf_counter() - started
-        self._save(net, opt, sched, gen, state)
+        save_checkpoint(self.out, _recipe(self.config), net, opt, sched, gen, state)
         best = SegNet(net.config)
         best.load_state_dict(state["best_state"] or net.state_dict())
         ids, conf = predict_batches(best, val_rgb)
@@ -282,43 +282,6 @@ class SegTrainer:
         (self.out / "segmenter.json").write_text(json.dumps(meta, indent=1) + "\n")
         return {"segmenter": str(path), "threshold": threshold, "val_goal_miou": val["goal_miou"],
                 "updates": state["update"], "hours": meta["hours"]}
-
-    def _save(self, net, opt, sched, gen, state) -> None:
-        import torch
-
-        newest, previous = self.out / CHECKPOINT, self.out / PREVIOUS
-        tmp = self.out / (CHECKPOINT + ".tmp")
-        torch.save({"net": net.state_dict(), "opt": opt.state_dict(), "sched": sched.state_dict(),
-                    "gen": gen.get_state(), "state": state, "recipe": _recipe(self.config)}, tmp)
-        if newest.exists():
-            os.replace(newest, previous)
-        os.replace(tmp, newest)
-
-    def _load(self, net, opt, sched, gen) -> dict:
-        import torch
-
-        problems = []
-        for path in (self.out / CHECKPOINT, self.out / PREVIOUS):
-            if not path.exists():
-                continue
-            try:
-                ck = torch.load(path, map_location="cpu", weights_only=True)
-                if ck["recipe"] != _recipe(self.config):
-                    raise ValueError(f"it was trained with another recipe ({ck['recipe']}); resume with the "
-                                     "same options")
-                net.load_state_dict(ck["net"])
-                opt.load_state_dict(ck["opt"])
-                sched.load_state_dict(ck["sched"])
-                gen.set_state(ck["gen"])
-            except ValueError as err:
-                raise RuntimeError(f"cannot resume from {path}: {err}") from None
-            except Exception as err:  # noqa: BLE001 - a damaged file: try the previous one
-                problems.append(f"{path.name}: {type(err).__name__}: {err}")
-                continue
-            if problems:
-                print(f"resuming from {path.name} ({'; '.join(problems)})")
-            return ck["state"]
-        raise RuntimeError(f"no checkpoint in {self.out} can be read ({'; '.join(problems)})")
 
 
 def _recipe(cfg: SegTrainConfig) -> dict:

@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -25,9 +24,9 @@ from pathlib import Path
 import numpy as np
 
 from mjmultion import catalog
+from mjmultion.checkpoints import has_checkpoint, load_checkpoint, save_checkpoint
 from mjmultion.prior.features import FACTOR, INPUTS, OUTPUTS
 
-CHECKPOINT, PREVIOUS = "checkpoint.pt", "checkpoint.prev.pt"
 NUM_OBJECTS = len(catalog.GOAL_CLASSES)
 
 
@@ -256,11 +255,11 @@ class PriorTrainer:
         sched = torch.optim.lr_scheduler.LambdaLR(opt, lambda u: 0.5 * (1 + math.cos(math.pi * min(u, total) / total)))
         gen = torch.Generator().manual_seed(cfg.seed)
         state = {"update": 0, "seconds": 0.0, "best": math.inf, "best_update": 0, "best_state": None}
-        if self.out.joinpath(CHECKPOINT).exists() or self.out.joinpath(PREVIOUS).exists():
+        if has_checkpoint(self.out):
             if not self.resume:
                 raise RuntimeError(f"{self.out} holds a prior training already; resume it with --resume "
                                    "or give another --out")
-            state = self._load(net, opt, sched, gen)
+            state = load_checkpoint(self.out, _recipe(self.config), net, opt, sched, gen)
         elif self.resume:
             raise RuntimeError(f"--resume: {self.out} holds no checkpoint to resume")
         log = self.out / "log.csv"
@@ -297,13 +296,13 @@ class PriorTrainer:
                 losses = []
             if done or time.perf_counter() - last_ckpt >= 60 * cfg.checkpoint_minutes:
                 state["seconds"] = base_seconds + time.perf_counter() - started
-                self._save(net, opt, sched, gen, state)
+                save_checkpoint(self.out, _recipe(self.config), net, opt, sched, gen, state)
                 last_ckpt = time.perf_counter()
             if hours >= cfg.hours:
                 break
         bar.close()
         state["seconds"] = base_seconds + time.perf_counter() - started
-        self._save(net, opt, sched, gen, state)
+        save_checkpoint(self.out, _recipe(self.config), net, opt, sched, gen, state)
         best = PriorNet(net.config)
         best.load_state_dict(state["best_state"] or net.state_dict())
         held_out = evaluate(best, val)
@@ -325,43 +324,6 @@ class PriorTrainer:
                                               + held_out_table(held_out, baseline))
         return {"prior": str(path), "val_loss": held_out["loss"], "val_object_mae": held_out["object_mae"],
                 "updates": state["update"], "hours": meta["hours"]}
-
-    def _save(self, net, opt, sched, gen, state) -> None:
-        import torch
-
-        newest, previous = self.out / CHECKPOINT, self.out / PREVIOUS
-        tmp = self.out / (CHECKPOINT + ".tmp")
-        torch.save({"net": net.state_dict(), "opt": opt.state_dict(), "sched": sched.state_dict(),
-                    "gen": gen.get_state(), "state": state, "recipe": _recipe(self.config)}, tmp)
-        if newest.exists():
-            os.replace(newest, previous)
-        os.replace(tmp, newest)
-
-    def _load(self, net, opt, sched, gen) -> dict:
-        import torch
-
-        problems = []
-        for path in (self.out / CHECKPOINT, self.out / PREVIOUS):
-            if not path.exists():
-                continue
-            try:
-                ck = torch.load(path, map_location="cpu", weights_only=True)
-                if ck["recipe"] != _recipe(self.config):
-                    raise ValueError(f"it was trained with another recipe ({ck['recipe']}); resume with the "
-                                     "same options")
-                net.load_state_dict(ck["net"])
-                opt.load_state_dict(ck["opt"])
-                sched.load_state_dict(ck["sched"])
-                gen.set_state(ck["gen"])
-            except ValueError as err:
-                raise RuntimeError(f"cannot resume from {path}: {err}") from None
-            except Exception as err:  # noqa: BLE001 - a damaged file: try the previous one
-                problems.append(f"{path.name}: {type(err).__name__}: {err}")
-                continue
-            if problems:
-                print(f"resuming from {path.name} ({'; '.join(problems)})")
-            return ck["state"]
-        raise RuntimeError(f"no checkpoint in {self.out} can be read ({'; '.join(problems)})")
 
 
 def _recipe(cfg: PriorTrainConfig) -> dict:
