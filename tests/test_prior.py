@@ -197,7 +197,7 @@ def test_a_tiny_training_lowers_the_loss_and_ships_a_prior(pair_dirs, tmp_path):
     assert set(meta["constant_baseline"]["outputs"]) == set(OUTPUTS)
     table = (out / "held_out.md").read_text()
     assert all(f"| {name} | {meta['validation']['outputs'][name]['bce']} |" in table for name in OUTPUTS)
-    assert meta["hours"] > 0 and meta["epochs"] == pytest.approx(25.0, abs=0.5)
+    assert 0 <= meta["hours"] < 0.05 and meta["epochs"] == pytest.approx(25.0, abs=0.5)  # seconds: may round to 0
     assert (out / "checkpoint.pt").is_file() and (out / "checkpoint.prev.pt").is_file()
     with pytest.raises(RuntimeError, match="--resume"):
         PriorTrainer(out, pair_dirs["train"], pair_dirs["val"], config).run(progress=False)
