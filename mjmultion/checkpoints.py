@@ -58,3 +58,20 @@ def load_checkpoint(out: Path, recipe: dict, net, opt, sched, gen) -> dict:
             print(f"resuming from {path.name} ({'; '.join(problems)})")
         return ck["state"]
     raise RuntimeError(f"no checkpoint in {out} can be read ({'; '.join(problems)})")
+
+
+def locked_run(out: Path, run):
+    """``run()`` while holding the run directory's lock (`mjmultion.locking`): one training per directory."""
+    from mjmultion.locking import release_lock, take_lock
+
+    def busy(holder):
+        return RuntimeError(f"{out} is in use by another training ({holder}); stop it or give another --out")
+
+    def unwritable(err):
+        return RuntimeError(f"cannot write into {out}: {err}")
+
+    fd = take_lock(Path(out), busy, unwritable)
+    try:
+        return run()
+    finally:
+        release_lock(fd)

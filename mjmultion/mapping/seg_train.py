@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from mjmultion import catalog
-from mjmultion.checkpoints import has_checkpoint, load_checkpoint, save_checkpoint
+from mjmultion.checkpoints import has_checkpoint, load_checkpoint, locked_run, save_checkpoint
 from mjmultion.mapping.segnet import NUM_OUTPUTS
 
 THRESHOLDS = tuple(round(0.05 * i, 2) for i in range(20))  # the confidence thresholds tried
@@ -182,19 +182,7 @@ class SegTrainer:
         self.frames_dir, self.val_dir, self.resume = Path(frames), Path(validation), resume
 
     def run(self, progress: bool = True) -> dict:
-        from mjmultion.locking import release_lock, take_lock
-
-        def busy(holder):
-            return RuntimeError(f"{self.out} is in use by another training ({holder}); stop it or give another --out")
-
-        def unwritable(err):
-            return RuntimeError(f"cannot write into {self.out}: {err}")
-
-        fd = take_lock(self.out, busy, unwritable)
-        try:
-            return self._run(progress)
-        finally:
-            release_lock(fd)
+        return locked_run(self.out, lambda: self._run(progress))
 
     def _run(self, progress: bool) -> dict:
         import torch
