@@ -282,6 +282,48 @@ def test_reused_fields_decide_exactly_as_marching_every_step_while_the_map_is_re
     assert not a.act(grid_known, robot.pose, goal, stop_at_goal=True).replanned
 
 
+def test_a_march_below_a_limit_gives_the_whole_march_values_there():
+    rng = np.random.default_rng(5)
+    grid, world = room(240, 260)
+    for _ in range(50):
+        r, c = rng.integers(5, 230), rng.integers(5, 250)
+        world[r:r + rng.integers(3, 30), c:c + rng.integers(3, 30)] = True
+    domain = ~world
+    for limit in (7.5, 40.0, 120.0):
+        src = np.zeros_like(world)
+        r, c = rng.integers(60, 180, size=2)
+        src[r:r + 4, c:c + 9] = True
+        whole, band = march(src, domain), march(src, domain, limit)
+        below = whole < limit
+        assert below.sum() > 20 and np.isfinite(whole[~below]).any()
+        assert np.array_equal(band[below], whole[below])  # the very same numbers
+        assert np.isinf(band[~below]).all()
+
+
+def test_banded_fields_decide_exactly_as_whole_marches_also_round_a_long_detour():
+    grid, world = room(160, 240)
+    world[:, 119:121] = True
+    world[130:156, 119:121] = False  # the only door, at the far end: twice the straight distance and more
+    world[80:100, 60:75] = True
+    known = np.zeros_like(world)
+    robot = KinematicRobot(world, grid, (2.0, 2.0, 0.0))
+    a, b = fresh(grid), fresh(grid)
+    b._band = lambda sources, robot, last: math.inf  # every march over the whole field
+    goal = cell_of(grid, 9.0, 2.0)
+    last, disp, banded = None, None, 0
+    for _ in range(400):
+        reveal(known, world, grid, robot.pose)
+        ra = a.act(known, robot.pose, goal, last_action=last, last_displacement=disp, stop_at_goal=True)
+        rb = b.act(known, robot.pose, goal, last_action=last, last_displacement=disp, stop_at_goal=True)
+        assert (ra.action, ra.short_term_goal, ra.reached, ra.mode, ra.distance) == \
+            (rb.action, rb.short_term_goal, rb.reached, rb.mode, rb.distance)
+        banded += any(math.isfinite(f.limit) for f in a._fields.values())
+        if ra.action == 0:
+            break
+        disp, last = robot.step(ra.action), ra.action
+    assert ra.action == 0 and banded > 50
+
+
 def test_march_counts_cells_from_the_goal_cells_and_stops_at_walls():
     goal = np.zeros((5, 7), dtype=bool)
     goal[2, 1] = True

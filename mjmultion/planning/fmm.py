@@ -25,7 +25,10 @@ Departures from SemExp, each for a reason:
   a 1-cell strip rasterised at an angle leaves diagonal gaps the 4-connected march slips through.
 - the field is marched on a crop (the bounding box of the robot and the dilated goal plus
   `crop_margin` cells), not on a fixed 240x240 window, and is reused between calls while no cell
-  whose traversibility changed touches the part of the field the decision reads (see `_reusable`).
+  whose traversibility changed touches the part of the field the decision reads (see `_reusable`),
+  and only up to a band a little beyond what the decision reads (`march`'s limit, widened until
+  it holds the robot's value and the ring's), which gives the same numbers there as marching the
+  whole crop: the full-map fields of far goals cost a quarter to a half of the whole map's march.
 - reached without `stop_at_goal` (SemExp would stop): inside the dilated goal the field is flat,
   and the disk dilation can reach through a wall, so from then on (for that goal) the robot
   steers by a second field, the distance to the undilated goal cells over traversible cells,
@@ -77,6 +80,9 @@ TURN_THRESHOLD_DEG = 15.0  # half of the 30 deg turn
 STOP_CELLS = 5  # cells: stop when the distance is below 0.25 m (0.25 * 100 / 5)
 COLLISION_THRESHOLD = 0.20  # m: args.collision_threshold
 STALL_EPS = 0.05  # m: |dx| and |dy| below this count as "did not move" (widens the marks)
+BAND_MARGIN = 25.0  # cells: added to the first band marched (`FMMPlanner._band`)
+BAND_GROWTH = 1.5  # a band too narrow for the decision is widened this much and marched again
+BAND_MAX = 800.0  # cells: a band this wide is widened to the whole field
 CLEAR_RADIUS = 1  # cells: the (2r+1)^2 square around the robot kept traversible
 THIN_DILATION = 1  # cells: the obstacle dilation a goal out of reach is tried with once before it is given up
 RATIO_GUARD = -1.5  # SemExp: ring cells with (d - d0) / max(5, r) < -1.5 are ignored
@@ -134,7 +140,9 @@ class _Field:
     key: tuple  # what the sources are
     box: tuple[int, int, int, int]  # r0, r1, c0, c1 on the map
     domain: np.ndarray  # bool crop: traversible | sources, as marched
-    dist: np.ndarray  # float64 crop, cells; inf where unreachable
+    dist: np.ndarray  # float64 crop, cells; inf where unreachable (or at least `limit`)
+    limit: float = math.inf  # the march's band: values at or above it were not computed (`march`)
+    level: float = math.inf  # the highest value the last decision on it read (`_ring`)
 
 
 @dataclass
@@ -179,13 +187,33 @@ def _bbox(mask: np.ndarray) -> tuple[int, int, int, int]:
     return int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
 
 
-def march(sources: np.ndarray, domain: np.ndarray) -> np.ndarray:
-    """Distance (cells, first-order fast marching) from the source cells through `domain`; inf elsewhere."""
+def march(sources: np.ndarray, domain: np.ndarray, limit: float = math.inf) -> np.ndarray:
+    """Distance (cells, first-order fast marching) from the source cells through `domain`; inf elsewhere.
+
+    With a finite `limit` only the cells of distance below it get their value (the others inf), and
+    the march runs on the crop that can hold them: fast marching fixes the values in increasing
+    order, each from neighbours of smaller value, so those below the limit are the whole march's
+    (the same numbers), and a value grows by at least 1/sqrt(2) per cell (the two-neighbour update
+    at equal neighbours), so a cell below the limit lies within limit * sqrt(2) cells of a source."""
     if not sources.any():
         return np.full(sources.shape, np.inf)
+    if math.isfinite(limit):
+        r0, r1, c0, c1 = _bbox(sources)
+        m = int(math.ceil(limit * math.sqrt(2.0))) + 2
+        box = max(r0 - m, 0), min(r1 + m, sources.shape[0]), max(c0 - m, 0), min(c1 + m, sources.shape[1])
+        dist = np.full(sources.shape, np.inf)
+        dist[box[0]:box[1], box[2]:box[3]] = _march(_cut(sources, box), _cut(domain, box), limit)
+        return dist
+    return _march(sources, domain, limit)
+
+
+def _march(sources: np.ndarray, domain: np.ndarray, limit: float) -> np.ndarray:
     phi = np.ma.MaskedArray(np.where(sources, 0.0, 1.0), mask=~(domain | sources))
     try:
-        dist = np.ma.filled(skfmm.distance(phi, dx=1.0), np.inf)
+        if math.isfinite(limit):
+            dist = np.ma.filled(skfmm.distance(phi, dx=1.0, narrow=float(limit)), np.inf)
+        else:
+            dist = np.ma.filled(skfmm.distance(phi, dx=1.0), np.inf)
     except ValueError:  # no traversible cell touches the sources
         return np.where(sources, 0.0, np.inf)
     dist[sources] = 0.0
@@ -465,20 +493,43 @@ class FMMPlanner:
             trav = self._traversible(box, obstacles, explored, cell, self._goal.thin)
             domain = trav | _cut(sources_map, box)
             d0, stg, level = self._ring(cached, trav, fr, fc, yaw)
-            if self._reusable(cached, domain, level):
+            if level + 1.0 < cached.limit and self._reusable(cached, domain, level):
+                cached.level = level
                 return d0, stg
         box = want
         sources = _cut(sources_map, box)
         trav = self._traversible(box, obstacles, explored, cell, self._goal.thin)
         domain = trav | sources
-        if _connected(domain, sources, (cell[0] - box[0], cell[1] - box[2])):
-            dist = march(sources, domain)
-        else:  # the robot cannot reach the goal here: its field value would be inf, so skip the march
-            dist = np.where(sources, 0.0, np.inf)
-        field = _Field(key, box, domain, dist)
+        robot = (cell[0] - box[0], cell[1] - box[2])
+        if not _connected(domain, sources, robot):
+            # the robot cannot reach the goal here: its field value would be inf, so skip the march
+            field = _Field(key, box, domain, np.where(sources, 0.0, np.inf))
+            self._fields[slot] = field
+            d0, stg, _ = self._ring(field, trav, fr, fc, yaw)
+            return d0, stg
+        # March a band around the goal wide enough for what the decision reads (the robot's value and
+        # the ring's minimum, and later `_reusable`: up to level + 1), widened until it is; the
+        # decision is the whole field's (`march`).
+        limit = self._band(sources, robot, cached if cached is not None and cached.key == key else None)
+        while True:
+            field = _Field(key, box, domain, march(sources, domain, limit), limit)
+            d0, stg, level = self._ring(field, trav, fr, fc, yaw)
+            if level + 1.0 < limit or not math.isfinite(limit):
+                break
+            limit = BAND_GROWTH * limit if limit < BAND_MAX else math.inf
+        field.level = level
         self._fields[slot] = field
-        d0, stg, _ = self._ring(field, trav, fr, fc, yaw)
         return d0, stg
+
+    def _band(self, sources: np.ndarray, robot: tuple[int, int], last: _Field | None) -> float:
+        """The first band to march: BAND_MARGIN cells more than the level the last field of the same
+        goal read (the robot moves 5 cells a step), else than twice the straight distance from the
+        robot to the nearest source cell (a detour that long fits; a longer one widens the band)."""
+        if last is not None and math.isfinite(last.level):
+            return last.level + BAND_MARGIN
+        rows, cols = np.nonzero(sources)
+        straight = float(np.sqrt(np.min((rows - robot[0]) ** 2 + (cols - robot[1]) ** 2)))
+        return 2.0 * straight + BAND_MARGIN
 
     def _reusable(self, cached: _Field, domain: np.ndarray, level: float) -> bool:
         """Whether marching again on `domain` would give the same decision as the cached field.
