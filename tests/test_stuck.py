@@ -1,8 +1,9 @@
 """Stuck episodes (metrics.stuck_steps in each row's extra): counted in tables.md, shown in the report's gallery.
 
 Real rows: a robot that only turns stays where it started, so its stuck stretch is its whole episode;
-evaluated once just over STUCK_LONG steps and once at it. The shipped evaluation's rows (docs/eval) were
-written before stuck_steps was recorded: they count as not measured, never as 0.
+evaluated once just over STUCK_LONG steps and once at it. The earlier shipped evaluation's rows
+(docs/research/eval_old_navigator) were written before stuck_steps was recorded: they count as not
+measured, never as 0.
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ from mjmultion.evaluation.store import read_rows, row_result
 from mjmultion.evaluation.tables import DASH, semantics_line, table_stuck, tables_markdown
 from mjmultion.task.metrics import STUCK_LONG
 
-OLD_EVAL = Path(__file__).resolve().parents[1] / "docs" / "eval"
+OLD_EVAL = Path(__file__).resolve().parents[1] / "docs" / "research" / "eval_old_navigator"
 
 
 class SpinAgent:
