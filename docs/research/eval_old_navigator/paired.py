@@ -12,8 +12,9 @@ Run from the repository root.
 
 import collections
 import csv
-import math
 import sys
+
+from mjmultion.commands.compare import paired
 
 OLD = [("docs/research/eval_old_navigator/episodes.csv", "the rows of 2026-12-15 to 12-20"),
        ("docs/research/eval_frontier_rerun/episodes.csv", "the explorer rerun of 2026-12-21")]
@@ -38,9 +39,8 @@ def main(new_path="docs/eval/episodes.csv"):
         for (agent, k), keys in sorted(groups.items(), key=lambda g: (ORDER.index(g[0][0]), g[0][1])):
             success = [sum(float(rs[x]["success"]) for x in keys) / len(keys) * 100 for rs in (old, new)]
             before = sum(float(old[x]["g_spl"]) for x in keys) / len(keys) * 100
-            diff = [(float(new[x]["g_spl"]) - float(old[x]["g_spl"])) * 100 for x in keys]
-            mean = sum(diff) / len(diff)
-            se = math.sqrt(sum((d - mean) ** 2 for d in diff) / max(1, len(diff) - 1) / len(diff))
+            mean, se, _ = paired({x: {"g_spl": float(new[x]["g_spl"])} for x in keys},
+                                 {x: {"g_spl": float(old[x]["g_spl"])} for x in keys})
             changed = sum(old[x]["timesteps"] != new[x]["timesteps"] or old[x]["path_length"] != new[x]["path_length"]
                           for x in keys)
             print(f"| {agent} | {k}-ON | {len(keys)} | {against} | {success[0]:.1f} → {success[1]:.1f} "
