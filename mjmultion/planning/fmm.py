@@ -504,20 +504,19 @@ class FMMPlanner:
         if not _connected(domain, sources, robot):
             # the robot cannot reach the goal here: its field value would be inf, so skip the march
             field = _Field(key, box, domain, np.where(sources, 0.0, np.inf))
-            self._fields[slot] = field
             d0, stg, _ = self._ring(field, trav, fr, fc, yaw)
-            return d0, stg
-        # March a band around the goal wide enough for what the decision reads (the robot's value and
-        # the ring's minimum, and later `_reusable`: up to level + 1), widened until it is; the
-        # decision is the whole field's (`march`).
-        limit = self._band(sources, robot, cached if cached is not None and cached.key == key else None)
-        while True:
-            field = _Field(key, box, domain, march(sources, domain, limit), limit)
-            d0, stg, level = self._ring(field, trav, fr, fc, yaw)
-            if level + 1.0 < limit or not math.isfinite(limit):
-                break
-            limit = BAND_GROWTH * limit if limit < BAND_MAX else math.inf
-        field.level = level
+        else:
+            # March a band around the goal wide enough for what the decision reads (the robot's value
+            # and the ring's minimum, and later `_reusable`: up to level + 1), widened until it is; the
+            # decision is the whole field's (`march`).
+            limit = self._band(sources, robot, cached if cached is not None and cached.key == key else None)
+            while True:
+                field = _Field(key, box, domain, march(sources, domain, limit), limit)
+                d0, stg, level = self._ring(field, trav, fr, fc, yaw)
+                if level + 1.0 < limit or not math.isfinite(limit):
+                    break
+                limit = BAND_GROWTH * limit if limit < BAND_MAX else math.inf
+            field.level = level
         self._fields[slot] = field
         return d0, stg
 
