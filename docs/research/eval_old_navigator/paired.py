@@ -2,7 +2,7 @@
 navigator gave up goals out of reach (2026-12-15 to 12-20, this directory) and the explorer rerun
 of 2026-12-21 (../eval_frontier_rerun).
 
-    python docs/research/eval_old_navigator/paired.py [NEW_EPISODES_CSV]
+    python docs/research/eval_old_navigator/paired.py [NEW_EVALUATION_DIR]
 
 Prints a markdown table: per agent and k, success and G-SPL before and now, the paired G-SPL
 difference (now minus before, mean ± standard error over the episodes) and how many episodes
@@ -11,22 +11,22 @@ Run from the repository root.
 """
 
 import collections
-import csv
 import sys
 
 from mjmultion.commands.compare import paired
+from mjmultion.evaluation.store import read_rows
 
-OLD = [("docs/research/eval_old_navigator/episodes.csv", "the rows of 2026-12-15 to 12-20"),
-       ("docs/research/eval_frontier_rerun/episodes.csv", "the explorer rerun of 2026-12-21")]
+OLD = [("docs/research/eval_old_navigator", "the rows of 2026-12-15 to 12-20"),
+       ("docs/research/eval_frontier_rerun", "the explorer rerun of 2026-12-21")]
 ORDER = ["frontier", "oracle", "sam", "msemexp", "psm", "psm@sam"]
 
 
-def rows(path):
-    return {(r["agent"], r["k"], r["scene"], r["episode"]): r for r in csv.DictReader(open(path))}
+def rows(out):
+    return {(r["agent"], r["k"], r["scene"], r["episode"]): r for r in read_rows(out)}
 
 
-def main(new_path="docs/eval/episodes.csv"):
-    new = rows(new_path)
+def main(new_dir="docs/eval"):
+    new = rows(new_dir)
     print("| agent | k | episodes | against | success before → now (%) | G-SPL before → now (%) "
           "| G-SPL now minus before (paired, ± s.e.) | episodes that changed |")
     print("|---|---|---|---|---|---|---|---|")
